@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Installs the Debian packages doodle needs (quietly, only when missing), then configures and builds.
+# Usage: scripts/setup.sh [extra cmake args...]   Environment: BUILD_DIR (default build).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+packages=(cmake g++ pkg-config ninja-build libglm-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+          libre2-dev libglfw3-dev libimgui-dev libtinygltf-dev libstb-dev libegl-dev libgles-dev
+          libgl1-mesa-dev ffmpeg xvfb xdotool imagemagick)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  sudo_cmd=""; [ "$(id -u)" = 0 ] || sudo_cmd="sudo"
+  $sudo_cmd apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+build_dir=${BUILD_DIR:-build}
+if [ ! -f "$build_dir/build.ninja" ]; then
+  cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo "$@" >/dev/null
+elif (($#)); then
+  cmake -S . -B "$build_dir" "$@" >/dev/null
+fi
+cmake --build "$build_dir" -j"$(nproc)"

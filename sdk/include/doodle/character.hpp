@@ -1,0 +1,132 @@
+// Character sketching (paper section 3): link strokes -> principal axes -> joints -> labels ->
+// skeleton in its reference pose, with annotations bound to links. Each stage is a pure function.
+#pragma once
+#include <doodle/diagnostics.hpp>
+#include <doodle/geometry.hpp>
+
+#include <array>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace doodle {
+
+enum class CharacterKind { human, mechbot };
+const char* to_string(CharacterKind kind);  // "human", "mechbot"
+
+enum class LinkLabel { head, torso, upper_arm, lower_arm, upper_leg, lower_leg, foot };
+const char* to_string(LinkLabel label);  // "head", "torso", "upper_arm", ...
+
+// Number of link strokes a kind is drawn with: 7 for a human, 5 for a mech-bot.
+int link_count(CharacterKind kind);
+
+// Thresholds of character inference; defaults are the paper's. Live in vocabulary data.
+struct CharacterThresholds {
+  double parallel_axes_deg = 20.0;      // axes closer than this to parallel: joint at the midpoint
+  double joint_merge_fraction = 0.05;   // joints closer than this * character height are one
+  double waist_fraction = 0.33;         // along the torso from the hip: waist joint
+  double upper_back_fraction = 0.66;    // along the torso from the hip: upper back joint
+  double ball_fraction = 0.70;          // along the foot from the ankle to the toe: ball of foot
+};
+
+// Stage 1: principal axes of one stroke (mean, covariance eigenvectors), projection intervals
+// along both axes, and the oriented bounding box.
+struct LinkAxes {
+  Vec2 mean{0, 0};
+  Vec2 major{1, 0};  // unit eigenvector of the largest eigenvalue
+  Vec2 minor{0, 1};  // unit, perpendicular to major
+  double major_min = 0, major_max = 0;  // projection interval of the points onto major (about mean)
+  double minor_min = 0, minor_max = 0;
+  Vec2 major_end_a() const { return mean + major * major_min; }
+  Vec2 major_end_b() const { return mean + major * major_max; }
+  double length() const { return major_max - major_min; }
+  std::array<Vec2, 4> box() const;  // corners of the oriented bounding box, counter-clockwise
+};
+LinkAxes fit_link_axes(std::span<const Vec2> points);
+
+// Stage 2: joints between links. For each major-axis endpoint, the closest other link; a joint at
+// the intersection of the two major axes, or at the midpoint of endpoint and closest point when
+// the axes are within parallel_axes_deg of parallel. Duplicates (same pair of links) are merged.
+struct LinkJoint {
+  Vec2 position{0, 0};
+  int link_a = -1, link_b = -1;  // link_a < link_b
+};
+std::vector<LinkJoint> find_joints(std::span<const Polyline> links, std::span<const LinkAxes> axes,
+                                   const CharacterThresholds& thresholds);
+
+// Stage 3: labels from connectivity (torso: three joints; head: hangs from the torso, no further
+// joint; arm chain two links; leg chain three). Fails with a message saying what could not be
+// identified rather than guessing.
+Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int link_count,
+                                           std::span<const LinkJoint> joints,
+                                           std::span<const LinkAxes> axes);
+
+// Named joints of the skeleton. The sketched limbs are the right ones (they face the viewer);
+// left limbs are duplicates. Root is the hip.
+enum class JointId {
+  hip, waist, upper_back, neck, head_top,
+  right_shoulder, right_elbow, right_wrist,
+  left_shoulder, left_elbow, left_wrist,
+  right_knee, right_ankle, right_ball, right_toe,
+  left_knee, left_ankle, left_ball, left_toe,
+  count
+};
+const char* to_string(JointId id);  // "hip", "right_knee", ...
+
+// A bone runs from its parent bone's end joint (or the hip for roots) to its own end joint.
+// Angles are in radians, world angle 0 = +x, counter-clockwise positive.
+struct Bone {
+  JointId end = JointId::hip;
+  int parent = -1;            // index into Skeleton::bones; -1: starts at the hip
+  double length = 0;          // metres
+  double attach_fraction = 1; // where on the parent bone it starts (1 = at its end joint)
+  double reference_angle = 0; // world angle in the reference pose (bones vertical, feet horizontal)
+  double sketched_angle = 0;  // world angle as drawn
+  int link = -1;              // the link stroke this bone was made from
+};
+
+// A stroke (link outline or annotation) expressed in a bone's local frame: x along the bone from
+// its start, y to its left, so it moves with the bone.
+struct BoundStroke {
+  int stroke = -1;  // index in the character sketch
+  int bone = -1;
+  bool is_link = true;
+  Polyline local_points;
+};
+
+struct Skeleton {
+  CharacterKind kind = CharacterKind::human;
+  std::vector<Bone> bones;                 // parents before children
+  std::vector<LinkLabel> link_labels;      // per link stroke
+  std::vector<LinkJoint> link_joints;      // as found (stage 2), sketch coordinates
+  std::vector<LinkAxes> link_axes;         // per link stroke
+  std::array<Vec2, size_t(JointId::count)> sketched_joints{};  // as drawn (right limbs)
+  std::vector<bool> has_joint = std::vector<bool>(size_t(JointId::count), false);
+  std::vector<BoundStroke> strokes;        // links then annotations, in bone frames
+  std::vector<int> annotation_links;       // per annotation: link stroke index it is bound to
+  double hip_height = 0;                   // hip above the ground in the reference pose
+  double leg_length = 0;                   // hip to ankle
+  double height = 0;                       // ground to head top in the reference pose
+  int bone_of(JointId end) const;          // -1 when the skeleton has no such bone
+};
+
+// Stage 4: bones, duplicated limbs, internal torso joints, ball of foot, reference pose, strokes in
+// bone frames, annotations bound to the closest link.
+Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> strokes,
+                                std::span<const LinkAxes> axes, std::span<const LinkJoint> joints,
+                                std::span<const LinkLabel> labels,
+                                const CharacterThresholds& thresholds);
+
+// All stages in order: the first link_count(kind) strokes are links, the rest annotations.
+Result<Skeleton> infer_skeleton(CharacterKind kind, std::span<const Polyline> strokes,
+                                const CharacterThresholds& thresholds = {});
+
+// Joint positions in world space for a pose: hip position and each bone's world angle.
+struct Pose {
+  Vec2 hip{0, 0};
+  std::vector<double> world_angles;  // per bone
+};
+Pose reference_pose(const Skeleton& skeleton);  // standing, feet on the ground at x = 0
+std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleton, const Pose& pose);
+
+}  // namespace doodle

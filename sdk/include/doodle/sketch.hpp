@@ -1,0 +1,57 @@
+// The sketch file (CONTRACT format "motion-doodle", version 1): the character (a preset or its
+// strokes) and the motion doodle. The reader validates everything and reports the place of errors.
+#pragma once
+#include <doodle/diagnostics.hpp>
+#include <doodle/geometry.hpp>
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace doodle {
+
+struct CharacterSketch {
+  std::string preset;                // "human", "mechbot", ... ; empty when strokes are given
+  std::vector<TimedStroke> strokes;  // links first, then annotations; t = 0 when not given
+  bool strokes_have_time = false;    // written back as [x, y, t] when true, else [x, y]
+  bool operator==(const CharacterSketch&) const = default;
+};
+
+struct SketchFile {
+  std::string vocabulary = "human";  // a name on the vocabulary search path, or a directory
+  CharacterSketch character;
+  std::vector<TimedStroke> motion;  // pen-down strokes in drawing order, t non-decreasing
+  nlohmann::json extra_top = nlohmann::json::object();  // unknown keys, preserved on write
+  bool operator==(const SketchFile&) const = default;
+};
+
+// Limits that keep hostile input from exhausting the machine; each is reported, never crashes.
+struct SketchLimits {
+  size_t max_bytes = 256u << 20;        // 256 MiB of JSON
+  size_t max_points = 5'000'000;        // over all strokes
+  double max_abs_coordinate = 1.0e6;    // metres
+  double max_abs_time = 1.0e7;          // seconds
+  int max_depth = 64;                   // JSON nesting
+};
+
+// Parses the text of a sketch file. Errors name the JSON place: "motion[0][17]: t goes backwards".
+Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits = {});
+// Reads and parses a file; errors are prefixed with the file name.
+Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits = {});
+
+// Writes version 1; parse_sketch(write_sketch(s)) == s.
+std::string write_sketch(const SketchFile& sketch);
+// Atomic save: writes a temporary beside the target, flushes it, then renames over the target.
+Result<bool> save_sketch_file(const std::string& path, const SketchFile& sketch);
+
+// All motion points in drawing order as one sequence (its indices are the "first"/"last" of
+// tokens), with the index where each pen-down stroke starts (pen-up time counts as a pause).
+struct MotionPoints {
+  std::vector<TimedPoint> points;
+  std::vector<size_t> stroke_starts;
+  bool is_stroke_start(size_t index) const;
+};
+MotionPoints flatten_motion(const std::vector<TimedStroke>& motion);
+
+}  // namespace doodle

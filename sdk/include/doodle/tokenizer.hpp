@@ -1,0 +1,66 @@
+// Tokenizer (paper section 4.2, figure 8): time-stamped pen points in, tokens out, streaming.
+// Segments on vertical direction changes, corners (Chetverikov-Szabo) and pauses; each segment
+// becomes one of six tokens: curved rising 'a', curved falling 'b', straight 'e' (diagonal "/"),
+// 'f' (diagonal "\"), 'g' (within 30 deg of vertical), 'h' (within 30 deg of horizontal).
+#pragma once
+#include <doodle/geometry.hpp>
+
+#include <memory>
+#include <span>
+#include <vector>
+
+namespace doodle {
+
+// Every threshold of tokenization, named; defaults are the paper's where it gives one.
+// Lengths are metres in sketch space.
+struct TokenizerThresholds {
+  double corner_min_distance = 0.04;   // Chetverikov-Szabo d_min
+  double corner_max_distance = 0.12;   // d_max
+  double corner_max_angle_deg = 150;   // alpha_max: opening angle at or below this is a corner
+  double corner_speed_fraction = 0.35; // a corner where the pen is faster than this * max speed is dropped
+  double straightness_ratio = 1.2;     // arc length / chord below this: straight
+  double colinear_angle_deg = 15;      // neighbouring straight segments this close in angle merge
+  double vertical_hysteresis = 0.015;  // metres the pen must travel against the vertical direction to turn
+  double pause_radius = 0.015;         // the pen stays within this radius ...
+  double pause_min_time = 0.12;        // ... for at least this long: a pause (segmentation point)
+  double angle_rule_deg = 30;          // within this of vertical: g, of horizontal: h
+  double min_segment_length = 0.02;    // shorter wiggles are absorbed into neighbours
+};
+
+struct Token {
+  char symbol = '?';           // a b e f g h
+  size_t first = 0, last = 0;  // point indices (inclusive) into the motion points
+  double t0 = 0, t1 = 0;
+  Vec2 start{0, 0}, end{0, 0};
+  double pause_after = 0;      // seconds the pen was still (or lifted) after this token
+  bool corner_after = false;   // the segment ends at a kept corner
+  bool pen_up_after = false;   // the pen was lifted after this token
+  bool curved() const { return symbol == 'a' || symbol == 'b'; }
+};
+
+// Streaming: points go in one at a time, in amortized constant time each. Tokens that are
+// finished never change; the open tail is provisional and may be re-segmented as points arrive.
+class StreamingTokenizer {
+ public:
+  explicit StreamingTokenizer(const TokenizerThresholds& thresholds = {});
+  // pen_down: true for the first point of a new pen-down stroke (the pen was lifted before it).
+  void add_point(const TimedPoint& point, bool pen_down = false);
+  // The sketch is over: the tail becomes final.
+  void finish();
+  const std::vector<Token>& final_tokens() const;
+  // Tokens of the open tail, as they would be if the sketch ended now.
+  std::vector<Token> provisional_tokens() const;
+  // Sketch time up to which everything is final.
+  double final_time() const;
+  const std::vector<TimedPoint>& points() const;
+
+ private:
+  struct State;
+  std::shared_ptr<State> state_;
+};
+
+// Batch form: the same result as streaming every point then finish().
+std::vector<Token> tokenize(std::span<const TimedPoint> points, std::span<const size_t> stroke_starts,
+                            const TokenizerThresholds& thresholds = {});
+
+}  // namespace doodle

@@ -1,0 +1,67 @@
+// A vocabulary directory (vocabularies/<name>/vocabulary.json): which plugins to load, the
+// thresholds, the character preset and the keyframe programs. Loading never throws: what fails
+// is listed in `errors` with its file and reason, and everything else still loads.
+#pragma once
+#include <doodle/character.hpp>
+#include <doodle/diagnostics.hpp>
+#include <doodle/sketch.hpp>
+#include <doodle/tokenizer.hpp>
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace doodle {
+
+struct RegisteredMotion;  // defined in recognizer.hpp
+
+// The thresholds of recognition for one vocabulary; names match vocabulary.json "thresholds".
+struct RecognitionThresholds {
+  TokenizerThresholds tokenizer;
+  double h_walk = 0.40;           // jump line above the ground (metres, for the preset's legs)
+  double d_maxstep = 1.00;        // longest walking step
+  double stand_pause = 0.5;       // pen still this long: the character stands
+  double tiptoe_alpha = 0.35;     // apex ratio below this: tip-toe
+  double stomp_alpha = 0.65;      // apex ratio above this: stomp walk
+  double ground_tolerance = 0.08; // the pen within this of y = 0 counts as on the ground
+  double min_clearance = 0.0;     // jumps whose start/end lack clearance get a vertical offset
+};
+
+struct Vocabulary {
+  std::string name;
+  std::string path;               // the directory
+  std::string character_preset;   // "human" or "mechbot": the preset of this vocabulary
+  CharacterKind kind = CharacterKind::human;
+  RecognitionThresholds thresholds;
+  CharacterThresholds character_thresholds;
+  std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
+  std::vector<std::string> plugin_names;
+  std::vector<std::string> plugin_paths;           // resolved shared modules that loaded
+  nlohmann::json programs = nlohmann::json::object();  // staged keyframe programs by name
+  std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order
+  std::vector<Diagnostic> errors;  // what failed to load (where = file)
+};
+
+// Where vocabularies and plugins are searched: $DOODLE_VOCABULARY_PATH / $DOODLE_PLUGIN_PATH
+// (colon-separated) first, then beside the executable (../share/doodle, ../lib/doodle/plugins and
+// the source tree it was built from).
+std::vector<std::string> vocabulary_search_path();
+std::vector<std::string> plugin_search_path();
+
+// Names of the vocabularies found on the search path.
+std::vector<std::string> list_vocabularies();
+
+// Loads a vocabulary by name or by directory path. Fails only when no such vocabulary exists or
+// its vocabulary.json is unreadable; broken plugins and data are listed in Vocabulary::errors.
+Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_path);
+
+// The preset character's sketch (vocabularies/<preset>/character.json) as link strokes.
+Result<CharacterSketch> load_preset_character(const Vocabulary& vocabulary, const std::string& preset);
+
+// Scales h_walk and d_maxstep by the character's leg length relative to the preset's.
+RecognitionThresholds scaled_for_character(const RecognitionThresholds& thresholds,
+                                           double leg_length, double preset_leg_length);
+
+}  // namespace doodle

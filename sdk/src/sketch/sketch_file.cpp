@@ -1,0 +1,267 @@
+// Reader and writer of sketch files (CONTRACT.md "Sketch file", version 1). The reader checks
+// every value and names its JSON place; hostile input is bounded before it is parsed.
+#include <doodle/sketch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace doodle {
+namespace {
+
+using nlohmann::json;
+
+std::string index_path(const std::string& base, size_t index) {
+  return base + "[" + std::to_string(index) + "]";
+}
+
+// Deepest bracket nesting outside strings; lets us refuse deep input before the JSON parser
+// (whose recursion would otherwise be the limit).
+int max_nesting(std::string_view text) {
+  int depth = 0, deepest = 0;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') in_string = true;
+    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
+    else if (c == ']' || c == '}') --depth;
+  }
+  return deepest;
+}
+
+std::string line_and_column(std::string_view text, size_t byte) {
+  size_t line = 1, column = 1;
+  for (size_t i = 0; i < byte && i < text.size(); ++i) {
+    if (text[i] == '\n') ++line, column = 1;
+    else ++column;
+  }
+  return "line " + std::to_string(line) + ", column " + std::to_string(column);
+}
+
+struct StrokeReader {
+  const SketchLimits& limits;
+  size_t points_seen = 0;
+
+  // Reads [[x, y], ...] or [[x, y, t], ...]; require_time demands the t.
+  Result<TimedStroke> read(const json& value, const std::string& where, bool require_time,
+                           bool& saw_time) {
+    if (!value.is_array()) return make_error(where, "a stroke must be an array of points");
+    TimedStroke stroke;
+    stroke.reserve(value.size());
+    for (size_t i = 0; i < value.size(); ++i) {
+      std::string place = index_path(where, i);
+      const json& point = value[i];
+      if (!point.is_array()) return make_error(place, "a point must be an array [x, y" +
+                                                          std::string(require_time ? ", t]" : "] or [x, y, t]"));
+      if (point.size() != 2 && point.size() != 3)
+        return make_error(place, "a point has 2 or 3 numbers, this one has " + std::to_string(point.size()));
+      if (require_time && point.size() != 3) return make_error(place, "a motion point needs [x, y, t]");
+      double coords[3] = {0, 0, 0};
+      for (size_t k = 0; k < point.size(); ++k) {
+        if (!point[k].is_number()) return make_error(place, std::string("not a number: ") + "xyt"[k]);
+        double v = point[k].get<double>();
+        if (!std::isfinite(v)) return make_error(place, std::string("not a finite number: ") + "xyt"[k]);
+        double bound = k == 2 ? limits.max_abs_time : limits.max_abs_coordinate;
+        if (std::abs(v) > bound) {
+          std::ostringstream message;
+          message << "xyt"[k] << " = " << v << " is out of range (|" << "xyt"[k] << "| <= " << bound << ")";
+          return make_error(place, message.str());
+        }
+        coords[k] = v;
+      }
+      if (point.size() == 3) saw_time = true;
+      if (++points_seen > limits.max_points)
+        return make_error(place, "too many points (more than " + std::to_string(limits.max_points) + ")");
+      stroke.push_back({coords[0], coords[1], coords[2]});
+    }
+    return stroke;
+  }
+};
+
+Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes) {
+  if (!value.is_object()) return make_error("character", "must be an object with \"preset\" or \"strokes\"");
+  CharacterSketch character;
+  bool has_preset = value.contains("preset"), has_strokes = value.contains("strokes");
+  if (has_preset == has_strokes)
+    return make_error("character", "needs exactly one of \"preset\" and \"strokes\"");
+  if (has_preset) {
+    if (!value["preset"].is_string() || value["preset"].get<std::string>().empty())
+      return make_error("character.preset", "must be a preset name such as \"human\"");
+    character.preset = value["preset"].get<std::string>();
+    return character;
+  }
+  const json& list = value["strokes"];
+  if (!list.is_array()) return make_error("character.strokes", "must be an array of strokes");
+  for (size_t i = 0; i < list.size(); ++i) {
+    std::string where = index_path("character.strokes", i);
+    bool saw_time = false;
+    auto stroke = strokes.read(list[i], where, false, saw_time);
+    if (!stroke) return stroke.error();
+    if (stroke->empty()) return make_error(where, "a stroke needs at least one point");
+    character.strokes_have_time |= saw_time;
+    character.strokes.push_back(std::move(stroke.value()));
+  }
+  return character;
+}
+
+Result<std::vector<TimedStroke>> read_motion(const json& value, StrokeReader& strokes) {
+  if (!value.is_array()) return make_error("motion", "must be an array of strokes");
+  std::vector<TimedStroke> motion;
+  double last_t = -INFINITY;
+  for (size_t i = 0; i < value.size(); ++i) {
+    std::string where = index_path("motion", i);
+    bool saw_time = false;
+    auto stroke = strokes.read(value[i], where, true, saw_time);
+    if (!stroke) return stroke.error();
+    for (size_t k = 0; k < stroke->size(); ++k) {
+      double t = (*stroke)[k].t;
+      if (t < last_t) {
+        std::ostringstream message;
+        message << "t goes backwards (" << t << " after " << last_t << ")";
+        return make_error(index_path(where, k), message.str());
+      }
+      last_t = t;
+    }
+    if (stroke->empty()) continue;  // an empty pen-down stroke carries nothing
+    motion.push_back(std::move(stroke.value()));
+  }
+  return motion;
+}
+
+json stroke_json(const TimedStroke& stroke, bool with_time) {
+  json out = json::array();
+  for (const auto& p : stroke) out.push_back(with_time ? json{p.x, p.y, p.t} : json{p.x, p.y});
+  return out;
+}
+
+}  // namespace
+
+bool MotionPoints::is_stroke_start(size_t index) const {
+  return std::binary_search(stroke_starts.begin(), stroke_starts.end(), index);
+}
+
+Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
+  if (text.size() > limits.max_bytes)
+    return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
+  if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return make_error("", "empty file");
+  if (int depth = max_nesting(text); depth > limits.max_depth)
+    return make_error("", "nested " + std::to_string(depth) + " levels deep (at most " +
+                              std::to_string(limits.max_depth) + ")");
+  json root;
+  try {
+    root = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& error) {
+    std::string message = error.what();
+    if (auto pos = message.find("parse error"); pos != std::string::npos) message = message.substr(pos);
+    return make_error("", "invalid JSON at " + line_and_column(text, error.byte ? error.byte - 1 : 0) +
+                              " (" + message + ")");
+  }
+  if (!root.is_object()) return make_error("", "a sketch file is a JSON object");
+  if (!root.contains("format") || root["format"] != "motion-doodle")
+    return make_error("format", "must be \"motion-doodle\"");
+  if (!root.contains("version")) return make_error("version", "missing (this reader reads version 1)");
+  if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
+    return make_error("version", "unsupported version " + root["version"].dump() + " (this reader reads 1)");
+
+  SketchFile sketch;
+  if (root.contains("vocabulary")) {
+    if (!root["vocabulary"].is_string() || root["vocabulary"].get<std::string>().empty())
+      return make_error("vocabulary", "must be a vocabulary name or directory");
+    sketch.vocabulary = root["vocabulary"].get<std::string>();
+  }
+  StrokeReader strokes{limits};
+  if (!root.contains("character")) return make_error("character", "missing");
+  auto character = read_character(root["character"], strokes);
+  if (!character) return character.error();
+  sketch.character = std::move(character.value());
+  if (root.contains("motion")) {
+    auto motion = read_motion(root["motion"], strokes);
+    if (!motion) return motion.error();
+    sketch.motion = std::move(motion.value());
+  }
+  for (auto& [key, value] : root.items())
+    if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion")
+      sketch.extra_top[key] = value;
+  return sketch;
+}
+
+Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(path, "cannot open file");
+  in.seekg(0, std::ios::end);
+  std::streamoff size = in.tellg();
+  if (size < 0) return make_error(path, "cannot read file (is it a directory?)");
+  if (size_t(size) > limits.max_bytes) return make_error(path, "file too large (" + std::to_string(size) + " bytes)");
+  in.seekg(0);
+  std::string text(size_t(size), '\0');
+  in.read(text.data(), size);
+  if (!in) return make_error(path, "cannot read file");
+  auto sketch = parse_sketch(text, limits);
+  if (!sketch) {
+    Diagnostic error = sketch.error();
+    return make_error(path, error.text());
+  }
+  return sketch;
+}
+
+std::string write_sketch(const SketchFile& sketch) {
+  json root = json::object();
+  root["format"] = "motion-doodle";
+  root["version"] = 1;
+  root["vocabulary"] = sketch.vocabulary;
+  json character = json::object();
+  if (!sketch.character.preset.empty()) {
+    character["preset"] = sketch.character.preset;
+  } else {
+    json strokes = json::array();
+    for (const auto& stroke : sketch.character.strokes)
+      strokes.push_back(stroke_json(stroke, sketch.character.strokes_have_time));
+    character["strokes"] = std::move(strokes);
+  }
+  root["character"] = std::move(character);
+  json motion = json::array();
+  for (const auto& stroke : sketch.motion) motion.push_back(stroke_json(stroke, true));
+  root["motion"] = std::move(motion);
+  for (auto& [key, value] : sketch.extra_top.items()) root[key] = value;
+  return root.dump() + "\n";
+}
+
+Result<bool> save_sketch_file(const std::string& path, const SketchFile& sketch) {
+  std::string temporary = path + ".tmp-" + std::to_string(getpid());
+  {
+    FILE* file = std::fopen(temporary.c_str(), "wb");
+    if (!file) return make_error(path, "cannot write (cannot create " + temporary + ")");
+    std::string text = write_sketch(sketch);
+    bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
+    written &= std::fflush(file) == 0 && fsync(fileno(file)) == 0;
+    written &= std::fclose(file) == 0;
+    if (!written) {
+      std::remove(temporary.c_str());
+      return make_error(path, "cannot write (disk full?)");
+    }
+  }
+  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+    std::remove(temporary.c_str());
+    return make_error(path, "cannot replace the file");
+  }
+  return true;
+}
+
+MotionPoints flatten_motion(const std::vector<TimedStroke>& motion) {
+  MotionPoints out;
+  for (const auto& stroke : motion) {
+    out.stroke_starts.push_back(out.points.size());
+    out.points.insert(out.points.end(), stroke.begin(), stroke.end());
+  }
+  return out;
+}
+
+}  // namespace doodle

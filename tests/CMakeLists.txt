@@ -1,0 +1,26 @@
+# One test executable per SDK stage (tests/<stage>/*_test.cpp) plus the editor's tests.
+# tests/support holds the generators of sketched characters and doodles shared by the tests.
+include(GoogleTest)
+file(GLOB support_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/support/*.cpp)
+add_library(doodle_test_support STATIC ${support_sources})
+target_include_directories(doodle_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(doodle_test_support PUBLIC doodle::sdk GTest::gtest)
+
+function(doodle_test_folder stage)
+  file(GLOB sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cpp)
+  if(NOT sources)
+    return()
+  endif()
+  set(target ${stage}_tests)
+  add_executable(${target} ${sources})
+  target_link_libraries(${target} PRIVATE doodle_test_support doodle::sdk GTest::gtest_main)
+  target_compile_definitions(${target} PRIVATE
+    DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+foreach(stage sketch character recognition vocabulary synthesis render export cli)
+  doodle_test_folder(${stage})
+endforeach()
+target_compile_definitions(doodle_test_support PRIVATE
+  DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")

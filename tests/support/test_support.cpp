@@ -1,0 +1,53 @@
+// Implementation of the shared test helpers.
+#include "test_support.hpp"
+
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#ifndef DOODLE_TEST_SOURCE_DIR
+#define DOODLE_TEST_SOURCE_DIR "."
+#endif
+#ifndef DOODLE_TEST_BINARY_DIR
+#define DOODLE_TEST_BINARY_DIR "."
+#endif
+
+namespace doodle::test {
+
+std::string source_path(const std::string& relative) { return std::string(DOODLE_TEST_SOURCE_DIR) + "/" + relative; }
+std::string binary_path(const std::string& relative) { return std::string(DOODLE_TEST_BINARY_DIR) + "/" + relative; }
+std::string doodle_executable() { return binary_path("bin/doodle"); }
+
+int run_command(const std::string& command, std::string* stdout_text, std::string* stderr_text) {
+  char err_name[] = "/tmp/doodle-test-stderr-XXXXXX";
+  int err_fd = mkstemp(err_name);
+  if (err_fd >= 0) close(err_fd);
+  std::string full = command + " 2>" + err_name;
+  FILE* pipe = popen(full.c_str(), "r");
+  if (!pipe) return -1;
+  std::string out;
+  std::array<char, 65536> buffer;
+  size_t n;
+  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) out.append(buffer.data(), n);
+  int status = pclose(pipe);
+  if (stdout_text) *stdout_text = std::move(out);
+  if (stderr_text) {
+    std::ifstream in(err_name);
+    std::stringstream text;
+    text << in.rdbuf();
+    *stderr_text = text.str();
+  }
+  std::remove(err_name);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::mt19937_64 seeded_rng(uint64_t default_seed) {
+  if (const char* seed = std::getenv("DOODLE_TEST_SEED")) return std::mt19937_64(std::strtoull(seed, nullptr, 10));
+  return std::mt19937_64(default_seed);
+}
+
+}  // namespace doodle::test
