@@ -1,0 +1,32 @@
+// The whole path from a sketch file to an animation, shared by the CLI commands, the renderer,
+// the exporters and the editor: vocabulary -> skeleton -> recognition -> synthesis.
+#pragma once
+#include <doodle/character.hpp>
+#include <doodle/recognizer.hpp>
+#include <doodle/sketch.hpp>
+#include <doodle/synthesis.hpp>
+#include <doodle/vocabulary.hpp>
+
+#include <memory>
+
+namespace doodle {
+
+struct LoadedScene {
+  SketchFile sketch;
+  std::shared_ptr<Vocabulary> vocabulary;
+  Skeleton skeleton;
+  RecognitionThresholds thresholds;  // scaled for this character
+  MotionPoints motion;
+};
+
+// Loads the vocabulary the sketch names, resolves a preset, infers the skeleton.
+Result<LoadedScene> load_scene(const SketchFile& sketch);
+// load_scene + recognize + synthesize (replay timing).
+struct AnimatedScene {
+  LoadedScene scene;
+  Recognition recognition;
+  Animation animation;
+};
+Result<AnimatedScene> animate_scene(const SketchFile& sketch);
+
+}  // namespace doodle
