@@ -30,3 +30,7 @@ add_library(doodle_sdk INTERFACE)
 target_link_libraries(doodle_sdk INTERFACE doodle::sketch doodle::character doodle::recognition
                       doodle::vocabulary doodle::synthesis doodle::render doodle::export)
 add_library(doodle::sdk ALIAS doodle_sdk)
+
+# The vocabulary stage finds data in the source tree and plugins in the build tree as a fallback.
+target_compile_definitions(doodle_vocabulary PRIVATE DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                           DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}")

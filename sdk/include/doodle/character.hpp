@@ -5,6 +5,7 @@
 #include <doodle/geometry.hpp>
 
 #include <array>
+#include <nlohmann/json_fwd.hpp>
 #include <span>
 #include <string>
 #include <vector>
@@ -27,6 +28,13 @@ struct CharacterThresholds {
   double waist_fraction = 0.33;         // along the torso from the hip: waist joint
   double upper_back_fraction = 0.66;    // along the torso from the hip: upper back joint
   double ball_fraction = 0.70;          // along the foot from the ankle to the toe: ball of foot
+  // Axes at more than parallel_axes_deg still give a far-off intersection when the links are
+  // offset sideways; farther from the endpoint than this * the shorter link (beyond the gap
+  // between the links): the midpoint is used instead.
+  double intersection_reach_fraction = 0.5;
+  // Mech-bot: the foot end of the head..foot chain must reach lower than the head end by this *
+  // the character's extent, or the two ends cannot be told apart (drawn lying down).
+  double head_foot_separation_fraction = 0.25;
 };
 
 // Stage 1: principal axes of one stroke (mean, covariance eigenvectors), projection intervals
@@ -44,6 +52,14 @@ struct LinkAxes {
 };
 LinkAxes fit_link_axes(std::span<const Vec2> points);
 
+// Distance from a point to a link outline, negative inside it: a link is the region its
+// closed-ish outline encloses, so an endpoint drawn over another link is "deeper" in it.
+struct OutlineDistance {
+  double signed_distance = 0;  // < 0 inside (the closing segment last -> first counts)
+  Vec2 closest{0, 0};          // nearest point on the outline polyline
+};
+OutlineDistance distance_to_outline(std::span<const Vec2> outline, Vec2 point);
+
 // Stage 2: joints between links. For each major-axis endpoint, the closest other link; a joint at
 // the intersection of the two major axes, or at the midpoint of endpoint and closest point when
 // the axes are within parallel_axes_deg of parallel. Duplicates (same pair of links) are merged.
@@ -56,10 +72,12 @@ std::vector<LinkJoint> find_joints(std::span<const Polyline> links, std::span<co
 
 // Stage 3: labels from connectivity (torso: three joints; head: hangs from the torso, no further
 // joint; arm chain two links; leg chain three). Fails with a message saying what could not be
-// identified rather than guessing.
+// identified rather than guessing. A mech-bot is a chain head..foot: its foot is the end that
+// reaches lower (thresholds.head_foot_separation_fraction), as the paper's figure 11 draws it.
 Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int link_count,
                                            std::span<const LinkJoint> joints,
-                                           std::span<const LinkAxes> axes);
+                                           std::span<const LinkAxes> axes,
+                                           const CharacterThresholds& thresholds = {});
 
 // Named joints of the skeleton. The sketched limbs are the right ones (they face the viewer);
 // left limbs are duplicates. Root is the hip.
@@ -128,5 +146,11 @@ struct Pose {
 };
 Pose reference_pose(const Skeleton& skeleton);  // standing, feet on the ground at x = 0
 std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleton, const Pose& pose);
+
+// The `doodle character --json` object of CONTRACT.md: "kind", "links" [{stroke, label}],
+// "joints" (neck, shoulder, elbow, hip, knee, ankle of the sketched side, sketch coordinates; a
+// mech-bot has no shoulder or elbow), "annotations" [{stroke, link}]; then "bones" (name, parent,
+// length, attach_fraction, link), "hip_height", "leg_length", "height".
+nlohmann::json skeleton_to_json(const Skeleton& skeleton);
 
 }  // namespace doodle

@@ -1,5 +1,7 @@
 // Shared 2D geometry types: metres, x right, y up, the ground is y = 0, time in seconds.
 #pragma once
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
 #include <glm/vec2.hpp>
 #include <vector>
 

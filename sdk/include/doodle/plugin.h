@@ -51,6 +51,7 @@ typedef struct doodle_identification {
   double height;     /* the apex height the motion should reach */
   int rotations;     /* flips */
   int twists;        /* twisting moves */
+  int in_place;      /* 1 for motions that travel nowhere (stand, stomp_in_place): no direction */
 } doodle_identification;
 
 /* Returns 1 when the gesture is this motion (filling `out`), 0 when it is not. */
@@ -77,17 +78,17 @@ typedef struct doodle_host {
   void (*log)(void* host_data, const char* message);
 } doodle_host;
 
-typedef struct doodle_plugin_entry {
+typedef struct doodle_plugin_descriptor {
   uint32_t abi_version;      /* DOODLE_PLUGIN_ABI_VERSION the plugin was built with */
   const char* name;          /* e.g. "locomotion" */
   const char* version;
   const char* description;
   /* Registers the plugin's motions. Fast; returns 0, or nonzero to refuse loading. */
   int (*init)(const doodle_host* host);
-} doodle_plugin_entry;
+} doodle_plugin_descriptor;
 
 /* The one exported symbol. */
-typedef const doodle_plugin_entry* (*doodle_plugin_entry_fn)(void);
+typedef const doodle_plugin_descriptor* (*doodle_plugin_entry_fn)(void);
 #define DOODLE_PLUGIN_ENTRY_SYMBOL "doodle_plugin_entry"
 
 #ifdef __cplusplus

@@ -10,6 +10,7 @@
 #include <doodle/vocabulary.hpp>
 
 #include <memory>
+#include <span>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -43,6 +44,29 @@ struct Recognition {
   std::vector<WordTrace> traces;
   std::vector<double> commit_times;   // per motion: sketch time it was committed (streaming)
 };
+
+// --- Stages, each pure and testable alone -------------------------------------------------
+
+// A word: consecutive tokens between two ground contacts, pauses or pen lifts.
+struct Word {
+  size_t first_token = 0, last_token = 0;  // inclusive
+  std::string symbols;
+  double pause_after = 0;                  // rest after its last token (stand when long)
+};
+
+// Decides whether the word that ends with tokens[index] is over there (ground contact that is
+// not the bottom of a loop, a low dip between arcs, a pause or a pen lift). Causal: looks only
+// at tokens up to index and the points they cover.
+bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
+                     std::span<const TimedPoint> points, const RecognitionThresholds& thresholds);
+
+// What identification sees of a word: start, end, apex, alpha, loops and their turning, dips.
+doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds);
+
+// Asks the motions whose expressions match the word, by priority; the first that accepts wins.
+Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
+                     const RecognitionThresholds& thresholds, WordTrace* trace);
 
 // Batch recognition of a whole doodle.
 Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,

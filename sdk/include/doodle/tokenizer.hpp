@@ -25,6 +25,19 @@ struct TokenizerThresholds {
   double pause_min_time = 0.12;        // ... for at least this long: a pause (segmentation point)
   double angle_rule_deg = 30;          // within this of vertical: g, of horizontal: h
   double min_segment_length = 0.02;    // shorter wiggles are absorbed into neighbours
+  // Extensions beyond the paper's list (each explained where it is used in tokenizer.cpp):
+  double resample_spacing = 0.01;      // corners and vertical turns are found on points this far
+                                       // apart along the curve, so the input rate does not matter
+  double corner_search_span = 1.5;     // triangle sides are searched along the curve up to this
+                                       // many d_max of arc length (bounds the work on tight curls)
+  double speed_window = 0.02;          // seconds each side over which the pen speed is averaged
+  double curved_min_bow = 0.02;        // |area between a segment and its chord| / chord^2 at or
+                                       // above this: curved, even when arc/chord says straight (a
+                                       // low flat arc has arc/chord ~1.02 but bows ~0.025 per half)
+  bool merge_curved_across_corners = true;  // a corner between two curved segments going the same
+                                            // vertical way is noise on a curl: they become one
+  int pause_max_points = 4096;         // a stillness test looks at no more points than this (keeps
+                                       // hostile input with frozen time stamps linear)
 };
 
 struct Token {
@@ -35,6 +48,11 @@ struct Token {
   double pause_after = 0;      // seconds the pen was still (or lifted) after this token
   bool corner_after = false;   // the segment ends at a kept corner
   bool pen_up_after = false;   // the pen was lifted after this token
+  // Shape measures for identification (all from the token's own points):
+  double arc_length = 0;       // along the pen path, metres
+  double signed_area = 0;      // area between the path and its chord, > 0 counter-clockwise
+  double max_y = 0;            // highest point of the token
+  size_t apex = 0;             // index of that highest point (first one on ties)
   bool curved() const { return symbol == 'a' || symbol == 'b'; }
 };
 

@@ -1,0 +1,58 @@
+// Shared identification rules for the bundled plugins: the paper's criteria (jump line, longest
+// step, apex ratio, in place) read from the vocabulary's thresholds, never hard-coded.
+#pragma once
+#include <doodle/plugin.h>
+
+#include <cstddef>
+
+namespace doodle_rules {
+
+inline double threshold(const doodle_thresholds* t, const char* name, double fallback) {
+  return t && t->get ? t->get(t->context, name, fallback) : fallback;
+}
+// Over the jump line, or too long to be a step: a jump of some kind (paper 4.2).
+inline bool is_airborne(const doodle_gesture* g, const doodle_thresholds* t) {
+  return g->height > threshold(t, "h_walk", 0.40) || g->length > threshold(t, "d_maxstep", 1.0);
+}
+inline bool is_in_place(const doodle_gesture* g, const doodle_thresholds* t) {
+  return g->length < threshold(t, "in_place_max", 0.15);
+}
+inline bool is_low_step(const doodle_gesture* g, const doodle_thresholds* t) {
+  return !is_airborne(g, t) && !is_in_place(g, t);
+}
+inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }
+inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha", 0.65); }
+
+// Describes one motion for registration; keeps every plugin's table short.
+inline doodle_motion_desc motion(const char* name, const char* expression, int has_backward, int priority,
+                                 doodle_identify_fn identify, const char* summary) {
+  doodle_motion_desc d{};
+  d.struct_size = sizeof(doodle_motion_desc);
+  d.name = name;
+  d.expression = expression;
+  d.program = name;
+  d.has_backward = has_backward;
+  d.priority = priority;
+  d.identify = identify;
+  d.summary = summary;
+  return d;
+}
+
+// Registers a table of motions; refuses the plugin if the host refuses any of them.
+template <std::size_t N>
+int register_all(const doodle_host* host, const doodle_motion_desc (&motions)[N]) {
+  if (!host || host->abi_version != DOODLE_PLUGIN_ABI_VERSION) return 1;
+  for (const auto& m : motions)
+    if (host->register_motion(host->host_data, &m) != 0) return 1;
+  return 0;
+}
+
+}  // namespace doodle_rules
+
+// The exported entry point of a bundled plugin.
+#define DOODLE_BUNDLED_PLUGIN(NAME, DESCRIPTION, INIT)                                     \
+  extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {   \
+    static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_VERSION, NAME, "1.0",      \
+                                              DESCRIPTION, INIT};                          \
+    return &entry;                                                                         \
+  }

@@ -1,0 +1,1 @@
+doodle_plugin(flips flips.cpp)

@@ -1,0 +1,28 @@
+// Gymnastics plugin: the abstract tumbling gestures: a flat-topped jump arc is a butterfly, a
+// jump arc with a dip (an "m") is a front handspring.
+#include "../common/gesture_rules.hpp"
+
+namespace {
+using namespace doodle_rules;
+
+int butterfly(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (!is_airborne(g, t) || !g->flat_top) return 0;
+  out->twists = 1;
+  return 1;
+}
+int front_handspring(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (!is_airborne(g, t) || g->loops != 0 || g->dips < 1) return 0;
+  out->rotations = 1;
+  return 1;
+}
+
+int init(const doodle_host* host) {
+  static const doodle_motion_desc motions[] = {
+      motion("butterfly", "a[efh]*h[efh]*b", 0, 10, butterfly, "a jump arc with a flat top"),
+      motion("front_handspring", "a(ba)+b", 1, 10, front_handspring, "a jump arc with a dip at its top (an m)"),
+  };
+  return register_all(host, motions);
+}
+}  // namespace
+
+DOODLE_BUNDLED_PLUGIN("gymnastics", "butterfly and front handspring", init)

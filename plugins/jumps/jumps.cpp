@@ -1,0 +1,34 @@
+// Jumps plugin: arcs over the jump line (jump with the feet together, leap with them apart),
+// the one-legged hop and the tuck jump in place.
+#include "../common/gesture_rules.hpp"
+
+namespace {
+using namespace doodle_rules;
+
+int jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_airborne(g, t) && g->loops == 0 && g->feet_together;
+}
+int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_airborne(g, t) && g->loops == 0 && !g->feet_together;
+}
+int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_airborne(g, t) && !is_in_place(g, t);
+}
+int tuck_jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (!is_in_place(g, t) || g->height <= threshold(t, "h_walk", 0.40)) return 0;
+  out->in_place = 1;
+  return 1;
+}
+
+int init(const doodle_host* host) {
+  static const doodle_motion_desc motions[] = {
+      motion("jump", "ab", 1, 5, jump, "an arc over the jump line taken with the feet together"),
+      motion("leap", "ab", 1, 5, leap, "an arc over the jump line taken with the feet apart"),
+      motion("tuck_jump", "[efg][efg]", 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
+      motion("hop", "[efg][efg]", 1, 5, hop, "a tall inverted V of two straight strokes"),
+  };
+  return register_all(host, motions);
+}
+}  // namespace
+
+DOODLE_BUNDLED_PLUGIN("jumps", "jumps, leaps, hops and tuck jumps", init)

@@ -1,0 +1,56 @@
+// Locomotion plugin: steps on the ground (walk, tip-toe, stomp, stiff walk, moonwalk, shuffle,
+// slide, stomp in place), identified by the paper's arc height, step length and apex ratio.
+#include "../common/gesture_rules.hpp"
+
+namespace {
+using namespace doodle_rules;
+
+int walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_low_step(g, t) && g->loops == 0 && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
+}
+int tiptoe(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_low_step(g, t) && g->loops == 0 && g->alpha < tiptoe_alpha(t);
+}
+int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_low_step(g, t) && g->loops == 0 && g->alpha > stomp_alpha(t);
+}
+int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
+  return is_low_step(g, t);
+}
+int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (!is_low_step(g, t) || g->loops < 1) return 0;
+  out->rotations = 0;
+  return 1;
+}
+int shuffle(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (g->length > threshold(t, "d_maxstep", 1.0)) return 0;
+  out->height = 0;
+  return 1;
+}
+int slide(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (g->length <= threshold(t, "d_maxstep", 1.0)) return 0;
+  out->height = 0;
+  return 1;
+}
+int stomp_in_place(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (!is_in_place(g, t) || g->height > threshold(t, "h_walk", 0.40)) return 0;
+  out->in_place = 1;
+  return 1;
+}
+
+int init(const doodle_host* host) {
+  static const doodle_motion_desc motions[] = {
+      motion("tiptoe", "ab", 1, 20, tiptoe, "a low arc whose apex comes early (alpha < tiptoe_alpha)"),
+      motion("stomp_walk", "ab", 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
+      motion("walk", "ab", 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
+      motion("stomp_in_place", "[efg][efg]", 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
+      motion("stiff_walk", "[efg][efg]", 1, 10, stiff_walk, "a low inverted V of two straight strokes"),
+      motion("moonwalk", "a(ba)+b", 1, 10, moonwalk, "a low arc with a loop at its top"),
+      motion("shuffle", "h+", 1, 10, shuffle, "a short straight stroke along the ground"),
+      motion("slide", "h+", 1, 10, slide, "a straight stroke along the ground longer than d_maxstep"),
+  };
+  return register_all(host, motions);
+}
+}  // namespace
+
+DOODLE_BUNDLED_PLUGIN("locomotion", "steps on the ground: walks, shuffles, slides, stomps", init)

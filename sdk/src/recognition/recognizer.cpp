@@ -1,0 +1,307 @@
+// Parsing and identification over the streaming tokenizer: words are cut as soon as their end
+// is certain, identified by the registered motions (priority order), and committed to the queue
+// with the sketch time of the commit so the recognition delay can be measured and replayed.
+#include <doodle/recognizer.hpp>
+#include <doodle/thresholds.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace doodle {
+
+const char* to_string(Direction direction) {
+  switch (direction) {
+    case Direction::forward: return "forward";
+    case Direction::backward: return "backward";
+    case Direction::none: break;
+  }
+  return "none";
+}
+
+namespace {
+
+// Threshold look-up for plugins, by name, over the scaled thresholds of this recognition.
+struct ThresholdView {
+  std::map<std::string, double> values;
+  static double get(const void* context, const char* name, double fallback) {
+    const auto& values = static_cast<const ThresholdView*>(context)->values;
+    auto it = name ? values.find(name) : values.end();
+    return it == values.end() ? fallback : it->second;
+  }
+};
+
+ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThresholds& thresholds) {
+  Vocabulary scaled;
+  scaled.thresholds = thresholds;
+  scaled.character_thresholds = vocabulary.character_thresholds;
+  return ThresholdView{threshold_values(scaled)};
+}
+
+std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& th) {
+  std::ostringstream out;
+  out.precision(3);
+  out << "height " << g.height << (g.height > th.h_walk ? " > " : " <= ") << "h_walk " << th.h_walk
+      << ", length " << g.length << (g.length > th.d_maxstep ? " > " : " <= ") << "d_maxstep " << th.d_maxstep
+      << ", alpha " << g.alpha << ", loops " << g.loops << " (" << g.clockwise_loops << " clockwise)"
+      << ", dips " << g.dips << ", corners " << g.corners
+      << (g.feet_together ? ", feet together" : ", feet apart");
+  return out.str();
+}
+
+}  // namespace
+
+Motion identify_word(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
+                     const RecognitionThresholds& thresholds, WordTrace* trace) {
+  ThresholdView view = make_view(vocabulary, thresholds);
+  doodle_thresholds thresholds_c{&view, &ThresholdView::get};
+  doodle_gesture gesture = gesture_in;
+  std::string word_storage = word.symbols;
+  gesture.word = word_storage.c_str();
+
+  std::vector<const RegisteredMotion*> candidates;
+  for (const auto& motion : vocabulary.motions)
+    if (motion->identify && motion->regex.full_match(word.symbols)) candidates.push_back(motion.get());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const RegisteredMotion* a, const RegisteredMotion* b) { return a->priority > b->priority; });
+
+  Motion motion;
+  motion.t0 = gesture.t0;
+  motion.t1 = gesture.t1;
+  motion.start = {gesture.start_x, 0};
+  motion.end = {gesture.end_x, 0};
+  motion.apex = {gesture.apex_x, gesture.apex_y};
+  motion.t_apex = gesture.t_apex;
+  motion.height = gesture.height;
+  motion.first_token = word.first_token;
+  motion.last_token = word.last_token;
+  motion.feet_together = gesture.feet_together != 0;
+  motion.direction = gesture.direction < 0 ? Direction::backward : Direction::forward;
+  if (trace) {
+    trace->word = word.symbols;
+    trace->first_token = word.first_token;
+    trace->last_token = word.last_token;
+    trace->reason = format_reason(gesture, thresholds);
+  }
+  for (const RegisteredMotion* candidate : candidates) {
+    if (trace) trace->matched.push_back(candidate->name);
+    doodle_identification out{gesture.height, gesture.loops, 0, 0};
+    if (!candidate->identify(candidate->user, &gesture, &thresholds_c, &out)) continue;
+    motion.type = candidate->name;
+    motion.plugin = candidate->plugin;
+    motion.program = candidate->program;
+    motion.height = out.height;
+    motion.rotations = out.rotations;
+    motion.twists = out.twists;
+    if (out.in_place) motion.direction = Direction::none;
+    break;
+  }
+  if (motion.type == "unknown") {
+    motion.program = "unknown";
+    motion.direction = Direction::none;
+  }
+  if (trace) {
+    trace->chosen = motion.type;
+    trace->features = gesture;
+    trace->previous_storage = gesture.previous ? gesture.previous : "";
+    trace->features.word = nullptr;
+    trace->features.previous = nullptr;
+  }
+  return motion;
+}
+
+struct StreamingRecognizer::State {
+  std::shared_ptr<const Vocabulary> vocabulary;
+  RecognitionThresholds thresholds;
+  StreamingTokenizer tokenizer;
+  std::vector<size_t> stroke_starts;
+  Recognition result;
+  size_t next_token = 0;      // first final token not yet looked at
+  size_t word_first = 0;      // first token of the open word
+  bool word_open = false;
+  bool feet_together = true;
+  std::string previous;
+  // The rest after the last committed word: which token it follows.
+  bool resting = false;
+  size_t rest_token = 0;
+  bool finished = false;
+
+  State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
+      : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer) {}
+
+  double now() const {
+    const auto& points = tokenizer.points();
+    return points.empty() ? 0 : points.back().t;
+  }
+
+  // Seconds the pen has rested (or been lifted) after the token, judged from the points that
+  // followed it; `still` says whether it is resting yet.
+  double rest_after(const Token& token, bool* still) const {
+    const auto& points = tokenizer.points();
+    Vec2 anchor = points[token.last].position();
+    double radius = std::max(thresholds.tokenizer.pause_radius, 1e-6);
+    for (size_t i = token.last + 1; i < points.size(); ++i) {
+      bool lifted = std::binary_search(stroke_starts.begin(), stroke_starts.end(), i);
+      if (lifted || glm::length(points[i].position() - anchor) > radius) {
+        if (still) *still = false;
+        double gap_end = lifted ? points[i].t : points[i - 1].t;
+        return std::max(token.pause_after, gap_end - token.t1);
+      }
+    }
+    if (still) *still = true;
+    return std::max(token.pause_after, now() - token.t1);
+  }
+
+  void commit(Motion motion, WordTrace trace) {
+    previous = motion.type;
+    const auto& together = vocabulary->feet_together_after;
+    if (motion.type != "unknown")
+      feet_together = std::find(together.begin(), together.end(), motion.type) != together.end();
+    result.motions.push_back(std::move(motion));
+    result.traces.push_back(std::move(trace));
+    result.commit_times.push_back(now());
+  }
+
+  void commit_word(size_t last, double pause_after) {
+    const auto& tokens = tokenizer.final_tokens();
+    Word word;
+    word.first_token = word_first;
+    word.last_token = last;
+    for (size_t i = word_first; i <= last; ++i) word.symbols.push_back(tokens[i].symbol);
+    word.pause_after = pause_after;
+    doodle_gesture gesture = measure_word(word, tokens, tokenizer.points(), thresholds);
+    gesture.feet_together = feet_together ? 1 : 0;
+    gesture.previous = previous.c_str();
+    WordTrace trace;
+    Motion motion = identify_word(word, gesture, *vocabulary, thresholds, &trace);
+    commit(std::move(motion), std::move(trace));
+    word_open = false;
+  }
+
+  void commit_stand(double t0, double t1, Vec2 position) {
+    Motion stand;
+    stand.type = "stand";
+    stand.plugin = "builtin";
+    stand.program = "stand";
+    stand.t0 = t0;
+    stand.t1 = t1;
+    stand.t_apex = t0;
+    stand.start = stand.end = {position.x, 0};
+    stand.apex = position;
+    WordTrace trace;
+    trace.chosen = "stand";
+    std::ostringstream reason;
+    reason << "the pen rested " << (t1 - t0) << " s (stand_pause " << thresholds.stand_pause << " s)";
+    trace.reason = reason.str();
+    size_t count = tokenizer.final_tokens().size();
+    stand.first_token = stand.last_token = count ? count - 1 : 0;
+    commit(std::move(stand), std::move(trace));
+  }
+
+  // Looks at final tokens not yet consumed; commits words whose end is certain.
+  void advance() {
+    const auto& tokens = tokenizer.final_tokens();
+    const auto& points = tokenizer.points();
+    while (next_token < tokens.size()) {
+      size_t i = next_token;
+      if (resting) close_rest();
+      if (!word_open) {
+        word_first = i;
+        word_open = true;
+      }
+      bool still = false;
+      double rest = rest_after(tokens[i], &still);
+      bool has_next = i + 1 < tokens.size();
+      bool on_ground = tokens[i].end.y <= thresholds.ground_tolerance;
+      bool ends = word_ends_after(tokens, i, word_first, points, thresholds) ||
+                  rest >= thresholds.stand_pause || (on_ground && rest >= thresholds.word_pause);
+      if (!ends && !has_next && !finished && still) return;  // a pause may still grow: wait
+      if (!ends && has_next) {
+        ++next_token;
+        continue;
+      }
+      if (!ends && !finished && !has_next) return;
+      commit_word(i, rest);
+      ++next_token;
+      resting = true;
+      rest_token = i;
+    }
+    if (finished && resting) close_rest();
+  }
+
+  // The pen moved on (or the sketch ended): a long enough rest after the last word is a stand.
+  void close_rest() {
+    const Token& token = tokenizer.final_tokens()[rest_token];
+    double rest = rest_after(token, nullptr);
+    if (rest >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end);
+    resting = false;
+  }
+};
+
+StreamingRecognizer::StreamingRecognizer(std::shared_ptr<const Vocabulary> vocabulary,
+                                         const RecognitionThresholds& thresholds)
+    : state_(std::make_shared<State>(std::move(vocabulary), thresholds)) {}
+
+void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
+  State& s = *state_;
+  if (s.finished) return;
+  if (pen_down || s.tokenizer.points().empty()) s.stroke_starts.push_back(s.tokenizer.points().size());
+  s.tokenizer.add_point(point, pen_down);
+  s.advance();
+}
+
+void StreamingRecognizer::finish() {
+  State& s = *state_;
+  if (s.finished) return;
+  s.tokenizer.finish();
+  s.finished = true;
+  s.advance();
+  s.result.tokens = s.tokenizer.final_tokens();
+}
+
+const Recognition& StreamingRecognizer::result() const { return state_->result; }
+size_t StreamingRecognizer::committed_count() const { return state_->result.motions.size(); }
+
+Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,
+                      const RecognitionThresholds& thresholds) {
+  // Non-owning view of the vocabulary for the streaming state.
+  std::shared_ptr<const Vocabulary> view(&vocabulary, [](const Vocabulary*) {});
+  StreamingRecognizer recognizer(view, thresholds);
+  for (size_t i = 0; i < motion.points.size(); ++i)
+    recognizer.add_point(motion.points[i], i > 0 && motion.is_stroke_start(i));
+  recognizer.finish();
+  return recognizer.result();
+}
+
+nlohmann::json recognition_to_json(const Recognition& recognition, const std::string& vocabulary_name) {
+  using nlohmann::json;
+  json tokens = json::array();
+  for (const auto& t : recognition.tokens)
+    tokens.push_back({{"token", std::string(1, t.symbol)}, {"first", t.first}, {"last", t.last},
+                      {"t0", t.t0}, {"t1", t.t1}});
+  json motions = json::array();
+  for (size_t i = 0; i < recognition.motions.size(); ++i) {
+    const Motion& m = recognition.motions[i];
+    json item = {{"type", m.type}};
+    if (m.direction != Direction::none) item["direction"] = to_string(m.direction);
+    item["t0"] = m.t0;
+    item["t1"] = m.t1;
+    item["start"] = {m.start.x, m.start.y};
+    item["end"] = {m.end.x, m.end.y};
+    item["height"] = m.height;
+    if (m.rotations > 0) item["rotations"] = m.rotations;
+    if (m.twists > 0) item["twists"] = m.twists;
+    item["plugin"] = m.plugin;
+    if (i < recognition.traces.size()) {
+      const WordTrace& trace = recognition.traces[i];
+      if (!trace.word.empty()) item["word"] = trace.word;
+      item["matched"] = trace.matched;
+      item["reason"] = trace.reason;
+    }
+    if (i < recognition.commit_times.size()) item["committed_at"] = recognition.commit_times[i];
+    motions.push_back(std::move(item));
+  }
+  return {{"vocabulary", vocabulary_name}, {"tokens", tokens}, {"motions", motions}};
+}
+
+}  // namespace doodle

@@ -1,0 +1,167 @@
+// Parsing stage 1 and 2: where a word of tokens ends (ground contact, low dip, pause, pen lift)
+// and what identification needs to know about it (apex, alpha, loops and their turning, dips).
+#include <doodle/recognizer.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace doodle {
+namespace {
+
+// +1 when the word travels towards +x, -1 towards -x: the sign at the farthest x reached so far
+// (so a loop that curls back does not flip it).
+int travel_direction(std::span<const TimedPoint> points, size_t first, size_t last) {
+  double x0 = points[first].x, farthest = 0;
+  for (size_t i = first; i <= last; ++i)
+    if (std::abs(points[i].x - x0) > std::abs(farthest)) farthest = points[i].x - x0;
+  return farthest < 0 ? -1 : 1;
+}
+
+// How far the pen has turned back (against the travel direction) from its farthest point, at
+// the end of the span.
+double backtrack_at_end(std::span<const TimedPoint> points, size_t first, size_t last, int direction) {
+  double x0 = points[first].x, furthest = 0, u = 0;
+  for (size_t i = first; i <= last; ++i) {
+    u = direction * (points[i].x - x0);
+    furthest = std::max(furthest, u);
+  }
+  return furthest - u;
+}
+
+// Episodes in which the pen turns back by more than `min_backtrack` and then passes its farthest
+// point again (or the word ends): each is one loop.
+int count_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
+                double min_backtrack) {
+  double x0 = points[first].x, furthest = 0;
+  bool in_loop = false;
+  int loops = 0;
+  for (size_t i = first; i <= last; ++i) {
+    double u = direction * (points[i].x - x0);
+    if (u >= furthest) {
+      furthest = u;
+      in_loop = false;
+    } else if (!in_loop && furthest - u > min_backtrack) {
+      in_loop = true;
+      ++loops;
+    }
+  }
+  return loops;
+}
+
+// Resamples by arc length so that turning and tangents do not depend on the input rate.
+std::vector<Vec2> resample(std::span<const TimedPoint> points, size_t first, size_t last, double spacing) {
+  std::vector<Vec2> out;
+  if (first > last) return out;
+  Vec2 previous = points[first].position();
+  out.push_back(previous);
+  double carried = 0;
+  for (size_t i = first + 1; i <= last; ++i) {
+    Vec2 p = points[i].position();
+    double length = glm::length(p - previous);
+    while (carried + length >= spacing && length > 0) {
+      double take = spacing - carried;
+      previous = previous + (p - previous) * (take / length);
+      out.push_back(previous);
+      length = glm::length(p - previous);
+      carried = 0;
+    }
+    carried += length;
+    previous = p;
+  }
+  if (glm::length(points[last].position() - out.back()) > spacing * 0.25) out.push_back(points[last].position());
+  return out;
+}
+
+double wrap_angle(double a) {
+  while (a > kPi) a -= 2 * kPi;
+  while (a <= -kPi) a += 2 * kPi;
+  return a;
+}
+
+}  // namespace
+
+bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
+                     std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
+  const Token& token = tokens[index];
+  bool on_ground = token.end.y <= thresholds.ground_tolerance;
+  if (token.pen_up_after || token.pause_after >= thresholds.stand_pause) return true;
+  if (on_ground && token.pause_after >= thresholds.word_pause) return true;
+  if (token.symbol == 'h') return on_ground;
+  bool falling = token.end.y < token.start.y;
+  if (!falling) return false;
+  size_t first_point = tokens[word_first].first;
+  int direction = travel_direction(points, first_point, token.last);
+  // The bottom of a loop is not the end of the word, however low it is drawn.
+  if (backtrack_at_end(points, first_point, token.last, direction) > thresholds.loop_min_backtrack) return false;
+  if (on_ground) return true;
+  double apex = -INFINITY;
+  for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
+  double fraction = thresholds.low_dip_fraction;
+  return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk;
+}
+
+doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
+  doodle_gesture g{};
+  const Token& first = tokens[word.first_token];
+  const Token& last = tokens[word.last_token];
+  size_t p0 = first.first, p1 = last.last;
+  g.t0 = points[p0].t;
+  g.t1 = points[p1].t;
+  g.start_x = points[p0].x;
+  g.start_y = points[p0].y;
+  g.end_x = points[p1].x;
+  g.end_y = points[p1].y;
+  size_t apex = p0;
+  for (size_t i = p0; i <= p1; ++i)
+    if (points[i].y > points[apex].y) apex = i;
+  g.apex_x = points[apex].x;
+  g.apex_y = points[apex].y;
+  g.t_apex = points[apex].t;
+  g.height = std::max(0.0, g.apex_y);
+  double dx = g.end_x - g.start_x;
+  g.length = std::abs(dx);
+  g.direction = travel_direction(points, p0, p1);
+  g.alpha = g.length > 1e-6 ? (g.apex_x - g.start_x) / dx : 0.5;
+  g.pause_after = word.pause_after;
+
+  g.loops = count_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack);
+  for (size_t i = word.first_token; i <= word.last_token; ++i) {
+    const Token& t = tokens[i];
+    if (!t.curved()) ++g.straight_tokens;
+    if (i < word.last_token && t.corner_after) ++g.corners;
+    if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
+        std::min(t.start.y, t.end.y) > 0.5 * g.height)
+      g.flat_top = 1;
+  }
+  int minima = 0;  // interior junctions where the pen stops falling and rises again
+  for (size_t i = word.first_token; i < word.last_token; ++i) {
+    const Token& a = tokens[i];
+    const Token& b = tokens[i + 1];
+    if (a.end.y < a.start.y && b.end.y > b.start.y) ++minima;
+  }
+  g.dips = std::max(0, minima - g.loops);
+
+  // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
+  // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
+  if (g.loops > 0) {
+    std::vector<Vec2> path = resample(points, p0, p1, 0.02);
+    if (path.size() >= 3) {
+      double turning = 0;
+      for (size_t i = 2; i < path.size(); ++i) {
+        Vec2 u = path[i - 1] - path[i - 2], v = path[i] - path[i - 1];
+        turning += std::atan2(u.x * v.y - u.y * v.x, glm::dot(u, v));
+      }
+      size_t k = std::max<size_t>(1, std::min<size_t>(3, path.size() / 4));
+      Vec2 start_tangent = path[k] - path[0];
+      Vec2 end_tangent = path.back() - path[path.size() - 1 - k];
+      double base = wrap_angle(std::atan2(end_tangent.y, end_tangent.x) - std::atan2(start_tangent.y, start_tangent.x));
+      double loops_turning = (turning - base) / (2 * kPi);  // counter-clockwise minus clockwise
+      double clockwise = std::round((g.loops - loops_turning) / 2);
+      g.clockwise_loops = int(std::clamp(clockwise, 0.0, double(g.loops)));
+    }
+  }
+  return g;
+}
+
+}  // namespace doodle

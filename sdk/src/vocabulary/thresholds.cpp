@@ -1,0 +1,78 @@
+// The named thresholds of a vocabulary: one table maps each name in vocabulary.json to its field,
+// so loading, `vocab show`, the inspector's sliders and saving all use the same names.
+#include <doodle/thresholds.hpp>
+
+namespace doodle {
+
+const std::vector<ThresholdInfo>& threshold_table() {
+  static const std::vector<ThresholdInfo> table = [] {
+    std::vector<ThresholdInfo> t;
+    auto recognition = [&](const char* name, double RecognitionThresholds::*field, const char* doc, double lo, double hi) {
+      ThresholdInfo info;
+      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
+      info.get = [field](const Vocabulary& v) { return v.thresholds.*field; };
+      info.set = [field](Vocabulary& v, double value) { v.thresholds.*field = value; };
+      t.push_back(info);
+    };
+    auto tokenizer = [&](const char* name, double TokenizerThresholds::*field, const char* doc, double lo, double hi) {
+      ThresholdInfo info;
+      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
+      info.get = [field](const Vocabulary& v) { return v.thresholds.tokenizer.*field; };
+      info.set = [field](Vocabulary& v, double value) { v.thresholds.tokenizer.*field = value; };
+      t.push_back(info);
+    };
+    auto character = [&](const char* name, double CharacterThresholds::*field, const char* doc, double lo, double hi) {
+      ThresholdInfo info;
+      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
+      info.get = [field](const Vocabulary& v) { return v.character_thresholds.*field; };
+      info.set = [field](Vocabulary& v, double value) { v.character_thresholds.*field = value; };
+      t.push_back(info);
+    };
+    using R = RecognitionThresholds;
+    using T = TokenizerThresholds;
+    using C = CharacterThresholds;
+    recognition("h_walk", &R::h_walk, "jump line: arcs higher than this are jumps (m)", 0.05, 2.0);
+    recognition("d_maxstep", &R::d_maxstep, "longest walking step; longer arcs are jumps (m)", 0.2, 3.0);
+    recognition("stand_pause", &R::stand_pause, "pen still this long brings a stand (s)", 0.1, 3.0);
+    recognition("tiptoe_alpha", &R::tiptoe_alpha, "apex ratio below this: tip-toe", 0.05, 0.5);
+    recognition("stomp_alpha", &R::stomp_alpha, "apex ratio above this: stomp walk", 0.5, 0.95);
+    recognition("ground_tolerance", &R::ground_tolerance, "pen this close to y = 0 is on the ground (m)", 0.0, 0.5);
+    recognition("min_clearance", &R::min_clearance, "jumps lacking this clearance get a vertical offset (m)", 0.0, 1.0);
+    recognition("loop_min_backtrack", &R::loop_min_backtrack, "a curl turning back in x this much is a loop (m)", 0.005, 0.5);
+    recognition("low_dip_fraction", &R::low_dip_fraction, "a junction lower than this * the arc before it ends a word", 0.0, 0.95);
+    recognition("in_place_max", &R::in_place_max, "gestures travelling less than this are in place (m)", 0.0, 0.5);
+    recognition("word_pause", &R::word_pause, "a pause this long ends a word (s)", 0.05, 2.0);
+    tokenizer("corner_min_distance", &T::corner_min_distance, "corner detection d_min (m)", 0.005, 0.5);
+    tokenizer("corner_max_distance", &T::corner_max_distance, "corner detection d_max (m)", 0.01, 1.0);
+    tokenizer("corner_max_angle_deg", &T::corner_max_angle_deg, "opening angle at most this is a corner (deg)", 60, 175);
+    tokenizer("corner_speed_fraction", &T::corner_speed_fraction, "corners faster than this * max speed are dropped", 0.05, 1.0);
+    tokenizer("straightness_ratio", &T::straightness_ratio, "arc length / chord below this is straight", 1.0, 2.0);
+    tokenizer("colinear_angle_deg", &T::colinear_angle_deg, "straight neighbours this close in angle merge (deg)", 0, 45);
+    tokenizer("vertical_hysteresis", &T::vertical_hysteresis, "travel against the vertical direction before it turns (m)", 0.0, 0.2);
+    tokenizer("pause_radius", &T::pause_radius, "pen within this radius ... (m)", 0.001, 0.1);
+    tokenizer("pause_min_time", &T::pause_min_time, "... this long is a pause (s)", 0.02, 1.0);
+    tokenizer("angle_rule_deg", &T::angle_rule_deg, "within this of vertical: g, of horizontal: h (deg)", 5, 44);
+    tokenizer("min_segment_length", &T::min_segment_length, "shorter segments are absorbed (m)", 0.0, 0.2);
+    character("parallel_axes_deg", &C::parallel_axes_deg, "axes closer to parallel than this: joint at the midpoint (deg)", 0, 60);
+    character("joint_merge_fraction", &C::joint_merge_fraction, "joints closer than this * height merge", 0, 0.3);
+    character("waist_fraction", &C::waist_fraction, "waist joint along the torso from the hip", 0.05, 0.95);
+    character("upper_back_fraction", &C::upper_back_fraction, "upper back joint along the torso from the hip", 0.05, 0.95);
+    character("ball_fraction", &C::ball_fraction, "ball of the foot along the foot from the ankle", 0.05, 0.95);
+    return t;
+  }();
+  return table;
+}
+
+const ThresholdInfo* find_threshold(const std::string& name) {
+  for (const auto& info : threshold_table())
+    if (info.name == name) return &info;
+  return nullptr;
+}
+
+std::map<std::string, double> threshold_values(const Vocabulary& vocabulary) {
+  std::map<std::string, double> values;
+  for (const auto& info : threshold_table()) values[info.name] = info.get(vocabulary);
+  return values;
+}
+
+}  // namespace doodle
