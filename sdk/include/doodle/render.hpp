@@ -1,0 +1,252 @@
+// Drawing the scene: a pure stage that turns a character pose, the doodle and the ground into a
+// DrawList of world-space shapes, an OpenGL 3.3 renderer for it, and a headless EGL context.
+#pragma once
+#include <doodle/character.hpp>
+#include <doodle/diagnostics.hpp>
+#include <doodle/motion.hpp>
+#include <doodle/tokenizer.hpp>
+
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace doodle {
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Draw list: what to draw, in world space (metres), no GL
+// ---------------------------------------------------------------------------------------------
+
+// Straight (not premultiplied) RGBA, each in [0, 1].
+struct Rgba {
+  float r = 0, g = 0, b = 0, a = 1;
+  bool operator==(const Rgba&) const = default;
+};
+Rgba rgb_hex(uint32_t rrggbb, float alpha = 1);  // rgb_hex(0x2b2b33)
+Rgba mix(Rgba from, Rgba to, float amount);       // amount 0: from, 1: to
+
+// What a shape shows; lets tests and the editor find shapes without knowing the draw order.
+enum class DrawRole : uint8_t {
+  ground_fill, ground, jump_line,
+  doodle, doodle_played, playhead, motion_marker,
+  character_far, character, annotation_far, annotation,
+  skeleton_bone, skeleton_joint,
+};
+const char* to_string(DrawRole role);
+
+// A polyline stroked with round caps and joins, `width` in reference pixels (see View). A path of
+// one point is a dot. dash > 0 makes it dashed: dash pixels drawn, gap pixels left out, in a
+// pattern anchored at world x = 0 so that it does not crawl when the camera moves.
+struct DrawPath {
+  uint32_t first = 0, count = 0;  // range in DrawList::points
+  Rgba color;
+  float width = 1;
+  float dash = 0, gap = 0;
+  DrawRole role = DrawRole::character;
+  int source = -1;                // stroke, token, bone or motion index, by role; -1: none
+};
+
+// A filled convex polygon (drawn without outline), e.g. the ground below y = 0.
+struct DrawFill {
+  uint32_t first = 0, count = 0;  // range in DrawList::points, counter-clockwise or clockwise
+  Rgba color;
+  DrawRole role = DrawRole::ground_fill;
+};
+
+// Flat storage so that clear() and refilling a DrawList every frame allocates nothing once warm.
+// Fills are drawn first, then paths, each in list order.
+struct DrawList {
+  Rgba background = rgb_hex(0xf7f4ec);
+  std::vector<Vec2> points;
+  std::vector<DrawPath> paths;
+  std::vector<DrawFill> fills;
+
+  void clear();
+  // Appends a path/fill from points; returns its index. Empty input adds nothing and returns -1.
+  int add_path(std::span<const Vec2> pts, Rgba color, float width, DrawRole role, int source = -1);
+  int add_fill(std::span<const Vec2> pts, Rgba color, DrawRole role);
+  std::span<const Vec2> path_points(const DrawPath& path) const;
+  std::span<const Vec2> fill_points(const DrawFill& fill) const;
+  std::vector<const DrawPath*> paths_with(DrawRole role) const;
+};
+
+// Axis-aligned bounds in world space.
+struct Bounds {
+  Vec2 min{std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
+  Vec2 max{-std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  bool empty() const { return !(min.x <= max.x && min.y <= max.y); }
+  void add(Vec2 p);
+  void add(const Bounds& other);
+  Vec2 size() const { return empty() ? Vec2{0, 0} : max - min; }
+  Vec2 center() const { return empty() ? Vec2{0, 0} : (min + max) * 0.5; }
+};
+Bounds bounds_of(const DrawList& list);  // every path and fill point (widths not included)
+
+// Where each bone is in a pose: its start point and world angle. A root bone starts at the hip; a
+// child at attach_fraction along its parent. Bones the pose has no angle for keep their reference
+// angle. BoundStroke points map to the world as start + rotate(local, angle).
+struct BoneFrame {
+  Vec2 start{0, 0};
+  Vec2 end{0, 0};
+  double angle = 0;
+  Vec2 to_world(Vec2 local) const;
+};
+std::vector<BoneFrame> bone_frames(const Skeleton& skeleton, const Pose& pose);
+
+// Colours and widths of the scene; the defaults are the project's look (paper, ink, pastel tokens).
+struct SceneStyle {
+  Rgba paper = rgb_hex(0xf7f4ec);
+  Rgba ink = rgb_hex(0x26262e);
+  Rgba ink_far = rgb_hex(0x9c9ca8);           // the far (left) limbs, behind the body
+  Rgba annotation_ink = rgb_hex(0x3d3550);
+  Rgba ground = rgb_hex(0x3a3a40);
+  Rgba ground_fill = rgb_hex(0xebe5d6);
+  Rgba jump_line = rgb_hex(0x7fb3e6);
+  Rgba doodle_neutral = rgb_hex(0x8a8f99);    // points outside every token
+  Rgba skeleton = rgb_hex(0xd9534f);
+  Rgba playhead = rgb_hex(0x26262e);
+  // Token colours by symbol: a (curved rising), b (curved falling), e (/), f (\), g (|), h (-).
+  Rgba token_a = rgb_hex(0x3b7dd8), token_b = rgb_hex(0xe8883a), token_e = rgb_hex(0x3aa66b);
+  Rgba token_f = rgb_hex(0x9b59b6), token_g = rgb_hex(0xd64f6a), token_h = rgb_hex(0x2aa3a3);
+  float unplayed_fade = 0.55f;  // the doodle not yet played is mixed this much towards the paper
+  float character_width = 3.2f;
+  float annotation_width = 2.6f;
+  float doodle_width = 3.0f;
+  float doodle_played_width = 4.0f;
+  float ground_width = 2.5f;
+  float jump_line_width = 2.0f;
+  float jump_dash = 14.0f, jump_gap = 9.0f;
+  float skeleton_width = 2.0f, skeleton_joint_size = 7.0f;
+  float playhead_size = 11.0f;
+  Rgba token_color(char symbol) const;
+};
+
+enum class DoodleColoring { by_token, by_motion };
+
+// Everything the scene shows. Spans and pointers are borrowed for the call only.
+struct SceneInput {
+  const Skeleton* skeleton = nullptr;  // null: no character
+  const Pose* pose = nullptr;          // null: the character's reference pose
+  std::span<const TimedPoint> doodle;  // motion points in drawing order (flatten_motion)
+  std::span<const size_t> stroke_starts;  // where each pen-down stroke starts; none drawn across
+  std::span<const Token> tokens;       // colour the doodle by token symbol
+  std::span<const Motion> motions;     // by_motion colouring; their take-off/landing marks
+  DoodleColoring coloring = DoodleColoring::by_token;
+  // Sketch time played so far: the doodle up to it is highlighted, with a dot at that point.
+  // -infinity: nothing played (no dot); +infinity: all played (no dot).
+  double played_until = -std::numeric_limits<double>::infinity();
+  double jump_line_height = 0.40;      // h_walk; <= 0: no jump line
+  bool show_ground = true;
+  bool show_skeleton = false;
+  bool show_far_limbs = true;          // the duplicated left limbs, drawn lighter behind
+  bool show_motion_markers = true;
+  // The world region the ground and jump line must cover (usually the camera's view); empty:
+  // the doodle and character with a generous margin.
+  Bounds visible;
+};
+
+// The pure scene-building stage. Clears `out` and fills it (reusing its storage).
+void build_scene(const SceneInput& input, const SceneStyle& style, DrawList& out);
+DrawList build_scene(const SceneInput& input, const SceneStyle& style = {});
+
+// What the camera should keep in view: the doodle, the character in the given poses (its strokes),
+// the ground at y = 0 and the jump line.
+Bounds scene_bounds(const SceneInput& input, std::span<const Pose> poses = {});
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Camera: world (metres, y up) to pixels
+// ---------------------------------------------------------------------------------------------
+
+// A uniform-scale 2D camera: `center` lands in the middle of the viewport.
+struct Camera2D {
+  Vec2 center{0, 0.9};
+  double pixels_per_metre = 200;
+  // Pixel coordinates with the origin at the viewport's top-left, y down (how images are read).
+  Vec2 world_to_pixel(Vec2 world, int width, int height) const;
+  Vec2 pixel_to_world(Vec2 pixel, int width, int height) const;
+  Bounds visible(int width, int height) const;
+};
+
+// Fits `bounds` into the viewport leaving margin_fraction of its height on every side.
+Camera2D fit_camera(const Bounds& bounds, int width, int height, double margin_fraction = 0.08);
+
+// Follows a subject: the scale shows `view_height` metres, the camera moves horizontally only
+// when the subject leaves the middle dead_zone fraction of the view (no jitter), and vertically
+// keeps the ground near the bottom unless the subject rises above the view.
+Camera2D follow_camera(const Camera2D& previous, const Bounds& subject, int width, int height,
+                       double view_height, double dead_zone = 0.4);
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] OpenGL 3.3 core renderer (needs a current context; the editor's canvas shares it)
+// ---------------------------------------------------------------------------------------------
+
+// The pixel rectangle to draw into, in GL's convention (origin bottom-left of the framebuffer).
+// pixel_ratio scales every width and dash (e.g. height / 720 so that videos look alike at any
+// size, or the window's content scale).
+struct View {
+  int x = 0, y = 0, width = 0, height = 0;
+  float pixel_ratio = 1;
+  bool clear = true;  // fill the rectangle with the draw list's background first
+};
+
+// Draws DrawLists: thick anti-aliased round-capped lines as one instanced triangle-strip quad per
+// segment (the coverage comes from the distance to the segment in the fragment shader), fills as
+// triangles. Sets the blend, viewport and scissor state it needs; leaves program and VAO unbound.
+class GlRenderer {
+ public:
+  // Compiles the shaders; fails with the GL info log. Needs a current GL 3.3 core context.
+  static Result<std::unique_ptr<GlRenderer>> create();
+  ~GlRenderer();  // the context that created it must be current
+  GlRenderer(const GlRenderer&) = delete;
+  GlRenderer& operator=(const GlRenderer&) = delete;
+
+  void draw(const DrawList& list, const Camera2D& camera, const View& view);
+  size_t last_segment_count() const { return segment_count_; }
+
+ private:
+  GlRenderer() = default;
+  unsigned line_program_ = 0, fill_program_ = 0;
+  unsigned line_vao_ = 0, line_vbo_ = 0, fill_vao_ = 0, fill_vbo_ = 0;
+  int line_uniforms_[3] = {-1, -1, -1}, fill_uniforms_[2] = {-1, -1};
+  std::vector<float> line_data_, fill_data_;  // reused every frame
+  size_t line_capacity_ = 0, fill_capacity_ = 0, segment_count_ = 0;
+};
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Headless EGL context with a framebuffer (no display needed)
+// ---------------------------------------------------------------------------------------------
+
+// An OpenGL 3.3 core context on EGL: Mesa's surfaceless platform first, then EGL_EXT_platform_device,
+// rendering into its own RGBA8 framebuffer object. Current on the creating thread after create().
+class OffscreenContext {
+ public:
+  // Fails with a Diagnostic that says which EGL step failed and what to install or try.
+  static Result<std::unique_ptr<OffscreenContext>> create(int width, int height);
+  ~OffscreenContext();
+  OffscreenContext(const OffscreenContext&) = delete;
+  OffscreenContext& operator=(const OffscreenContext&) = delete;
+
+  bool make_current();
+  void bind_framebuffer();  // binds the FBO and sets the viewport to the whole of it
+  int width() const { return width_; }
+  int height() const { return height_; }
+  View full_view(float pixel_ratio = 1) const { return View{0, 0, width_, height_, pixel_ratio, true}; }
+  // Waits for rendering and reads the framebuffer as width*height*4 bytes RGBA, rows top to
+  // bottom (image order). `rgba` is resized as needed and reused.
+  void read_rgba(std::vector<uint8_t>& rgba);
+  std::string platform() const { return platform_; }  // "surfaceless" or "device"
+  std::string renderer() const;                       // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+
+ private:
+  OffscreenContext() = default;
+  void* display_ = nullptr;
+  void* context_ = nullptr;
+  unsigned fbo_ = 0, color_rb_ = 0;
+  int width_ = 0, height_ = 0;
+  std::string platform_;
+  std::vector<uint8_t> bottom_up_;
+};
+
+}  // namespace doodle
