@@ -163,6 +163,11 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
     if (auto pos = message.find("parse error"); pos != std::string::npos) message = message.substr(pos);
     return make_error("", "invalid JSON at " + line_and_column(text, error.byte ? error.byte - 1 : 0) +
                               " (" + message + ")");
+  } catch (const json::exception& error) {
+    // Out-of-range numbers ("1e999") are reported by the parser as a different exception.
+    std::string message = error.what();
+    if (auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
+    return make_error("", "invalid JSON: " + message);
   }
   if (!root.is_object()) return make_error("", "a sketch file is a JSON object");
   if (!root.contains("format") || root["format"] != "motion-doodle")

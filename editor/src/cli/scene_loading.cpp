@@ -1,0 +1,40 @@
+// Implementation of the shared sketch-loading helpers of the subcommands.
+#include "cli/scene_loading.hpp"
+
+#include <cmath>
+#include <cstdlib>
+
+namespace doodle::cli {
+
+std::optional<std::string> single_file_argument(const std::string& command, const Args& args, int& exit_code) {
+  if (args.positional.size() != 1) {
+    exit_code = report_usage(command, args.positional.empty() ? "missing FILE" : "expected one FILE");
+    return std::nullopt;
+  }
+  return args.positional[0];
+}
+
+std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::string& path, int& exit_code) {
+  auto sketch = read_sketch_file(path);
+  if (!sketch) {
+    // read_sketch_file prefixes the path already; report_error must not repeat it.
+    exit_code = report_error(args, "", sketch.error().text());
+    return std::nullopt;
+  }
+  return std::move(sketch.value());
+}
+
+std::optional<double> positive_option(const std::string& command, const Args& args, const std::string& name,
+                                      double fallback, int& exit_code) {
+  if (!args.has(name)) return fallback;
+  std::string text = args.get(name);
+  char* end = nullptr;
+  double value = std::strtod(text.c_str(), &end);
+  if (text.empty() || *end != '\0' || !std::isfinite(value) || value <= 0 || value > 1000) {
+    exit_code = report_usage(command, name + " must be a positive number up to 1000, not '" + text + "'");
+    return std::nullopt;
+  }
+  return value;
+}
+
+}  // namespace doodle::cli

@@ -1,0 +1,22 @@
+// Helpers shared by the subcommands that read one sketch file: argument checks and loading
+// with errors reported per CONTRACT.md.
+#pragma once
+#include <doodle/pipeline.hpp>
+
+#include <optional>
+
+#include "cli/command.hpp"
+
+namespace doodle::cli {
+
+// The FILE argument of a command that takes exactly one; reports a usage error otherwise.
+std::optional<std::string> single_file_argument(const std::string& command, const Args& args, int& exit_code);
+
+// Reads the sketch file; on failure reports it (exit code in exit_code) and returns nullopt.
+std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::string& path, int& exit_code);
+
+// A positive number option (--fps), or the fallback; reports a usage error when malformed.
+std::optional<double> positive_option(const std::string& command, const Args& args, const std::string& name,
+                                      double fallback, int& exit_code);
+
+}  // namespace doodle::cli

@@ -1,0 +1,40 @@
+// `doodle recognize --json FILE`: tokenizes, parses and identifies FILE's motion sketch.
+#include <iomanip>
+#include <iostream>
+
+#include "cli/scene_loading.hpp"
+
+namespace doodle::cli {
+namespace {
+
+int run(const Args& args) {
+  int code = kExitOk;
+  auto path = single_file_argument("recognize", args, code);
+  if (!path) return code;
+  auto sketch = read_sketch_or_report(args, *path, code);
+  if (!sketch) return code;
+  auto scene = load_scene(*sketch);
+  if (!scene) return report_error(args, *path, scene.error().text());
+  Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
+  nlohmann::json out = recognition_to_json(recognition, scene->vocabulary->name);
+  if (args.has("--json")) {
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::string word;
+  for (const auto& token : recognition.tokens) word.push_back(token.symbol);
+  std::cout << "tokens: " << word << "\n";
+  for (const auto& motion : recognition.motions) {
+    std::cout << std::fixed << std::setprecision(2) << "  " << std::setw(6) << motion.t0 << " - "
+              << std::setw(6) << motion.t1 << "  " << motion.type;
+    if (motion.direction != Direction::none) std::cout << " (" << to_string(motion.direction) << ")";
+    if (motion.rotations > 0) std::cout << " x" << motion.rotations;
+    std::cout << "  from " << motion.start.x << " to " << motion.end.x << ", height " << motion.height << "\n";
+  }
+  return kExitOk;
+}
+
+DOODLE_COMMAND({"recognize", "recognize [--json] FILE", "tokenize, parse and identify FILE's motion sketch", {}, &run});
+
+}  // namespace
+}  // namespace doodle::cli

@@ -1,0 +1,57 @@
+// The path from a sketch file to an animation: vocabulary, character (preset or sketched),
+// thresholds scaled to the character's legs, recognition, synthesis. Shared by every front end.
+#include <doodle/pipeline.hpp>
+
+namespace doodle {
+
+Result<LoadedScene> load_scene(const SketchFile& sketch) {
+  LoadedScene scene;
+  scene.sketch = sketch;
+  auto vocabulary = load_vocabulary(sketch.vocabulary);
+  if (!vocabulary) return make_error("vocabulary", vocabulary.error().text());
+  scene.vocabulary = vocabulary.value();
+
+  CharacterSketch character = sketch.character;
+  CharacterKind kind = scene.vocabulary->kind;
+  if (!character.preset.empty()) {
+    auto preset = load_preset_character(*scene.vocabulary, character.preset);
+    if (!preset) return preset.error();
+    if (character.preset == "mechbot") kind = CharacterKind::mechbot;
+    else if (character.preset == "human") kind = CharacterKind::human;
+    character = preset.value();
+  }
+  std::vector<Polyline> strokes;
+  for (const auto& stroke : character.strokes) {
+    Polyline line;
+    for (const auto& p : stroke) line.push_back(p.position());
+    strokes.push_back(std::move(line));
+  }
+  auto skeleton = infer_skeleton(kind, strokes, scene.vocabulary->character_thresholds);
+  if (!skeleton) {
+    std::string where = sketch.character.preset.empty() ? "character" : "character.preset " + sketch.character.preset;
+    return make_error(where, skeleton.error().text());
+  }
+  scene.skeleton = std::move(skeleton.value());
+  scene.thresholds = scaled_for_character(scene.vocabulary->thresholds, scene.skeleton.leg_length,
+                                          scene.vocabulary->preset_leg_length);
+  scene.motion = flatten_motion(sketch.motion);
+  return scene;
+}
+
+Result<AnimatedScene> animate_scene(const SketchFile& sketch) {
+  auto scene = load_scene(sketch);
+  if (!scene) return scene.error();
+  AnimatedScene animated;
+  animated.scene = std::move(scene.value());
+  animated.recognition = recognize(animated.scene.motion, *animated.scene.vocabulary, animated.scene.thresholds);
+  SynthesisOptions options;
+  options.timing = Timing::replay;
+  if (!animated.scene.motion.points.empty()) options.end_time = animated.scene.motion.points.back().t;
+  auto animation = synthesize(animated.scene.skeleton, animated.recognition.motions,
+                              animated.scene.vocabulary->programs, options);
+  if (!animation) return animation.error();
+  animated.animation = std::move(animation.value());
+  return animated;
+}
+
+}  // namespace doodle

@@ -1,0 +1,200 @@
+// Sketch file reader and writer: round trips, located errors, and survival on hostile input.
+#include <doodle/sketch.hpp>
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <unistd.h>
+
+#include "test_support.hpp"
+
+namespace doodle {
+namespace {
+
+const char* kValid = R"({"format": "motion-doodle", "version": 1, "vocabulary": "human",
+  "character": {"preset": "human"},
+  "motion": [[[0, 0, 0], [0.1, 0.1, 0.05], [0.2, 0, 0.1]], [[0.3, 0, 0.5], [0.4, 0.2, 0.6]]]})";
+
+std::string error_of(std::string_view text) {
+  auto result = parse_sketch(text);
+  return result ? std::string("(no error)") : result.error().text();
+}
+
+TEST(SketchFile, ReadsTheContractExample) {
+  auto sketch = parse_sketch(kValid);
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->vocabulary, "human");
+  EXPECT_EQ(sketch->character.preset, "human");
+  ASSERT_EQ(sketch->motion.size(), 2u);
+  EXPECT_EQ(sketch->motion[0].size(), 3u);
+  EXPECT_DOUBLE_EQ(sketch->motion[1][1].y, 0.2);
+  MotionPoints flat = flatten_motion(sketch->motion);
+  EXPECT_EQ(flat.points.size(), 5u);
+  EXPECT_EQ(flat.stroke_starts, (std::vector<size_t>{0, 3}));
+  EXPECT_TRUE(flat.is_stroke_start(3));
+  EXPECT_FALSE(flat.is_stroke_start(2));
+}
+
+TEST(SketchFile, VocabularyDefaultsToHuman) {
+  auto sketch = parse_sketch(R"({"format":"motion-doodle","version":1,"character":{"preset":"mechbot"}})");
+  ASSERT_TRUE(sketch);
+  EXPECT_EQ(sketch->vocabulary, "human");
+  EXPECT_TRUE(sketch->motion.empty());
+}
+
+TEST(SketchFile, WriterOutputReadsBackEqual) {
+  SketchFile sketch;
+  sketch.vocabulary = "mechbot";
+  sketch.character.strokes = {{{0, 0, 0}, {0.5, 1.25, 0}}, {{1e-9, -3.5, 0}}};
+  sketch.motion = {{{0, 0, 0}, {0.1234567890123, 0.3, 0.01}}, {{0.5, 0, 0.02}}};
+  sketch.extra_top["author"] = "ada";
+  auto back = parse_sketch(write_sketch(sketch));
+  ASSERT_TRUE(back) << back.error().text();
+  EXPECT_EQ(*back, sketch);
+  sketch.character.strokes_have_time = true;
+  sketch.character.strokes[0][1].t = 2.5;
+  back = parse_sketch(write_sketch(sketch));
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, sketch);
+}
+
+TEST(SketchFile, UnknownKeysArePreservedNotErrors) {
+  auto sketch = parse_sketch(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+                                 "motion":[],"editor":{"zoom":2}})");
+  ASSERT_TRUE(sketch);
+  auto again = parse_sketch(write_sketch(*sketch));
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->extra_top["editor"]["zoom"], 2);
+}
+
+TEST(SketchFile, ErrorsNameTheirPlace) {
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"strokes":[[[0,0]],[[0,0]],[[0,0]],
+                        [[0,0],[1,1],[2,2],[3,3],[4,4],[5,5],[6,6],[7,7],[8,8],[9,9],[10,10],[11,11],[1,"x"]]]}})"),
+            "character.strokes[3][12]: not a number: y");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+                        "motion":[[[0,0,0],[0,0,1],[0,0,0.5]]]})"),
+            "motion[0][2]: t goes backwards (0.5 after 1)");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+                        "motion":[[[0,0,1]],[[0,0,0.5]]]})"),
+            "motion[1][0]: t goes backwards (0.5 after 1)");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0]]]})"),
+            "motion[0][0]: a motion point needs [x, y, t]");
+  EXPECT_EQ(error_of(R"({"format":"other","version":1})"), "format: must be \"motion-doodle\"");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":2,"character":{"preset":"human"}})"),
+            "version: unsupported version 2 (this reader reads 1)");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1})"), "character: missing");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human","strokes":[]}})"),
+            "character: needs exactly one of \"preset\" and \"strokes\"");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":{}})"),
+            "motion: must be an array of strokes");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0,0]]]})"),
+            "motion[0][0]: a point has 2 or 3 numbers, this one has 4");
+}
+
+TEST(SketchFile, RejectsNonFiniteAndHugeValues) {
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[1e999,0,0]]]})"),
+            "invalid JSON: number overflow parsing '1e999'");
+  EXPECT_NE(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[NaN,0,0]]]})")
+                .find("invalid JSON at line 1"),
+            std::string::npos);
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,1e300,0]]]})"),
+            "motion[0][0]: y = 1e+300 is out of range (|y| <= 1e+06)");
+}
+
+TEST(SketchFile, SurvivesEmptyTruncatedAndDeepInput) {
+  EXPECT_EQ(error_of(""), "empty file");
+  EXPECT_EQ(error_of("  \n "), "empty file");
+  EXPECT_NE(error_of(std::string(kValid).substr(0, 100)).find("invalid JSON at line"), std::string::npos);
+  EXPECT_EQ(error_of("[1, 2]"), "a sketch file is a JSON object");
+  std::string deep(200000, '[');
+  EXPECT_EQ(error_of(deep), "nested 200000 levels deep (at most 64)");
+  EXPECT_NE(error_of("\xff\xfe garbage"), "(no error)");
+}
+
+TEST(SketchFile, ReadsAMillionPoints) {
+  std::string text = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[)";
+  for (int i = 0; i < 1000000; ++i) {
+    if (i) text += ',';
+    text += "[" + std::to_string(i * 1e-4) + ",0.1," + std::to_string(i * 1e-3) + "]";
+  }
+  text += "]]}";
+  auto sketch = parse_sketch(text);
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->motion[0].size(), 1000000u);
+  SketchLimits tight;
+  tight.max_points = 1000;
+  auto limited = parse_sketch(text, tight);
+  ASSERT_FALSE(limited);
+  EXPECT_EQ(limited.error().text(), "motion[0][1000]: too many points (more than 1000)");
+}
+
+TEST(SketchFile, FileErrorsNameTheFile) {
+  auto missing = read_sketch_file("/nonexistent/sketch.json");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().text(), "/nonexistent/sketch.json: cannot open file");
+  auto directory = read_sketch_file("/tmp");
+  ASSERT_FALSE(directory);
+  EXPECT_EQ(directory.error().where, "/tmp");
+}
+
+TEST(SketchFile, SaveIsAtomicAndReadsBack) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("doodle-save-" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string path = (dir / "sketch.json").string();
+  auto sketch = parse_sketch(kValid);
+  ASSERT_TRUE(sketch);
+  ASSERT_TRUE(save_sketch_file(path, *sketch));
+  auto back = read_sketch_file(path);
+  ASSERT_TRUE(back);
+  EXPECT_EQ(*back, *sketch);
+  size_t entries = 0;
+  for (auto& entry : fs::directory_iterator(dir)) (void)entry, ++entries;
+  EXPECT_EQ(entries, 1u) << "no temporary file is left behind";
+  auto refused = save_sketch_file((dir / "no/such/dir/x.json").string(), *sketch);
+  EXPECT_FALSE(refused);
+  fs::remove_all(dir);
+}
+
+// Random mutations of valid files (byte flips, truncations, insertions of JSON punctuation and
+// extreme numbers) for a bounded time: the reader must always return, with a value or an error.
+TEST(SketchFileFuzz, RandomMutationsNeverCrash) {
+  auto rng = test::seeded_rng(20261213);
+  const std::string seeds[] = {kValid,
+                               R"({"format":"motion-doodle","version":1,"character":{"strokes":[[[0,0],[1,1]],[[2,2,0.5]]]},"motion":[[[0,0,0]]]})"};
+  const char* fragments[] = {"[", "]", "{", "}", ",", ":", "\"", "1e999", "-0", "null", "true", "NaN",
+                             "[[[", "9999999999999999999999", "\\u0000", "\"t\""};
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  size_t runs = 0, accepted = 0;
+  while (std::chrono::steady_clock::now() < deadline && runs < 200000) {
+    std::string text = seeds[rng() % 2];
+    int mutations = 1 + int(rng() % 4);
+    for (int m = 0; m < mutations && !text.empty(); ++m) {
+      size_t at = rng() % text.size();
+      switch (rng() % 4) {
+        case 0: text[at] = char(rng() % 256); break;
+        case 1: text.resize(at); break;
+        case 2: text.insert(at, fragments[rng() % std::size(fragments)]); break;
+        case 3: text.erase(at, 1 + rng() % 8); break;
+      }
+    }
+    auto result = parse_sketch(text);
+    if (result) {
+      ++accepted;
+      // Whatever is accepted must survive a round trip.
+      auto again = parse_sketch(write_sketch(*result));
+      ASSERT_TRUE(again) << again.error().text();
+    } else {
+      ASSERT_FALSE(result.error().message.empty());
+    }
+    ++runs;
+  }
+  EXPECT_GT(runs, 1000u);
+  std::printf("fuzz: %zu mutated files, %zu accepted\n", runs, accepted);
+}
+
+}  // namespace
+}  // namespace doodle
