@@ -24,3 +24,14 @@ foreach(stage sketch character recognition vocabulary synthesis render export cl
 endforeach()
 target_compile_definitions(doodle_test_support PRIVATE
   DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# Deliberately broken plugins for the plugin host tests, built into build/test-plugins/.
+foreach(broken wrong_abi missing_symbol bad_motions refuses)
+  add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${broken}.cpp)
+  target_include_directories(test_plugin_${broken} PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
+  set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
+    LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins)
+  if(TARGET vocabulary_tests)
+    add_dependencies(vocabulary_tests test_plugin_${broken})
+  endif()
+endforeach()

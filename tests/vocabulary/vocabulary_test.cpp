@@ -1,0 +1,198 @@
+// Vocabularies and the plugin host: the bundled vocabularies load whole, and broken plugins or
+// data are refused with the file and the reason while everything else still loads.
+#include <doodle/recognizer.hpp>
+#include <doodle/thresholds.hpp>
+#include <doodle/vocabulary.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <unistd.h>
+
+#include "test_support.hpp"
+
+namespace doodle {
+namespace {
+namespace fs = std::filesystem;
+
+std::shared_ptr<Vocabulary> load(const std::string& name) {
+  auto vocabulary = load_vocabulary(name);
+  EXPECT_TRUE(vocabulary) << (vocabulary ? "" : vocabulary.error().text());
+  return vocabulary ? vocabulary.value() : nullptr;
+}
+
+bool has_motion(const Vocabulary& v, const std::string& name) {
+  return std::any_of(v.motions.begin(), v.motions.end(), [&](auto& m) { return m->name == name; });
+}
+
+std::string all_errors(const Vocabulary& v) {
+  std::string text;
+  for (const auto& e : v.errors) text += e.text() + "\n";
+  return text;
+}
+
+// A throwaway vocabulary directory whose vocabulary.json is `json`.
+struct TempVocabulary {
+  fs::path dir;
+  explicit TempVocabulary(const std::string& json) {
+    static int counter = 0;
+    dir = fs::temp_directory_path() / ("doodle-vocab-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+    fs::create_directories(dir / "programs");
+    std::ofstream(dir / "vocabulary.json") << json;
+  }
+  ~TempVocabulary() { fs::remove_all(dir); }
+};
+
+std::string test_plugin(const std::string& name) { return test::binary_path("test-plugins/" + name + ".so"); }
+
+TEST(Vocabulary, TheBundledVocabulariesAreFound) {
+  auto names = list_vocabularies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "human"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "mechbot"), names.end());
+}
+
+TEST(Vocabulary, HumanHasEighteenMotionsThirtyOneWithBackwardVariants) {
+  auto human = load("human");
+  ASSERT_TRUE(human);
+  EXPECT_TRUE(human->errors.empty()) << all_errors(*human);
+  size_t backward = 0;
+  for (const auto& m : human->motions) backward += m->has_backward;
+  EXPECT_EQ(human->motions.size(), 18u);
+  EXPECT_EQ(human->motions.size() + backward, 31u);
+  for (const char* core : {"walk", "tiptoe", "stomp_walk", "stiff_walk", "moonwalk", "shuffle", "slide",
+                           "stomp_in_place", "hop", "jump", "leap", "front_flip", "back_flip", "stand"})
+    EXPECT_TRUE(has_motion(*human, core)) << core;
+  EXPECT_EQ(human->kind, CharacterKind::human);
+  EXPECT_DOUBLE_EQ(human->thresholds.h_walk, 0.40);
+  EXPECT_DOUBLE_EQ(human->thresholds.d_maxstep, 1.00);
+  EXPECT_DOUBLE_EQ(human->threshold_values.at("stand_pause"), 0.5);
+}
+
+TEST(Vocabulary, MechbotIsAFiveLinkCharacterWithTheSameMotions) {
+  auto mechbot = load("mechbot");
+  ASSERT_TRUE(mechbot);
+  EXPECT_EQ(mechbot->kind, CharacterKind::mechbot);
+  EXPECT_TRUE(has_motion(*mechbot, "front_flip"));
+  EXPECT_TRUE(has_motion(*mechbot, "shuffle"));
+}
+
+TEST(Vocabulary, UnknownNameSaysWhatExists) {
+  auto missing = load_vocabulary("klingon");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().text().find("no such vocabulary"), std::string::npos);
+  EXPECT_NE(missing.error().text().find("human"), std::string::npos);
+}
+
+TEST(PluginHost, RefusesAPluginOfAnotherAbiVersion) {
+  TempVocabulary temp(R"({"plugins": ["locomotion", ")" + test_plugin("wrong_abi") + R"("]})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
+  EXPECT_EQ(v->errors[0].where, test_plugin("wrong_abi"));
+  EXPECT_NE(v->errors[0].message.find("ABI version 2"), std::string::npos) << v->errors[0].message;
+  EXPECT_TRUE(has_motion(*v, "walk")) << "the good plugin still loads";
+}
+
+TEST(PluginHost, RefusesAModuleWithoutTheEntryPoint) {
+  TempVocabulary temp(R"({"plugins": [")" + test_plugin("missing_symbol") + R"(", "jumps"]})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
+  EXPECT_NE(v->errors[0].message.find("missing symbol doodle_plugin_entry"), std::string::npos);
+  EXPECT_TRUE(has_motion(*v, "jump"));
+}
+
+TEST(PluginHost, RefusesEachBrokenMotionButKeepsTheGoodOne) {
+  TempVocabulary temp(R"({"plugins": ["locomotion", ")" + test_plugin("bad_motions") + R"("]})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  std::string errors = all_errors(*v);
+  EXPECT_EQ(v->errors.size(), 3u) << errors;
+  EXPECT_NE(errors.find("motion 'broken': expression \"a(b\" at 3: missing ')'"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("motion 'walk': duplicate name"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("motion 'lazy': no identify callback"), std::string::npos) << errors;
+  EXPECT_TRUE(has_motion(*v, "cartwheel"));
+  EXPECT_FALSE(has_motion(*v, "broken"));
+  EXPECT_FALSE(has_motion(*v, "lazy"));
+  auto walk = std::find_if(v->motions.begin(), v->motions.end(), [](auto& m) { return m->name == "walk"; });
+  ASSERT_NE(walk, v->motions.end());
+  EXPECT_EQ((*walk)->plugin, "locomotion") << "the first registration of a name wins";
+}
+
+TEST(PluginHost, APluginThatRefusesLeavesNothingBehind) {
+  TempVocabulary temp(R"({"plugins": [")" + test_plugin("refuses") + R"("]})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
+  EXPECT_NE(v->errors[0].message.find("refused to load (status 7)"), std::string::npos);
+  EXPECT_FALSE(has_motion(*v, "ghost"));
+}
+
+TEST(PluginHost, AMissingPluginIsNamed) {
+  TempVocabulary temp(R"({"plugins": ["no_such_plugin", "flips"]})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
+  EXPECT_EQ(v->errors[0].where, "no_such_plugin.so");
+  EXPECT_TRUE(has_motion(*v, "front_flip"));
+}
+
+TEST(VocabularyData, BrokenThresholdsAreListedAndDefaultsKept) {
+  TempVocabulary temp(R"({"plugins": [], "thresholds": {"h_walk": "high", "d_maxstep": -4,
+                          "jump_height": 1, "stand_pause": 0.8}})");
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  std::string errors = all_errors(*v);
+  EXPECT_EQ(v->errors.size(), 3u) << errors;
+  EXPECT_NE(errors.find("thresholds.h_walk: not a number"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("thresholds.d_maxstep: -4 is outside"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("thresholds.jump_height: unknown threshold"), std::string::npos) << errors;
+  EXPECT_DOUBLE_EQ(v->thresholds.h_walk, 0.40);
+  EXPECT_DOUBLE_EQ(v->thresholds.d_maxstep, 1.00);
+  EXPECT_DOUBLE_EQ(v->thresholds.stand_pause, 0.8);
+}
+
+TEST(VocabularyData, UnreadableVocabularyJsonIsAnError) {
+  TempVocabulary temp("{ not json");
+  auto v = load_vocabulary(temp.dir.string());
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().text().find("vocabulary.json: invalid JSON"), std::string::npos) << v.error().text();
+}
+
+TEST(VocabularyData, BrokenProgramFilesAreListed) {
+  TempVocabulary temp(R"({"plugins": []})");
+  std::ofstream(temp.dir / "programs" / "walk.json") << "{ \"stages\": [ ";
+  std::ofstream(temp.dir / "programs" / "jump.json") << "{ \"stages\": [] }";
+  auto v = load(temp.dir.string());
+  ASSERT_TRUE(v);
+  ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
+  EXPECT_NE(v->errors[0].where.find("walk.json"), std::string::npos);
+  EXPECT_TRUE(v->programs.contains("jump"));
+  EXPECT_FALSE(v->programs.contains("walk"));
+}
+
+TEST(Thresholds, EveryNamedThresholdRoundTripsThroughTheTable) {
+  Vocabulary v;
+  std::set<std::string> names;
+  for (const auto& info : threshold_table()) {
+    EXPECT_TRUE(names.insert(info.name).second) << "duplicate threshold " << info.name;
+    EXPECT_LT(info.min, info.max) << info.name;
+    double value = info.min + 0.25 * (info.max - info.min);
+    info.set(v, value);
+    EXPECT_DOUBLE_EQ(info.get(v), value) << info.name;
+  }
+  EXPECT_TRUE(names.count("h_walk") && names.count("corner_speed_fraction") && names.count("parallel_axes_deg"));
+}
+
+TEST(Thresholds, JumpLineAndStepScaleWithTheLegs) {
+  RecognitionThresholds base;
+  auto scaled = scaled_for_character(base, 0.42, 0.84);
+  EXPECT_DOUBLE_EQ(scaled.h_walk, 0.20);
+  EXPECT_DOUBLE_EQ(scaled.d_maxstep, 0.50);
+  EXPECT_DOUBLE_EQ(scaled.stand_pause, base.stand_pause);
+}
+
+}  // namespace
+}  // namespace doodle
