@@ -7,3 +7,4 @@ target_include_directories(doodle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(doodle PRIVATE doodle::sdk)
 target_compile_definitions(doodle PRIVATE DOODLE_VERSION="${PROJECT_VERSION}"
                            DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_link_libraries(doodle PRIVATE stb)

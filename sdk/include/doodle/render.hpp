@@ -7,6 +7,7 @@
 #include <doodle/tokenizer.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <span>
@@ -119,7 +120,7 @@ struct SceneStyle {
   float jump_line_width = 2.0f;
   float jump_dash = 14.0f, jump_gap = 9.0f;
   float skeleton_width = 2.0f, skeleton_joint_size = 7.0f;
-  float playhead_size = 11.0f;
+  float playhead_size = 14.0f;
   Rgba token_color(char symbol) const;
 };
 
@@ -177,6 +178,68 @@ Camera2D fit_camera(const Bounds& bounds, int width, int height, double margin_f
 // keeps the ground near the bottom unless the subject rises above the view.
 Camera2D follow_camera(const Camera2D& previous, const Bounds& subject, int width, int height,
                        double view_height, double dead_zone = 0.4);
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Frames of an animation: the camera planned over the whole animation, one scene per frame
+// ---------------------------------------------------------------------------------------------
+
+// What an animation shows, borrowed for the FrameSequence's lifetime. The pose comes from a
+// callback so that replayed (Animation::sample_into) and live animations both fit.
+struct AnimatedSceneView {
+  const Skeleton* skeleton = nullptr;
+  double duration = 0;    // seconds of animation
+  double start_time = 0;  // the sketch time that animation time 0 corresponds to
+  std::function<void(double t, Pose& pose)> sample_pose;
+  std::span<const TimedPoint> doodle;
+  std::span<const size_t> stroke_starts;
+  std::span<const Token> tokens;
+  std::span<const Motion> motions;
+  double jump_line_height = 0.40;
+};
+
+enum class CameraMode {
+  automatic,  // fit while the character stays at least min_character_fraction of the view tall, else follow
+  fit,        // one still camera showing the whole doodle and every pose
+  follow,     // follows the character, scaled to its height
+};
+Result<CameraMode> parse_camera_mode(const std::string& text);  // "auto", "fit", "follow"
+
+struct FrameSettings {
+  int width = 1280, height = 720;
+  double fps = 30;
+  CameraMode camera = CameraMode::automatic;
+  double min_character_fraction = 0.22;  // automatic: below this the still camera is too far away
+  double margin_fraction = 0.08;
+  SceneStyle style;
+  bool show_skeleton = false;
+  // Widths are given for 720 pixels of height; other sizes scale them (View::pixel_ratio).
+  float pixel_ratio() const { return height > 0 ? float(height) / 720.0f : 1.0f; }
+};
+
+// Frames at t = 0, 1/fps, ... up to the duration, as `bake` has them: floor(duration * fps) + 1.
+int frame_count(double duration, double fps);
+
+// Plans the camera of every frame once (so a still camera fits every pose and a following one
+// moves smoothly), then builds any frame's DrawList on demand.
+class FrameSequence {
+ public:
+  FrameSequence(AnimatedSceneView scene, FrameSettings settings);
+  int count() const { return int(cameras_.size()); }
+  double time(int frame) const;  // animation time of the frame
+  const Camera2D& camera(int frame) const { return cameras_[size_t(frame)]; }
+  bool follows() const { return follows_; }
+  // Clears `out` and fills it with the frame's scene (the frame index is clamped).
+  void build(int frame, DrawList& out);
+  const FrameSettings& settings() const { return settings_; }
+
+ private:
+  SceneInput input_at(double t, const Pose& pose, const Camera2D& camera) const;
+  AnimatedSceneView scene_;
+  FrameSettings settings_;
+  std::vector<Camera2D> cameras_;
+  bool follows_ = false;
+  Pose pose_;
+};
 
 // ---------------------------------------------------------------------------------------------
 // [SECTION] OpenGL 3.3 core renderer (needs a current context; the editor's canvas shares it)

@@ -67,7 +67,6 @@ class DoodleBuilder {
       size_t end = s + 1 < starts.size() ? starts[s + 1] : pts.size();
       build_stroke(starts[s], end);
     }
-    add_playhead();
   }
 
  private:
@@ -153,7 +152,10 @@ class DoodleBuilder {
     flush(current);
   }
 
+ public:
+  // Drawn last, over the character, so that it is never hidden.
   void add_playhead() {
+    if (in_.doodle.empty()) return;
     const auto& pts = in_.doodle;
     double t = in_.played_until;
     if (!std::isfinite(t) || t < pts.front().t || t > pts.back().t) return;
@@ -171,6 +173,8 @@ class DoodleBuilder {
     out_.add_path(dot, style_.playhead, style_.playhead_size, DrawRole::playhead);
     out_.add_path(dot, style_.paper, style_.playhead_size * 0.45f, DrawRole::playhead);
   }
+
+ private:
 
   const SceneInput& in_;
   const SceneStyle& style_;
@@ -302,8 +306,10 @@ void build_scene(const SceneInput& input, const SceneStyle& style, DrawList& out
   out.background = style.paper;
   add_ground_and_jump_line(input, style, out);
   if (input.show_motion_markers) add_motion_markers(input, style, out);
-  DoodleBuilder(input, style, out).build();
+  DoodleBuilder doodle(input, style, out);
+  doodle.build();
   if (input.skeleton) add_character(input, style, out);
+  doodle.add_playhead();
 }
 
 DrawList build_scene(const SceneInput& input, const SceneStyle& style) {

@@ -1,0 +1,454 @@
+// `doodle render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]`:
+// the animation rendered headless (EGL, no display) into an .mp4 or .gif through ffmpeg's stdin,
+// or into a folder of PNG frames written by worker threads.
+#include <doodle/pipeline.hpp>
+#include <doodle/render.hpp>
+#include <stb/stb_image_write.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <chrono>
+#include <condition_variable>
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <deque>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <mutex>
+#include <regex>
+#include <spawn.h>
+#include <sstream>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+
+#include "cli/command.hpp"
+#include "cli/scene_loading.hpp"
+#include "headless.hpp"
+
+extern char** environ;
+
+namespace doodle::cli {
+
+namespace {
+
+// ---- Frame sinks: where rendered RGBA frames go ------------------------------------------------
+
+class FrameSink {
+ public:
+  virtual ~FrameSink() = default;
+  // Takes the frame (top row first, RGBA); may swap its storage away. "" or what went wrong.
+  virtual std::string write(std::vector<uint8_t>& rgba) = 0;
+  // Everything written and closed; "" or what went wrong. On failure no partial video is left.
+  virtual std::string finish() = 0;
+  virtual void abandon() = 0;
+};
+
+// Raw RGBA into ffmpeg's stdin, encoded into a temporary beside OUT that is renamed when complete.
+class FfmpegSink : public FrameSink {
+ public:
+  static Result<std::unique_ptr<FfmpegSink>> start(const std::string& ffmpeg, const std::string& out,
+                                                   RenderOutput kind, int width, int height, double fps) {
+    std::unique_ptr<FfmpegSink> sink(new FfmpegSink());
+    sink->out_ = out;
+    sink->partial_ = out + ".partial";
+    char log_name[] = "/tmp/doodle-ffmpeg-XXXXXX";
+    int log_fd = mkstemp(log_name);
+    if (log_fd < 0) return make_error(out, "cannot create a temporary file for ffmpeg's messages");
+    sink->log_path_ = log_name;
+    std::ostringstream rate;
+    rate.precision(10);
+    rate << fps;
+    std::vector<std::string> argv = {ffmpeg, "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
+                                     "-f", "rawvideo", "-pix_fmt", "rgba",
+                                     "-s", std::to_string(width) + "x" + std::to_string(height),
+                                     "-framerate", rate.str(), "-i", "pipe:0"};
+    if (kind == RenderOutput::mp4) {
+      for (const char* arg : {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
+                              "-movflags", "+faststart", "-f", "mp4"})
+        argv.push_back(arg);
+    } else {
+      for (const char* arg : {"-vf", "split[a][b];[a]palettegen=stats_mode=full[p];[b][p]paletteuse=dither=sierra2_4a",
+                              "-loop", "0", "-f", "gif"})
+        argv.push_back(arg);
+    }
+    argv.push_back(sink->partial_);
+
+    int fds[2];
+    if (pipe(fds) != 0) {
+      close(log_fd);
+      return make_error(out, "cannot create a pipe to ffmpeg");
+    }
+    fcntl(fds[1], F_SETFD, FD_CLOEXEC);
+    posix_spawn_file_actions_t actions;
+    posix_spawn_file_actions_init(&actions);
+    posix_spawn_file_actions_adddup2(&actions, fds[0], STDIN_FILENO);
+    posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    posix_spawn_file_actions_adddup2(&actions, log_fd, STDERR_FILENO);
+    posix_spawn_file_actions_addclose(&actions, fds[0]);
+    posix_spawn_file_actions_addclose(&actions, log_fd);
+    std::vector<char*> c_argv;
+    for (auto& arg : argv) c_argv.push_back(arg.data());
+    c_argv.push_back(nullptr);
+    int spawned = posix_spawn(&sink->pid_, ffmpeg.c_str(), &actions, nullptr, c_argv.data(), environ);
+    posix_spawn_file_actions_destroy(&actions);
+    close(fds[0]);
+    close(log_fd);
+    if (spawned != 0) {
+      close(fds[1]);
+      sink->pid_ = -1;
+      return make_error(out, "cannot start " + ffmpeg + ": " + std::strerror(spawned));
+    }
+    sink->pipe_ = fds[1];
+    return sink;
+  }
+
+  ~FfmpegSink() override { abandon(); }
+
+  std::string write(std::vector<uint8_t>& rgba) override {
+    const uint8_t* data = rgba.data();
+    size_t left = rgba.size();
+    while (left > 0) {
+      ssize_t n = ::write(pipe_, data, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) {
+        close(pipe_);
+        pipe_ = -1;
+        wait_for_ffmpeg();
+        return "ffmpeg stopped reading frames" + ffmpeg_says();
+      }
+      data += n;
+      left -= size_t(n);
+    }
+    return "";
+  }
+
+  std::string finish() override {
+    close(pipe_);
+    pipe_ = -1;
+    int status = wait_for_ffmpeg();
+    if (!(WIFEXITED(status) && WEXITSTATUS(status) == 0)) {
+      std::string why = "ffmpeg failed" + ffmpeg_says();
+      abandon();
+      return why;
+    }
+    std::error_code error;
+    std::filesystem::rename(partial_, out_, error);
+    if (error) {
+      std::string why = "cannot move the video into place: " + error.message();
+      abandon();
+      return why;
+    }
+    partial_.clear();
+    abandon();  // only the log is left to remove
+    return "";
+  }
+
+  void abandon() override {
+    if (pipe_ >= 0) close(pipe_);
+    pipe_ = -1;
+    wait_for_ffmpeg();
+    std::error_code error;
+    if (!partial_.empty()) std::filesystem::remove(partial_, error);
+    if (!log_path_.empty()) std::filesystem::remove(log_path_, error);
+    partial_.clear();
+    log_path_.clear();
+  }
+
+ private:
+  FfmpegSink() = default;
+  int wait_for_ffmpeg() {
+    int status = 0;
+    if (pid_ > 0) {
+      while (waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+      }
+      pid_ = -1;
+      last_status_ = status;
+    }
+    return last_status_;
+  }
+  // The last line ffmpeg wrote, as ": that line", or "".
+  std::string ffmpeg_says() const {
+    std::ifstream in(log_path_);
+    std::string line, last;
+    while (std::getline(in, line))
+      if (!line.empty()) last = line;
+    return last.empty() ? "" : ": " + last;
+  }
+  std::string out_, partial_, log_path_;
+  pid_t pid_ = -1;
+  int pipe_ = -1;
+  int last_status_ = 0;
+};
+
+// PNG frames frame_0000.png ... into a folder; encoding (the slow part) runs on worker threads.
+class PngFolderSink : public FrameSink {
+ public:
+  static Result<std::unique_ptr<PngFolderSink>> start(const std::string& folder, int width, int height) {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    fs::create_directories(folder, error);
+    if (!fs::is_directory(folder, error)) return make_error(folder, "cannot create the frames folder");
+    // Frames of an earlier, longer render would otherwise look like part of this one.
+    static const std::regex frame_name(R"(frame_\d{4,}\.png)");
+    for (const auto& entry : fs::directory_iterator(folder, error))
+      if (std::regex_match(entry.path().filename().string(), frame_name)) fs::remove(entry.path(), error);
+    std::unique_ptr<PngFolderSink> sink(new PngFolderSink());
+    sink->folder_ = folder;
+    sink->width_ = width;
+    sink->height_ = height;
+    unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
+    for (unsigned i = 0; i < workers; ++i) sink->workers_.emplace_back([s = sink.get()] { s->work(); });
+    return sink;
+  }
+
+  ~PngFolderSink() override { stop(); }
+
+  std::string write(std::vector<uint8_t>& rgba) override {
+    std::unique_lock lock(mutex_);
+    space_.wait(lock, [&] { return queue_.size() < workers_.size() * 2 || !failure_.empty(); });
+    if (!failure_.empty()) return failure_;
+    std::vector<uint8_t> frame;
+    if (!spare_.empty()) {
+      frame = std::move(spare_.back());
+      spare_.pop_back();
+    }
+    frame.swap(rgba);  // the caller renders into the spare buffer next
+    queue_.push_back({next_index_++, std::move(frame)});
+    ready_.notify_one();
+    return "";
+  }
+
+  std::string finish() override {
+    stop();
+    return failure_;
+  }
+
+  void abandon() override { stop(); }
+
+ private:
+  struct Job {
+    int index = 0;
+    std::vector<uint8_t> rgba;
+  };
+  PngFolderSink() = default;
+
+  void work() {
+    for (;;) {
+      Job job;
+      {
+        std::unique_lock lock(mutex_);
+        ready_.wait(lock, [&] { return !queue_.empty() || stopping_; });
+        if (queue_.empty()) return;
+        job = std::move(queue_.front());
+        queue_.pop_front();
+      }
+      space_.notify_one();
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", job.index);
+      std::string path = (std::filesystem::path(folder_) / name).string();
+      bool ok = stbi_write_png(path.c_str(), width_, height_, 4, job.rgba.data(), width_ * 4) != 0;
+      std::lock_guard lock(mutex_);
+      if (!ok && failure_.empty()) failure_ = "cannot write " + path;
+      spare_.push_back(std::move(job.rgba));
+      space_.notify_all();
+    }
+  }
+
+  void stop() {
+    {
+      std::lock_guard lock(mutex_);
+      stopping_ = true;
+    }
+    ready_.notify_all();
+    for (auto& worker : workers_) worker.join();
+    workers_.clear();
+  }
+
+  std::string folder_;
+  int width_ = 0, height_ = 0;
+  std::vector<std::thread> workers_;
+  std::mutex mutex_;
+  std::condition_variable ready_, space_;
+  std::deque<Job> queue_;
+  std::vector<std::vector<uint8_t>> spare_;
+  std::string failure_;
+  bool stopping_ = false;
+  int next_index_ = 0;
+};
+
+// ---- Progress on stderr (only when it is a terminal) ---------------------------------------------
+
+class ProgressBar {
+ public:
+  ProgressBar(bool enabled, int total) : enabled_(enabled && isatty(STDERR_FILENO)), total_(total) {}
+  void update(int done) {
+    if (!enabled_) return;
+    auto now = std::chrono::steady_clock::now();
+    if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
+    last_ = now;
+    double seconds = std::chrono::duration<double>(now - start_).count();
+    constexpr int kBar = 30;
+    int filled = total_ > 0 ? done * kBar / total_ : kBar;
+    std::fprintf(stderr, "\rrendering [%s%s] %d/%d frames, %.0f fps ", std::string(size_t(filled), '#').c_str(),
+                 std::string(size_t(kBar - filled), '.').c_str(), done, total_, seconds > 0 ? done / seconds : 0.0);
+    if (done >= total_) std::fputc('\n', stderr);
+    std::fflush(stderr);
+  }
+  void abort() {
+    if (enabled_) std::fputc('\n', stderr);
+  }
+
+ private:
+  bool enabled_;
+  int total_;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
+};
+
+bool parse_size(const std::string& text, int& width, int& height) {
+  static const std::regex size(R"((\d{1,5})[xX](\d{1,5}))");
+  std::smatch match;
+  if (!std::regex_match(text, match, size)) return false;
+  width = std::stoi(match[1]);
+  height = std::stoi(match[2]);
+  return width >= 16 && height >= 16 && width <= 8192 && height <= 8192;
+}
+
+int run(const Args& args) {
+  int exit_code = kExitOk;
+  auto file = single_file_argument("render", args, exit_code);
+  if (!file) return exit_code;
+  if (!args.has("-o") || args.get("-o").empty())
+    return report_usage("render", "missing -o OUT (an .mp4, a .gif or a folder for PNG frames)");
+  auto fps = positive_option("render", args, "--fps", 30, exit_code);
+  if (!fps) return exit_code;
+  RenderSettings settings;
+  settings.fps = *fps;
+  if (args.has("--size") && !parse_size(args.get("--size"), settings.width, settings.height))
+    return report_usage("render", "--size must be WxH from 16x16 to 8192x8192, not '" + args.get("--size") + "'");
+  if (args.has("--camera")) {
+    auto camera = parse_camera_mode(args.get("--camera"));
+    if (!camera) return report_usage("render", camera.error().text());
+    settings.camera = *camera;
+  }
+  settings.show_skeleton = args.has("--skeleton");
+  return render_sketch_file(args, *file, args.get("-o"), settings);
+}
+
+DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]",
+                       "renders the animation headless: .mp4, .gif or a folder of PNG frames",
+                       {"-o", "--fps", "--size", "--camera"}, &run});
+
+}  // namespace
+
+Result<RenderOutput> render_output_kind(const std::string& out_path) {
+  std::string extension = std::filesystem::path(out_path).extension().string();
+  for (auto& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  std::error_code error;
+  if (extension == ".mp4") return RenderOutput::mp4;
+  if (extension == ".gif") return RenderOutput::gif;
+  if (extension.empty() || out_path.back() == '/' || std::filesystem::is_directory(out_path, error))
+    return RenderOutput::png_folder;
+  return make_error(out_path, "cannot render to '" + extension + "' files: name an .mp4, a .gif or a folder for PNG frames");
+}
+
+std::string find_on_path(const std::string& name) {
+  const char* path = std::getenv("PATH");
+  std::stringstream dirs(path ? path : "");
+  std::string dir;
+  while (std::getline(dirs, dir, ':')) {
+    if (dir.empty()) dir = ".";
+    std::string candidate = dir + "/" + name;
+    struct stat info;
+    if (stat(candidate.c_str(), &info) == 0 && S_ISREG(info.st_mode) && access(candidate.c_str(), X_OK) == 0)
+      return candidate;
+  }
+  return "";
+}
+
+int render_sketch_file(const Args& args, const std::string& sketch_path, const std::string& out_path,
+                       const RenderSettings& settings) {
+  auto kind = render_output_kind(out_path);
+  if (!kind) return report_usage("render", kind.error().text());
+  if (*kind == RenderOutput::mp4 && (settings.width % 2 || settings.height % 2))
+    return report_usage("render", "an .mp4 needs an even width and height, not " + std::to_string(settings.width) +
+                                      "x" + std::to_string(settings.height));
+  std::string ffmpeg;
+  if (*kind != RenderOutput::png_folder) {
+    ffmpeg = find_on_path("ffmpeg");
+    if (ffmpeg.empty())
+      return report_error(args, out_path,
+                          "ffmpeg is not on PATH; install it (apt-get install ffmpeg) or render PNG frames into a folder");
+  }
+
+  int exit_code = kExitOk;
+  auto sketch = read_sketch_or_report(args, sketch_path, exit_code);
+  if (!sketch) return exit_code;
+  auto animated = animate_scene(*sketch);
+  if (!animated) return report_error(args, sketch_path, animated.error().text());
+  const AnimatedScene& scene = *animated;
+
+  auto context = OffscreenContext::create(settings.width, settings.height);
+  if (!context) return report_error(args, out_path, context.error().text());
+  auto renderer = GlRenderer::create();
+  if (!renderer) return report_error(args, out_path, renderer.error().text());
+
+  AnimatedSceneView view;
+  view.skeleton = &scene.scene.skeleton;
+  view.duration = scene.animation.duration();
+  view.start_time = scene.animation.start_time();
+  view.sample_pose = [&scene](double t, Pose& pose) { scene.animation.sample_into(t, pose); };
+  view.doodle = scene.scene.motion.points;
+  view.stroke_starts = scene.scene.motion.stroke_starts;
+  view.tokens = scene.recognition.tokens;
+  view.motions = scene.recognition.motions;
+  view.jump_line_height = scene.scene.thresholds.h_walk;
+  FrameSettings frame_settings;
+  frame_settings.width = settings.width;
+  frame_settings.height = settings.height;
+  frame_settings.fps = settings.fps;
+  frame_settings.camera = settings.camera;
+  frame_settings.show_skeleton = settings.show_skeleton;
+  FrameSequence frames(view, frame_settings);
+
+  std::unique_ptr<FrameSink> sink;
+  if (*kind == RenderOutput::png_folder) {
+    auto png = PngFolderSink::start(out_path, settings.width, settings.height);
+    if (!png) return report_error(args, "", png.error().text());
+    sink = std::move(png.value());
+  } else {
+    auto video = FfmpegSink::start(ffmpeg, out_path, *kind, settings.width, settings.height, settings.fps);
+    if (!video) return report_error(args, "", video.error().text());
+    sink = std::move(video.value());
+  }
+
+  // A dead ffmpeg must show up as a failed write, not kill us.
+  auto previous_sigpipe = std::signal(SIGPIPE, SIG_IGN);
+  ProgressBar progress(settings.progress, frames.count());
+  DrawList list;
+  std::vector<uint8_t> rgba;
+  std::string failure;
+  const View gl_view = (*context)->full_view(frame_settings.pixel_ratio());
+  for (int i = 0; i < frames.count() && failure.empty(); ++i) {
+    frames.build(i, list);
+    (*context)->bind_framebuffer();
+    (*renderer)->draw(list, frames.camera(i), gl_view);
+    (*context)->read_rgba(rgba);
+    failure = sink->write(rgba);
+    progress.update(i + 1);
+  }
+  if (failure.empty()) failure = sink->finish();
+  else sink->abandon();
+  std::signal(SIGPIPE, previous_sigpipe);
+  if (!failure.empty()) {
+    progress.abort();
+    return report_error(args, out_path, failure);
+  }
+  return kExitOk;
+}
+
+}  // namespace doodle::cli

@@ -1,0 +1,38 @@
+// Headless rendering of an animation to a video or PNG frames (EGL, no display): the engine of
+// `doodle render`, and what `doodle` does with the bundled example when there is no display.
+#pragma once
+#include <doodle/render.hpp>
+
+#include <string>
+
+#include "cli/command.hpp"
+
+namespace doodle::cli {
+
+struct RenderSettings {
+  double fps = 30;
+  int width = 1280, height = 720;
+  CameraMode camera = CameraMode::automatic;
+  bool show_skeleton = false;
+  bool progress = true;  // a progress bar on stderr when it is a terminal
+};
+
+// What OUT names: a video by its extension, otherwise a folder of PNG frames.
+enum class RenderOutput { mp4, gif, png_folder };
+Result<RenderOutput> render_output_kind(const std::string& out_path);
+
+// The directory on PATH holding an executable `name`, or "" when there is none.
+std::string find_on_path(const std::string& name);
+
+// Renders the sketch file's animation to out_path (.mp4, .gif or a folder of frame_0000.png ...).
+// Errors are reported as CONTRACT.md says (one line on stderr; `args` carries --json); returns the
+// exit status. Defined in commands/render.cpp beside the command.
+int render_sketch_file(const Args& args, const std::string& sketch_path, const std::string& out_path,
+                       const RenderSettings& settings);
+
+// Renders the bundled example (examples/walk_and_flip.json, found beside the executable or in the
+// source tree) to out_path; an empty out_path picks walk_and_flip.mp4 (or a frames folder when
+// ffmpeg is missing). Returns the exit status. Defined in headless.cpp.
+int render_example_headless(const std::string& out_path);
+
+}  // namespace doodle::cli
