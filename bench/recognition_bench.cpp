@@ -1,0 +1,74 @@
+// Benchmarks of parsing + identification and of the whole recognition (tokenizer included),
+// batch and point by point, on long generated doodles.
+#include <benchmark/benchmark.h>
+#include <doodle/recognizer.hpp>
+#include <doodle/vocabulary.hpp>
+
+#include "doodle_generator.hpp"
+
+namespace {
+
+using namespace doodle;
+
+std::shared_ptr<Vocabulary> human() {
+  static auto vocabulary = load_vocabulary("human");
+  return vocabulary ? vocabulary.value() : nullptr;
+}
+
+// A doodle of about `points` points, drawn with the mouse profile.
+MotionPoints long_doodle(size_t points) {
+  auto rng = test::seeded_rng(99);
+  test::DoodleOptions options;
+  options.profile = test::InputProfile::mouse;
+  MotionPoints all;
+  double t_offset = 0, x_offset = 0;
+  while (all.points.size() < points) {
+    options.gestures = 20;
+    auto doodle = test::generate_doodle(rng, options);
+    MotionPoints part = flatten_motion(doodle.motion);
+    if (part.points.empty()) break;
+    double t_shift = t_offset - part.points.front().t, x_shift = x_offset - part.points.front().x;
+    for (size_t start : part.stroke_starts) all.stroke_starts.push_back(all.points.size() + start);
+    for (auto p : part.points) all.points.push_back({p.x + x_shift, p.y, p.t + t_shift});
+    t_offset = all.points.back().t + 0.6;
+    x_offset = all.points.back().x;
+  }
+  return all;
+}
+
+void BM_RecognizeBatch(benchmark::State& state) {
+  auto vocabulary = human();
+  MotionPoints doodle = long_doodle(size_t(state.range(0)));
+  size_t motions = 0;
+  for (auto _ : state) {
+    Recognition r = recognize(doodle, *vocabulary, vocabulary->thresholds);
+    motions = r.motions.size();
+    benchmark::DoNotOptimize(r.motions.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * doodle.points.size()));
+  state.counters["points"] = double(doodle.points.size());
+  state.counters["motions"] = double(motions);
+}
+BENCHMARK(BM_RecognizeBatch)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+void BM_RecognizeStreamingPerPoint(benchmark::State& state) {
+  auto vocabulary = human();
+  MotionPoints doodle = long_doodle(size_t(state.range(0)));
+  for (auto _ : state) {
+    StreamingRecognizer recognizer(vocabulary, vocabulary->thresholds);
+    for (size_t i = 0; i < doodle.points.size(); ++i) recognizer.add_point(doodle.points[i], i > 0 && doodle.is_stroke_start(i));
+    recognizer.finish();
+    benchmark::DoNotOptimize(recognizer.committed_count());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * doodle.points.size()));
+}
+BENCHMARK(BM_RecognizeStreamingPerPoint)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
+void BM_TokenRegexMatch(benchmark::State& state) {
+  auto regex = TokenRegex::compile("a(ba)+b");
+  std::string word = "abababab";
+  for (auto _ : state) benchmark::DoNotOptimize(regex->full_match(word));
+}
+BENCHMARK(BM_TokenRegexMatch);
+
+}  // namespace
