@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <sstream>
 
 namespace doodle {
@@ -125,6 +126,9 @@ struct StreamingRecognizer::State {
   bool resting = false;
   size_t rest_token = 0;
   bool finished = false;
+  // word_ends_after depends only on final tokens, so it is judged once per token.
+  size_t judged_token = SIZE_MAX;
+  bool judged_ends = false;
 
   State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
       : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer) {}
@@ -213,7 +217,11 @@ struct StreamingRecognizer::State {
       double rest = rest_after(tokens[i], &still);
       bool has_next = i + 1 < tokens.size();
       bool on_ground = tokens[i].end.y <= thresholds.ground_tolerance;
-      bool ends = word_ends_after(tokens, i, word_first, points, thresholds) ||
+      if (judged_token != i) {
+        judged_token = i;
+        judged_ends = word_ends_after(tokens, i, word_first, points, thresholds);
+      }
+      bool ends = judged_ends ||
                   rest >= thresholds.stand_pause || (on_ground && rest >= thresholds.word_pause);
       if (!ends && !has_next && !finished && still) return;  // a pause may still grow: wait
       if (!ends && has_next) {
