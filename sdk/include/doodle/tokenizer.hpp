@@ -34,6 +34,9 @@ struct TokenizerThresholds {
   double curved_min_bow = 0.02;        // |area between a segment and its chord| / chord^2 at or
                                        // above this: curved, even when arc/chord says straight (a
                                        // low flat arc has arc/chord ~1.02 but bows ~0.025 per half)
+  double curved_min_deviation = 0.004; // ... and its mean distance from the chord (|area| / chord)
+                                       // reaches this, so millimetres of noise never curve a
+                                       // short straight stroke
   bool merge_curved_across_corners = true;  // a corner between two curved segments going the same
                                             // vertical way is noise on a curl: they become one
   int pause_max_points = 4096;         // a stillness test looks at no more points than this (keeps

@@ -1,0 +1,559 @@
+// The streaming tokenizer (paper 4.2, figure 8). Each point is pushed through stages that each keep
+// a cursor and decide a point as soon as their bounded look-ahead allows; a token is final once
+// every stage has decided everything up to its end. Batch tokenize() streams every point.
+//
+// [SECTION] Stages, in the order a point passes them
+//   resample   arc-length samples (resample_spacing) per pen-down stroke, rate independent
+//   speed      pen speed at each sample, averaged over +-speed_window, and its running maximum
+//   corners    Chetverikov-Szabo candidates, non-maximum suppression, dropped when fast (step 2, 3)
+//   vertical   turns of the vertical direction with hysteresis, at the extreme (step 1)
+//   pauses     the pen within pause_radius for pause_min_time; pen-up gaps (step 5)
+//   segments   split events in index order -> raw segments -> tiny ones absorbed, colinear
+//              straight neighbours merged (step 4), symbols assigned (step 6)
+#include <doodle/tokenizer.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <optional>
+
+namespace doodle {
+namespace {
+
+constexpr size_t kNever = std::numeric_limits<size_t>::max();
+
+// Why a raw segment ends.
+enum class Break : uint8_t { vertical, corner, pause, pen_up, end };
+
+bool is_break(Break b) { return b == Break::pause || b == Break::pen_up || b == Break::end; }
+
+struct Sample {
+  double x, y, t;
+  size_t orig;      // nearest input point
+  uint32_t stroke;  // pen-down stroke it lies on
+};
+
+struct Event {
+  size_t index;      // input point index where the segment ends (pause: where it starts)
+  Break kind;
+  size_t pause_end;  // pause: the index where the pen moves again
+  double seconds;    // pause or pen-up duration
+  bool operator<(const Event& o) const { return index != o.index ? index < o.index : kind < o.kind; }
+};
+
+struct Segment {
+  size_t a, b;  // inclusive input point indices
+  Break end;
+  double pause_after = 0;
+  bool pen_up_after = false;
+};
+
+struct Shape {
+  double length, chord, area;
+  Vec2 delta;
+  bool straight;
+};
+
+}  // namespace
+
+struct StreamingTokenizer::State {
+  TokenizerThresholds th;
+  size_t corner_span = 1;  // samples searched each way for triangle sides
+
+  // Input, with prefix sums so that any segment's length and area cost O(1).
+  std::vector<TimedPoint> points;
+  std::vector<uint32_t> point_stroke;
+  std::vector<double> arclen;  // along the path from the doodle start, not across pen-ups
+  std::vector<double> cross;   // prefix of cross(p_i - o, p_i+1 - o), o = the stroke's first point
+  std::vector<size_t> stroke_first;        // first point of each stroke
+  std::vector<size_t> stroke_first_sample; // first sample of each stroke
+  bool finished = false;
+
+  // resample
+  double next_sample_at = 0;  // arc length (from the stroke start) of the next sample
+  std::vector<Sample> samples;
+
+  // speed
+  std::vector<double> speed, speed_max;
+  size_t speed_done = 0;
+
+  // corners
+  std::vector<double> sharpness;  // 0: not a candidate, else 180 - opening angle
+  size_t candidates_done = 0, corners_done = 0;
+  std::vector<Vec2> before_dirs, after_dirs;  // scratch
+
+  // vertical
+  size_t vertical_done = 0;
+  int direction = 0;  // -1 falling, 0 not yet known, +1 rising
+  size_t extreme = 0; // sample index of the running extreme
+  double low = 0, high = 0;
+
+  // pauses
+  size_t still_done = 0;
+  bool region_open = false;
+  size_t region_start = 0, region_end = 0;
+
+  // segments
+  std::vector<Event> events;  // decided, not yet consumed, sorted
+  size_t segment_start = 0;
+  std::optional<Segment> pending;
+  std::vector<Token> tokens;
+
+  explicit State(const TokenizerThresholds& t) : th(t) {
+    th.resample_spacing = std::max(th.resample_spacing, 1e-4);
+    corner_span = static_cast<size_t>(
+                      std::ceil(std::max(0.0, th.corner_search_span * th.corner_max_distance) / th.resample_spacing)) + 1;
+    corner_span = std::min<size_t>(corner_span, 4096);
+  }
+
+  // ---- strokes ----------------------------------------------------------------------------
+  size_t stroke_count() const { return stroke_first.size(); }
+  bool closed(uint32_t s) const { return s + 1 < stroke_count() || finished; }
+  size_t stroke_last(uint32_t s) const {
+    return s + 1 < stroke_count() ? stroke_first[s + 1] - 1 : points.size() - 1;
+  }
+  size_t stroke_sample_end(uint32_t s) const {  // one past its last sample, kNever while open
+    if (s + 1 < stroke_count()) return stroke_first_sample[s + 1];
+    return finished ? samples.size() : kNever;
+  }
+  Vec2 pos(size_t i) const { return {points[i].x, points[i].y}; }
+
+  void add_sample(double x, double y, double t, size_t orig) {
+    samples.push_back({x, y, t, orig, static_cast<uint32_t>(stroke_count() - 1)});
+  }
+
+  void add_point(TimedPoint p, bool pen_down) {
+    if (!points.empty()) {
+      const TimedPoint& prev = points.back();
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) { p.x = prev.x; p.y = prev.y; }
+      if (!(p.t >= prev.t)) p.t = prev.t;  // time never goes backwards (NaN included)
+    } else {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) p.x = p.y = 0;
+      if (!std::isfinite(p.t)) p.t = 0;
+    }
+    bool new_stroke = points.empty() || pen_down;
+    if (new_stroke && !points.empty()) close_stroke(p.t - points.back().t, true);
+    size_t i = points.size();
+    points.push_back(p);
+    if (new_stroke) {
+      stroke_first.push_back(i);
+      stroke_first_sample.push_back(samples.size());
+      point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
+      arclen.push_back(i ? arclen.back() : 0.0);
+      cross.push_back(i ? cross.back() : 0.0);
+      add_sample(p.x, p.y, p.t, i);
+      next_sample_at = th.resample_spacing;
+    } else {
+      point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
+      Vec2 a = pos(i - 1), b = pos(i), o = pos(stroke_first.back());
+      double edge = glm::length(b - a);
+      double s0 = arclen.back() - arclen[stroke_first.back()];
+      arclen.push_back(arclen.back() + edge);
+      Vec2 ra = a - o, rb = b - o;
+      cross.push_back(cross.back() + (ra.x * rb.y - ra.y * rb.x));
+      // Samples along the new edge; next_sample_at > s0 always holds here.
+      while (edge > 0 && next_sample_at <= s0 + edge) {
+        double f = (next_sample_at - s0) / edge;
+        add_sample(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
+                   points[i - 1].t + f * (p.t - points[i - 1].t), f < 0.5 ? i - 1 : i);
+        next_sample_at += th.resample_spacing;
+      }
+    }
+    pump();
+  }
+
+  // The stroke ends: its last point becomes a sample, and a pen-up (or end) event closes it.
+  // The stages see it closed once the next stroke exists (or the sketch is finished).
+  void close_stroke(double gap, bool pen_up) {
+    size_t last = points.size() - 1;
+    const Sample& s = samples.back();
+    if (s.orig != last || s.x != points[last].x || s.y != points[last].y)
+      add_sample(points[last].x, points[last].y, points[last].t, last);
+    add_event({last, pen_up ? Break::pen_up : Break::end, 0, gap});
+  }
+
+  void finish() {
+    if (finished) return;
+    if (!points.empty()) close_stroke(0, false);
+    finished = true;
+    pump();
+    flush_pending();
+  }
+
+  // ---- speed ------------------------------------------------------------------------------
+  // Arc length travelled by time tau on stroke s (linear in time between input points).
+  double arclen_at(uint32_t s, double tau) const {
+    size_t first = stroke_first[s], last = stroke_last(s);
+    auto begin = points.begin() + first, end = points.begin() + last + 1;
+    auto it = std::upper_bound(begin, end, tau, [](double v, const TimedPoint& p) { return v < p.t; });
+    if (it == begin) return arclen[first];
+    size_t j = static_cast<size_t>(it - points.begin()) - 1;
+    if (j >= last) return arclen[last];
+    double dt = points[j + 1].t - points[j].t;
+    return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - points[j].t) / dt;
+  }
+
+  void run_speed() {
+    while (speed_done < samples.size()) {
+      const Sample& sm = samples[speed_done];
+      uint32_t s = sm.stroke;
+      double t_first = points[stroke_first[s]].t, t_last = points[stroke_last(s)].t;
+      if (!closed(s) && t_last < sm.t + th.speed_window) break;
+      double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
+      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1) - arclen_at(s, t0)) / (t1 - t0) : 0.0;
+      speed.push_back(v);
+      speed_max.push_back(std::max(v, speed_max.empty() ? 0.0 : speed_max.back()));
+      ++speed_done;
+    }
+  }
+
+  // ---- corners (IPAN99) -------------------------------------------------------------------
+  // Sharpness of sample k: 180 - the smallest opening angle of an admissible triangle
+  // (d_min <= |p - p-|, |p - p+| <= d_max, angle <= alpha_max), or 0.
+  double corner_sharpness(size_t k) {
+    const Sample& c = samples[k];
+    Vec2 p{c.x, c.y};
+    auto collect = [&](std::vector<Vec2>& dirs, int step) {
+      dirs.clear();
+      for (size_t m = 1; m <= corner_span; ++m) {
+        if (step < 0 && m > k) break;
+        size_t j = step < 0 ? k - m : k + m;
+        if (j >= samples.size() || samples[j].stroke != c.stroke) break;
+        Vec2 d{samples[j].x - p.x, samples[j].y - p.y};
+        double len = glm::length(d);
+        if (len > th.corner_max_distance) break;  // IPAN: the search stops at the first too far
+        if (len >= th.corner_min_distance) dirs.push_back(d / len);
+      }
+    };
+    collect(before_dirs, -1);
+    if (before_dirs.empty()) return 0;
+    collect(after_dirs, +1);
+    if (after_dirs.empty()) return 0;
+    double best = -2;  // largest cosine = smallest opening angle
+    for (const Vec2& u : before_dirs)
+      for (const Vec2& v : after_dirs) best = std::max(best, u.x * v.x + u.y * v.y);
+    double angle = std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / kPi;
+    return angle <= th.corner_max_angle_deg ? 180.0 - angle : 0.0;
+  }
+
+  void run_corners() {
+    while (candidates_done < samples.size()) {
+      size_t k = candidates_done;
+      uint32_t s = samples[k].stroke;
+      if (std::min(k + corner_span + 1, stroke_sample_end(s)) > samples.size()) break;
+      sharpness.push_back(corner_sharpness(k));
+      ++candidates_done;
+    }
+    while (corners_done < candidates_done) {
+      size_t k = corners_done;
+      uint32_t s = samples[k].stroke;
+      size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
+      if (need > candidates_done || speed_done <= k) break;
+      double sharp = sharpness[k];
+      if (sharp > 0) {
+        bool best = true;
+        Vec2 p{samples[k].x, samples[k].y};
+        size_t lo = k > corner_span ? k - corner_span : 0;
+        for (size_t j = lo; j < need && best; ++j) {
+          if (j == k || samples[j].stroke != s) continue;
+          double other = sharpness[j];
+          if (other < sharp || (other == sharp && j > k)) continue;
+          if (glm::length(Vec2{samples[j].x, samples[j].y} - p) < th.corner_max_distance) best = false;
+        }
+        // Step 3: a "corner" the pen passed quickly is a sparse sampling of a curve.
+        if (best && speed[k] <= th.corner_speed_fraction * speed_max[k])
+          add_event({samples[k].orig, Break::corner, 0, 0});
+      }
+      ++corners_done;
+    }
+  }
+
+  // ---- vertical direction -----------------------------------------------------------------
+  void run_vertical() {
+    for (; vertical_done < samples.size(); ++vertical_done) {
+      size_t k = vertical_done;
+      const Sample& sm = samples[k];
+      if (k == stroke_first_sample[sm.stroke]) {
+        direction = 0;
+        low = high = sm.y;
+        extreme = k;
+        continue;
+      }
+      double y = sm.y, h = th.vertical_hysteresis;
+      if (direction == 0) {
+        low = std::min(low, y);
+        high = std::max(high, y);
+        if (y - low >= h) { direction = +1; extreme = k; }
+        else if (high - y >= h) { direction = -1; extreme = k; }
+      } else if (direction > 0) {
+        if (y > samples[extreme].y) extreme = k;
+        else if (samples[extreme].y - y >= h) {
+          add_event({samples[extreme].orig, Break::vertical, 0, 0});
+          direction = -1;
+          extreme = k;
+        }
+      } else {
+        if (y < samples[extreme].y) extreme = k;
+        else if (y - samples[extreme].y >= h) {
+          add_event({samples[extreme].orig, Break::vertical, 0, 0});
+          direction = +1;
+          extreme = k;
+        }
+      }
+    }
+  }
+
+  // ---- pauses -----------------------------------------------------------------------------
+  void close_region() {
+    region_open = false;
+    add_event({region_start, Break::pause, region_end, points[region_end].t - points[region_start].t});
+  }
+
+  void run_pauses() {
+    while (still_done < points.size()) {
+      size_t i = still_done;
+      uint32_t s = point_stroke[i];
+      if (region_open && point_stroke[region_start] != s) close_region();
+      size_t last = stroke_last(s);
+      double until = points[i].t + th.pause_min_time;
+      if (!closed(s) && points[last].t <= until) break;
+      // Still: every point up to t_i + pause_min_time stays within pause_radius of p_i, and the
+      // stroke goes on past that time (stillness before a pen-up is the pen-up's pause).
+      bool still = false;
+      size_t window_end = i;
+      Vec2 p = pos(i);
+      double r2 = th.pause_radius * th.pause_radius;
+      int budget = th.pause_max_points;
+      for (size_t j = i + 1; j <= last && budget-- > 0; ++j) {
+        if (points[j].t > until) { still = true; break; }
+        Vec2 d = pos(j) - p;
+        if (d.x * d.x + d.y * d.y > r2) break;
+        window_end = j;
+      }
+      if (still) {
+        if (!region_open) { region_open = true; region_start = i; region_end = window_end; }
+        else region_end = std::max(region_end, window_end);
+      } else if (region_open && i > region_end) {
+        close_region();
+      }
+      ++still_done;
+    }
+    if (finished && region_open && still_done == points.size()) close_region();
+  }
+
+  // ---- segmentation -----------------------------------------------------------------------
+  void add_event(const Event& e) {
+    events.push_back(e);
+    for (size_t i = events.size() - 1; i > 0 && events[i] < events[i - 1]; --i) std::swap(events[i], events[i - 1]);
+  }
+
+  // Events at input indices below this are all known.
+  size_t horizon() const {
+    if (points.empty()) return 0;
+    if (finished) return kNever;
+    size_t h = kNever;
+    // vertical: a split can still come at the running extreme (or later)
+    if (vertical_done < samples.size()) h = std::min(h, samples[vertical_done].orig);
+    else if (!samples.empty()) {
+      const Sample& last = samples.back();
+      h = std::min(h, direction == 0 ? last.orig : samples[extreme].orig);
+    }
+    // corners
+    if (corners_done < samples.size()) h = std::min(h, samples[corners_done].orig);
+    else if (!samples.empty()) h = std::min(h, samples.back().orig);
+    // pauses
+    h = std::min(h, region_open ? region_start : still_done);
+    return h;
+  }
+
+  void pump_stages() {
+    run_speed();
+    run_corners();
+    run_vertical();
+    run_pauses();
+  }
+
+  void pump() {
+    pump_stages();
+    size_t h = horizon();
+    size_t used = 0;
+    while (used < events.size() && events[used].index < h) consume(events[used++]);
+    if (used) events.erase(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(used));
+  }
+
+  void consume(const Event& e) {
+    switch (e.kind) {
+      case Break::vertical:
+      case Break::corner:
+        if (e.index <= segment_start) return;  // a duplicate, or inside a pause
+        raw_segment({segment_start, e.index, e.kind});
+        segment_start = e.index;
+        return;
+      case Break::pause: {
+        size_t end = std::max(segment_start, e.index);
+        Segment seg{segment_start, end, Break::pause, e.seconds, false};
+        segment_start = std::max(segment_start, e.pause_end);
+        raw_segment(seg);
+        return;
+      }
+      case Break::pen_up:
+      case Break::end: {
+        size_t end = std::max(segment_start, e.index);
+        raw_segment({segment_start, end, e.kind, e.seconds, e.kind == Break::pen_up});
+        segment_start = e.index + 1;
+        return;
+      }
+    }
+  }
+
+  Shape shape(size_t a, size_t b) const {
+    Shape sh;
+    Vec2 pa = pos(a), pb = pos(b), o = pos(stroke_first[point_stroke[a]]);
+    sh.delta = pb - pa;
+    sh.length = arclen[b] - arclen[a];
+    sh.chord = glm::length(sh.delta);
+    Vec2 ra = pa - o, rb = pb - o;
+    sh.area = 0.5 * (cross[b] - cross[a] + (rb.x * ra.y - rb.y * ra.x));
+    // Step 4: straight when arc/chord < straightness_ratio; a segment that bows consistently to
+    // one side is curved even when the ratio is small (a quarter of any ellipse has ratio < 1.11).
+    sh.straight = sh.chord > 1e-9 && sh.length < th.straightness_ratio * sh.chord &&
+                  (std::abs(sh.area) < th.curved_min_bow * sh.chord * sh.chord ||
+                   std::abs(sh.area) < th.curved_min_deviation * sh.chord);
+    return sh;
+  }
+
+  bool tiny(const Segment& s) const { return arclen[s.b] - arclen[s.a] < th.min_segment_length; }
+
+  bool mergeable(const Segment& first, const Segment& second) const {
+    Shape f = shape(first.a, first.b), g = shape(second.a, second.b);
+    if (f.straight && g.straight) {
+      double cosine = glm::dot(f.delta, g.delta) / (f.chord * g.chord);
+      return cosine >= std::cos(th.colinear_angle_deg * kPi / 180.0);
+    }
+    if (!f.straight && !g.straight && th.merge_curved_across_corners && first.end == Break::corner)
+      return (f.delta.y > 0) == (g.delta.y > 0);
+    return false;
+  }
+
+  static void append(Segment& into, const Segment& next) {
+    into.b = next.b;
+    into.end = next.end;
+    into.pause_after += next.pause_after;
+    into.pen_up_after = into.pen_up_after || next.pen_up_after;
+  }
+
+  void raw_segment(Segment s) {
+    if (pending && is_break(pending->end)) {
+      // The pen rested or was lifted after the pending token: a tiny stroke that is itself
+      // followed by rest counts as more rest; anything else starts anew.
+      if (tiny(s) && is_break(s.end)) {
+        pending->pause_after += s.pause_after + (points[s.b].t - points[s.a].t);
+        pending->pen_up_after = pending->pen_up_after || s.pen_up_after;
+        return;
+      }
+      flush_pending();
+    }
+    if (pending) {  // connected: s starts where pending ends
+      if (tiny(s)) {
+        append(*pending, s);
+        return;
+      }
+      if (tiny(*pending)) {
+        s.a = pending->a;
+        pending.reset();
+      } else if (mergeable(*pending, s)) {
+        append(*pending, s);
+        return;
+      } else {
+        flush_pending();
+      }
+    }
+    pending = s;
+  }
+
+  void flush_pending() {
+    if (!pending) return;
+    Segment s = *pending;
+    pending.reset();
+    if (tiny(s)) return;  // a dot or a wiggle with nothing to join
+    tokens.push_back(make_token(s));
+  }
+
+  Token make_token(const Segment& s) const {
+    Shape sh = shape(s.a, s.b);
+    Token t;
+    if (!sh.straight) {
+      t.symbol = sh.delta.y > 0 ? 'a' : 'b';
+    } else {
+      // Step 6: the angle of the chord against the axes.
+      double angle = std::atan2(std::abs(sh.delta.y), std::abs(sh.delta.x)) * 180.0 / kPi;
+      if (angle >= 90.0 - th.angle_rule_deg) t.symbol = 'g';
+      else if (angle <= th.angle_rule_deg) t.symbol = 'h';
+      else t.symbol = sh.delta.x * sh.delta.y > 0 ? 'e' : 'f';
+    }
+    t.first = s.a;
+    t.last = s.b;
+    t.t0 = points[s.a].t;
+    t.t1 = points[s.b].t;
+    t.start = pos(s.a);
+    t.end = pos(s.b);
+    t.pause_after = s.pause_after;
+    t.corner_after = s.end == Break::corner;
+    t.pen_up_after = s.pen_up_after;
+    t.arc_length = sh.length;
+    t.signed_area = sh.area;
+    t.apex = s.a;
+    for (size_t i = s.a + 1; i <= s.b; ++i)
+      if (points[i].y > points[t.apex].y) t.apex = i;
+    t.max_y = points[t.apex].y;
+    return t;
+  }
+};
+
+StreamingTokenizer::StreamingTokenizer(const TokenizerThresholds& thresholds)
+    : state_(std::make_shared<State>(thresholds)) {}
+
+void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
+  if (state_->finished) return;  // the sketch is over
+  state_->add_point(point, pen_down);
+}
+
+void StreamingTokenizer::finish() { state_->finish(); }
+
+const std::vector<Token>& StreamingTokenizer::final_tokens() const { return state_->tokens; }
+
+std::vector<Token> StreamingTokenizer::provisional_tokens() const {
+  if (state_->finished) return {};
+  State copy = *state_;  // the tail as if the sketch ended now; the real state is untouched
+  copy.finish();
+  return std::vector<Token>(copy.tokens.begin() + static_cast<std::ptrdiff_t>(state_->tokens.size()), copy.tokens.end());
+}
+
+double StreamingTokenizer::final_time() const {
+  const State& s = *state_;
+  if (s.points.empty()) return 0;
+  if (s.finished) return s.points.back().t;
+  if (s.tokens.empty()) return s.points.front().t;
+  return s.points[s.tokens.back().last].t;
+}
+
+const std::vector<TimedPoint>& StreamingTokenizer::points() const { return state_->points; }
+
+std::vector<Token> tokenize(std::span<const TimedPoint> points, std::span<const size_t> stroke_starts,
+                            const TokenizerThresholds& thresholds) {
+  StreamingTokenizer tokenizer(thresholds);
+  size_t next_start = 0;
+  for (size_t i = 0; i < points.size(); ++i) {
+    bool pen_down = false;
+    while (next_start < stroke_starts.size() && stroke_starts[next_start] <= i) {
+      if (stroke_starts[next_start] == i) pen_down = true;
+      ++next_start;
+    }
+    tokenizer.add_point(points[i], pen_down);
+  }
+  tokenizer.finish();
+  return tokenizer.final_tokens();
+}
+
+}  // namespace doodle
