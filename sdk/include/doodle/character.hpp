@@ -24,7 +24,23 @@ int link_count(CharacterKind kind);
 // Thresholds of character inference; defaults are the paper's. Live in vocabulary data.
 struct CharacterThresholds {
   double parallel_axes_deg = 20.0;      // axes closer than this to parallel: joint at the midpoint
+  // From parallel_axes_deg to this the joint moves gradually from the midpoint to the axes'
+  // intersection: near-parallel axes cross far off with a small error in a roundish link's axis,
+  // and a joint should not jump between two drawings that look alike.
+  double blend_axes_deg = 35.0;
   double joint_merge_fraction = 0.05;   // joints closer than this * character height are one
+  // A major-axis endpoint farther than this * the character's extent from every other link is a
+  // free end (top of the head, hand, toe) and makes no joint: links drawn with a small gap still
+  // join, and a hand that merely comes near the head is not taken for a joint with it.
+  double free_end_fraction = 0.06;
+  // An endpoint about as close (within this * the extent) to two links joins the one that has an
+  // end of its own near this link: the head sits on the torso's end, the arm passing just under
+  // the head does not end there.
+  double contact_tie_fraction = 0.03;
+  // A link less than this many times as long as it is wide (a round head) has no axis to trust:
+  // its joints are the middle of where its outline meets the other link's, and the far end of a
+  // round head is taken along the line from the neck through its centre.
+  double round_link_aspect = 1.35;
   double waist_fraction = 0.33;         // along the torso from the hip: waist joint
   double upper_back_fraction = 0.66;    // along the torso from the hip: upper back joint
   double ball_fraction = 0.70;          // along the foot from the ankle to the toe: ball of foot
@@ -48,6 +64,7 @@ struct LinkAxes {
   Vec2 major_end_a() const { return mean + major * major_min; }
   Vec2 major_end_b() const { return mean + major * major_max; }
   double length() const { return major_max - major_min; }
+  double width() const { return minor_max - minor_min; }
   std::array<Vec2, 4> box() const;  // corners of the oriented bounding box, counter-clockwise
 };
 LinkAxes fit_link_axes(std::span<const Vec2> points);
