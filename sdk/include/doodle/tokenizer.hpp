@@ -31,6 +31,9 @@ struct TokenizerThresholds {
   double corner_search_span = 1.5;     // triangle sides are searched along the curve up to this
                                        // many d_max of arc length (bounds the work on tight curls)
   double speed_window = 0.02;          // seconds each side over which the pen speed is averaged
+  double speed_max_window = 0.3;       // the "max speed" a corner is compared with is the largest
+                                       // within this many seconds each side of it: a robust max
+                                       // that a uniformly slow loop does not fall below
   double curved_min_bow = 0.02;        // |area between a segment and its chord| / chord^2 at or
                                        // above this: curved, even when arc/chord says straight (a
                                        // low flat arc has arc/chord ~1.02 but bows ~0.025 per half)

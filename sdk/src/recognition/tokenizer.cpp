@@ -75,7 +75,7 @@ struct StreamingTokenizer::State {
   std::vector<Sample> samples;
 
   // speed
-  std::vector<double> speed, speed_max;
+  std::vector<double> speed;
   size_t speed_done = 0;
 
   // corners
@@ -203,9 +203,23 @@ struct StreamingTokenizer::State {
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
       double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1) - arclen_at(s, t0)) / (t1 - t0) : 0.0;
       speed.push_back(v);
-      speed_max.push_back(std::max(v, speed_max.empty() ? 0.0 : speed_max.back()));
       ++speed_done;
     }
+  }
+
+  // Speeds are known for every sample up to time t (or to the end of the sketch).
+  bool speed_known_until(double t) const {
+    if (speed_done < samples.size()) return samples[speed_done].t > t;
+    return finished || (!samples.empty() && samples.back().t > t);
+  }
+
+  // The largest speed within speed_max_window of sample k (corners are sparse: after
+  // non-maximum suppression at most one per d_max, so this scan is amortized constant).
+  double window_max_speed(size_t k) const {
+    double t = samples[k].t, best = speed[k];
+    for (size_t j = k; j-- > 0 && samples[j].t >= t - th.speed_max_window;) best = std::max(best, speed[j]);
+    for (size_t j = k + 1; j < speed_done && samples[j].t <= t + th.speed_max_window; ++j) best = std::max(best, speed[j]);
+    return best;
   }
 
   // ---- corners (IPAN99) -------------------------------------------------------------------
@@ -249,7 +263,7 @@ struct StreamingTokenizer::State {
       size_t k = corners_done;
       uint32_t s = samples[k].stroke;
       size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
-      if (need > candidates_done || speed_done <= k) break;
+      if (need > candidates_done || !speed_known_until(samples[k].t + th.speed_max_window)) break;
       double sharp = sharpness[k];
       if (sharp > 0) {
         bool best = true;
@@ -262,7 +276,7 @@ struct StreamingTokenizer::State {
           if (glm::length(Vec2{samples[j].x, samples[j].y} - p) < th.corner_max_distance) best = false;
         }
         // Step 3: a "corner" the pen passed quickly is a sparse sampling of a curve.
-        if (best && speed[k] <= th.corner_speed_fraction * speed_max[k])
+        if (best && speed[k] <= th.corner_speed_fraction * window_max_speed(k))
           add_event({samples[k].orig, Break::corner, 0, 0});
       }
       ++corners_done;
@@ -407,7 +421,8 @@ struct StreamingTokenizer::State {
     }
   }
 
-  Shape shape(size_t a, size_t b) const {
+  // Length, chord and signed area (between the path and its chord) of points a..b, O(1).
+  Shape measure(size_t a, size_t b) const {
     Shape sh;
     Vec2 pa = pos(a), pb = pos(b), o = pos(stroke_first[point_stroke[a]]);
     sh.delta = pb - pa;
@@ -415,11 +430,29 @@ struct StreamingTokenizer::State {
     sh.chord = glm::length(sh.delta);
     Vec2 ra = pa - o, rb = pb - o;
     sh.area = 0.5 * (cross[b] - cross[a] + (rb.x * ra.y - rb.y * ra.x));
+    sh.straight = true;
+    return sh;
+  }
+
+  // Bows to one side clearly: relative to its chord, and by more than noise in absolute terms.
+  bool bows(const Shape& sh) const {
+    double area = std::abs(sh.area);
+    return area >= th.curved_min_bow * sh.chord * sh.chord && area >= th.curved_min_deviation * sh.chord;
+  }
+
+  Shape shape(size_t a, size_t b) const {
+    Shape sh = measure(a, b);
     // Step 4: straight when arc/chord < straightness_ratio; a segment that bows consistently to
-    // one side is curved even when the ratio is small (a quarter of any ellipse has ratio < 1.11).
-    sh.straight = sh.chord > 1e-9 && sh.length < th.straightness_ratio * sh.chord &&
-                  (std::abs(sh.area) < th.curved_min_bow * sh.chord * sh.chord ||
-                   std::abs(sh.area) < th.curved_min_deviation * sh.chord);
+    // one side is curved even when the ratio is small (a quarter of any ellipse has ratio < 1.11),
+    // and so is an S whose halves each bow (their areas cancel over the whole).
+    bool curved = sh.chord <= 1e-9 || sh.length >= th.straightness_ratio * sh.chord || bows(sh);
+    if (!curved && b > a + 2) {
+      double half = 0.5 * (arclen[a] + arclen[b]);
+      size_t m = static_cast<size_t>(std::lower_bound(arclen.begin() + a, arclen.begin() + b, half) - arclen.begin());
+      m = std::clamp(m, a + 1, b - 1);
+      curved = bows(measure(a, m)) || bows(measure(m, b));
+    }
+    sh.straight = !curved;
     return sh;
   }
 
