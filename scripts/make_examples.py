@@ -26,8 +26,8 @@ class Pen:
                 s1, s2 = apex - 0.2, apex + 0.2
                 if s1 < s < s2:
                     phi = 2 * math.pi * loops * (s - s1) / (s2 - s1)
-                    side = 1 if clockwise else -1
-                    dx = side * loop_radius * math.sin(phi)
+                    # Clockwise starts at the loop's top, counter-clockwise at its bottom.
+                    dx = loop_radius * math.sin(phi)
                     dy = loop_radius * (math.cos(phi) - 1) if clockwise else -loop_radius * (math.cos(phi) - 1)
             self.add(x0 + length * s + dx, y + dy)
     def line(self, length, duration):

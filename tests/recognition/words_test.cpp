@@ -1,0 +1,253 @@
+// Word parsing and identification on hand-made paths and tokens, independent of the tokenizer:
+// where words end, what is measured on them (apex ratio, loops and their turning, dips), and
+// which motion the bundled plugins pick.
+#include <doodle/recognizer.hpp>
+#include <doodle/vocabulary.hpp>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+
+namespace doodle {
+namespace {
+
+// Samples a path s in [0, 1] at n points over `duration` seconds.
+std::vector<TimedPoint> sample(const std::function<Vec2(double)>& path, int n = 200, double duration = 1.0) {
+  std::vector<TimedPoint> points;
+  for (int i = 0; i < n; ++i) {
+    double s = double(i) / (n - 1);
+    Vec2 p = path(s);
+    points.push_back({p.x, p.y, s * duration});
+  }
+  return points;
+}
+
+// Tokens cut at the local extrema of y (rising 'a', falling 'b'), as the tokenizer would.
+std::vector<Token> curved_tokens(const std::vector<TimedPoint>& points) {
+  std::vector<Token> tokens;
+  size_t start = 0;
+  auto close = [&](size_t end) {
+    Token t;
+    t.first = start;
+    t.last = end;
+    t.start = points[start].position();
+    t.end = points[end].position();
+    t.t0 = points[start].t;
+    t.t1 = points[end].t;
+    t.symbol = t.end.y >= t.start.y ? 'a' : 'b';
+    tokens.push_back(t);
+    start = end;
+  };
+  for (size_t i = 1; i + 1 < points.size(); ++i) {
+    bool peak = points[i].y > points[i - 1].y && points[i].y >= points[i + 1].y;
+    bool valley = points[i].y < points[i - 1].y && points[i].y <= points[i + 1].y;
+    if ((peak || valley) && i - start > 2) close(i);
+  }
+  close(points.size() - 1);
+  return tokens;
+}
+
+Vec2 arc(double s, double length, double height, double apex = 0.5) {
+  double u = s < apex ? s / apex : (1 - s) / (1 - apex);
+  return {length * s, height * (1 - (1 - u) * (1 - u))};
+}
+
+// An arc with loops at its top; clockwise loops go top -> forward -> under -> back.
+Vec2 looped_arc(double s, double length, double height, int loops, const std::vector<bool>& clockwise, double r = 0.2) {
+  Vec2 p = arc(s, length, height);
+  double s1 = 0.3, s2 = 0.7;
+  if (s > s1 && s < s2) {
+    double phase = loops * (s - s1) / (s2 - s1);
+    int k = std::min(loops - 1, int(phase));
+    double phi = 2 * kPi * (phase - k);
+    if (clockwise[k]) p += Vec2(r * std::sin(phi), r * (std::cos(phi) - 1));
+    else p += Vec2(r * std::sin(phi), -r * (std::cos(phi) - 1));  // bottom -> forward -> over -> back
+  }
+  return p;
+}
+
+Word whole_word(const std::vector<Token>& tokens) {
+  Word w;
+  w.first_token = 0;
+  w.last_token = tokens.size() - 1;
+  for (auto& t : tokens) w.symbols.push_back(t.symbol);
+  return w;
+}
+
+TEST(MeasureWord, ApexRatioAndHeightOfAnArc) {
+  RecognitionThresholds th;
+  auto points = sample([](double s) { return arc(s, 0.6, 0.2, 0.25); });
+  auto tokens = curved_tokens(points);
+  ASSERT_EQ(tokens.size(), 2u);
+  doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+  EXPECT_NEAR(g.alpha, 0.25, 0.02);
+  EXPECT_NEAR(g.height, 0.2, 0.005);
+  EXPECT_NEAR(g.length, 0.6, 1e-9);
+  EXPECT_EQ(g.direction, 1);
+  EXPECT_EQ(g.loops, 0);
+  EXPECT_EQ(g.dips, 0);
+}
+
+TEST(MeasureWord, BackwardArcsHaveTheirApexRatioAlongTheirTravel) {
+  RecognitionThresholds th;
+  auto points = sample([](double s) { Vec2 p = arc(s, 0.6, 0.2, 0.8); return Vec2(-p.x, p.y); });
+  auto tokens = curved_tokens(points);
+  doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+  EXPECT_EQ(g.direction, -1);
+  EXPECT_NEAR(g.alpha, 0.8, 0.02);
+}
+
+TEST(MeasureWord, LoopsAndTheirDirection) {
+  RecognitionThresholds th;
+  struct Case {
+    int loops;
+    std::vector<bool> clockwise;
+    int expected_clockwise;
+  } cases[] = {{1, {true}, 1}, {1, {false}, 0}, {2, {true, true}, 2}, {2, {false, false}, 0},
+               {2, {true, false}, 1}, {3, {true, true, true}, 3}};
+  for (const auto& c : cases) {
+    for (int direction : {1, -1}) {
+      auto points = sample([&](double s) {
+        Vec2 p = looped_arc(s, 1.6, 1.2, c.loops, c.clockwise);
+        // Mirroring x turns a clockwise loop counter-clockwise; draw the mirror with the opposite sense.
+        return direction > 0 ? p : Vec2(-p.x, p.y);
+      }, 600, 1.5);
+      auto tokens = curved_tokens(points);
+      doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+      EXPECT_EQ(g.loops, c.loops) << c.loops << " loops, direction " << direction;
+      int expected = direction > 0 ? c.expected_clockwise : c.loops - c.expected_clockwise;
+      EXPECT_EQ(g.clockwise_loops, expected) << c.loops << " loops, direction " << direction;
+    }
+  }
+}
+
+TEST(MeasureWord, ADipIsNotALoop) {
+  RecognitionThresholds th;
+  auto points = sample([](double s) {
+    Vec2 p = arc(s, 1.6, 1.2);
+    p.y -= 0.35 * std::exp(-std::pow((s - 0.5) / 0.07, 2));  // an "m" top
+    return p;
+  }, 400);
+  auto tokens = curved_tokens(points);
+  ASSERT_EQ(tokens.size(), 4u);
+  doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+  EXPECT_EQ(g.loops, 0);
+  EXPECT_EQ(g.dips, 1);
+}
+
+TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
+  RecognitionThresholds th;
+  // Two walking arcs: the first ends on the ground.
+  auto points = sample([](double s) { return s < 0.5 ? arc(2 * s, 0.6, 0.2) : arc(2 * s - 1, 0.6, 0.2) + Vec2(0.6, 0); }, 400);
+  auto tokens = curved_tokens(points);
+  ASSERT_EQ(tokens.size(), 4u);
+  EXPECT_FALSE(word_ends_after(tokens, 0, 0, points, th));
+  EXPECT_TRUE(word_ends_after(tokens, 1, 0, points, th));
+  // A low loop whose bottom nearly touches the ground does not end the word.
+  auto looped = sample([](double s) { return looped_arc(s, 0.8, 0.35, 1, {true}, 0.16); }, 400);
+  auto loop_tokens = curved_tokens(looped);
+  ASSERT_EQ(loop_tokens.size(), 4u);
+  EXPECT_LT(loop_tokens[1].end.y, th.ground_tolerance);
+  EXPECT_FALSE(word_ends_after(loop_tokens, 1, 0, looped, th));
+  EXPECT_TRUE(word_ends_after(loop_tokens, 3, 0, looped, th));
+}
+
+TEST(WordEnds, AtALowJunctionBetweenArcsButNotAtAHighDip) {
+  RecognitionThresholds th;
+  auto hovering = sample([](double s) {  // the pen does not come back down to the ground between steps
+    Vec2 p = s < 0.5 ? arc(2 * s, 0.6, 0.25) : arc(2 * s - 1, 0.6, 0.25) + Vec2(0.6, 0);
+    return p + Vec2(0, 0.1 * std::exp(-std::pow((s - 0.5) / 0.1, 2)));
+  }, 400);
+  auto tokens = curved_tokens(hovering);
+  ASSERT_EQ(tokens.size(), 4u);
+  EXPECT_GT(tokens[1].end.y, th.ground_tolerance);
+  EXPECT_TRUE(word_ends_after(tokens, 1, 0, hovering, th));
+  auto handspring = sample([](double s) {
+    Vec2 p = arc(s, 1.6, 1.2);
+    p.y -= 0.35 * std::exp(-std::pow((s - 0.5) / 0.07, 2));
+    return p;
+  }, 400);
+  auto high = curved_tokens(handspring);
+  EXPECT_FALSE(word_ends_after(high, 1, 0, handspring, th));
+}
+
+class Identification : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto loaded = load_vocabulary("human");
+    ASSERT_TRUE(loaded) << loaded.error().text();
+    vocabulary = loaded.value();
+  }
+  std::string identify(const char* word, doodle_gesture g, WordTrace* trace = nullptr) {
+    Word w;
+    w.symbols = word;
+    g.word = word;
+    return identify_word(w, g, *vocabulary, vocabulary->thresholds, trace).type;
+  }
+  static doodle_gesture arc_gesture(double length, double height, double alpha, bool feet_together = false) {
+    doodle_gesture g{};
+    g.end_x = length;
+    g.length = length;
+    g.height = g.apex_y = height;
+    g.alpha = alpha;
+    g.apex_x = alpha * length;
+    g.direction = 1;
+    g.feet_together = feet_together;
+    return g;
+  }
+  std::shared_ptr<Vocabulary> vocabulary;
+};
+
+TEST_F(Identification, StepsByApexRatio) {
+  EXPECT_EQ(identify("ab", arc_gesture(0.6, 0.2, 0.5)), "walk");
+  EXPECT_EQ(identify("ab", arc_gesture(0.6, 0.2, 0.2)), "tiptoe");
+  EXPECT_EQ(identify("ab", arc_gesture(0.6, 0.2, 0.8)), "stomp_walk");
+}
+
+TEST_F(Identification, JumpsByHeightOrLengthAndLeapsByFeetApart) {
+  EXPECT_EQ(identify("ab", arc_gesture(1.2, 0.8, 0.5, true)), "jump");
+  EXPECT_EQ(identify("ab", arc_gesture(1.2, 0.8, 0.5, false)), "leap");
+  EXPECT_EQ(identify("ab", arc_gesture(1.4, 0.3, 0.5, true)), "jump") << "longer than d_maxstep";
+}
+
+TEST_F(Identification, FlipsByLoopDirection) {
+  doodle_gesture g = arc_gesture(1.6, 1.2, 0.5);
+  g.loops = 2;
+  g.clockwise_loops = 2;
+  WordTrace trace;
+  EXPECT_EQ(identify("ababab", g, &trace), "front_flip");
+  EXPECT_EQ(trace.chosen, "front_flip");
+  EXPECT_FALSE(trace.matched.empty());
+  g.clockwise_loops = 0;
+  EXPECT_EQ(identify("ababab", g), "back_flip");
+  g.clockwise_loops = 1;
+  EXPECT_EQ(identify("ababab", g), "flip_twist");
+  g.loops = 0;
+  g.dips = 1;
+  EXPECT_EQ(identify("abab", g), "front_handspring");
+  doodle_gesture low = arc_gesture(0.6, 0.3, 0.5);
+  low.loops = 1;
+  EXPECT_EQ(identify("abab", low), "moonwalk");
+}
+
+TEST_F(Identification, StraightGestures) {
+  doodle_gesture vee = arc_gesture(0.5, 0.2, 0.5);
+  vee.corners = 1;
+  EXPECT_EQ(identify("ef", vee), "stiff_walk");
+  doodle_gesture tall = arc_gesture(0.8, 0.7, 0.5);
+  EXPECT_EQ(identify("ef", tall), "hop");
+  doodle_gesture up_down = arc_gesture(0.02, 0.25, 0.5);
+  EXPECT_EQ(identify("gg", up_down), "stomp_in_place");
+  up_down.height = 0.8;
+  EXPECT_EQ(identify("gg", up_down), "tuck_jump");
+  EXPECT_EQ(identify("h", arc_gesture(0.5, 0.0, 0.5)), "shuffle");
+  EXPECT_EQ(identify("h", arc_gesture(1.5, 0.0, 0.5)), "slide");
+}
+
+TEST_F(Identification, WhatFitsNothingIsUnknown) {
+  EXPECT_EQ(identify("abh", arc_gesture(0.6, 0.2, 0.5)), "unknown");
+  EXPECT_EQ(identify("g", arc_gesture(0.0, 0.3, 0.5)), "unknown");
+}
+
+}  // namespace
+}  // namespace doodle
