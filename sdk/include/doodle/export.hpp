@@ -1,0 +1,99 @@
+// Export (CONTRACT.md "Exported files"): an animation as a skinned glTF 2.0 scene (.glb/.gltf) or
+// a BVH motion file. Pure stages: sample the clip, build the rig, build the model, serialize bytes.
+#pragma once
+#include <doodle/character.hpp>
+#include <doodle/diagnostics.hpp>
+#include <doodle/synthesis.hpp>
+
+#include <glm/vec3.hpp>
+#include <optional>
+#include <span>
+#include <string>
+#include <tiny_gltf.h>
+#include <vector>
+
+namespace doodle {
+
+using Vec3 = glm::dvec3;
+
+// Choices of the exporters. Defaults give CONTRACT's conventions.
+struct ExportOptions {
+  // z of the far (left) limbs: they sit behind the near ones for a viewer looking down -z.
+  double far_limb_depth = -0.05;
+  double ribbon_width = 0.008;  // metres: each sketched stroke becomes a ribbon this wide
+  bool far_limb_strokes = true;  // also draw the right limbs' strokes on the far (left) limbs
+};
+
+// The animation sampled for export: frames at bake's times t = k / fps (k < frame_count, the
+// same count `bake` gives), then one more sample at the duration when it falls between frames
+// so that a glTF animation spans the whole doodle.
+struct ExportClip {
+  double fps = 60;
+  double duration = 0;
+  size_t frame_count = 0;
+  std::vector<double> times;
+  std::vector<Pose> poses;  // per time
+};
+ExportClip sample_clip(const Animation& animation, double fps);
+
+// The joint hierarchy both formats share. Every joint rotates only about z; the root (hip) also
+// translates. A joint sits where a bone starts and rotates that bone ("carries" it), so its
+// offsets from its parent are constant: the reference pose has every rotation at zero. Joints are
+// the ones `bake` reports, named alike, plus the two hip sockets (right_hip, left_hip) where the
+// thighs start: three bones leave the hip and one joint can carry only one of them.
+struct RigJoint {
+  std::string name;
+  JointId id = JointId::count;  // JointId::count for the hip sockets and other helpers
+  int parent = -1;              // index into ExportRig::joints; parents come first
+  Vec3 offset{0, 0, 0};         // from the parent's origin in the reference pose (metres)
+  Vec3 reference{0, 0, 0};      // world position in the reference pose
+  int bone = -1;                // the skeleton bone this joint carries, -1 for none
+  bool far = false;             // on a far (left) limb
+};
+struct ExportRig {
+  std::vector<RigJoint> joints;      // joints[0] is the hip
+  std::vector<int> carrier_of_bone;  // per skeleton bone: the joint that carries it
+  int find(const std::string& name) const;  // index of the joint, -1 when absent
+};
+// Fails when the skeleton's bones are inconsistent (a parent after its child, no bones).
+Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions& options = {});
+
+// Per sample of a clip: the hip's translation and every joint's rotation about z relative to
+// its parent (radians), unwrapped over time so consecutive samples differ by less than pi.
+struct RigMotion {
+  std::vector<Vec3> root_translation;          // per sample
+  std::vector<std::vector<double>> local_angles;  // [sample][joint]
+};
+RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const ExportClip& clip);
+
+// Forward kinematics of the rig: world position of every joint (tests and tools check exports
+// with it against `bake`).
+std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translation,
+                                      std::span<const double> local_angles);
+
+// glTF 2.0: one node per rig joint in the rig's hierarchy, one skin over them with inverse bind
+// matrices of the reference pose, a root node holding the strokes' ribbon mesh (each vertex
+// bound with weight 1 to the joint that carries its bone), and one animation "doodle" with
+// LINEAR translation (hip) and rotation keys at the clip's times. Fails on an empty clip.
+Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportClip& clip,
+                                         const ExportOptions& options = {});
+
+enum class GltfContainer { binary, json };  // .glb, or .gltf with the buffer embedded as a data URI
+Result<std::string> serialize_gltf(const tinygltf::Model& model, GltfContainer container);
+
+// BVH: ROOT hip (OFFSET 0: its position channels are absolute) with channels Xposition
+// Yposition Zposition Zrotation Xrotation Yrotation, every other joint Zrotation Xrotation
+// Yrotation in degrees, OFFSETs of the reference pose, an End Site past every leaf; one motion
+// line per frame of the clip (frame_count lines), Frame Time 1/fps.
+Result<std::string> build_bvh(const Skeleton& skeleton, const ExportClip& clip, const ExportOptions& options = {});
+
+// The file formats `doodle export` writes, by the output's extension (case-insensitive).
+enum class ExportFormat { glb, gltf, bvh };
+std::optional<ExportFormat> export_format_for_path(const std::string& path);
+const char* supported_export_extensions();  // ".glb, .gltf, .bvh"
+
+// The whole export: sample the animation at fps and build the file's bytes.
+Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
+                                     const ExportOptions& options = {});
+
+}  // namespace doodle

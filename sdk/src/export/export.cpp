@@ -1,0 +1,35 @@
+// The export entry point: the output format by extension, and animation -> file bytes.
+#include <doodle/export.hpp>
+
+#include <algorithm>
+#include <cctype>
+
+namespace doodle {
+
+std::optional<ExportFormat> export_format_for_path(const std::string& path) {
+  const size_t slash = path.find_last_of('/');
+  const size_t dot = path.find_last_of('.');
+  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::nullopt;
+  std::string extension = path.substr(dot);
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return char(std::tolower(c)); });
+  if (extension == ".glb") return ExportFormat::glb;
+  if (extension == ".gltf") return ExportFormat::gltf;
+  if (extension == ".bvh") return ExportFormat::bvh;
+  return std::nullopt;
+}
+
+const char* supported_export_extensions() { return ".glb, .gltf, .bvh"; }
+
+Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
+                                     const ExportOptions& options) {
+  if (!(fps > 0)) return make_error("fps", "must be positive");
+  const ExportClip clip = sample_clip(animation, fps);
+  const Skeleton& skeleton = animation.skeleton();
+  if (format == ExportFormat::bvh) return build_bvh(skeleton, clip, options);
+  auto model = build_gltf_model(skeleton, clip, options);
+  if (!model) return model.error();
+  return serialize_gltf(model.value(), format == ExportFormat::glb ? GltfContainer::binary : GltfContainer::json);
+}
+
+}  // namespace doodle

@@ -1,0 +1,328 @@
+// glTF 2.0 export: the rig as a node hierarchy with one skin, the sketched strokes as skinned
+// ribbon meshes, and the clip as one animation; serialized as .glb or self-contained .gltf.
+#include <doodle/export.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
+
+namespace doodle {
+
+namespace {
+
+// The far (left) twin of a near limb's bone end; hip when it has none.
+JointId far_twin(JointId id) {
+  switch (id) {
+    case JointId::right_elbow: return JointId::left_elbow;
+    case JointId::right_wrist: return JointId::left_wrist;
+    case JointId::right_knee: return JointId::left_knee;
+    case JointId::right_ankle: return JointId::left_ankle;
+    case JointId::right_ball: return JointId::left_ball;
+    case JointId::right_toe: return JointId::left_toe;
+    default: return JointId::hip;
+  }
+}
+
+// Appends typed data to the one buffer, each view 4-byte aligned (glTF's alignment rule for
+// every accessor component type we use).
+class BufferWriter {
+ public:
+  explicit BufferWriter(tinygltf::Model& model) : model_(model) {
+    if (model_.buffers.empty()) model_.buffers.emplace_back();
+  }
+
+  template <class T>
+  int add_view(const std::vector<T>& values, int target, int byte_stride = 0) {
+    auto& data = model_.buffers[0].data;
+    while (data.size() % 4 != 0) data.push_back(0);
+    tinygltf::BufferView view;
+    view.buffer = 0;
+    view.byteOffset = data.size();
+    view.byteLength = values.size() * sizeof(T);
+    view.target = target;
+    view.byteStride = size_t(byte_stride);
+    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
+    data.insert(data.end(), bytes, bytes + view.byteLength);
+    model_.bufferViews.push_back(view);
+    return int(model_.bufferViews.size()) - 1;
+  }
+
+  // An accessor over a whole view; min/max when given (POSITION and animation inputs need them).
+  int add_accessor(int view, int component_type, size_t count, int type, std::vector<double> min = {},
+                   std::vector<double> max = {}) {
+    tinygltf::Accessor accessor;
+    accessor.bufferView = view;
+    accessor.byteOffset = 0;
+    accessor.componentType = component_type;
+    accessor.count = count;
+    accessor.type = type;
+    accessor.minValues = std::move(min);
+    accessor.maxValues = std::move(max);
+    model_.accessors.push_back(accessor);
+    return int(model_.accessors.size()) - 1;
+  }
+
+ private:
+  tinygltf::Model& model_;
+};
+
+// Float vectors with their component-wise bounds as the stored floats.
+template <size_t N>
+void bounds_of(const std::vector<float>& values, std::vector<double>& min, std::vector<double>& max) {
+  min.assign(N, std::numeric_limits<double>::infinity());
+  max.assign(N, -std::numeric_limits<double>::infinity());
+  for (size_t i = 0; i < values.size(); ++i) {
+    min[i % N] = std::min(min[i % N], double(values[i]));
+    max[i % N] = std::max(max[i % N], double(values[i]));
+  }
+}
+
+// One stroke as a ribbon: two vertices per point, offset along the averaged normal.
+struct Ribbon {
+  std::vector<float> positions;   // xyz per vertex
+  std::vector<uint32_t> joints;   // joint per vertex
+  std::vector<uint32_t> indices;  // triangles
+};
+
+void add_ribbon(const std::vector<Vec2>& raw, double z, double width, uint32_t joint, Ribbon& out) {
+  std::vector<Vec2> points;
+  for (Vec2 p : raw)
+    if (std::isfinite(p.x) && std::isfinite(p.y) && (points.empty() || glm::length(p - points.back()) > 1e-6))
+      points.push_back(p);
+  if (points.empty()) return;
+  const double half = width / 2;
+  const uint32_t base = uint32_t(out.positions.size() / 3);
+  auto push = [&](Vec2 p) {
+    out.positions.insert(out.positions.end(), {float(p.x), float(p.y), float(z)});
+    out.joints.push_back(joint);
+  };
+  if (points.size() == 1) {  // a dot: a small square
+    const Vec2 p = points[0];
+    for (Vec2 corner : {Vec2{-half, -half}, Vec2{half, -half}, Vec2{-half, half}, Vec2{half, half}}) push(p + corner);
+    out.indices.insert(out.indices.end(), {base, base + 1, base + 2, base + 1, base + 3, base + 2});
+    return;
+  }
+  auto normal_of = [](Vec2 a, Vec2 b) {
+    Vec2 d = glm::normalize(b - a);
+    return Vec2{-d.y, d.x};
+  };
+  for (size_t i = 0; i < points.size(); ++i) {
+    Vec2 before = normal_of(points[i == 0 ? 0 : i - 1], points[i == 0 ? 1 : i]);
+    Vec2 after = normal_of(points[i + 1 < points.size() ? i : i - 1], points[i + 1 < points.size() ? i + 1 : i]);
+    Vec2 sum = before + after;
+    Vec2 n = glm::length(sum) > 1e-6 ? glm::normalize(sum) : before;
+    // Miter: keep the ribbon's width across sharp corners, within reason.
+    double scale = half / std::max(glm::dot(n, before), 0.5);
+    push(points[i] + n * scale);
+    push(points[i] - n * scale);
+  }
+  for (uint32_t i = 0; i + 1 < points.size(); ++i) {
+    const uint32_t a = base + 2 * i;
+    out.indices.insert(out.indices.end(), {a, a + 1, a + 2, a + 1, a + 3, a + 2});
+  }
+}
+
+int add_material(tinygltf::Model& model, const char* name, std::vector<double> color) {
+  tinygltf::Material material;
+  material.name = name;
+  material.doubleSided = true;
+  material.pbrMetallicRoughness.baseColorFactor = std::move(color);
+  material.pbrMetallicRoughness.metallicFactor = 0;
+  material.pbrMetallicRoughness.roughnessFactor = 1;
+  model.materials.push_back(material);
+  return int(model.materials.size()) - 1;
+}
+
+tinygltf::Primitive ribbon_primitive(BufferWriter& writer, const Ribbon& ribbon, size_t joint_count, int material) {
+  tinygltf::Primitive primitive;
+  primitive.mode = TINYGLTF_MODE_TRIANGLES;
+  primitive.material = material;
+  const size_t vertex_count = ribbon.positions.size() / 3;
+
+  std::vector<double> min, max;
+  bounds_of<3>(ribbon.positions, min, max);
+  int view = writer.add_view(ribbon.positions, TINYGLTF_TARGET_ARRAY_BUFFER, 12);
+  primitive.attributes["POSITION"] =
+      writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, vertex_count, TINYGLTF_TYPE_VEC3, min, max);
+
+  // Each vertex follows one joint with weight 1.
+  if (joint_count <= 256) {
+    std::vector<uint8_t> joints;
+    for (uint32_t j : ribbon.joints) joints.insert(joints.end(), {uint8_t(j), 0, 0, 0});
+    view = writer.add_view(joints, TINYGLTF_TARGET_ARRAY_BUFFER, 4);
+    primitive.attributes["JOINTS_0"] =
+        writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, vertex_count, TINYGLTF_TYPE_VEC4);
+  } else {
+    std::vector<uint16_t> joints;
+    for (uint32_t j : ribbon.joints) joints.insert(joints.end(), {uint16_t(j), 0, 0, 0});
+    view = writer.add_view(joints, TINYGLTF_TARGET_ARRAY_BUFFER, 8);
+    primitive.attributes["JOINTS_0"] =
+        writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, vertex_count, TINYGLTF_TYPE_VEC4);
+  }
+  std::vector<float> weights;
+  for (size_t v = 0; v < vertex_count; ++v) weights.insert(weights.end(), {1.0f, 0.0f, 0.0f, 0.0f});
+  view = writer.add_view(weights, TINYGLTF_TARGET_ARRAY_BUFFER, 16);
+  primitive.attributes["WEIGHTS_0"] =
+      writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, vertex_count, TINYGLTF_TYPE_VEC4);
+
+  if (vertex_count <= 65535) {
+    std::vector<uint16_t> indices(ribbon.indices.begin(), ribbon.indices.end());
+    view = writer.add_view(indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive.indices =
+        writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT, indices.size(), TINYGLTF_TYPE_SCALAR);
+  } else {
+    view = writer.add_view(ribbon.indices, TINYGLTF_TARGET_ELEMENT_ARRAY_BUFFER);
+    primitive.indices =
+        writer.add_accessor(view, TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT, ribbon.indices.size(), TINYGLTF_TYPE_SCALAR);
+  }
+  return primitive;
+}
+
+}  // namespace
+
+Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportClip& clip, const ExportOptions& options) {
+  if (clip.times.empty() || clip.poses.size() != clip.times.size())
+    return make_error("animation", "nothing to export: the clip has no frames");
+  for (size_t k = 1; k < clip.times.size(); ++k)
+    if (!(float(clip.times[k]) > float(clip.times[k - 1])))
+      return make_error("animation", "frame times must increase (frame " + std::to_string(k) + ")");
+  auto built = build_export_rig(skeleton, options);
+  if (!built) return built.error();
+  const ExportRig& rig = built.value();
+  const RigMotion motion = rig_motion(rig, skeleton, clip);
+  const size_t joint_count = rig.joints.size();
+
+  tinygltf::Model model;
+  model.asset.version = "2.0";
+  model.asset.generator = "doodle (Motion Doodles)";
+  BufferWriter writer(model);
+
+  // Nodes: the rig in its reference pose (every rotation zero), then the mesh node at the root,
+  // as glTF wants a skinned mesh's node (its own transform is ignored).
+  for (const RigJoint& joint : rig.joints) {
+    tinygltf::Node node;
+    node.name = joint.name;
+    if (joint.offset != Vec3{0, 0, 0}) node.translation = {joint.offset.x, joint.offset.y, joint.offset.z};
+    model.nodes.push_back(node);
+  }
+  for (size_t j = 0; j < joint_count; ++j)
+    if (rig.joints[j].parent >= 0) model.nodes[size_t(rig.joints[j].parent)].children.push_back(int(j));
+
+  // Skin: the inverse bind matrices undo each joint's reference position (no rotation there).
+  tinygltf::Skin skin;
+  skin.name = "character";
+  skin.skeleton = 0;
+  std::vector<float> inverse_bind;
+  for (size_t j = 0; j < joint_count; ++j) {
+    skin.joints.push_back(int(j));
+    const Vec3 r = rig.joints[j].reference;
+    const float m[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, float(-r.x), float(-r.y), float(-r.z), 1};
+    inverse_bind.insert(inverse_bind.end(), m, m + 16);
+  }
+  skin.inverseBindMatrices = writer.add_accessor(writer.add_view(inverse_bind, 0), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                                                 joint_count, TINYGLTF_TYPE_MAT4);
+  model.skins.push_back(skin);
+
+  // Strokes, in the reference pose, each bound to the joint that carries its bone; the near
+  // ones stacked a little in front of each other in drawing order, the far twins behind.
+  Ribbon near_ribbon, far_ribbon;
+  const Pose reference = reference_pose(skeleton);
+  const auto bone_start = [&](int b) { return rig.joints[size_t(rig.carrier_of_bone[size_t(b)])].reference; };
+  double layer = 0;
+  for (const BoundStroke& stroke : skeleton.strokes) {
+    if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) continue;
+    layer += 1e-3;
+    auto place = [&](int bone, Ribbon& out, double z_shift) {
+      const Vec3 start = bone_start(bone);
+      const double angle = reference.world_angles[size_t(bone)];
+      const double c = std::cos(angle), s = std::sin(angle);
+      std::vector<Vec2> world;
+      for (Vec2 p : stroke.local_points) world.push_back(Vec2{start.x, start.y} + Vec2{c * p.x - s * p.y, s * p.x + c * p.y});
+      add_ribbon(world, start.z + z_shift, options.ribbon_width, uint32_t(rig.carrier_of_bone[size_t(bone)]), out);
+    };
+    place(stroke.bone, near_ribbon, layer);
+    if (options.far_limb_strokes) {
+      const JointId twin = far_twin(skeleton.bones[size_t(stroke.bone)].end);
+      const int far_bone = twin == JointId::hip ? -1 : skeleton.bone_of(twin);
+      if (far_bone >= 0) place(far_bone, far_ribbon, layer);
+    }
+  }
+  if (near_ribbon.indices.empty()) {
+    // A skeleton without strokes (built by hand): its bones as sticks, so that it still shows.
+    for (size_t b = 0; b < skeleton.bones.size(); ++b) {
+      const Vec3 start = bone_start(int(b));
+      const Vec2 from{start.x, start.y};
+      const Vec2 to = from + skeleton.bones[b].length * Vec2{std::cos(reference.world_angles[b]),
+                                                             std::sin(reference.world_angles[b])};
+      add_ribbon({from, to}, start.z, options.ribbon_width, uint32_t(rig.carrier_of_bone[b]), near_ribbon);
+    }
+  }
+  tinygltf::Mesh mesh;
+  mesh.name = "strokes";
+  mesh.primitives.push_back(ribbon_primitive(writer, near_ribbon, joint_count,
+                                             add_material(model, "ink", {0.06, 0.06, 0.08, 1})));
+  if (!far_ribbon.indices.empty())
+    mesh.primitives.push_back(ribbon_primitive(writer, far_ribbon, joint_count,
+                                               add_material(model, "ink_far", {0.45, 0.45, 0.5, 1})));
+  model.meshes.push_back(mesh);
+  tinygltf::Node mesh_node;
+  mesh_node.name = "strokes";
+  mesh_node.mesh = 0;
+  mesh_node.skin = 0;
+  model.nodes.push_back(mesh_node);
+  model.scenes.emplace_back();
+  model.scenes[0].name = "doodle";
+  model.scenes[0].nodes = {0, int(model.nodes.size()) - 1};
+  model.defaultScene = 0;
+
+  // The animation: one shared time input, LINEAR keys.
+  tinygltf::Animation animation;
+  animation.name = "doodle";
+  std::vector<float> times;
+  for (double t : clip.times) times.push_back(float(t));
+  const int input = writer.add_accessor(writer.add_view(times, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
+                                        TINYGLTF_TYPE_SCALAR, {double(times.front())}, {double(times.back())});
+  auto add_channel = [&](int node, const char* path, int output) {
+    tinygltf::AnimationSampler sampler;
+    sampler.input = input;
+    sampler.output = output;
+    sampler.interpolation = "LINEAR";
+    animation.samplers.push_back(sampler);
+    tinygltf::AnimationChannel channel;
+    channel.sampler = int(animation.samplers.size()) - 1;
+    channel.target_node = node;
+    channel.target_path = path;
+    animation.channels.push_back(channel);
+  };
+  std::vector<float> translation;
+  for (const Vec3& p : motion.root_translation) translation.insert(translation.end(), {float(p.x), float(p.y), float(p.z)});
+  add_channel(0, "translation",
+              writer.add_accessor(writer.add_view(translation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
+                                  TINYGLTF_TYPE_VEC3));
+  for (size_t j = 0; j < joint_count; ++j) {
+    if (rig.joints[j].bone < 0) continue;  // carries nothing: never turns
+    std::vector<float> rotation;
+    for (const auto& angles : motion.local_angles) {
+      // About z; the angles are unwrapped, so consecutive quaternions never flip sign.
+      const double half = angles[j] / 2;
+      rotation.insert(rotation.end(), {0.0f, 0.0f, float(std::sin(half)), float(std::cos(half))});
+    }
+    add_channel(int(j), "rotation",
+                writer.add_accessor(writer.add_view(rotation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
+                                    TINYGLTF_TYPE_VEC4));
+  }
+  model.animations.push_back(animation);
+  return model;
+}
+
+Result<std::string> serialize_gltf(const tinygltf::Model& model, GltfContainer container) {
+  tinygltf::TinyGLTF writer;
+  std::ostringstream out;
+  if (!writer.WriteGltfSceneToStream(&model, out, container == GltfContainer::json, container == GltfContainer::binary))
+    return make_error("", "the glTF writer failed");
+  return out.str();
+}
+
+}  // namespace doodle
