@@ -19,6 +19,364 @@ std::vector<Token> tokens_of(const GeneratedDoodle& d, const TokenizerThresholds
   return tokenize(m.points, m.stroke_starts, th);
 }
 
+// A pen drawing the vertices' polyline at `speed` m/s, sampled at `rate` Hz; with slow_corners
+// the pen slows to a tenth of its speed within 4 cm of each inner vertex, as people do.
+TimedStroke draw(const std::vector<Vec2>& vertices, double speed = 1.0, double rate = 200, bool slow_corners = true,
+                 double t0 = 0) {
+  std::vector<Vec2> dense{vertices.front()};
+  std::vector<double> arc{0};
+  std::vector<double> corners;
+  for (size_t i = 1; i < vertices.size(); ++i) {
+    Vec2 a = vertices[i - 1], b = vertices[i];
+    int n = std::max(1, int(glm::length(b - a) / 0.001));
+    for (int k = 1; k <= n; ++k) {
+      dense.push_back(a + (b - a) * (double(k) / n));
+      arc.push_back(arc.back() + glm::length(b - a) / n);
+    }
+    if (i + 1 < vertices.size()) corners.push_back(arc.back());
+  }
+  std::vector<double> time{t0};
+  for (size_t i = 1; i < dense.size(); ++i) {
+    double v = speed;
+    if (slow_corners)
+      for (double c : corners) v = std::min(v, speed * (0.1 + 0.9 * std::clamp(std::abs(arc[i] - c) / 0.04, 0.0, 1.0)));
+    time.push_back(time.back() + (arc[i] - arc[i - 1]) / v);
+  }
+  TimedStroke out;
+  size_t j = 0;
+  for (double t = t0;; t += 1.0 / rate) {
+    bool last = t >= time.back();
+    if (last) t = time.back();
+    while (j + 1 < time.size() && time[j + 1] <= t) ++j;
+    Vec2 p = dense[j];
+    if (j + 1 < time.size()) p += (dense[j + 1] - dense[j]) * ((t - time[j]) / (time[j + 1] - time[j]));
+    out.push_back({p.x, p.y, t});
+    if (last) break;
+  }
+  return out;
+}
+
+// A curve y = f(x) for x from x0 to x1, as vertices 2 mm apart.
+template <class F>
+std::vector<Vec2> graph(double x0, double x1, F f) {
+  std::vector<Vec2> v;
+  int n = std::max(2, int(std::abs(x1 - x0) / 0.002));
+  for (int i = 0; i <= n; ++i) {
+    double x = x0 + (x1 - x0) * i / n;
+    v.push_back({x, f(x)});
+  }
+  return v;
+}
+
+std::string word(const std::vector<Token>& tokens) {
+  std::string w;
+  for (const auto& t : tokens) w += t.symbol;
+  return w;
+}
+
+std::vector<Token> tokens_of(const std::vector<TimedStroke>& strokes, const TokenizerThresholds& th = {}) {
+  MotionPoints m = flatten_motion(strokes);
+  return tokenize(m.points, m.stroke_starts, th);
+}
+
+// A smooth curve without corners: the pen slows only by its own curvature, not at vertices.
+TimedStroke draw_curve(const std::vector<Vec2>& v, double speed = 1.0, double rate = 200) {
+  return draw(v, speed, rate, false);
+}
+
+// ---- step 1: vertical direction --------------------------------------------------------------
+TEST(TokenizerVertical, RisingAndFallingArcsAlternate) {
+  auto humps = graph(0, 1.2, [](double x) { return 0.075 * (1 - std::cos(2 * kPi * x / 0.6)); });
+  auto tokens = tokens_of({draw_curve(humps)});
+  EXPECT_EQ(word(tokens), "abab");
+  // The splits are at the tops and the valley (x = 0.3, 0.6, 0.9).
+  ASSERT_EQ(tokens.size(), 4u);
+  EXPECT_NEAR(tokens[0].end.x, 0.3, 0.015);
+  EXPECT_NEAR(tokens[1].end.x, 0.6, 0.015);
+  EXPECT_NEAR(tokens[2].end.x, 0.9, 0.015);
+  EXPECT_NEAR(tokens[0].max_y, 0.15, 0.005);
+}
+
+TEST(TokenizerVertical, HysteresisKeepsNoiseAndWobbleFromSplitting) {
+  // +-5 mm of wobble on a horizontal stroke: below the 15 mm hysteresis.
+  auto wobbly = graph(0, 1.0, [](double x) { return 0.005 * std::sin(2 * kPi * x / 0.08); });
+  EXPECT_EQ(word(tokens_of({draw_curve(wobbly)})), "h");
+  // 2.5 cm waves are real rises and falls: split at each top and valley.
+  auto waves = graph(0, 0.6, [](double x) { return 0.0125 * (1 - std::cos(2 * kPi * x / 0.3)); });
+  auto tokens = tokens_of({draw_curve(waves)});
+  ASSERT_EQ(tokens.size(), 4u);
+  EXPECT_NEAR(tokens[0].end.y, 0.025, 0.002);
+  EXPECT_NEAR(tokens[1].end.y, 0.0, 0.002);
+  EXPECT_NEAR(tokens[2].end.y, 0.025, 0.002);
+  // Raise the hysteresis above them and they are one stroke.
+  TokenizerThresholds stiff;
+  stiff.vertical_hysteresis = 0.03;
+  EXPECT_EQ(tokens_of({draw_curve(waves)}, stiff).size(), 1u);
+}
+
+// ---- step 2, 3: corners -----------------------------------------------------------------------
+TEST(TokenizerCorners, FindsTheCornerOfAPolyline) {
+  // Along the ground, then up at 45 degrees: no vertical turn, only the corner separates them.
+  std::vector<Vec2> v{{0, 0}, {0.4, 0}, {0.4 + 0.3 * std::cos(kPi / 4), 0.3 * std::sin(kPi / 4)}};
+  auto stroke = draw(v);
+  auto tokens = tokens_of({stroke});
+  ASSERT_EQ(word(tokens), "he");
+  EXPECT_TRUE(tokens[0].corner_after);
+  EXPECT_NEAR(tokens[0].end.x, 0.4, 0.01);
+  EXPECT_NEAR(tokens[0].end.y, 0.0, 0.01);
+  EXPECT_EQ(tokens[0].last, tokens[1].first);
+}
+
+TEST(TokenizerCorners, NonMaximumSuppressionKeepsOneCornerPerTurn) {
+  // A rounded corner (2 cm radius) still gives one corner, not several.
+  std::vector<Vec2> v{{0, 0}};
+  for (int i = 0; i <= 20; ++i) v.push_back(Vec2{0.4, 0.02} + 0.02 * Vec2{std::sin(kPi / 4 * i / 20), -std::cos(kPi / 4 * i / 20)});
+  v.push_back(v.back() + 0.3 * Vec2{std::cos(kPi / 4), std::sin(kPi / 4)});
+  auto tokens = tokens_of({draw(v)});
+  EXPECT_EQ(word(tokens), "he");
+}
+
+TEST(TokenizerCorners, CornersPassedQuicklyAreDropped) {
+  // The same polyline drawn at an even speed: the pen is as fast at the vertex as anywhere, so it
+  // is no corner (step 3) and the bent stroke is one curved token.
+  std::vector<Vec2> v{{0, 0}, {0.4, 0}, {0.4 + 0.3 * std::cos(kPi / 4), 0.3 * std::sin(kPi / 4)}};
+  auto tokens = tokens_of({draw(v, 1.0, 200, /*slow_corners=*/false)});
+  EXPECT_EQ(word(tokens), "a");
+  // With the fraction at 100 %, every corner candidate is kept.
+  TokenizerThresholds th;
+  th.corner_speed_fraction = 1.0;
+  EXPECT_EQ(word(tokens_of({draw(v, 1.0, 200, false)}, th)), "he");
+}
+
+TEST(TokenizerCorners, SparseFastArcOnAMouseIsNotCut) {
+  // A 0.6 m arc drawn in 0.3 s at 60 Hz: 18 points, each a sharp-looking vertex, all fast.
+  auto arc = graph(0, 0.6, [](double x) { return 0.25 * std::sin(kPi * x / 0.6); });
+  EXPECT_EQ(word(tokens_of({draw_curve(arc, 2.5, 60)})), "ab");
+}
+
+// ---- step 4: straight or curved, colinear merge ------------------------------------------------
+TEST(TokenizerStraightness, ArcsAreCurvedLinesAreStraight) {
+  EXPECT_EQ(word(tokens_of({draw_curve(graph(0, 0.5, [](double x) { return x; }))})), "e");
+  // A quarter circle rises curved even though arc/chord is only 1.11.
+  std::vector<Vec2> quarter;
+  for (int i = 0; i <= 100; ++i) quarter.push_back(0.3 * Vec2{1 - std::cos(kPi / 2 * i / 100), std::sin(kPi / 2 * i / 100)});
+  EXPECT_EQ(word(tokens_of({draw_curve(quarter)})), "a");
+  // A low flat arc (0.9 m long, 8 cm high) is still an arc.
+  EXPECT_EQ(word(tokens_of({draw_curve(graph(0, 0.9, [](double x) { return 0.08 * std::sin(kPi * x / 0.9); }))})), "ab");
+  // An inverted V of straight strokes is e f, not a b.
+  EXPECT_EQ(word(tokens_of({draw({{0, 0}, {0.2, 0.2}, {0.4, 0}})})), "ef");
+  // A semicircle as one segment (ratio pi/2) is curved.
+  std::vector<Vec2> half;
+  for (int i = 0; i <= 100; ++i) half.push_back(0.2 * Vec2{std::sin(kPi * i / 100), -std::cos(kPi * i / 100)});
+  EXPECT_EQ(word(tokens_of({draw_curve(half)})), "a");  // rises from bottom to top on the right
+}
+
+TEST(TokenizerStraightness, ColinearStraightNeighboursMerge) {
+  // A ground stroke with a shallow 2.5 cm dip: the vertical turn at the bottom splits it into two
+  // straight pieces 5 degrees apart, which merge into one h.
+  std::vector<Vec2> v{{0, 0.025}, {0.6, 0}, {1.2, 0.03}};
+  EXPECT_EQ(word(tokens_of({draw(v, 1.0, 200, false)})), "h");
+  TokenizerThresholds no_merge;
+  no_merge.colinear_angle_deg = 1;
+  EXPECT_EQ(word(tokens_of({draw(v, 1.0, 200, false)}, no_merge)), "hh");
+  // Straight up and back down is two g: opposite directions never merge.
+  EXPECT_EQ(word(tokens_of({draw({{0, 0}, {0.005, 0.25}, {0.01, 0}})})), "gg");
+}
+
+TEST(TokenizerStraightness, JitteryGroundStrokeIsOneH) {
+  auto rng = seeded_rng(3);
+  std::normal_distribution<double> noise(0, 0.0015);
+  TimedStroke s = draw({{0, 0}, {1.5, 0}});
+  for (auto& p : s) { p.x += noise(rng); p.y += noise(rng); }
+  EXPECT_EQ(word(tokens_of({s})), "h");
+}
+
+TEST(TokenizerStraightness, LoopAtTheTopOfAnArcIsABAB) {
+  // Rise, a clockwise loop hanging below the top, fall.
+  std::vector<Vec2> v = graph(0, 0.5, [](double x) { return 0.8 * std::sin(kPi / 2 * x / 0.5); });
+  Vec2 top = v.back();
+  for (int i = 1; i <= 200; ++i) {
+    double a = 2 * kPi * i / 200;
+    v.push_back(top + Vec2{0.15 * std::sin(a), 0.15 * (std::cos(a) - 1)});
+  }
+  for (const Vec2& p : graph(0.5, 1.0, [](double x) { return 0.8 * std::sin(kPi / 2 * (1 - (x - 0.5) / 0.5)); })) v.push_back(p);
+  EXPECT_EQ(word(tokens_of({draw_curve(v)})), "abab");
+}
+
+// ---- step 5: pauses and pen-ups -----------------------------------------------------------------
+TEST(TokenizerPauses, AStopSplitsAndIsRecorded) {
+  TimedStroke first = draw({{0, 0}, {0.5, 0}});
+  double t_stop = first.back().t;
+  for (int i = 1; i <= 40; ++i) first.push_back({0.5, 0.0, t_stop + i * 0.005});  // 0.2 s still
+  TimedStroke second = draw({{0.5, 0}, {1.0, 0}}, 1.0, 200, true, first.back().t + 0.005);
+  first.insert(first.end(), second.begin(), second.end());
+  auto tokens = tokens_of({first});
+  ASSERT_EQ(word(tokens), "hh");
+  EXPECT_NEAR(tokens[0].pause_after, 0.2, 0.03);
+  EXPECT_FALSE(tokens[0].pen_up_after);
+  EXPECT_NEAR(tokens[0].end.x, 0.5, 0.016);  // where the pen came within pause_radius of its rest
+}
+
+TEST(TokenizerPauses, AShortHesitationIsNoPause) {
+  TimedStroke first = draw({{0, 0}, {0.5, 0}});
+  double t_stop = first.back().t;
+  for (int i = 1; i <= 12; ++i) first.push_back({0.5, 0.0, t_stop + i * 0.005});  // 0.06 s
+  TimedStroke second = draw({{0.5, 0}, {1.0, 0}}, 1.0, 200, true, first.back().t + 0.005);
+  first.insert(first.end(), second.begin(), second.end());
+  EXPECT_EQ(word(tokens_of({first})), "h");
+}
+
+TEST(TokenizerPauses, PenUpSplitsAndCountsAsPause) {
+  TimedStroke a = draw({{0, 0}, {0.5, 0}});
+  TimedStroke b = draw({{0.5, 0}, {1.0, 0}}, 1.0, 200, true, a.back().t + 0.3);
+  auto tokens = tokens_of({a, b});
+  ASSERT_EQ(word(tokens), "hh");
+  EXPECT_TRUE(tokens[0].pen_up_after);
+  EXPECT_NEAR(tokens[0].pause_after, 0.3, 1e-9);
+  EXPECT_EQ(tokens[0].last, a.size() - 1);
+  EXPECT_EQ(tokens[1].first, a.size());
+}
+
+// ---- step 6: symbols ------------------------------------------------------------------------------
+TEST(TokenizerSymbols, AngleRule) {
+  struct Case { double degrees; char symbol; };
+  for (Case c : {Case{0, 'h'}, Case{20, 'h'}, Case{40, 'e'}, Case{50, 'e'}, Case{70, 'g'}, Case{90, 'g'},
+                 Case{110, 'g'}, Case{135, 'f'}, Case{165, 'h'}, Case{180, 'h'}, Case{-45, 'f'}, Case{-80, 'g'},
+                 Case{-135, 'e'}, Case{-160, 'h'}}) {
+    Vec2 d{std::cos(c.degrees * kPi / 180), std::sin(c.degrees * kPi / 180)};
+    auto tokens = tokens_of({draw({{0, 0}, 0.4 * d})});
+    EXPECT_EQ(word(tokens), std::string(1, c.symbol)) << c.degrees << " degrees";
+  }
+}
+
+TEST(TokenizerSymbols, TinyWigglesAreAbsorbed) {
+  // A 1 cm hook where the pen lands, then a long line: one token from the first point.
+  std::vector<Vec2> v{{0, 0.01}, {0.005, 0}, {0.5, 0.45}};
+  auto tokens = tokens_of({draw(v, 1.0, 200, false)});
+  ASSERT_EQ(word(tokens), "e");
+  EXPECT_EQ(tokens[0].first, 0u);
+  // A dot alone gives nothing.
+  EXPECT_TRUE(tokens_of({draw({{0, 0}, {0.005, 0}})}).empty());
+}
+
+// ---- streaming -----------------------------------------------------------------------------------
+TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
+  auto rng = seeded_rng(99);
+  for (InputProfile profile : kInputProfiles) {
+    for (int rep = 0; rep < 3; ++rep) {
+      DoodleOptions options;
+      options.profile = profile;
+      options.gestures = 5;
+      GeneratedDoodle d = generate_doodle(rng, options);
+      MotionPoints m = flatten_motion(d.motion);
+      auto batch = tokenize(m.points, m.stroke_starts);
+      StreamingTokenizer stream;
+      std::vector<Token> seen;
+      double final_time = 0;
+      for (size_t i = 0; i < m.points.size(); ++i) {
+        stream.add_point(m.points[i], m.is_stroke_start(i) && i > 0);
+        const auto& now = stream.final_tokens();
+        ASSERT_GE(now.size(), seen.size());
+        for (size_t k = 0; k < seen.size(); ++k) {
+          ASSERT_EQ(now[k].symbol, seen[k].symbol);
+          ASSERT_EQ(now[k].first, seen[k].first);
+          ASSERT_EQ(now[k].last, seen[k].last);
+        }
+        seen = now;
+        ASSERT_GE(stream.final_time(), final_time);
+        final_time = stream.final_time();
+        if (i % 97 == 0) {
+          // The provisional tail continues the final tokens and leaves the state untouched.
+          auto tail = stream.provisional_tokens();
+          if (!tail.empty() && !now.empty()) EXPECT_GE(tail.front().first, now.back().last);
+          ASSERT_EQ(stream.final_tokens().size(), now.size());
+        }
+      }
+      stream.finish();
+      const auto& streamed = stream.final_tokens();
+      ASSERT_EQ(streamed.size(), batch.size()) << profile_name(profile);
+      for (size_t k = 0; k < batch.size(); ++k) {
+        EXPECT_EQ(streamed[k].symbol, batch[k].symbol);
+        EXPECT_EQ(streamed[k].first, batch[k].first);
+        EXPECT_EQ(streamed[k].last, batch[k].last);
+        EXPECT_EQ(streamed[k].pause_after, batch[k].pause_after);
+      }
+      // Most of the doodle is final before it ends: the tokenizer's delay is bounded (a doodle
+      // that ends resting keeps the token before the rest open: its pause is still growing).
+      // Bound: all but the last two tokens that ended 0.6 s before the end (corner look-ahead
+      // plus the speed window) are final.
+      size_t old_enough = 0;
+      for (const Token& t : batch) old_enough += t.t1 < m.points.back().t - 0.6;
+      if (d.gestures.back().kind != GestureKind::stand) EXPECT_GE(seen.size() + 2, old_enough) << profile_name(profile);
+    }
+  }
+}
+
+TEST(TokenizerStreaming, ProvisionalTailBecomesTheFinalResult) {
+  auto rng = seeded_rng(5);
+  GeneratedDoodle d = generate_doodle(rng, {});
+  MotionPoints m = flatten_motion(d.motion);
+  StreamingTokenizer stream;
+  for (size_t i = 0; i < m.points.size(); ++i) stream.add_point(m.points[i], m.is_stroke_start(i) && i > 0);
+  std::vector<Token> all = stream.final_tokens();
+  auto tail = stream.provisional_tokens();
+  all.insert(all.end(), tail.begin(), tail.end());
+  stream.finish();
+  EXPECT_EQ(word(all), word(stream.final_tokens()));
+  EXPECT_TRUE(stream.provisional_tokens().empty());
+}
+
+TEST(TokenizerStreaming, TokensDescribeTheirPoints) {
+  auto rng = seeded_rng(8);
+  for (int rep = 0; rep < 10; ++rep) {
+    DoodleOptions options;
+    options.profile = kInputProfiles[size_t(rep) % kInputProfiles.size()];
+    GeneratedDoodle d = generate_doodle(rng, options);
+    MotionPoints m = flatten_motion(d.motion);
+    auto tokens = tokenize(m.points, m.stroke_starts);
+    ASSERT_FALSE(tokens.empty());
+    for (size_t k = 0; k < tokens.size(); ++k) {
+      const Token& t = tokens[k];
+      ASSERT_LT(t.first, t.last);
+      ASSERT_LT(t.last, m.points.size());
+      EXPECT_EQ(t.t0, m.points[t.first].t);
+      EXPECT_EQ(t.t1, m.points[t.last].t);
+      EXPECT_EQ(t.start, m.points[t.first].position());
+      EXPECT_GE(t.apex, t.first);
+      EXPECT_LE(t.apex, t.last);
+      EXPECT_EQ(t.max_y, m.points[t.apex].y);
+      EXPECT_GE(t.arc_length, glm::length(t.end - t.start) - 1e-9);
+      if (k + 1 < tokens.size()) {
+        EXPECT_LE(t.last, tokens[k + 1].first);
+        if (!t.pen_up_after && t.pause_after == 0) EXPECT_EQ(t.last, tokens[k + 1].first);
+      }
+    }
+  }
+}
+
+TEST(TokenizerStreaming, HostileInputNeverCrashes) {
+  EXPECT_TRUE(tokenize({}, {}).empty());
+  std::vector<TimedPoint> one{{0, 0, 0}};
+  EXPECT_TRUE(tokenize(one, std::vector<size_t>{0}).empty());
+  // Frozen time, repeated points, NaN, time going backwards, huge jumps.
+  std::vector<TimedPoint> bad;
+  for (int i = 0; i < 5000; ++i) bad.push_back({0.001 * (i % 7), 0.0, 1.0});
+  bad.push_back({std::nan(""), 1.0, 0.5});
+  bad.push_back({1e6, -1e6, std::nan("")});
+  for (int i = 0; i < 100; ++i) bad.push_back({0.01 * i, 0.3 * (i % 2), 2.0 - 0.01 * i});
+  auto tokens = tokenize(bad, std::vector<size_t>{0, 3000, 5001});
+  for (const auto& t : tokens) {
+    EXPECT_LE(t.first, t.last);
+    EXPECT_LT(t.last, bad.size());
+    EXPECT_TRUE(std::string("abefgh").find(t.symbol) != std::string::npos);
+  }
+  // Points after finish() are ignored.
+  StreamingTokenizer s;
+  s.finish();
+  s.add_point({0, 0, 0});
+  EXPECT_TRUE(s.points().empty());
+}
+
 struct Tally { int right = 0, total = 0; double rate() const { return total ? double(right) / total : 1; } };
 
 TEST(TokenizerCorpus, SingleGesturesUnderEveryProfile) {

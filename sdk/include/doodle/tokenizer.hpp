@@ -42,6 +42,8 @@ struct TokenizerThresholds {
                                        // short straight stroke
   bool merge_curved_across_corners = true;  // a corner between two curved segments going the same
                                             // vertical way is noise on a curl: they become one
+  int max_samples_per_edge = 10000;   // an absurd jump between two points gets no more samples
+                                       // than this (keeps hostile coordinates linear)
   int pause_max_points = 4096;         // a stillness test looks at no more points than this (keeps
                                        // hostile input with frozen time stamps linear)
 };

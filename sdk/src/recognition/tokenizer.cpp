@@ -153,12 +153,15 @@ struct StreamingTokenizer::State {
       Vec2 ra = a - o, rb = b - o;
       cross.push_back(cross.back() + (ra.x * rb.y - ra.y * rb.x));
       // Samples along the new edge; next_sample_at > s0 always holds here.
+      double step = th.resample_spacing;
+      if (edge > step * th.max_samples_per_edge) step = edge / std::max(1, th.max_samples_per_edge);
       while (edge > 0 && next_sample_at <= s0 + edge) {
         double f = (next_sample_at - s0) / edge;
         add_sample(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
                    points[i - 1].t + f * (p.t - points[i - 1].t), f < 0.5 ? i - 1 : i);
-        next_sample_at += th.resample_spacing;
+        next_sample_at += step;
       }
+      if (step > th.resample_spacing) next_sample_at = std::max(next_sample_at, s0 + edge + 1e-12);
     }
     pump();
   }
