@@ -25,6 +25,11 @@ struct SynthesisOptions {
   double end_time = -1;              // the doodle's end (sketch time); < 0: the last motion's end
 };
 
+// Ground contact of one foot at a moment: planted (fixed on the ground, IK holds it), sliding
+// along the ground (shuffle, slide, moonwalk), or in the air.
+enum class FootState { planted, slide, air };
+const char* to_string(FootState state);  // "planted", "slide", "air"
+
 // A synthesized animation: evaluate a pose at any time without allocation.
 class Animation {
  public:
@@ -34,6 +39,9 @@ class Animation {
   Pose sample(double t) const;             // t in [0, duration]; clamped outside
   void sample_into(double t, Pose& pose) const;  // same, reusing pose's storage
   int motion_at(double t) const;           // index into the motions, -1 between motions
+  FootState foot_state(double t, int leg) const;  // leg 0: right (sketched), 1: left
+  // Joint positions of the pose at t (world space, metres); joints the skeleton lacks stay at the hip.
+  void joints_into(double t, Pose& scratch, std::array<Vec2, size_t(JointId::count)>& joints) const;
   const Skeleton& skeleton() const;
   struct Data;
   std::shared_ptr<const Data> data;
@@ -56,5 +64,43 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps);
 // right/left wrist (humans), then the rest.
 std::vector<JointId> baked_joint_ids(const Skeleton& skeleton);
 nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedFrame>& frames, double fps);
+
+// Checks every program of a vocabulary (the "programs" object) without synthesizing anything:
+// one Diagnostic per problem, located ("programs.walk.stages[2]: missing duration").
+std::vector<Diagnostic> validate_programs(const nlohmann::json& programs);
+
+// Centre of mass of a pose (segment masses by link: torso, head, thighs, shins, feet, arms).
+Vec2 center_of_mass(const Skeleton& skeleton, const Pose& pose);
+
+// The pure tools of synthesis, usable alone.
+namespace synthesis {
+
+// Two-link analytic IK: root -> middle -> end reaching for target (clamped to the reachable
+// annulus). bend_side +1 puts the middle joint left (counter-clockwise) of root->target: knees
+// forward for a human facing +x; -1 bends it the other way (mech-bot knees).
+struct TwoLinkSolution {
+  double upper_angle = 0, lower_angle = 0;  // world angles, radians
+  Vec2 middle{0, 0}, end{0, 0};
+  bool reached = true;  // false when the target was out of reach and the end falls short/long
+};
+TwoLinkSolution solve_two_link_ik(Vec2 root, Vec2 target, double upper_length, double lower_length,
+                                  int bend_side);
+
+// Catmull-Rom interpolation of one keyframe track with non-uniform key times (tangents from the
+// neighbouring keys, zero-slope ends): continuous value and slope, exact at the keys.
+double catmull_rom(std::span<const double> times, std::span<const double> values, double t);
+
+// Centre-of-mass flight: two parabolas (ascent, descent) meeting with zero vertical velocity at the
+// apex, fitted to take-off, apex and touch-down; x moves at constant speed.
+struct ComFlight {
+  double t0 = 0, t_apex = 0, t1 = 0;
+  Vec2 start{0, 0}, end{0, 0};
+  double apex_height = 0;
+  Vec2 position(double t) const;
+  Vec2 velocity(double t) const;
+};
+ComFlight fit_com_flight(Vec2 start, double t0, double apex_height, double t_apex, Vec2 end, double t1);
+
+}  // namespace synthesis
 
 }  // namespace doodle

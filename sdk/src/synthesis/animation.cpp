@@ -1,0 +1,123 @@
+// Animation: sampling a compiled animation (allocation-free once the pose is sized) and baking
+// it into frames of world-space joint positions (CONTRACT.md `bake`).
+#include "synthesis/timeline.hpp"
+
+#include <doodle/synthesis.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace doodle {
+
+namespace {
+const Animation::Data& empty_data() {
+  static const Animation::Data data = [] {
+    Animation::Data d;
+    d.segments.push_back({});
+    d.keys.push_back({0, synthesis::rest_channels()});
+    d.key_times.push_back(0);
+    for (auto& foot : d.feet) foot.push_back({});
+    return d;
+  }();
+  return data;
+}
+}  // namespace
+
+Animation::Animation() = default;
+
+double Animation::duration() const { return data ? data->duration : 0; }
+double Animation::start_time() const { return data ? data->start_time : 0; }
+
+const Skeleton& Animation::skeleton() const { return (data ? *data : empty_data()).skeleton; }
+
+Pose Animation::sample(double t) const {
+  Pose pose;
+  sample_into(t, pose);
+  return pose;
+}
+
+void Animation::sample_into(double t, Pose& pose) const {
+  if (!data) {
+    pose.hip = {0, 0};
+    pose.world_angles.clear();
+    return;
+  }
+  synthesis::BoneAngles angles;
+  synthesis::evaluate(*data, t, pose.hip, angles);
+  const size_t n = data->rig.bone_count;
+  if (pose.world_angles.size() != n) pose.world_angles.resize(n);
+  std::copy(angles.begin(), angles.begin() + long(n), pose.world_angles.begin());
+}
+
+void Animation::joints_into(double t, Pose& scratch, std::array<Vec2, size_t(JointId::count)>& joints) const {
+  if (!data) return joints.fill({0, 0});
+  synthesis::BoneAngles angles;
+  synthesis::evaluate(*data, t, scratch.hip, angles);
+  synthesis::joint_positions(data->rig, scratch.hip, angles, joints);
+}
+
+int Animation::motion_at(double t) const {
+  if (!data) return -1;
+  return data->segments[synthesis::segment_index(*data, std::clamp(t, 0.0, data->duration))].motion;
+}
+
+FootState Animation::foot_state(double t, int leg) const {
+  if (!data || leg < 0 || leg > 1) return FootState::planted;
+  const auto& intervals = data->feet[size_t(leg)];
+  auto it = std::upper_bound(intervals.begin(), intervals.end(), t,
+                             [](double v, const synthesis::FootInterval& f) { return v < f.t0; });
+  return (it == intervals.begin() ? intervals.front() : *(it - 1)).state;
+}
+
+std::vector<BakedFrame> bake(const Animation& animation, double fps) {
+  std::vector<BakedFrame> frames;
+  if (!(fps > 0) || !std::isfinite(fps)) return frames;
+  const double duration = animation.duration();
+  const size_t count = size_t(std::floor(duration * fps + 1e-6)) + 1;
+  frames.resize(count);
+  Pose scratch;
+  for (size_t i = 0; i < count; ++i) {
+    BakedFrame& frame = frames[i];
+    frame.t = double(i) / fps;
+    frame.motion = animation.motion_at(frame.t);
+    animation.joints_into(frame.t, scratch, frame.joints);
+  }
+  return frames;
+}
+
+std::vector<JointId> baked_joint_ids(const Skeleton& skeleton) {
+  std::vector<bool> present(size_t(JointId::count), false);
+  present[size_t(JointId::hip)] = true;
+  for (const Bone& bone : skeleton.bones) present[size_t(bone.end)] = true;
+  // Shoulders end no bone: they are there when the upper arm is.
+  if (present[size_t(JointId::right_elbow)]) present[size_t(JointId::right_shoulder)] = true;
+  if (present[size_t(JointId::left_elbow)]) present[size_t(JointId::left_shoulder)] = true;
+  std::vector<JointId> ids;
+  const JointId contract_order[] = {JointId::hip,        JointId::neck,        JointId::head_top,  JointId::right_knee,
+                                    JointId::right_ankle, JointId::right_toe,  JointId::left_knee,  JointId::left_ankle,
+                                    JointId::left_toe,    JointId::right_wrist, JointId::left_wrist};
+  std::vector<bool> listed(size_t(JointId::count), false);
+  for (JointId id : contract_order)
+    if (present[size_t(id)]) ids.push_back(id), listed[size_t(id)] = true;
+  for (size_t id = 0; id < size_t(JointId::count); ++id)
+    if (present[id] && !listed[id]) ids.push_back(JointId(id));
+  return ids;
+}
+
+nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedFrame>& frames, double fps) {
+  const std::vector<JointId> ids = baked_joint_ids(animation.skeleton());
+  std::vector<std::string> names;
+  for (JointId id : ids) names.emplace_back(to_string(id));
+  nlohmann::json out_frames = nlohmann::json::array();
+  for (const BakedFrame& frame : frames) {
+    nlohmann::json joints = nlohmann::json::object();
+    for (size_t k = 0; k < ids.size(); ++k) {
+      Vec2 p = frame.joints[size_t(ids[k])];
+      joints[names[k]] = {p.x, p.y};
+    }
+    out_frames.push_back({{"t", frame.t}, {"motion", frame.motion}, {"joints", std::move(joints)}});
+  }
+  return {{"fps", fps}, {"duration", animation.duration()}, {"frames", std::move(out_frames)}};
+}
+
+}  // namespace doodle

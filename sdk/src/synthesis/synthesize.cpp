@@ -1,0 +1,304 @@
+// Building an animation (paper 4.3): schedule the motions (replay or live timing), run each
+// motion's staged program (stage timing from the sketch's ascent/descent times, keys at stage
+// ends, foot intervals from the contact states), then fit the COM flights to the stance poses
+// around them and set the velocity-continuity modifiers of take-off and landing stages.
+#include "synthesis/timeline.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+namespace doodle {
+namespace synthesis {
+namespace {
+
+using nlohmann::json;
+
+constexpr double kShortGap = 0.3;  // gaps shorter than this get no standing key of their own
+
+ProgramSpec builtin_hold() {
+  ProgramSpec hold;
+  hold.name = "hold";
+  StageSpec stage;
+  stage.name = "stand";
+  stage.key = rest_channels();
+  hold.stages.push_back(stage);
+  return hold;
+}
+
+// A role-indexed program key as a side-indexed key.
+Channels to_sides(const Channels& by_role, int swing_side) {
+  Channels by_side = by_role;
+  for (int role = 0; role < 2; ++role) {
+    int side = role == kSwing ? swing_side : 1 - swing_side;
+    for (int c = 0; c < kLimbChannelCount; ++c)
+      by_side[limb_channel(side, LimbChannel(c))] = by_role[limb_channel(role, LimbChannel(c))];
+  }
+  return by_side;
+}
+
+struct Scheduled {
+  size_t motion = 0;
+  double start = 0;  // animation time
+};
+
+class Builder {
+ public:
+  Builder(Data& data, const ProgramSpec& hold) : data_(data), hold_(hold) {}
+
+  void begin(double foot_x) {
+    foot_x_ = {foot_x, foot_x};
+    add_key(0, to_sides(hold_.stages.back().key, 0));
+  }
+
+  void fill(double t_end) {
+    if (t_end - cursor_ <= 1e-9) return;
+    Segment segment;
+    segment.t0 = cursor_;
+    segment.t1 = t_end;
+    segment.travel = travel_;
+    segment.turn_base = turn_;
+    data_.segments.push_back(segment);
+    for (int leg = 0; leg < 2; ++leg) add_foot(leg, {cursor_, t_end, FootState::planted, foot_x_[leg], foot_x_[leg], 0, 0});
+    if (t_end - cursor_ >= kShortGap) add_key(t_end, to_sides(hold_.stages.back().key, 1 - last_swing_));
+    cursor_ = t_end;
+  }
+
+  void play(size_t index, const Motion& motion, const ProgramSpec& program, double start) {
+    const Rig& rig = data_.rig;
+    double travel = motion.end.x - motion.start.x;
+    double dir = std::abs(travel) > 1e-6 ? (travel > 0 ? 1.0 : -1.0) : travel_;
+    int swing = 1 - last_swing_;
+    if (std::abs(foot_x_[0] - foot_x_[1]) >= 0.01) swing = (foot_x_[0] - foot_x_[1]) * dir < 0 ? 0 : 1;  // trailing foot
+    const int side_of[2] = {swing, 1 - swing};
+
+    // Stage timing: fixed fractions of the drawn ascent, descent or whole duration.
+    double length = std::max(0.0, motion.t1 - motion.t0);
+    double apex = length > 0 ? std::clamp(motion.t_apex, motion.t0 + 0.1 * length, motion.t1 - 0.1 * length) : motion.t0;
+    double ascent = apex - motion.t0, descent = length - ascent;
+    std::vector<double> ends;
+    double t = start;
+    for (const StageSpec& stage : program.stages) {
+      double basis = stage.basis == TimeBasis::motion ? length : stage.basis == TimeBasis::ascent ? ascent : descent;
+      t += stage.fraction * basis;
+      ends.push_back(t);
+    }
+    ends.back() = start + length;
+    const double apex_time = start + ascent;
+
+    // Where each foot ends up.
+    std::array<double, 2> final_x{};
+    for (int role = 0; role < 2; ++role) {
+      double x = foot_x_[side_of[role]];
+      switch (program.feet[role].to) {
+        case FootTarget::end: x = motion.end.x; break;
+        case FootTarget::start: x = motion.start.x; break;
+        case FootTarget::stay: case FootTarget::other: break;
+        case FootTarget::translate: x += travel; break;
+      }
+      final_x[role] = x;
+    }
+    for (int role = 0; role < 2; ++role)
+      if (program.feet[role].to == FootTarget::other) final_x[role] = final_x[1 - role];
+
+    // Foot intervals: consecutive stages with the same contact state make one interval.
+    for (int role = 0; role < 2; ++role) {
+      const int leg = side_of[role];
+      const FootSpec& spec = program.feet[role];
+      double lift = spec.lift_from_motion ? std::clamp(motion.height, 0.0, 0.8 * rig.leg_length)
+                                          : spec.lift_fraction * rig.leg_length;
+      double x = foot_x_[leg];
+      size_t first = 0;
+      for (size_t s = 0; s < program.stages.size(); ++s) {
+        bool last = s + 1 == program.stages.size() || program.stages[s + 1].contact[role] != program.stages[s].contact[role];
+        if (!last) continue;
+        FootInterval f;
+        f.t0 = first == 0 ? start : ends[first - 1];
+        f.t1 = ends[s];
+        f.state = program.stages[s].contact[role];
+        f.from_x = x;
+        f.to_x = f.state == FootState::planted ? x : final_x[role];
+        f.lift = lift;
+        if (spec.to == FootTarget::other) f.lift *= std::clamp(std::abs(f.to_x - f.from_x) / (0.25 * rig.leg_length), 0.0, 1.0);
+        f.t_apex = apex_time > f.t0 && apex_time < f.t1 ? apex_time : 0.5 * (f.t0 + f.t1);
+        add_foot(leg, f);
+        x = f.to_x;
+        first = s + 1;
+      }
+      foot_x_[leg] = x;
+    }
+
+    // Segments, flights and keys.
+    int turns = program.turns_from_motion ? std::max(1, motion.rotations) : program.turns;
+    for (size_t s = 0; s < program.stages.size(); ++s) {
+      const StageSpec& stage = program.stages[s];
+      Segment segment;
+      segment.t0 = s == 0 ? start : ends[s - 1];
+      segment.t1 = ends[s];
+      segment.motion = int(index);
+      segment.stage = int(s);
+      segment.root = stage.root;
+      segment.travel = dir;
+      segment.turn_base = turn_;
+      if (stage.root == RootMode::flight) {
+        bool opens = s == 0 || program.stages[s - 1].root != RootMode::flight;
+        if (opens) {
+          FlightSpan flight;
+          flight.t0 = segment.t0;
+          size_t e = s;
+          while (e + 1 < program.stages.size() && program.stages[e + 1].root == RootMode::flight) ++e;
+          flight.t1 = ends[e];
+          double span = flight.t1 - flight.t0;
+          flight.t_apex = std::clamp(apex_time, flight.t0 + 0.1 * span, flight.t1 - 0.1 * span);
+          flight.wanted_apex = motion.height;
+          flight.min_rise = program.min_apex_rise * rig.leg_length;
+          flight.turn_base = turn_;
+          flight.turn_delta = program.turn_sign * 360.0 * turns;
+          flight.blend = program.flight_blend;
+          flight.motion = int(index);
+          data_.flights.push_back(flight);
+          turn_ += flight.turn_delta;
+        }
+        segment.flight = int(data_.flights.size()) - 1;
+        segment.turn_base = data_.flights.back().turn_base;
+      }
+      data_.segments.push_back(segment);
+      add_key(ends[s], to_sides(stage.key, swing));
+    }
+    last_swing_ = swing;
+    travel_ = dir;
+    cursor_ = start + length;
+  }
+
+  double cursor() const { return cursor_; }
+
+ private:
+  void add_key(double t, const Channels& channels) {
+    data_.key_times.push_back(t);
+    data_.keys.push_back({t, channels});
+  }
+  void add_foot(int leg, const FootInterval& f) { data_.feet[size_t(leg)].push_back(f); }
+
+  Data& data_;
+  const ProgramSpec& hold_;
+  std::array<double, 2> foot_x_{0, 0};
+  int last_swing_ = 1;  // the first step swings the right (sketched) leg
+  double travel_ = 1;
+  double turn_ = 0;
+  double cursor_ = 0;
+};
+
+
+Vec2 raw_stance_root(const Data& data, const Segment& segment, double t) {
+  Channels ch;
+  sample_channels(data, t, ch);
+  FootSample feet[2] = {sample_foot(data, 0, t, ch), sample_foot(data, 1, t, ch)};
+  return stance_root(data, segment, t, ch, feet, false);
+}
+
+// Fits each flight to the stance poses it leaves and lands in, then sets the take-off and landing
+// modifiers that make the hip's velocity continuous across both ends.
+void fit_flights(Data& data) {
+  for (size_t f = 0; f < data.flights.size(); ++f) {
+    FlightSpan& flight = data.flights[f];
+    size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
+    const Segment& takeoff = data.segments[before];
+    const Segment& landing = data.segments[after];
+    Vec2 start = raw_stance_root(data, takeoff, flight.t0) + free_com_offset(data, flight.t0, flight.turn_base);
+    Vec2 end = raw_stance_root(data, landing, flight.t1) +
+               free_com_offset(data, flight.t1, flight.turn_base + flight.turn_delta);
+    double apex = std::max(flight.wanted_apex, std::max(start.y, end.y) + flight.min_rise);
+    flight.com = fit_com_flight(start, flight.t0, apex, flight.t_apex, end, flight.t1);
+  }
+  for (const FlightSpan& flight : data.flights) {
+    size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
+    Segment& takeoff = data.segments[before];
+    Segment& landing = data.segments[after];
+    double h = std::min(1e-4, 0.25 * (flight.t1 - flight.t0));
+    if (takeoff.root == RootMode::stance && takeoff.t1 - takeoff.t0 > 4 * h) {
+      Vec2 v_stance = (raw_stance_root(data, takeoff, flight.t0) - raw_stance_root(data, takeoff, flight.t0 - h)) / h;
+      Vec2 v_flight = (flight_root(data, flight, flight.t0 + h) - flight_root(data, flight, flight.t0)) / h;
+      takeoff.takeoff_dv = v_flight - v_stance;
+    }
+    if (landing.root == RootMode::stance && landing.t1 - landing.t0 > 4 * h) {
+      Vec2 v_flight = (flight_root(data, flight, flight.t1) - flight_root(data, flight, flight.t1 - h)) / h;
+      Vec2 v_stance = (raw_stance_root(data, landing, flight.t1 + h) - raw_stance_root(data, landing, flight.t1)) / h;
+      landing.landing_dv = v_flight - v_stance;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace synthesis
+
+Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> motions, const nlohmann::json& programs,
+                             const SynthesisOptions& options) {
+  using namespace synthesis;
+  auto rig = build_rig(skeleton);
+  if (!rig) return rig.error();
+  if (!programs.is_object()) return make_error("programs", "not an object");
+
+  std::map<std::string, ProgramSpec> specs;
+  auto program_of = [&](const std::string& name) -> Result<const ProgramSpec*> {
+    if (auto it = specs.find(name); it != specs.end()) return &it->second;
+    auto parsed = parse_program(programs[name], name, "programs." + name);
+    if (!parsed) return parsed.error();
+    return &(specs[name] = std::move(parsed.value()));
+  };
+  ProgramSpec hold = builtin_hold();
+  if (programs.contains("hold")) {
+    auto parsed = program_of("hold");
+    if (!parsed) return parsed.error();
+    hold = **parsed;
+  }
+
+  // Schedule: replay starts each motion at its drawn time, live at its commit time when later.
+  const double start_time = motions.empty() ? 0 : motions[0].t0;
+  std::vector<Scheduled> schedule;
+  std::vector<const ProgramSpec*> chosen;
+  double previous_end = 0;
+  for (size_t i = 0; i < motions.size(); ++i) {
+    const Motion& m = motions[i];
+    std::string where = "motions[" + std::to_string(i) + "]";
+    for (double v : {m.t0, m.t1, m.t_apex, m.start.x, m.end.x, m.height})
+      if (!std::isfinite(v)) return make_error(where, "a time, position or height is not finite");
+    if (m.t1 < m.t0) return make_error(where, "ends before it starts");
+    std::string name = m.program.empty() ? m.type : m.program;
+    if (!programs.contains(name))
+      return make_error(where, "no program \"" + name + "\" for motion " + m.type + " in the vocabulary's programs");
+    auto program = program_of(name);
+    if (!program) return program.error();
+    chosen.push_back(*program);
+    double start = m.t0 - start_time;
+    if (options.timing == Timing::live && i < options.commit_times.size() && std::isfinite(options.commit_times[i]))
+      start = std::max(start, options.commit_times[i] - start_time);
+    start = std::max(start, previous_end);
+    schedule.push_back({i, start});
+    previous_end = start + (m.t1 - m.t0);
+  }
+  double duration = previous_end;
+  if (options.end_time >= 0 && std::isfinite(options.end_time)) duration = std::max(duration, options.end_time - start_time);
+
+  auto data = std::make_shared<Animation::Data>();
+  data->skeleton = skeleton;
+  data->rig = *rig;
+  data->start_time = start_time;
+  data->duration = duration;
+  Builder builder(*data, hold);
+  builder.begin(motions.empty() ? 0.0 : motions[0].start.x);
+  for (size_t k = 0; k < schedule.size(); ++k) {
+    builder.fill(schedule[k].start);
+    builder.play(schedule[k].motion, motions[schedule[k].motion], *chosen[k], schedule[k].start);
+  }
+  builder.fill(duration);
+  if (data->segments.empty()) {  // nothing at all to play: one standing instant
+    data->segments.push_back({});
+    for (int leg = 0; leg < 2; ++leg) data->feet[size_t(leg)].push_back({});
+  }
+  fit_flights(*data);
+  Animation animation;
+  animation.data = std::move(data);
+  return animation;
+}
+
+}  // namespace doodle

@@ -1,0 +1,94 @@
+// The compiled (runtime) form of an animation: keys, foot intervals, stage segments and flights
+// laid out on one timeline (t = 0 at the first motion point), and the evaluation stages over it.
+#pragma once
+#include "synthesis/program.hpp"
+#include "synthesis/rig.hpp"
+
+#include <doodle/synthesis.hpp>
+
+#include <array>
+#include <vector>
+
+namespace doodle::synthesis {
+
+struct Key {
+  double t = 0;
+  Channels channels{};  // by side (0 right, 1 left)
+};
+
+// One foot over [t0, t1]: planted at from_x, or sliding / flying from from_x to to_x. x is where
+// the ankle is when the foot is flat (the ball is foot_length ahead of it).
+struct FootInterval {
+  double t0 = 0, t1 = 0;
+  FootState state = FootState::planted;
+  double from_x = 0, to_x = 0;
+  double lift = 0;    // air: rise of the ball of the foot at its apex
+  double t_apex = 0;  // air: when it is highest
+};
+
+struct Segment {
+  double t0 = 0, t1 = 0;
+  int motion = -1;
+  int stage = -1;
+  RootMode root = RootMode::stance;
+  int flight = -1;        // index into flights for flight segments
+  double travel = 1;      // +1 travelling +x, -1 travelling -x
+  double turn_base = 0;   // whole-body rotation accumulated by earlier flips (degrees)
+  Vec2 takeoff_dv{0, 0};  // velocity continuity modifiers (stance segments next to a flight)
+  Vec2 landing_dv{0, 0};
+};
+
+struct FlightSpan {
+  double t0 = 0, t1 = 0, t_apex = 0;
+  double wanted_apex = 0, min_rise = 0;
+  ComFlight com;
+  double turn_base = 0, turn_delta = 0;  // degrees, clockwise positive
+  double blend = 0.3;
+  int motion = -1;
+};
+
+struct FootSample {
+  Vec2 ball{0, 0};
+  double foot_angle = 0, toe_angle = 0;  // world, radians
+  FootState state = FootState::planted;
+};
+
+}  // namespace doodle::synthesis
+
+namespace doodle {
+
+struct Animation::Data {
+  Skeleton skeleton;
+  synthesis::Rig rig;
+  double duration = 0, start_time = 0;
+  std::vector<double> key_times;
+  std::vector<synthesis::Key> keys;
+  std::array<std::vector<synthesis::FootInterval>, 2> feet;
+  std::vector<synthesis::Segment> segments;
+  std::vector<synthesis::FlightSpan> flights;
+};
+
+}  // namespace doodle
+
+namespace doodle::synthesis {
+
+using Data = Animation::Data;
+
+size_t segment_index(const Data& data, double t);
+void sample_channels(const Data& data, double t, Channels& channels);
+FootSample sample_foot(const Data& data, int leg, double t, const Channels& channels);
+double flight_turn(const FlightSpan& flight, double t);
+
+// Stance root: the hip halfway between the feet (plus the hip_forward channel), at the
+// hip_height channel, lowered where a foot on the ground would be out of reach.
+Vec2 stance_root(const Data& data, const Segment& segment, double t, const Channels& channels,
+                 const FootSample (&feet)[2], bool with_modifiers);
+// Hip of a flight segment before the ground guard: COM on its parabolas minus the offset of the
+// keyframed pose's COM.
+Vec2 flight_root(const Data& data, const FlightSpan& flight, double t);
+Vec2 free_com_offset(const Data& data, double t, double turn_deg);
+
+// The whole evaluation: root placement, IK on contacts, feet blending in flight, ground guard.
+void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles);
+
+}  // namespace doodle::synthesis

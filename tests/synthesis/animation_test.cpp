@@ -1,0 +1,208 @@
+// Timing (replay and live), the standing start, knee directions, flips, `bake` frames and their
+// JSON, and allocation-free pose evaluation.
+#include <doodle/synthesis.hpp>
+#include <gtest/gtest.h>
+
+#include <atomic>
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#include <cmath>
+#include <cstdlib>
+#include <new>
+
+#include "skeleton_fixtures.hpp"
+#include "synthesis_fixtures.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+std::atomic<bool> g_counting{false};
+}  // namespace
+
+void* operator new(size_t size) {
+  if (g_counting) ++g_allocations;
+  if (void* p = std::malloc(size ? size : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, size_t) noexcept { std::free(p); }
+
+namespace doodle::test {
+namespace {
+
+Animation make(const Skeleton& skeleton, const std::vector<Motion>& motions, SynthesisOptions options = {}) {
+  auto animation = synthesize(skeleton, motions, human_programs(), options);
+  EXPECT_TRUE(animation.ok()) << (animation.ok() ? "" : animation.error().text());
+  return animation.ok() ? *animation : Animation();
+}
+
+std::array<Vec2, size_t(JointId::count)> joints_at(const Animation& animation, double t) {
+  Pose scratch;
+  std::array<Vec2, size_t(JointId::count)> joints;
+  animation.joints_into(t, scratch, joints);
+  return joints;
+}
+
+TEST(Animation, StartsStandingWithFeetAtTheFirstMotionPoint) {
+  Skeleton human = make_preset_human();
+  auto animation = make(human, {make_motion("walk", 2.5, 3.1, 4.0, 4.5, 0.15)});
+  EXPECT_DOUBLE_EQ(animation.start_time(), 4.0);
+  EXPECT_NEAR(animation.duration(), 0.5, 1e-12);
+  auto joints = joints_at(animation, 0);
+  for (JointId ankle : {JointId::right_ankle, JointId::left_ankle}) {
+    EXPECT_NEAR(joints[size_t(ankle)].x, 2.5, 1e-6);
+    EXPECT_NEAR(joints[size_t(ankle)].y, human.hip_height - human.leg_length, 1e-6);
+  }
+  EXPECT_NEAR(joints[size_t(JointId::hip)].x, 2.5, 1e-6);
+  EXPECT_GT(joints[size_t(JointId::head_top)].y, 0.95 * human.height);
+}
+
+TEST(Animation, ReplayTimingFollowsTheDrawingAndPausesBetweenMotions) {
+  Skeleton human = make_preset_human();
+  std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 1.0, 1.5, 0.15), make_motion("walk", 0.6, 1.2, 2.0, 2.5, 0.15)};
+  SynthesisOptions options;
+  options.end_time = 3.0;
+  auto animation = make(human, motions, options);
+  EXPECT_NEAR(animation.duration(), 2.0, 1e-12);
+  EXPECT_EQ(animation.motion_at(0.25), 0);
+  EXPECT_EQ(animation.motion_at(0.75), -1);
+  EXPECT_EQ(animation.motion_at(1.25), 1);
+  EXPECT_EQ(animation.motion_at(1.9), -1);
+}
+
+TEST(Animation, LiveTimingStartsMotionsAtTheirCommitTime) {
+  Skeleton human = make_preset_human();
+  std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 0.0, 0.5, 0.15), make_motion("jump", 0.6, 1.8, 0.5, 1.3, 1.4),
+                                 make_motion("walk", 1.8, 2.4, 1.3, 1.8, 0.15)};
+  SynthesisOptions live;
+  live.timing = Timing::live;
+  live.commit_times = {0.3, 1.5, 1.6};  // each commits after it was drawn
+  auto animation = make(human, motions, live);
+  EXPECT_EQ(animation.motion_at(0.1), -1) << "nothing committed yet: the character stands";
+  EXPECT_EQ(animation.motion_at(0.35), 0);
+  EXPECT_EQ(animation.motion_at(1.0), -1) << "the queue ran dry: the character holds";
+  EXPECT_EQ(animation.motion_at(1.55), 1);
+  EXPECT_EQ(animation.motion_at(2.25), 1);
+  EXPECT_EQ(animation.motion_at(2.35), 2);
+  EXPECT_NEAR(animation.duration(), 1.5 + 0.8 + 0.5, 1e-9);
+  // The jump still lands at its end point, and replay of the same motions has no hold.
+  EXPECT_NEAR(joints_at(animation, 2.3)[size_t(JointId::right_ankle)].x, 1.8, 0.03);
+  auto replay = make(human, motions);
+  EXPECT_NEAR(replay.duration(), 1.8, 1e-9);
+  EXPECT_EQ(replay.motion_at(1.0), 1);
+}
+
+TEST(Animation, HumanKneesBendForwardMechbotKneesBackward) {
+  for (auto [skeleton, sign] : {std::pair{make_preset_human(), 1.0}, std::pair{make_preset_mechbot(), -1.0}}) {
+    auto animation = make(skeleton, {make_motion("jump", 0, 1.2, 0, 0.9, 1.4 * skeleton.leg_length / 0.84)});
+    auto joints = joints_at(animation, 0.1);  // crouching
+    for (auto [knee, ankle] : {std::pair{JointId::right_knee, JointId::right_ankle}, std::pair{JointId::left_knee, JointId::left_ankle}}) {
+      Vec2 hip = joints[size_t(JointId::hip)], k = joints[size_t(knee)], a = joints[size_t(ankle)];
+      double side = (a - hip).x * (k - hip).y - (a - hip).y * (k - hip).x;
+      EXPECT_GT(side * sign, 0) << to_string(skeleton.kind);
+    }
+  }
+}
+
+TEST(Animation, FlipsTurnTheWholeBodyTheDrawnNumberOfTimes) {
+  Skeleton human = make_preset_human();
+  for (auto [type, rotations, sign] : {std::tuple{"front_flip", 1, -1.0}, std::tuple{"front_flip", 2, -1.0}, std::tuple{"back_flip", 1, 1.0}}) {
+    auto animation = make(human, {make_motion(type, 0, 1.2, 0, 1.3, 2.1, 0.5, rotations)});
+    int neck = human.bone_of(JointId::neck);
+    double previous = animation.sample(0).world_angles[size_t(neck)], turned = 0;
+    for (double t = 0.005; t <= animation.duration(); t += 0.005) {
+      double angle = animation.sample(t).world_angles[size_t(neck)];
+      turned += std::remainder(angle - previous, 2 * kPi);
+      previous = angle;
+    }
+    EXPECT_NEAR(turned, sign * 2 * kPi * rotations, 0.2) << type << " x" << rotations;
+    // Upright at the end: the neck bone points up again.
+    EXPECT_NEAR(std::cos(previous), 0, 0.2);
+  }
+}
+
+TEST(Animation, LowJumpArcsAreRaisedToAFeasibleApexAndClearTheGround) {
+  Skeleton human = make_preset_human();
+  auto animation = make(human, {make_motion("jump", 0, 1.0, 0, 0.8, 0.5)});
+  double top = 0;
+  for (double t = 0.3; t < 0.6; t += 0.005) top = std::max(top, center_of_mass(human, animation.sample(t)).y);
+  EXPECT_GT(top, 1.05);
+  auto joints = joints_at(animation, 0.4);  // the apex
+  for (JointId foot : {JointId::right_toe, JointId::right_ankle, JointId::left_toe, JointId::left_ankle})
+    EXPECT_GT(joints[size_t(foot)].y, human.hip_height - human.leg_length + 0.05) << "the feet leave the ground";
+}
+
+TEST(Bake, FramesSpanTheDoodleAtTheAskedRate) {
+  Skeleton human = make_preset_human();
+  SynthesisOptions options;
+  options.end_time = 1.2;
+  auto animation = make(human, {make_motion("walk", 0, 0.6, 0.2, 0.7, 0.15)}, options);
+  auto frames = bake(animation, 60);
+  ASSERT_EQ(frames.size(), 61u);
+  EXPECT_DOUBLE_EQ(frames[30].t, 0.5);
+  EXPECT_EQ(frames[10].motion, 0);
+  EXPECT_EQ(frames[40].motion, -1);
+  EXPECT_EQ(bake(animation, 24).size(), 25u);
+  EXPECT_TRUE(bake(animation, 0).empty());
+}
+
+TEST(Bake, JsonHasContractSchemaAndJoints) {
+  for (const Skeleton& skeleton : {make_preset_human(), make_preset_mechbot()}) {
+    auto animation = make(skeleton, {make_motion("walk", 0, 0.5, 0, 0.5, 0.12)});
+    auto frames = bake(animation, 30);
+    nlohmann::json out = bake_to_json(animation, frames, 30);
+    EXPECT_EQ(out["fps"], 30);
+    EXPECT_DOUBLE_EQ(out["duration"].get<double>(), 0.5);
+    ASSERT_EQ(out["frames"].size(), frames.size());
+    const auto& frame = out["frames"][3];
+    EXPECT_DOUBLE_EQ(frame["t"].get<double>(), 0.1);
+    EXPECT_EQ(frame["motion"], 0);
+    for (const char* name : {"hip", "neck", "head_top", "right_knee", "right_ankle", "right_toe", "left_knee",
+                             "left_ankle", "left_toe"}) {
+      ASSERT_TRUE(frame["joints"].contains(name)) << name;
+      EXPECT_EQ(frame["joints"][name].size(), 2u);
+    }
+    bool human = skeleton.kind == CharacterKind::human;
+    EXPECT_EQ(frame["joints"].contains("right_wrist"), human);
+    EXPECT_EQ(frame["joints"].contains("left_wrist"), human);
+    auto ids = baked_joint_ids(skeleton);
+    EXPECT_EQ(ids[0], JointId::hip);
+    EXPECT_EQ(ids[1], JointId::neck);
+    Vec2 hip = frames[3].joints[size_t(JointId::hip)];
+    EXPECT_DOUBLE_EQ(frame["joints"]["hip"][0].get<double>(), hip.x);
+  }
+}
+
+TEST(Bake, JointsAgreeWithTheCharacterForwardKinematics) {
+  Skeleton human = make_preset_human();
+  auto animation = make(human, {make_motion("front_flip", 0, 1.2, 0, 1.2, 1.9, 0.5, 1)});
+  for (double t : {0.0, 0.3, 0.6, 0.9}) {
+    auto ours = joints_at(animation, t);
+    auto theirs = joint_positions(human, animation.sample(t));
+    for (JointId id : baked_joint_ids(human)) EXPECT_NEAR(glm::length(ours[size_t(id)] - theirs[size_t(id)]), 0, 1e-9) << to_string(id);
+  }
+}
+
+TEST(Animation, SampleIntoDoesNotAllocate) {
+  Skeleton human = make_preset_human();
+  auto animation = make(human, {make_motion("walk", 0, 0.6, 0, 0.5, 0.15), make_motion("front_flip", 0.6, 1.8, 0.5, 1.7, 1.9, 0.5, 1)});
+  Pose pose = animation.sample(0);
+  std::array<Vec2, size_t(JointId::count)> joints;
+  g_allocations = 0;
+  g_counting = true;
+  for (double t = 0; t < animation.duration(); t += 0.01) {
+    animation.sample_into(t, pose);
+    animation.joints_into(t, pose, joints);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+TEST(Animation, EmptyMotionListGivesAStandingInstant) {
+  auto animation = synthesize(make_preset_human(), {}, human_programs());
+  ASSERT_TRUE(animation.ok());
+  EXPECT_EQ(animation->duration(), 0);
+  EXPECT_EQ(bake(*animation, 60).size(), 1u);
+  EXPECT_EQ(animation->motion_at(0), -1);
+}
+
+}  // namespace
+}  // namespace doodle::test

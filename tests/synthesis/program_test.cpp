@@ -1,0 +1,82 @@
+// Program data: every shipped program loads, and broken data is refused with a located message.
+#include <doodle/synthesis.hpp>
+#include <gtest/gtest.h>
+
+#include "skeleton_fixtures.hpp"
+#include "synthesis_fixtures.hpp"
+
+namespace doodle::test {
+namespace {
+
+using nlohmann::json;
+
+const char* kMotionTypes[] = {"walk", "tiptoe", "stomp_walk", "stiff_walk", "moonwalk", "shuffle", "slide",
+                              "stomp_in_place", "tuck_jump", "hop", "jump", "leap", "front_flip", "back_flip",
+                              "flip_twist", "butterfly", "front_handspring", "stand", "unknown"};
+
+TEST(Programs, EveryMotionTypeHasAValidProgram) {
+  json programs = human_programs();
+  for (const char* type : kMotionTypes) EXPECT_TRUE(programs.contains(type)) << type;
+  EXPECT_TRUE(programs.contains("hold"));
+  for (const Diagnostic& problem : validate_programs(programs)) ADD_FAILURE() << problem.text();
+}
+
+std::string first_problem(json program) {
+  auto problems = validate_programs(json{{"walk", std::move(program)}});
+  return problems.empty() ? "" : problems.front().text();
+}
+
+TEST(Programs, BrokenDataIsReportedWithItsPlace) {
+  json walk = human_programs()["walk"];
+  json no_duration = walk;
+  no_duration["stages"][2].erase("duration");
+  EXPECT_EQ(first_problem(no_duration), "programs.walk.stages[2]: missing duration");
+  json bad_channel = walk;
+  bad_channel["stages"][1]["key"]["kneee"] = 3;
+  EXPECT_EQ(first_problem(bad_channel), "programs.walk.stages[1].key.kneee: unknown channel (see docs/synthesis.md)");
+  json not_number = walk;
+  not_number["stages"][0]["key"]["pitch"] = "a lot";
+  EXPECT_EQ(first_problem(not_number), "programs.walk.stages[0].key.pitch: not a number");
+  json bad_sum = walk;
+  bad_sum["stages"][0]["duration"] = 0.9;
+  EXPECT_NE(first_problem(bad_sum).find("programs.walk.stages: ascent durations sum to"), std::string::npos);
+  json grounded_flight = walk;
+  grounded_flight["stages"][1]["root"] = "flight";
+  EXPECT_EQ(first_problem(grounded_flight), "programs.walk.stages[1].contact: a flight stage needs both feet in the air");
+  json bad_target = walk;
+  bad_target["feet"]["swing"]["to"] = "moon";
+  EXPECT_NE(first_problem(bad_target).find("programs.walk.feet.swing.to"), std::string::npos);
+  EXPECT_NE(first_problem(json::array()).find("programs.walk: not an object"), std::string::npos);
+  EXPECT_NE(first_problem(json::object()).find("programs.walk: missing stages"), std::string::npos);
+}
+
+TEST(Programs, SynthesisRefusesMissingOrBrokenPrograms) {
+  Skeleton human = make_preset_human();
+  std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 0, 0.5, 0.15)};
+  auto missing = synthesize(human, motions, json::object());
+  ASSERT_FALSE(missing.ok());
+  EXPECT_EQ(missing.error().where, "motions[0]");
+  EXPECT_NE(missing.error().message.find("no program \"walk\""), std::string::npos);
+  json programs = human_programs();
+  programs["walk"]["stages"][2].erase("duration");
+  auto broken = synthesize(human, motions, programs);
+  ASSERT_FALSE(broken.ok());
+  EXPECT_EQ(broken.error().text(), "programs.walk.stages[2]: missing duration");
+  // A motion may name a shared program.
+  motions[0].type = "custom_step";
+  motions[0].program = "walk";
+  EXPECT_TRUE(synthesize(human, motions, human_programs()).ok());
+}
+
+TEST(Programs, NonFiniteOrBackwardsMotionsAreRefused) {
+  Skeleton human = make_preset_human();
+  std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 0, 0.5, 0.15)};
+  motions[0].t1 = -1;
+  EXPECT_FALSE(synthesize(human, motions, human_programs()).ok());
+  motions[0].t1 = 0.5;
+  motions[0].height = std::nan("");
+  EXPECT_FALSE(synthesize(human, motions, human_programs()).ok());
+}
+
+}  // namespace
+}  // namespace doodle::test
