@@ -27,7 +27,7 @@ struct CharacterThresholds {
   // From parallel_axes_deg to this the joint moves gradually from the midpoint to the axes'
   // intersection: near-parallel axes cross far off with a small error in a roundish link's axis,
   // and a joint should not jump between two drawings that look alike.
-  double blend_axes_deg = 35.0;
+  double blend_axes_deg = 45.0;
   double joint_merge_fraction = 0.05;   // joints closer than this * character height are one
   // A major-axis endpoint farther than this * the character's extent from every other link is a
   // free end (top of the head, hand, toe) and makes no joint: links drawn with a small gap still
@@ -163,6 +163,8 @@ struct Pose {
 };
 Pose reference_pose(const Skeleton& skeleton);  // standing, feet on the ground at x = 0
 std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleton, const Pose& pose);
+// A bound stroke (link outline or annotation) in world space for a pose: how it is drawn then.
+Polyline stroke_in_pose(const Skeleton& skeleton, const Pose& pose, const BoundStroke& stroke);
 
 // The `doodle character --json` object of CONTRACT.md: "kind", "links" [{stroke, label}],
 // "joints" (neck, shoulder, elbow, hip, knee, ankle of the sketched side, sketch coordinates; a

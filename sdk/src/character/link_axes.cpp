@@ -15,13 +15,16 @@ namespace {
 
 // Weight of each point: half the length of the two segments beside it. The pen samples by time,
 // so a slowly drawn side of an outline has more points; weighting by arc length keeps the axes
-// a property of the shape rather than of the drawing speed.
+// a property of the shape rather than of the drawing speed. The outline encloses its link, so
+// the segment from the last point back to the first counts too.
 std::vector<double> arc_length_weights(std::span<const Vec2> points) {
-  std::vector<double> weights(points.size(), 0.0);
-  for (size_t i = 0; i + 1 < points.size(); ++i) {
-    double half = 0.5 * glm::length(points[i + 1] - points[i]);
+  const size_t n = points.size();
+  std::vector<double> weights(n, 0.0);
+  for (size_t i = 0; n > 1 && i < n; ++i) {
+    size_t next = (i + 1) % n;
+    double half = 0.5 * glm::length(points[next] - points[i]);
     weights[i] += half;
-    weights[i + 1] += half;
+    weights[next] += half;
   }
   double total = 0;
   for (double w : weights) total += w;

@@ -96,6 +96,16 @@ std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleto
   return positions;
 }
 
+Polyline stroke_in_pose(const Skeleton& skeleton, const Pose& pose, const BoundStroke& stroke) {
+  Polyline world;
+  if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) return world;
+  const size_t b = size_t(stroke.bone);
+  const std::vector<Vec2> starts = bone_starts(skeleton, pose.hip, joint_positions(skeleton, pose));
+  double angle = b < pose.world_angles.size() ? pose.world_angles[b] : skeleton.bones[b].reference_angle;
+  for (Vec2 local : stroke.local_points) world.push_back(starts[b] + rotate(local, angle));
+  return world;
+}
+
 Pose reference_pose(const Skeleton& skeleton) {
   Pose pose;
   pose.hip = {0, skeleton.hip_height};
@@ -299,17 +309,11 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
 
   // Reference pose: bones vertical, feet forward, the lowest point of the foot outline on y = 0.
   skeleton.hip_height = 0;
-  Pose standing = reference_pose(skeleton);
-  auto positions = joint_positions(skeleton, standing);
-  std::vector<Vec2> standing_starts = bone_starts(skeleton, standing.hip, positions);
+  const Pose standing = reference_pose(skeleton);
   auto extreme_y = [&](LinkLabel label, bool lowest) {
-    const BoundStroke& s = skeleton.strokes[size_t(link_of[size_t(label)])];
-    double angle = skeleton.bones[size_t(s.bone)].reference_angle;
     double value = lowest ? std::numeric_limits<double>::infinity() : -std::numeric_limits<double>::infinity();
-    for (Vec2 local : s.local_points) {
-      double y = (standing_starts[size_t(s.bone)] + rotate(local, angle)).y;
-      value = lowest ? std::min(value, y) : std::max(value, y);
-    }
+    for (Vec2 p : stroke_in_pose(skeleton, standing, skeleton.strokes[size_t(link_of[size_t(label)])]))
+      value = lowest ? std::min(value, p.y) : std::max(value, p.y);
     return value;
   };
   skeleton.hip_height = -extreme_y(LinkLabel::foot, true);
