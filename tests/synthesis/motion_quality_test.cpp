@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <set>
 
 #include "skeleton_fixtures.hpp"
@@ -169,10 +170,7 @@ void run_sequence(const NamedSkeleton& character, const std::vector<Motion>& mot
   }
 }
 
-class MotionQuality : public ::testing::TestWithParam<int> {};
-
-TEST_P(MotionQuality, EveryMotionAloneForwardAndBackward) {
-  const NamedSkeleton character = all_test_skeletons()[size_t(GetParam())];
+void every_motion_alone(const NamedSkeleton& character) {
   const double scale = character.skeleton.leg_length / 0.84;
   const double com = center_of_mass(character.skeleton, reference_pose(character.skeleton)).y;
   print_header();
@@ -192,8 +190,7 @@ TEST_P(MotionQuality, EveryMotionAloneForwardAndBackward) {
   }
 }
 
-TEST_P(MotionQuality, MixedSequence) {
-  const NamedSkeleton character = all_test_skeletons()[size_t(GetParam())];
+void mixed_sequence(const NamedSkeleton& character) {
   const double scale = character.skeleton.leg_length / 0.84;
   const double com = center_of_mass(character.skeleton, reference_pose(character.skeleton)).y;
   const char* order[] = {"walk", "walk", "jump", "walk", "leap", "front_flip", "stand", "back_flip", "moonwalk",
@@ -215,6 +212,34 @@ TEST_P(MotionQuality, MixedSequence) {
   }
   print_header();
   run_sequence(character, motions, 0, 0.6);
+}
+
+// The preset characters as character inference builds them from vocabularies/<name>/character.json.
+NamedSkeleton inferred_preset(const std::string& name, CharacterKind kind) {
+  std::ifstream in(source_path("vocabularies/" + name + "/character.json"));
+  nlohmann::json data = nlohmann::json::parse(in);
+  std::vector<Polyline> strokes;
+  for (const auto& stroke : data["strokes"]) {
+    Polyline line;
+    for (const auto& point : stroke) line.push_back({point[0].get<double>(), point[1].get<double>()});
+    strokes.push_back(std::move(line));
+  }
+  auto skeleton = infer_skeleton(kind, strokes);
+  if (!skeleton) ADD_FAILURE() << name << ": " << skeleton.error().text();
+  return {"inferred_" + name, skeleton ? *skeleton : Skeleton{}};
+}
+
+class MotionQuality : public ::testing::TestWithParam<int> {};
+TEST_P(MotionQuality, EveryMotionAloneForwardAndBackward) { every_motion_alone(all_test_skeletons()[size_t(GetParam())]); }
+TEST_P(MotionQuality, MixedSequence) { mixed_sequence(all_test_skeletons()[size_t(GetParam())]); }
+
+TEST(MotionQualityInferred, PresetHumanAndMechbot) {
+  for (auto [name, kind] : {std::pair{"human", CharacterKind::human}, std::pair{"mechbot", CharacterKind::mechbot}}) {
+    NamedSkeleton character = inferred_preset(name, kind);
+    ASSERT_FALSE(character.skeleton.bones.empty());
+    every_motion_alone(character);
+    mixed_sequence(character);
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Characters, MotionQuality, ::testing::Range(0, 4), [](const auto& info) {
