@@ -28,6 +28,8 @@ struct TokenizerThresholds {
   // Extensions beyond the paper's list (each explained where it is used in tokenizer.cpp):
   double resample_spacing = 0.01;      // corners and vertical turns are found on points this far
                                        // apart along the curve, so the input rate does not matter
+  int corner_side_stride = 2;          // triangle sides end on every this-th sample (1: all; 2
+                                       // halves the work and still tries every 2 cm)
   double corner_search_span = 1.5;     // triangle sides are searched along the curve up to this
                                        // many d_max of arc length (bounds the work on tight curls)
   double speed_window = 0.02;          // seconds each side over which the pen speed is averaged

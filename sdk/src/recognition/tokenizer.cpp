@@ -60,6 +60,7 @@ struct Shape {
 struct StreamingTokenizer::State {
   TokenizerThresholds th;
   size_t corner_span = 1;  // samples searched each way for triangle sides
+  double cos_max_angle = 0; // cos(alpha_max)
 
   // Input, with prefix sums so that any segment's length and area cost O(1).
   std::vector<TimedPoint> points;
@@ -105,6 +106,7 @@ struct StreamingTokenizer::State {
     corner_span = static_cast<size_t>(
                       std::ceil(std::max(0.0, th.corner_search_span * th.corner_max_distance) / th.resample_spacing)) + 1;
     corner_span = std::min<size_t>(corner_span, 4096);
+    cos_max_angle = std::cos(std::clamp(th.corner_max_angle_deg, 0.0, 180.0) * kPi / 180.0);
   }
 
   // ---- strokes ----------------------------------------------------------------------------
@@ -185,13 +187,21 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on stroke s (linear in time between input points).
-  double arclen_at(uint32_t s, double tau) const {
+  // Arc length travelled by time tau on stroke s (linear in time between input points); `near`
+  // is an input index close to tau: a few steps from it usually find the place.
+  double arclen_at(uint32_t s, double tau, size_t near) const {
     size_t first = stroke_first[s], last = stroke_last(s);
-    auto begin = points.begin() + first, end = points.begin() + last + 1;
-    auto it = std::upper_bound(begin, end, tau, [](double v, const TimedPoint& p) { return v < p.t; });
-    if (it == begin) return arclen[first];
-    size_t j = static_cast<size_t>(it - points.begin()) - 1;
+    size_t j = std::clamp(near, first, last);
+    int steps = 64;
+    while (j > first && points[j].t > tau && steps-- > 0) --j;
+    while (j < last && points[j + 1].t <= tau && steps-- > 0) ++j;
+    if (steps <= 0) {  // far away (frozen time stamps): search
+      auto begin = points.begin() + first, end = points.begin() + last + 1;
+      auto it = std::upper_bound(begin, end, tau, [](double v, const TimedPoint& p) { return v < p.t; });
+      if (it == begin) return arclen[first];
+      j = static_cast<size_t>(it - points.begin()) - 1;
+    }
+    if (points[j].t > tau) return arclen[first];
     if (j >= last) return arclen[last];
     double dt = points[j + 1].t - points[j].t;
     return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - points[j].t) / dt;
@@ -204,7 +214,7 @@ struct StreamingTokenizer::State {
       double t_first = points[stroke_first[s]].t, t_last = points[stroke_last(s)].t;
       if (!closed(s) && t_last < sm.t + th.speed_window) break;
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
-      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1) - arclen_at(s, t0)) / (t1 - t0) : 0.0;
+      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, sm.orig) - arclen_at(s, t0, sm.orig)) / (t1 - t0) : 0.0;
       speed.push_back(v);
       ++speed_done;
     }
@@ -230,17 +240,21 @@ struct StreamingTokenizer::State {
   // (d_min <= |p - p-|, |p - p+| <= d_max, angle <= alpha_max), or 0.
   double corner_sharpness(size_t k) {
     const Sample& c = samples[k];
-    Vec2 p{c.x, c.y};
+    const double dmin2 = th.corner_min_distance * th.corner_min_distance;
+    const double dmax2 = th.corner_max_distance * th.corner_max_distance;
+    const size_t stride = static_cast<size_t>(std::max(1, th.corner_side_stride));
     auto collect = [&](std::vector<Vec2>& dirs, int step) {
       dirs.clear();
       for (size_t m = 1; m <= corner_span; ++m) {
         if (step < 0 && m > k) break;
         size_t j = step < 0 ? k - m : k + m;
         if (j >= samples.size() || samples[j].stroke != c.stroke) break;
-        Vec2 d{samples[j].x - p.x, samples[j].y - p.y};
-        double len = glm::length(d);
-        if (len > th.corner_max_distance) break;  // IPAN: the search stops at the first too far
-        if (len >= th.corner_min_distance) dirs.push_back(d / len);
+        double dx = samples[j].x - c.x, dy = samples[j].y - c.y, d2 = dx * dx + dy * dy;
+        if (d2 > dmax2) break;  // IPAN: the search stops at the first point too far
+        if (d2 >= dmin2 && m % stride == 0) {
+          double inv = 1.0 / std::sqrt(d2);
+          dirs.push_back({dx * inv, dy * inv});
+        }
       }
     };
     collect(before_dirs, -1);
@@ -250,8 +264,8 @@ struct StreamingTokenizer::State {
     double best = -2;  // largest cosine = smallest opening angle
     for (const Vec2& u : before_dirs)
       for (const Vec2& v : after_dirs) best = std::max(best, u.x * v.x + u.y * v.y);
-    double angle = std::acos(std::clamp(best, -1.0, 1.0)) * 180.0 / kPi;
-    return angle <= th.corner_max_angle_deg ? 180.0 - angle : 0.0;
+    if (best < cos_max_angle) return 0;  // every admissible triangle is too open
+    return 180.0 - std::acos(std::min(best, 1.0)) * 180.0 / kPi;
   }
 
   void run_corners() {
@@ -276,7 +290,8 @@ struct StreamingTokenizer::State {
           if (j == k || samples[j].stroke != s) continue;
           double other = sharpness[j];
           if (other < sharp || (other == sharp && j > k)) continue;
-          if (glm::length(Vec2{samples[j].x, samples[j].y} - p) < th.corner_max_distance) best = false;
+          double dx = samples[j].x - p.x, dy = samples[j].y - p.y;
+          if (dx * dx + dy * dy < th.corner_max_distance * th.corner_max_distance) best = false;
         }
         // Step 3: a "corner" the pen passed quickly is a sparse sampling of a curve.
         if (best && speed[k] <= th.corner_speed_fraction * window_max_speed(k))
