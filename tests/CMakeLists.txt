@@ -16,10 +16,11 @@ function(doodle_test_folder stage)
   target_link_libraries(${target} PRIVATE doodle_test_support doodle::sdk GTest::gtest_main)
   target_compile_definitions(${target} PRIVATE
     DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(${target} doodle_plugins doodle)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-foreach(stage sketch character recognition vocabulary synthesis render export cli)
+foreach(stage sketch character recognition vocabulary synthesis render export cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
 target_compile_definitions(doodle_test_support PRIVATE
@@ -35,3 +36,7 @@ foreach(broken wrong_abi missing_symbol bad_motions refuses)
     add_dependencies(vocabulary_tests test_plugin_${broken})
   endif()
 endforeach()
+
+# A tool to write generated doodles as sketch files (for looking at what the tests draw).
+add_executable(doodle_generate tools/generate.cpp)
+target_link_libraries(doodle_generate PRIVATE doodle_test_support doodle::sdk)

@@ -20,6 +20,15 @@ inline bool is_in_place(const doodle_gesture* g, const doodle_thresholds* t) {
 inline bool is_low_step(const doodle_gesture* g, const doodle_thresholds* t) {
   return !is_airborne(g, t) && !is_in_place(g, t);
 }
+// An arc may come out partly straight (a long flat rise is an 'h' or 'e'): it still counts as an
+// arc while one of its tokens is curved and it leaves the ground.
+constexpr const char* kArcExpression = "[aeh]+[bfh]+";
+inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t) {
+  bool curved = false;
+  for (const char* c = g->word; c && *c; ++c) curved |= (*c == 'a' || *c == 'b');
+  return curved && g->loops == 0 && g->height > threshold(t, "ground_tolerance", 0.08);
+}
+
 inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }
 inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha", 0.65); }
 

@@ -6,10 +6,10 @@ namespace {
 using namespace doodle_rules;
 
 int jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_airborne(g, t) && g->loops == 0 && g->feet_together;
+  return is_arc(g, t) && is_airborne(g, t) && g->feet_together;
 }
 int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_airborne(g, t) && g->loops == 0 && !g->feet_together;
+  return is_arc(g, t) && is_airborne(g, t) && !g->feet_together;
 }
 int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_airborne(g, t) && !is_in_place(g, t);
@@ -22,8 +22,8 @@ int tuck_jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle
 
 int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
-      motion("jump", "ab", 1, 5, jump, "an arc over the jump line taken with the feet together"),
-      motion("leap", "ab", 1, 5, leap, "an arc over the jump line taken with the feet apart"),
+      motion("jump", kArcExpression, 1, 5, jump, "an arc over the jump line taken with the feet together"),
+      motion("leap", kArcExpression, 1, 5, leap, "an arc over the jump line taken with the feet apart"),
       motion("tuck_jump", "[efg][efg]", 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
       motion("hop", "[efg][efg]", 1, 5, hop, "a tall inverted V of two straight strokes"),
   };

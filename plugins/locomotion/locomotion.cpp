@@ -6,13 +6,13 @@ namespace {
 using namespace doodle_rules;
 
 int walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_low_step(g, t) && g->loops == 0 && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
+  return is_arc(g, t) && is_low_step(g, t) && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
 }
 int tiptoe(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_low_step(g, t) && g->loops == 0 && g->alpha < tiptoe_alpha(t);
+  return is_arc(g, t) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
 }
 int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_low_step(g, t) && g->loops == 0 && g->alpha > stomp_alpha(t);
+  return is_arc(g, t) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
 }
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_low_step(g, t);
@@ -40,9 +40,9 @@ int stomp_in_place(void*, const doodle_gesture* g, const doodle_thresholds* t, d
 
 int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
-      motion("tiptoe", "ab", 1, 20, tiptoe, "a low arc whose apex comes early (alpha < tiptoe_alpha)"),
-      motion("stomp_walk", "ab", 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
-      motion("walk", "ab", 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
+      motion("tiptoe", kArcExpression, 1, 20, tiptoe, "a low arc whose apex comes early (alpha < tiptoe_alpha)"),
+      motion("stomp_walk", kArcExpression, 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
+      motion("walk", kArcExpression, 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
       motion("stomp_in_place", "[efg][efg]", 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
       motion("stiff_walk", "[efg][efg]", 1, 10, stiff_walk, "a low inverted V of two straight strokes"),
       motion("moonwalk", "a(ba)+b", 1, 10, moonwalk, "a low arc with a loop at its top"),

@@ -245,7 +245,7 @@ TEST_F(Identification, StraightGestures) {
 }
 
 TEST_F(Identification, WhatFitsNothingIsUnknown) {
-  EXPECT_EQ(identify("abh", arc_gesture(0.6, 0.2, 0.5)), "unknown");
+  EXPECT_EQ(identify("ba", arc_gesture(0.6, 0.2, 0.5)), "unknown");
   EXPECT_EQ(identify("g", arc_gesture(0.0, 0.3, 0.5)), "unknown");
 }
 

@@ -27,7 +27,7 @@ struct RecognitionThresholds {
   double stomp_alpha = 0.65;      // apex ratio above this: stomp walk
   double ground_tolerance = 0.08; // the pen within this of y = 0 counts as on the ground
   double min_clearance = 0.0;     // jumps whose start/end lack clearance get a vertical offset
-  double loop_min_backtrack = 0.06; // a curl must turn back in x by this much to be a loop
+  double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop
   double low_dip_fraction = 0.5;  // a junction lower than this * the arc before it (and * h_walk) ends a word
   double in_place_max = 0.15;     // words travelling less than this are done in place
   double word_pause = 0.25;       // a pause this long on the ground ends a word (shuffles)
@@ -45,7 +45,7 @@ struct Vocabulary {
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded
   nlohmann::json programs = nlohmann::json::object();  // staged keyframe programs by name
   std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order
-  std::vector<std::string> feet_together_after;    // motions after which the feet are together
+  std::vector<std::string> feet_apart_after;       // motions that end with the feet apart (a jump after them is a leap)
   double preset_leg_length = 0.84;                 // leg length h_walk and d_maxstep are given for
   std::vector<Diagnostic> errors;  // what failed to load (where = file)
 };

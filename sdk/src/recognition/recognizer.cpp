@@ -158,9 +158,10 @@ struct StreamingRecognizer::State {
 
   void commit(Motion motion, WordTrace trace) {
     previous = motion.type;
-    const auto& together = vocabulary->feet_together_after;
+    // The paper: a jump arc is a standing jump when the feet are together, a leap after a step.
+    const auto& apart = vocabulary->feet_apart_after;
     if (motion.type != "unknown")
-      feet_together = std::find(together.begin(), together.end(), motion.type) != together.end();
+      feet_together = std::find(apart.begin(), apart.end(), motion.type) == apart.end();
     result.motions.push_back(std::move(motion));
     result.traces.push_back(std::move(trace));
     result.commit_times.push_back(now());
@@ -221,8 +222,7 @@ struct StreamingRecognizer::State {
         judged_token = i;
         judged_ends = word_ends_after(tokens, i, word_first, points, thresholds);
       }
-      bool ends = judged_ends ||
-                  rest >= thresholds.stand_pause || (on_ground && rest >= thresholds.word_pause);
+      bool ends = judged_ends || (on_ground && rest >= thresholds.word_pause);
       if (!ends && !has_next && !finished && still) return;  // a pause may still grow: wait
       if (!ends && has_next) {
         ++next_token;

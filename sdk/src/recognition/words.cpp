@@ -17,35 +17,53 @@ int travel_direction(std::span<const TimedPoint> points, size_t first, size_t la
   return farthest < 0 ? -1 : 1;
 }
 
-// How far the pen has turned back (against the travel direction) from its farthest point, at
-// the end of the span.
-double backtrack_at_end(std::span<const TimedPoint> points, size_t first, size_t last, int direction) {
-  double x0 = points[first].x, furthest = 0, u = 0;
-  for (size_t i = first; i <= last; ++i) {
-    u = direction * (points[i].x - x0);
-    furthest = std::max(furthest, u);
-  }
-  return furthest - u;
-}
-
-// Episodes in which the pen turns back by more than `min_backtrack` and then passes its farthest
-// point again (or the word ends): each is one loop.
-int count_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
-                double min_backtrack) {
-  double x0 = points[first].x, furthest = 0;
-  bool in_loop = false;
+// Loops so far: each run in which the pen travels back (against the word's direction) by more
+// than `min_backtrack` is one loop (a figure of eight has two). `inside` when the span ends
+// before the pen has passed its farthest point again since the last loop.
+struct LoopScan {
   int loops = 0;
+  bool inside = false;
+};
+LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
+                    double min_backtrack) {
+  double x0 = points[first].x, furthest = 0;
+  double run_max = 0, run_min = 0;  // extremes of the current forward / backward run
+  bool backward = false;
+  LoopScan scan;
   for (size_t i = first; i <= last; ++i) {
     double u = direction * (points[i].x - x0);
+    if (!backward) {
+      run_max = std::max(run_max, u);
+      if (run_max - u > min_backtrack) {
+        backward = true;
+        run_min = u;
+        ++scan.loops;
+        scan.inside = true;
+      }
+    } else {
+      run_min = std::min(run_min, u);
+      if (u - run_min > min_backtrack) {
+        backward = false;
+        run_max = u;
+      }
+    }
     if (u >= furthest) {
       furthest = u;
-      in_loop = false;
-    } else if (!in_loop && furthest - u > min_backtrack) {
-      in_loop = true;
-      ++loops;
+      scan.inside = backward;
     }
   }
-  return loops;
+  return scan;
+}
+
+// True when the pen, at the end of the span, is travelling against the word's direction over
+// the last `distance` metres: the bottom of a loop drawn under, never the end of a step.
+bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last, int direction, double distance) {
+  Vec2 end = points[last].position();
+  for (size_t i = last; i-- > first;) {
+    Vec2 d = end - points[i].position();
+    if (glm::length(d) >= distance) return direction * d.x < -0.5 * glm::length(d);
+  }
+  return false;
 }
 
 // Resamples by arc length so that turning and tangents do not depend on the input rate.
@@ -84,7 +102,8 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
                      std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
   const Token& token = tokens[index];
   bool on_ground = token.end.y <= thresholds.ground_tolerance;
-  if (token.pen_up_after || token.pause_after >= thresholds.stand_pause) return true;
+  if (token.pen_up_after) return true;
+  // A pause ends a word only on the ground: a hesitation in mid-air is part of the gesture.
   if (on_ground && token.pause_after >= thresholds.word_pause) return true;
   if (token.symbol == 'h') return on_ground;
   bool falling = token.end.y < token.start.y;
@@ -92,7 +111,8 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   size_t first_point = tokens[word_first].first;
   int direction = travel_direction(points, first_point, token.last);
   // The bottom of a loop is not the end of the word, however low it is drawn.
-  if (backtrack_at_end(points, first_point, token.last, direction) > thresholds.loop_min_backtrack) return false;
+  if (scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack).inside) return false;
+  if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   if (on_ground) return true;
   double apex = -INFINITY;
   for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
@@ -125,7 +145,7 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.alpha = g.length > 1e-6 ? (g.apex_x - g.start_x) / dx : 0.5;
   g.pause_after = word.pause_after;
 
-  g.loops = count_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack);
+  g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack).loops;
   for (size_t i = word.first_token; i <= word.last_token; ++i) {
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;

@@ -121,9 +121,9 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_p
   if (root->contains("thresholds")) load_thresholds(*vocabulary, (*root)["thresholds"], file.string());
   if (root->contains("preset_leg_length") && (*root)["preset_leg_length"].is_number())
     vocabulary->preset_leg_length = (*root)["preset_leg_length"].get<double>();
-  if (root->contains("feet_together_after") && (*root)["feet_together_after"].is_array())
-    for (const auto& name : (*root)["feet_together_after"])
-      if (name.is_string()) vocabulary->feet_together_after.push_back(name.get<std::string>());
+  if (root->contains("feet_apart_after") && (*root)["feet_apart_after"].is_array())
+    for (const auto& name : (*root)["feet_apart_after"])
+      if (name.is_string()) vocabulary->feet_apart_after.push_back(name.get<std::string>());
 
   add_builtin_motions(*vocabulary);
   std::vector<std::string> taken{"stand", "unknown"};
