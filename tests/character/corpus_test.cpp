@@ -94,40 +94,34 @@ TEST(CharacterCorpus, GeneratedMechbotsAreLabelledWithJointsNearTheTruth) {
   for (double e : f.contract_joint_errors) ASSERT_LE(e, 0.05);
 }
 
+// Runs a generator of a known failure case: every sketch must be refused with advice to redraw.
+void expect_all_refused(const char* what, test::GeneratedCharacter (*generate)(std::mt19937_64&,
+                                                                                const test::CharacterGeneratorOptions&),
+                        uint64_t seed) {
+  auto rng = test::seeded_rng(seed);
+  int refused = 0;
+  const int count = 60;
+  for (int n = 0; n < count; ++n) {
+    test::GeneratedCharacter c = generate(rng, {});
+    auto skeleton = infer_skeleton(CharacterKind::human, c.strokes);
+    EXPECT_FALSE(skeleton.ok()) << "accepted [" << c.description << "]"
+                                << (skeleton && skeleton->link_labels == c.labels ? " (labels right)" : " (WRONG labels)");
+    if (!skeleton) {
+      ++refused;
+      EXPECT_NE(skeleton.error().message.find("redraw"), std::string::npos) << skeleton.error().text();
+    }
+  }
+  std::printf("[ corpus   ] %s: %d of %d refused\n", what, refused, count);
+}
+
 // Paper 3.1: "the algorithm can fail if the arms are sketched in a downwards pose parallel to the
 // torso, or if ... the hands are located close to the head". Failing is right; mislabelling is not.
 TEST(CharacterCorpus, ArmsHangingAlongTheTorsoAreRefused) {
-  auto rng = test::seeded_rng(7);
-  int refused = 0;
-  const int count = 60;
-  for (int n = 0; n < count; ++n) {
-    test::GeneratedCharacter c = test::generate_arms_parallel_case(rng);
-    auto skeleton = infer_skeleton(CharacterKind::human, c.strokes);
-    EXPECT_FALSE(skeleton.ok()) << "accepted [" << c.description << "]"
-                                << (skeleton && skeleton->link_labels == c.labels ? " (labels right)" : " (WRONG labels)");
-    if (!skeleton) {
-      ++refused;
-      EXPECT_NE(skeleton.error().message.find("redraw"), std::string::npos) << skeleton.error().text();
-    }
-  }
-  std::printf("[ corpus   ] arms along the torso: %d of %d refused\n", refused, count);
+  expect_all_refused("arms along the torso", test::generate_arms_parallel_case, 7);
 }
 
 TEST(CharacterCorpus, HandTouchingTheHeadIsRefused) {
-  auto rng = test::seeded_rng(8);
-  int refused = 0;
-  const int count = 60;
-  for (int n = 0; n < count; ++n) {
-    test::GeneratedCharacter c = test::generate_hand_on_head_case(rng);
-    auto skeleton = infer_skeleton(CharacterKind::human, c.strokes);
-    EXPECT_FALSE(skeleton.ok()) << "accepted [" << c.description << "]"
-                                << (skeleton && skeleton->link_labels == c.labels ? " (labels right)" : " (WRONG labels)");
-    if (!skeleton) {
-      ++refused;
-      EXPECT_NE(skeleton.error().message.find("redraw"), std::string::npos) << skeleton.error().text();
-    }
-  }
-  std::printf("[ corpus   ] hand on the head: %d of %d refused\n", refused, count);
+  expect_all_refused("hand on the head", test::generate_hand_on_head_case, 8);
 }
 
 }  // namespace

@@ -67,6 +67,8 @@ TEST(InferSkeleton, ATidyHumanGetsItsLabelsJointsAndBones) {
     EXPECT_TRUE(skeleton->has_joint[id]) << to_string(joint);
   }
   EXPECT_EQ(skeleton->bone_of(JointId::hip), -1);
+  EXPECT_EQ(left_twin(JointId::hip), JointId::count);
+  EXPECT_EQ(left_twin(JointId::right_shoulder), JointId::left_shoulder);
   for (size_t b = 0; b < skeleton->bones.size(); ++b) EXPECT_LT(skeleton->bones[b].parent, int(b));
   // The torso's internal joints sit at their fractions; the arm hangs from the upper back.
   CharacterThresholds t;

@@ -141,18 +141,38 @@ int pick_shape(std::mt19937_64& rng, const CharacterGeneratorOptions& o) {
   return chance(rng, o.capsule_probability) ? 1 : 0;
 }
 
+// Standing proportions: the five lengths stacked from the ground to the top of the head, each
+// drawn from its range of fractions and scaled to a random height (short legs, long torsos...).
+struct Stature {
+  double foot_half, lower_leg, upper_leg, torso, head, height;
+};
+struct StatureRanges {
+  double foot_half[2], lower_leg[2], upper_leg[2], torso[2], head[2];
+};
+Stature sample_stature(std::mt19937_64& rng, const StatureRanges& r) {
+  Stature s{uniform(rng, r.foot_half[0], r.foot_half[1]), uniform(rng, r.lower_leg[0], r.lower_leg[1]),
+            uniform(rng, r.upper_leg[0], r.upper_leg[1]), uniform(rng, r.torso[0], r.torso[1]),
+            uniform(rng, r.head[0], r.head[1]), uniform(rng, 0.8, 2.4)};
+  double k = s.height / (s.foot_half + s.lower_leg + s.upper_leg + s.torso + s.head);
+  s.foot_half *= k, s.lower_leg *= k, s.upper_leg *= k, s.torso *= k, s.head *= k;
+  return s;
+}
+
+// A link's outline reaching from a (ext_a before it) to b (ext_b past it) along the bone.
+LinkPlan plan_link(std::mt19937_64& rng, const CharacterGeneratorOptions& o, LinkLabel label, Vec2 a, Vec2 b,
+                   double ext_a, double ext_b, double half_width) {
+  Vec2 d = glm::normalize(b - a);
+  return LinkPlan{label, a - ext_a * d, b + ext_b * d, half_width, pick_shape(rng, o), {}};
+}
+
 enum class ArmMode { raised, parallel, hand_on_head };
 
 Figure build_human(std::mt19937_64& rng, const CharacterGeneratorOptions& o, ArmMode arm_mode) {
   Figure f;
   f.kind = CharacterKind::human;
-  // Proportions as fractions of a unit height, then scaled: short legs, long torsos, big heads.
-  double foot_half = uniform(rng, 0.025, 0.04), lower_leg = uniform(rng, 0.20, 0.27),
-         upper_leg = uniform(rng, 0.20, 0.28), torso = uniform(rng, 0.25, 0.36), head = uniform(rng, 0.12, 0.16);
-  double sum = foot_half + lower_leg + upper_leg + torso + head;
-  double H = uniform(rng, 0.8, 2.4);
-  double k = H / sum;
-  foot_half *= k, lower_leg *= k, upper_leg *= k, torso *= k, head *= k;
+  const Stature st = sample_stature(rng, {{0.025, 0.04}, {0.20, 0.27}, {0.20, 0.28}, {0.25, 0.36}, {0.12, 0.16}});
+  const double H = st.height, foot_half = st.foot_half, lower_leg = st.lower_leg, upper_leg = st.upper_leg,
+               torso = st.torso, head = st.head;
   double upper_arm = uniform(rng, 0.15, 0.19) * H, lower_arm = uniform(rng, 0.14, 0.18) * H;
   double foot = uniform(rng, 0.10, 0.14) * H, heel = uniform(rng, 0.02, 0.035) * H;
   f.height = H;
@@ -220,11 +240,8 @@ Figure build_human(std::mt19937_64& rng, const CharacterGeneratorOptions& o, Arm
   Vec2 heel_point = ankle - heel * direction(foot_deg);
 
   auto ext = [&] { return joint_extension(rng, o, H); };
-  auto along = [](Vec2 from, Vec2 to) { return glm::normalize(to - from); };
   auto link = [&](LinkLabel label, Vec2 a, Vec2 b, double ext_a, double ext_b, double w) {
-    Vec2 d = along(a, b);
-    LinkPlan plan{label, a - ext_a * d, b + ext_b * d, w, pick_shape(rng, o), {}};
-    return plan;
+    return plan_link(rng, o, label, a, b, ext_a, ext_b, w);
   };
   LinkPlan head_link = link(LinkLabel::head, neck, head_top, ext(), 0, head_w);
   LinkPlan torso_link = link(LinkLabel::torso, hip, neck, ext(), ext(), uniform(rng, 0.06, 0.085) * H);
@@ -265,12 +282,9 @@ Figure build_human(std::mt19937_64& rng, const CharacterGeneratorOptions& o, Arm
 Figure build_mechbot(std::mt19937_64& rng, const CharacterGeneratorOptions& o) {
   Figure f;
   f.kind = CharacterKind::mechbot;
-  double foot_half = uniform(rng, 0.025, 0.04), lower_leg = uniform(rng, 0.20, 0.28),
-         upper_leg = uniform(rng, 0.20, 0.28), torso = uniform(rng, 0.24, 0.32), head = uniform(rng, 0.17, 0.22);
-  double sum = foot_half + lower_leg + upper_leg + torso + head;
-  double H = uniform(rng, 0.8, 2.4);
-  double k = H / sum;
-  foot_half *= k, lower_leg *= k, upper_leg *= k, torso *= k, head *= k;
+  const Stature st = sample_stature(rng, {{0.025, 0.04}, {0.20, 0.28}, {0.20, 0.28}, {0.24, 0.32}, {0.17, 0.22}});
+  const double H = st.height, foot_half = st.foot_half, lower_leg = st.lower_leg, upper_leg = st.upper_leg,
+               torso = st.torso, head = st.head;
   double foot = uniform(rng, 0.12, 0.17) * H, heel = uniform(rng, 0.03, 0.05) * H;
   f.height = H;
   f.hip_height = foot_half + lower_leg + upper_leg;
@@ -291,8 +305,7 @@ Figure build_mechbot(std::mt19937_64& rng, const CharacterGeneratorOptions& o) {
   Vec2 heel_point = ankle - heel * direction(foot_deg);
   auto ext = [&] { return joint_extension(rng, o, H); };
   auto link = [&](LinkLabel label, Vec2 a, Vec2 b, double ext_a, double ext_b, double w) {
-    Vec2 d = glm::normalize(b - a);
-    return LinkPlan{label, a - ext_a * d, b + ext_b * d, w, pick_shape(rng, o), {}};
+    return plan_link(rng, o, label, a, b, ext_a, ext_b, w);
   };
   double shin_ankle_ext = std::min(ext(), 0.6 * foot_half);
   f.links = {link(LinkLabel::head, neck, head_top, ext(), 0, uniform(rng, 0.05, 0.062) * H),

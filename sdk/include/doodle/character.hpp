@@ -107,6 +107,9 @@ enum class JointId {
   count
 };
 const char* to_string(JointId id);  // "hip", "right_knee", ...
+// The left limb's twin of a right limb's joint (right_knee -> left_knee); JointId::count for a
+// joint that has none (hip, torso, head).
+JointId left_twin(JointId right);
 
 // A bone runs from its parent bone's end joint (or the hip for roots) to its own end joint.
 // Angles are in radians, world angle 0 = +x, counter-clockwise positive.

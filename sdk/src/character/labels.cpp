@@ -42,6 +42,19 @@ const char* to_string(JointId id) {
   return index < std::size(names) ? names[index] : "?";
 }
 
+JointId left_twin(JointId right) {
+  switch (right) {
+    case JointId::right_shoulder: return JointId::left_shoulder;
+    case JointId::right_elbow: return JointId::left_elbow;
+    case JointId::right_wrist: return JointId::left_wrist;
+    case JointId::right_knee: return JointId::left_knee;
+    case JointId::right_ankle: return JointId::left_ankle;
+    case JointId::right_ball: return JointId::left_ball;
+    case JointId::right_toe: return JointId::left_toe;
+    default: return JointId::count;
+  }
+}
+
 int link_count(CharacterKind kind) { return kind == CharacterKind::mechbot ? 5 : 7; }
 
 namespace {

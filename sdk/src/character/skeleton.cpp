@@ -248,20 +248,9 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
 
   // Left limbs: the same bones again, after the right ones so that parents still come first.
   const size_t right_count = skeleton.bones.size();
-  auto left_of = [](JointId id) {
-    switch (id) {
-      case JointId::right_elbow: return JointId::left_elbow;
-      case JointId::right_wrist: return JointId::left_wrist;
-      case JointId::right_knee: return JointId::left_knee;
-      case JointId::right_ankle: return JointId::left_ankle;
-      case JointId::right_ball: return JointId::left_ball;
-      case JointId::right_toe: return JointId::left_toe;
-      default: return JointId::count;
-    }
-  };
   std::vector<int> left_index(right_count, -1);
   for (size_t b = 0; b < right_count; ++b) {
-    JointId left = left_of(skeleton.bones[b].end);
+    JointId left = left_twin(skeleton.bones[b].end);
     if (left == JointId::count) continue;
     Bone copy = skeleton.bones[b];
     copy.end = left;
@@ -269,14 +258,9 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
     left_index[b] = int(skeleton.bones.size());
     skeleton.bones.push_back(copy);
   }
-  for (auto [right, left] : {std::pair{JointId::right_shoulder, JointId::left_shoulder},
-                             std::pair{JointId::right_elbow, JointId::left_elbow},
-                             std::pair{JointId::right_wrist, JointId::left_wrist},
-                             std::pair{JointId::right_knee, JointId::left_knee},
-                             std::pair{JointId::right_ankle, JointId::left_ankle},
-                             std::pair{JointId::right_ball, JointId::left_ball},
-                             std::pair{JointId::right_toe, JointId::left_toe}})
-    if (skeleton.has_joint[size_t(right)]) set_joint(left, at[size_t(right)]);
+  for (size_t id = 0; id < size_t(JointId::count); ++id)
+    if (JointId left = left_twin(JointId(id)); left != JointId::count && skeleton.has_joint[id])
+      set_joint(left, at[id]);
 
   // Strokes in the frames of their bones, as drawn.
   const std::vector<Vec2> starts = bone_starts(skeleton, hip, at);
