@@ -5,6 +5,7 @@
 #include <doodle/vocabulary.hpp>
 
 #include "doodle_generator.hpp"
+#include "test_support.hpp"
 
 namespace {
 

@@ -23,3 +23,11 @@ elif (($#)); then
   cmake -S . -B "$build_dir" "$@" >/dev/null
 fi
 cmake --build "$build_dir" -j"$(nproc)"
+# Khronos' glTF validator and three.js (a real glTF client) for the export tests, from npm.
+tools="$build_dir/node_tools"
+if command -v npm >/dev/null 2>&1 && { [ ! -f "$tools/node_modules/gltf-validator/package.json" ] ||
+                                      [ ! -f "$tools/node_modules/three/package.json" ]; }; then
+  mkdir -p "$tools"
+  npm install --prefix "$tools" --no-audit --no-fund --silent gltf-validator three >/dev/null 2>&1 ||
+    echo "setup: npm could not install gltf-validator and three; the glTF validation tests will skip" >&2
+fi
