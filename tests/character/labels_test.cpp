@@ -83,6 +83,12 @@ TEST(LabelLinks, ALinkJoinedToNothingIsNamed) {
   EXPECT_NE(labels.error().message.find("stroke 6 is not joined"), std::string::npos) << labels.error().text();
 }
 
+TEST(LabelLinks, LinksThatTouchNothingAreRefused) {
+  auto labels = label_links(CharacterKind::human, 7, {}, some_axes(7));
+  ASSERT_FALSE(labels);
+  EXPECT_NE(labels.error().message.find("no two links touch"), std::string::npos) << labels.error().text();
+}
+
 TEST(LabelLinks, TheWrongNumberOfLinksSaysHowManyAreExpected) {
   auto labels = label_links(CharacterKind::human, 5, {}, some_axes(5));
   ASSERT_FALSE(labels);

@@ -28,7 +28,9 @@ struct CharacterThresholds {
   // intersection: near-parallel axes cross far off with a small error in a roundish link's axis,
   // and a joint should not jump between two drawings that look alike.
   double blend_axes_deg = 45.0;
-  double joint_merge_fraction = 0.05;   // joints closer than this * character height are one
+  // Duplicate joints of one pair of links: those whose endpoint touches the other link within
+  // this * the character's extent of the best contact are averaged, the others dropped.
+  double joint_merge_fraction = 0.05;
   // A major-axis endpoint farther than this * the character's extent from every other link is a
   // free end (top of the head, hand, toe) and makes no joint: links drawn with a small gap still
   // join, and a hand that merely comes near the head is not taken for a joint with it.
@@ -77,9 +79,13 @@ struct OutlineDistance {
 };
 OutlineDistance distance_to_outline(std::span<const Vec2> outline, Vec2 point);
 
-// Stage 2: joints between links. For each major-axis endpoint, the closest other link; a joint at
-// the intersection of the two major axes, or at the midpoint of endpoint and closest point when
-// the axes are within parallel_axes_deg of parallel. Duplicates (same pair of links) are merged.
+// Stage 2: joints between links. For each major-axis endpoint, the closest other link (the one it
+// lies deepest in or nearest to; of two about as close, the one with an end near this link); a
+// joint at the intersection of the two major axes, or, when the axes are within
+// parallel_axes_deg of parallel, at the midpoint of the endpoint and the other link's nearer
+// axis endpoint (its closest outline point when that end is out of reach), blending between the
+// two up to blend_axes_deg. Free ends make no joint; round links join where the outlines meet.
+// Duplicates (same pair of links) are merged.
 struct LinkJoint {
   Vec2 position{0, 0};
   int link_a = -1, link_b = -1;  // link_a < link_b

@@ -223,6 +223,9 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
     graph[size_t(joint.link_a)].insert(joint.link_b);
     graph[size_t(joint.link_b)].insert(joint.link_a);
   }
+  if (joints.empty())
+    return make_error(kWhere, "could not identify the links: no two links touch; redraw each link touching "
+                              "the neighbour it hangs from");
   // A loop means a link touches one that is not its neighbour: the paper's known failure cases
   // (a hand near the head, an arm hanging along the torso) end up here.
   std::vector<int> loop = links_on_loops(graph);
