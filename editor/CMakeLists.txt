@@ -8,3 +8,38 @@ target_link_libraries(doodle PRIVATE doodle::sdk)
 target_compile_definitions(doodle PRIVATE DOODLE_VERSION="${PROJECT_VERSION}"
                            DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(doodle PRIVATE stb)
+
+# The editor's document model (content, commands, undo/redo, autosave, live drawing): no window
+# and no ImGui, so that tests/editor_model drives it headless.
+file(GLOB editor_model_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/model/*.cpp)
+add_library(doodle_editor_model STATIC ${editor_model_sources})
+target_include_directories(doodle_editor_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+find_package(Threads REQUIRED)
+target_link_libraries(doodle_editor_model PUBLIC doodle::sdk Threads::Threads)
+target_link_libraries(doodle PRIVATE doodle_editor_model)
+
+# The ImGui editor itself (panels, canvas, main loop), when GLFW and Dear ImGui are there.
+if(DOODLE_EDITOR AND glfw3_FOUND AND IMGUI_FOUND)
+  file(GLOB editor_ui_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/app/ui/*.cpp)
+  target_sources(doodle PRIVATE ${editor_ui_sources})
+  target_link_libraries(doodle PRIVATE glfw PkgConfig::IMGUI OpenGL::OpenGL)
+  target_compile_definitions(doodle PRIVATE DOODLE_HAVE_EDITOR_UI=1)
+elseif(DOODLE_EDITOR)
+  message(STATUS "doodle: GLFW or Dear ImGui not found; `doodle edit` will say so")
+endif()
+
+# tests/editor_model is defined after this folder; link the model into it once it exists, and
+# build the motion plugins with it (recognition without them reports every gesture unknown).
+function(doodle_link_editor_model_tests)
+  if(TARGET editor_model_tests)
+    target_link_libraries(editor_model_tests PRIVATE doodle_editor_model)
+    file(GLOB plugin_dirs LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/plugins/*)
+    foreach(dir ${plugin_dirs})
+      get_filename_component(plugin ${dir} NAME)
+      if(TARGET doodle_plugin_${plugin})
+        add_dependencies(editor_model_tests doodle_plugin_${plugin})
+      endif()
+    endforeach()
+  endif()
+endfunction()
+cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL doodle_link_editor_model_tests)

@@ -1,0 +1,57 @@
+// What the editor edits and undo/redo restores: the sketch file and the thresholds the inspector
+// overrides. Commands are the only way panels change it.
+#pragma once
+#include <doodle/sketch.hpp>
+
+#include <map>
+#include <string>
+#include <variant>
+
+namespace doodle::editor {
+
+// The document's content. The threshold overrides travel in the file under
+// "editor": {"thresholds": {...}} (an extra key other readers preserve or ignore).
+struct DocumentContent {
+  SketchFile sketch;
+  std::map<std::string, double> thresholds;  // name (threshold_table) -> value
+  bool operator==(const DocumentContent&) const = default;
+};
+
+// A new document: the human vocabulary, the preset human, no motion yet.
+DocumentContent default_content();
+// To and from the sketch file form (CONTRACT format); from_file keeps unknown keys.
+SketchFile to_file(const DocumentContent& content);
+DocumentContent from_file(SketchFile sketch);
+
+// ---------------------------------------------------------------------------------------------
+// Commands: every undoable change. A panel builds one and hands it to Document::apply.
+// ---------------------------------------------------------------------------------------------
+namespace edit {
+struct AddMotionStroke { TimedStroke stroke; };     // appended to the doodle (t already sketch time)
+struct AddCharacterStroke { TimedStroke stroke; };  // a link, or an annotation after the links
+struct ClearMotion {};
+struct RedrawCharacter {};                          // forget the character: draw the links anew
+struct UsePresetCharacter { std::string preset; };  // "" = the vocabulary's own preset
+struct SetThreshold { std::string name; double value = 0; };
+struct ResetThresholds {};                          // drop every override
+// A preset character follows the vocabulary: `preset` is the new vocabulary's preset (the
+// Document fills it in); empty keeps the character as it is.
+struct SetVocabulary { std::string name; std::string preset; };
+struct RemoveLastCharacterStroke {};
+}  // namespace edit
+
+using EditCommand = std::variant<edit::AddMotionStroke, edit::AddCharacterStroke, edit::ClearMotion,
+                                 edit::RedrawCharacter, edit::UsePresetCharacter, edit::SetThreshold,
+                                 edit::ResetThresholds, edit::SetVocabulary, edit::RemoveLastCharacterStroke>;
+
+// "draw a motion stroke", "set h_walk": what the Edit menu's Undo/Redo items name.
+std::string describe(const EditCommand& command);
+
+// Which derived results a command invalidates, from the most to the least work.
+enum class Stage { vocabulary = 0, character = 1, recognition = 2, none = 3 };
+Stage first_stale_stage(const EditCommand& command);
+
+// Applies a command to content; false when it changes nothing (then no undo step is recorded).
+bool apply_to(DocumentContent& content, const EditCommand& command, std::string* problem);
+
+}  // namespace doodle::editor

@@ -1,0 +1,378 @@
+// The document model: edits with undo/redo, files, drawing with live recognition, playback.
+#include "app/model/document.hpp"
+
+#include <doodle/thresholds.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace doodle::editor {
+
+namespace fs = std::filesystem;
+
+Document::Document() : content_(default_content()) { recompute(Stage::vocabulary); }
+
+void Document::recompute(Stage from) {
+  editor::recompute(scene_, content_, library_, from);
+  if (selected_motion_ >= int(scene_.recognition.motions.size())) selected_motion_ = -1;
+  double duration = current_duration();
+  if (playback.time > duration) playback.time = duration;
+}
+
+namespace {
+
+std::string merge_key_of(const EditCommand& command) {
+  if (auto* c = std::get_if<edit::SetThreshold>(&command)) return "threshold:" + c->name;
+  return "";
+}
+
+bool is_character_threshold(const std::string& name) {
+  return name == "parallel_axes_deg" || name == "joint_merge_fraction" || name == "waist_fraction" ||
+         name == "upper_back_fraction" || name == "ball_fraction";
+}
+
+// The stage to re-run when the content jumps from `before` to `after` (undo, redo).
+Stage stage_between(const DocumentContent& before, const DocumentContent& after) {
+  if (before.sketch.vocabulary != after.sketch.vocabulary) return Stage::vocabulary;
+  if (!(before.sketch.character == after.sketch.character)) return Stage::character;
+  for (const auto& info : threshold_table()) {
+    if (!is_character_threshold(info.name)) continue;
+    auto a = before.thresholds.find(info.name), b = after.thresholds.find(info.name);
+    bool has_a = a != before.thresholds.end(), has_b = b != after.thresholds.end();
+    if (has_a != has_b || (has_a && a->second != b->second)) return Stage::character;
+  }
+  return Stage::recognition;
+}
+
+}  // namespace
+
+bool Document::apply(const EditCommand& original, bool merge) {
+  EditCommand command = original;
+  if (auto* c = std::get_if<edit::SetVocabulary>(&command)) {
+    auto vocabulary = library_.get(c->name);
+    if (!vocabulary) {
+      log.error("cannot switch to vocabulary '" + c->name + "': " + vocabulary.error().text());
+      return false;
+    }
+    if (c->preset.empty()) c->preset = vocabulary.value()->character_preset;
+  }
+  DocumentContent next = content_;
+  std::string problem;
+  if (!apply_to(next, command, &problem)) {
+    if (!problem.empty()) log.warning(describe(command) + ": " + problem);
+    return false;
+  }
+  std::string key = merge_key_of(command);
+  bool merged = merge && !key.empty() && !undo_.empty() && redo_.empty() && undo_.back().merge_key == key;
+  if (!merged) {
+    undo_.push_back({content_, state_id_, describe(command), key});
+    if (undo_.size() > max_undo) undo_.erase(undo_.begin());
+  }
+  redo_.clear();
+  content_ = std::move(next);
+  state_id_ = next_id_++;
+  recompute(first_stale_stage(command));
+  if (std::holds_alternative<edit::RedrawCharacter>(command)) {
+    set_mode(EditMode::character);
+    log.info("Redraw the character: " + scene_.character.status);
+  } else if (std::holds_alternative<edit::AddCharacterStroke>(command) ||
+             std::holds_alternative<edit::RemoveLastCharacterStroke>(command) ||
+             std::holds_alternative<edit::UsePresetCharacter>(command)) {
+    log.add(scene_.character.failed ? LogLevel::warning : LogLevel::info, scene_.character.status);
+  } else if (std::holds_alternative<edit::SetVocabulary>(command)) {
+    log.info("vocabulary " + content_.sketch.vocabulary + ": " + scene_.character.status);
+  }
+  return true;
+}
+
+void Document::set_content(DocumentContent content, uint64_t id, Stage from) {
+  pen_cancel();
+  content_ = std::move(content);
+  state_id_ = id;
+  recompute(from);
+}
+
+std::string Document::undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
+std::string Document::redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
+
+bool Document::undo() {
+  if (undo_.empty()) return false;
+  Snapshot previous = std::move(undo_.back());
+  undo_.pop_back();
+  Stage from = stage_between(content_, previous.content);
+  redo_.push_back({content_, state_id_, previous.label, ""});
+  set_content(std::move(previous.content), previous.id, from);
+  return true;
+}
+
+bool Document::redo() {
+  if (redo_.empty()) return false;
+  Snapshot next = std::move(redo_.back());
+  redo_.pop_back();
+  Stage from = stage_between(content_, next.content);
+  undo_.push_back({content_, state_id_, next.label, ""});
+  set_content(std::move(next.content), next.id, from);
+  return true;
+}
+
+std::string Document::display_name() const {
+  return path_.empty() ? "untitled" : fs::path(path_).filename().string();
+}
+
+std::string Document::title() const { return display_name() + (dirty() ? "*" : "") + " - doodle"; }
+
+void Document::new_document() {
+  undo_.clear();
+  redo_.clear();
+  path_.clear();
+  state_id_ = saved_id_ = next_id_++;
+  selected_motion_ = -1;
+  playback = Playback{};
+  playback.speed = 1;
+  live_playback_ = false;
+  last_stroke_end_wall_ = -1;
+  set_content(default_content(), state_id_, Stage::vocabulary);
+  mode_ = EditMode::motion;
+  log.info("new document: " + scene_.character.status);
+}
+
+bool Document::open(const std::string& path) {
+  auto sketch = read_sketch_file(path);
+  if (!sketch) {
+    last_error_ = sketch.error().text();
+    log.error(last_error_);
+    return false;
+  }
+  undo_.clear();
+  redo_.clear();
+  path_ = path;
+  state_id_ = saved_id_ = next_id_++;
+  selected_motion_ = -1;
+  playback = Playback{};
+  live_playback_ = false;
+  last_stroke_end_wall_ = -1;
+  set_content(from_file(std::move(sketch.value())), state_id_, Stage::vocabulary);
+  mode_ = scene_.character.skeleton ? EditMode::motion : EditMode::character;
+  log.info("opened " + path + ": " + std::to_string(content_.sketch.motion.size()) + " motion strokes, " +
+           std::to_string(scene_.recognition.motions.size()) + " motions; " + scene_.character.status);
+  return true;
+}
+
+bool Document::save() {
+  if (path_.empty()) {
+    last_error_ = "no file name yet: use Save As";
+    return false;
+  }
+  return save_as(path_);
+}
+
+bool Document::save_as(const std::string& path) {
+  auto saved = save_sketch_file(path, to_file(content_));
+  if (!saved) {
+    last_error_ = path + ": " + saved.error().text();
+    log.error("could not save: " + last_error_);
+    return false;
+  }
+  path_ = path;
+  saved_id_ = state_id_;
+  log.info("saved " + path);
+  return true;
+}
+
+void Document::restore(DocumentContent content, const std::string& original_path) {
+  undo_.clear();
+  redo_.clear();
+  path_ = original_path;
+  saved_id_ = next_id_++;  // never equal to the restored state: it is unsaved
+  selected_motion_ = -1;
+  playback = Playback{};
+  live_playback_ = false;
+  set_content(std::move(content), next_id_++, Stage::vocabulary);
+  mode_ = scene_.character.skeleton ? EditMode::motion : EditMode::character;
+  log.info("restored the last session" + (original_path.empty() ? std::string() : " of " + original_path));
+}
+
+void Document::reload_vocabularies() {
+  library_.reload();
+  recompute(Stage::vocabulary);
+  if (scene_.vocabulary) {
+    log.info("reloaded vocabulary " + scene_.vocabulary->name + " (" + std::to_string(scene_.vocabulary->motions.size()) +
+             " motions, " + std::to_string(scene_.vocabulary->errors.size()) + " load errors)");
+    for (const auto& e : scene_.vocabulary->errors) log.warning(e.text());
+  } else {
+    log.error(scene_.vocabulary_error);
+  }
+}
+
+double Document::threshold_value(const std::string& name) const {
+  const ThresholdInfo* info = find_threshold(name);
+  if (!info || !scene_.vocabulary) return 0;
+  return info->get(*scene_.vocabulary);
+}
+
+Result<bool> write_vocabulary_thresholds(const std::string& vocabulary_dir, const std::map<std::string, double>& values) {
+  fs::path file = fs::path(vocabulary_dir) / "vocabulary.json";
+  std::ifstream in(file);
+  if (!in) return make_error(file.string(), "cannot be read");
+  nlohmann::json root = nlohmann::json::parse(in, nullptr, false);
+  if (root.is_discarded() || !root.is_object()) return make_error(file.string(), "is not a JSON object");
+  nlohmann::json& thresholds = root["thresholds"];
+  if (!thresholds.is_object()) thresholds = nlohmann::json::object();
+  for (const auto& [name, value] : values) thresholds[name] = value;
+  fs::path temporary = file;
+  temporary += ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::trunc);
+    out << root.dump(2) << "\n";
+    out.flush();
+    if (!out) return make_error(temporary.string(), "cannot be written");
+  }
+  std::error_code error;
+  fs::rename(temporary, file, error);
+  if (error) return make_error(file.string(), "cannot be replaced: " + error.message());
+  return true;
+}
+
+bool Document::save_thresholds_to_vocabulary() {
+  if (content_.thresholds.empty()) {
+    log.info("no threshold differs from the vocabulary's: nothing to save");
+    return false;
+  }
+  auto vocabulary = library_.get(content_.sketch.vocabulary);
+  if (!vocabulary) {
+    log.error(vocabulary.error().text());
+    return false;
+  }
+  auto written = write_vocabulary_thresholds(vocabulary.value()->path, content_.thresholds);
+  if (!written) {
+    last_error_ = written.error().text();
+    log.error("could not save the thresholds: " + last_error_);
+    return false;
+  }
+  log.info("saved " + std::to_string(content_.thresholds.size()) + " thresholds to " + vocabulary.value()->path +
+           "/vocabulary.json");
+  library_.reload();
+  recompute(Stage::vocabulary);
+  apply(edit::ResetThresholds{});
+  return true;
+}
+
+void Document::set_mode(EditMode mode) {
+  if (mode == mode_) return;
+  pen_cancel();
+  mode_ = mode;
+}
+
+void Document::pen_down(Vec2 world, double wall) {
+  live_playback_ = false;
+  playback.playing = false;
+  DrawTarget target = mode_ == EditMode::motion ? DrawTarget::motion : DrawTarget::character;
+  live_.begin(target, scene_, content_, world, wall, last_stroke_end_wall_, drawing_settings);
+}
+
+void Document::pen_move(Vec2 world, double wall) { live_.add(world, wall); }
+void Document::pen_hold(double wall) { live_.hold(wall); }
+
+void Document::pen_up(double wall) {
+  if (!live_.active()) return;
+  live_.add(live_.stroke().back().position(), wall);
+  DrawTarget target = live_.target();
+  TimedStroke stroke = live_.end();
+  last_stroke_end_wall_ = wall;
+  if (stroke.size() < 2) {  // a click, not a stroke
+    live_.cancel();
+    return;
+  }
+  if (target == DrawTarget::motion) {
+    bool has_live = live_.animation().has_value();
+    apply(edit::AddMotionStroke{std::move(stroke)});
+    live_playback_ = has_live;
+    if (!scene_.recognition.motions.empty()) select_motion(int(scene_.recognition.motions.size()) - 1);
+    if (!live_playback_) live_.cancel();
+  } else {
+    live_.cancel();
+    apply(edit::AddCharacterStroke{std::move(stroke)});
+  }
+}
+
+void Document::pen_cancel() {
+  live_.cancel();
+  live_playback_ = false;
+}
+
+void Document::select_motion(int index) {
+  selected_motion_ = index >= 0 && index < int(scene_.recognition.motions.size()) ? index : -1;
+}
+
+const Animation* Document::current_animation() const {
+  if ((live_.active() || live_playback_) && live_.animation()) return &*live_.animation();
+  return scene_.animation ? &*scene_.animation : nullptr;
+}
+
+double Document::current_duration() const {
+  const Animation* animation = current_animation();
+  return animation ? animation->duration() : 0;
+}
+
+bool Document::animating() const { return live_.active() || live_playback_ || playback.playing; }
+
+void Document::toggle_play() {
+  if (live_playback_) finish_live_playback();
+  playback.toggle(current_duration());
+}
+
+void Document::replay() {
+  if (live_playback_) finish_live_playback();
+  playback.replay();
+}
+
+void Document::seek(double t) {
+  if (live_playback_) finish_live_playback();
+  playback.pause();
+  playback.seek(t, current_duration());
+}
+
+void Document::finish_live_playback() {
+  live_playback_ = false;
+  live_.cancel();
+  playback.playing = false;
+  playback.time = current_duration();
+}
+
+bool Document::tick(double dt, double wall) {
+  if (live_.active()) {
+    live_.hold(wall);
+    const Animation* animation = current_animation();
+    if (animation) playback.time = std::max(0.0, live_.sketch_now() - animation->start_time());
+    return true;
+  }
+  if (live_playback_) {
+    playback.time += dt;
+    if (playback.time >= current_duration()) finish_live_playback();
+    return true;
+  }
+  return playback.advance(dt, current_duration());
+}
+
+bool Document::current_pose(Pose& pose) const {
+  const auto& skeleton = scene_.character.skeleton;
+  if (!skeleton) return false;
+  const Animation* animation = current_animation();
+  bool live = (live_.active() || live_playback_) && live_.animation();
+  bool has_motions = live ? !live_.recognition().motions.empty() : !scene_.recognition.motions.empty();
+  if (animation && has_motions) {
+    animation->sample_into(playback.time, pose);
+    return true;
+  }
+  // Nothing recognized yet: the character stands at the doodle's first point (CONTRACT).
+  pose = reference_pose(*skeleton);
+  double x0 = 0;
+  if (live && !live_.points().empty()) x0 = live_.points().front().x;
+  else if (live_.active() && !live_.stroke().empty() && live_.target() == DrawTarget::motion) x0 = live_.stroke().front().x;
+  else if (!scene_.motion.points.empty()) x0 = scene_.motion.points.front().x;
+  pose.hip.x += x0;
+  return true;
+}
+
+}  // namespace doodle::editor

@@ -1,0 +1,38 @@
+// The play clock: animation time, play/pause, speed, loop. Time 0 is the first motion's start.
+#pragma once
+
+namespace doodle::editor {
+
+struct Playback {
+  double time = 0;     // seconds into the animation
+  bool playing = false;
+  bool loop = false;
+  double speed = 1.0;  // 0.1 .. 4
+
+  void play(double duration) {
+    if (time >= duration) time = 0;
+    playing = true;
+  }
+  void pause() { playing = false; }
+  void toggle(double duration) { playing ? pause() : play(duration); }
+  void replay() { time = 0, playing = true; }
+  void seek(double t, double duration) {
+    time = t < 0 ? 0 : (t > duration ? duration : t);
+  }
+  // Moves the clock on by dt wall seconds; stops at the end unless looping. True when it moved.
+  bool advance(double dt, double duration) {
+    if (!playing) return false;
+    time += dt * speed;
+    if (time >= duration) {
+      if (loop && duration > 0) {
+        while (time >= duration) time -= duration;
+      } else {
+        time = duration;
+        playing = false;
+      }
+    }
+    return true;
+  }
+};
+
+}  // namespace doodle::editor

@@ -1,0 +1,182 @@
+// The editor's pipeline: the same stages as doodle::animate_scene, kept apart so that each panel
+// can show how far inference got and a slider change re-runs only what it affects.
+#include "app/model/scene_state.hpp"
+
+#include <doodle/thresholds.hpp>
+
+#include <chrono>
+
+namespace doodle::editor {
+
+namespace {
+double milliseconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+}  // namespace
+
+Result<std::shared_ptr<const Vocabulary>> VocabularyLibrary::get(const std::string& name_or_path) {
+  if (auto it = loaded_.find(name_or_path); it != loaded_.end()) return it->second;
+  if (auto it = failed_.find(name_or_path); it != failed_.end()) return it->second;
+  auto loaded = load_vocabulary(name_or_path);
+  if (!loaded) {
+    failed_[name_or_path] = loaded.error();
+    return loaded.error();
+  }
+  std::shared_ptr<const Vocabulary> vocabulary = loaded.value();
+  loaded_[name_or_path] = vocabulary;
+  return vocabulary;
+}
+
+void VocabularyLibrary::reload() {
+  loaded_.clear();
+  failed_.clear();
+  names_.reset();
+}
+
+std::vector<std::string> VocabularyLibrary::available() {
+  if (!names_) names_ = list_vocabularies();
+  return *names_;
+}
+
+std::shared_ptr<const Vocabulary> with_overrides(const Vocabulary& vocabulary,
+                                                 const std::map<std::string, double>& overrides) {
+  auto copy = std::make_shared<Vocabulary>(vocabulary);
+  for (const auto& [name, value] : overrides) {
+    if (const ThresholdInfo* info = find_threshold(name)) {
+      info->set(*copy, value);
+      copy->threshold_values[name] = value;
+    }
+  }
+  return copy;
+}
+
+Result<Animation> animate(const Skeleton& skeleton, const Vocabulary& vocabulary, const Recognition& recognition,
+                          const MotionPoints& motion) {
+  SynthesisOptions options;
+  options.timing = Timing::replay;
+  if (!motion.points.empty()) options.end_time = motion.points.back().t;
+  return synthesize(skeleton, recognition.motions, vocabulary.programs, options);
+}
+
+namespace {
+
+void infer_character(SceneState& state, const DocumentContent& content) {
+  CharacterStages stages;
+  const Vocabulary& vocabulary = *state.vocabulary;
+  const CharacterSketch& sketch = content.sketch.character;
+  stages.kind = vocabulary.kind;
+  CharacterSketch character = sketch;
+  if (!sketch.preset.empty()) {
+    stages.from_preset = true;
+    stages.preset = sketch.preset;
+    if (sketch.preset == "mechbot") stages.kind = CharacterKind::mechbot;
+    else if (sketch.preset == "human") stages.kind = CharacterKind::human;
+    auto preset = load_preset_character(vocabulary, sketch.preset);
+    if (!preset) {
+      stages.links_needed = link_count(stages.kind);
+      stages.failed = true;
+      stages.status = "The preset character '" + sketch.preset + "' could not be loaded (" + preset.error().text() +
+                      "). Draw one with Redraw character.";
+      state.character = std::move(stages);
+      return;
+    }
+    character = preset.value();
+  }
+  stages.links_needed = link_count(stages.kind);
+  for (const auto& stroke : character.strokes) {
+    Polyline line;
+    line.reserve(stroke.size());
+    for (const auto& p : stroke) line.push_back(p.position());
+    stages.strokes.push_back(std::move(line));
+  }
+  const size_t n = size_t(stages.links_needed);
+  for (size_t i = 0; i < stages.strokes.size() && i < n; ++i)
+    if (stages.strokes[i].size() >= 2) stages.axes.push_back(fit_link_axes(stages.strokes[i]));
+  const char* kind_name = to_string(stages.kind);
+  if (stages.strokes.size() < n) {
+    size_t left = n - stages.strokes.size();
+    stages.status = "Draw " + std::to_string(left) + " more link" + (left == 1 ? "" : "s") + " (a " + kind_name +
+                    " has " + std::to_string(n) + ": head, torso, " +
+                    (stages.kind == CharacterKind::human ? "upper and lower arm, " : "") +
+                    "upper and lower leg, foot; any order).";
+    state.character = std::move(stages);
+    return;
+  }
+  const CharacterThresholds& thresholds = vocabulary.character_thresholds;
+  if (stages.axes.size() == n) {
+    std::span<const Polyline> links(stages.strokes.data(), n);
+    stages.joints = find_joints(links, stages.axes, thresholds);
+    auto labels = label_links(stages.kind, int(n), stages.joints, stages.axes, thresholds);
+    if (labels) stages.labels = labels.value();
+  }
+  auto skeleton = infer_skeleton(stages.kind, stages.strokes, thresholds);
+  if (skeleton) {
+    stages.skeleton = std::move(skeleton.value());
+    size_t annotations = stages.strokes.size() - n;
+    stages.status = std::string(stages.from_preset ? "The preset " : "Your ") + kind_name + " is ready" +
+                    (annotations ? " (" + std::to_string(annotations) + " annotation" + (annotations == 1 ? ")" : "s)") : "") +
+                    (stages.from_preset ? "." : ". Draw annotations (eyes, a hat) or switch to Motion.");
+  } else {
+    stages.failed = true;
+    stages.status = "Could not build the skeleton: " + skeleton.error().text() +
+                    ". Undo the last link (Ctrl+Z) and draw it again, or Redraw character.";
+  }
+  state.character = std::move(stages);
+}
+
+}  // namespace
+
+void recompute(SceneState& state, const DocumentContent& content, VocabularyLibrary& library, Stage from) {
+  if (from == Stage::none) return;
+  if (from <= Stage::vocabulary || !state.vocabulary) {
+    state.vocabulary.reset();
+    state.vocabulary_error.clear();
+    from = Stage::character;
+  }
+  // The overrides may have changed: a fresh copy of the library's vocabulary with them applied.
+  auto loaded = library.get(content.sketch.vocabulary);
+  if (loaded) {
+    state.vocabulary = with_overrides(*loaded.value(), content.thresholds);
+    state.vocabulary_error.clear();
+  } else {
+    state.vocabulary.reset();
+    state.vocabulary_error = "vocabulary '" + content.sketch.vocabulary + "': " + loaded.error().text();
+  }
+  if (!state.vocabulary) {
+    state.character = CharacterStages{};
+    state.character.failed = true;
+    state.character.status = state.vocabulary_error;
+    state.recognition = Recognition{};
+    state.motion = flatten_motion(content.sketch.motion);
+    state.animation.reset();
+    state.animation_error = state.vocabulary_error;
+    return;
+  }
+  if (from <= Stage::character) {
+    auto start = std::chrono::steady_clock::now();
+    infer_character(state, content);
+    state.character_ms = milliseconds_since(start);
+  }
+  const Vocabulary& vocabulary = *state.vocabulary;
+  const auto& skeleton = state.character.skeleton;
+  state.thresholds = skeleton ? scaled_for_character(vocabulary.thresholds, skeleton->leg_length,
+                                                     vocabulary.preset_leg_length)
+                              : vocabulary.thresholds;
+  auto start = std::chrono::steady_clock::now();
+  state.motion = flatten_motion(content.sketch.motion);
+  state.recognition = recognize(state.motion, vocabulary, state.thresholds);
+  state.recognition_ms = milliseconds_since(start);
+  start = std::chrono::steady_clock::now();
+  state.animation.reset();
+  state.animation_error.clear();
+  if (skeleton) {
+    auto animation = animate(*skeleton, vocabulary, state.recognition, state.motion);
+    if (animation) state.animation = std::move(animation.value());
+    else state.animation_error = animation.error().text();
+  } else {
+    state.animation_error = "no skeleton yet: " + state.character.status;
+  }
+  state.synthesis_ms = milliseconds_since(start);
+}
+
+}  // namespace doodle::editor

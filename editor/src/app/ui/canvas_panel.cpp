@@ -1,0 +1,325 @@
+// The canvas: the scene (ground, jump line, character, doodle coloured by token) drawn by the
+// SDK's GlRenderer into the window's GL context, ImGui labels over it (gesture names, unknowns,
+// token letters, hints), and the pointer input that draws, pans and zooms.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+
+#include "app/ui/editor_ui.hpp"
+
+namespace doodle::editor {
+
+namespace {
+
+ImU32 to_imgui(Rgba c, float alpha = 1.0f) {
+  return IM_COL32(int(c.r * 255), int(c.g * 255), int(c.b * 255), int(c.a * alpha * 255));
+}
+
+Vec2 canvas_to_world(const EditorUi& ui, double window_x, double window_y) {
+  return ui.camera.pixel_to_world({window_x - ui.canvas.x, window_y - ui.canvas.y}, int(ui.canvas.w), int(ui.canvas.h));
+}
+
+ImVec2 world_to_window(const EditorUi& ui, Vec2 world) {
+  Vec2 p = ui.camera.world_to_pixel(world, int(ui.canvas.w), int(ui.canvas.h));
+  return ImVec2(float(p.x + ui.canvas.x), float(p.y + ui.canvas.y));
+}
+
+// The doodle the canvas shows now: the live one while drawing (and while its animation plays
+// out), else the document's.
+struct ShownDoodle {
+  std::span<const TimedPoint> points;
+  std::span<const size_t> stroke_starts;
+  std::span<const Token> tokens;
+  std::span<const Motion> motions;
+  bool live = false;
+};
+
+ShownDoodle shown_doodle(const Document& document) {
+  const LiveDrawing& live = document.live();
+  ShownDoodle shown;
+  if ((document.drawing() || document.playing_live()) && live.target() == DrawTarget::motion && !live.points().empty()) {
+    shown.points = live.points();
+    shown.stroke_starts = live.stroke_starts();
+    shown.tokens = live.tokens();
+    shown.motions = live.recognition().motions;
+    shown.live = true;
+    return shown;
+  }
+  const SceneState& scene = document.scene();
+  shown.points = scene.motion.points;
+  shown.stroke_starts = scene.motion.stroke_starts;
+  shown.tokens = scene.recognition.tokens;
+  shown.motions = scene.recognition.motions;
+  return shown;
+}
+
+// The points a motion was drawn with (its token span), or an empty range.
+std::pair<size_t, size_t> motion_points(const Motion& motion, std::span<const Token> tokens, size_t point_count) {
+  if (motion.type == "stand" || tokens.empty() || motion.first_token >= tokens.size()) return {0, 0};
+  size_t last_token = std::min(motion.last_token, tokens.size() - 1);
+  size_t first = tokens[motion.first_token].first, last = std::min(tokens[last_token].last, point_count - 1);
+  if (last < first) return {0, 0};
+  return {first, last + 1};
+}
+
+Pose g_pose;  // reused so that an animating frame does not allocate
+std::vector<Vec2> g_scratch;
+
+void add_points_path(DrawList& out, std::span<const TimedPoint> points, size_t first, size_t end, Rgba color,
+                     float width, DrawRole role, float dash = 0, float gap = 0) {
+  g_scratch.clear();
+  for (size_t i = first; i < end; ++i) g_scratch.push_back(points[i].position());
+  int index = out.add_path(g_scratch, color, width, role);
+  if (index >= 0 && dash > 0) {
+    out.paths[size_t(index)].dash = dash;
+    out.paths[size_t(index)].gap = gap;
+  }
+}
+
+void add_polyline(DrawList& out, std::span<const Vec2> points, Rgba color, float width, DrawRole role) {
+  out.add_path(points, color, width, role);
+}
+
+}  // namespace
+
+void build_canvas_scene(EditorUi& ui, DrawList& out) {
+  Document& document = ui.document;
+  const SceneState& scene = document.scene();
+  const SceneStyle style;
+  SceneInput input;
+  input.jump_line_height = scene.thresholds.h_walk;
+  input.visible = ui.camera.visible(int(ui.canvas.w), int(ui.canvas.h));
+
+  if (document.mode() == EditMode::motion) {
+    if (scene.character.skeleton && document.current_pose(g_pose)) {
+      input.skeleton = &*scene.character.skeleton;
+      input.pose = &g_pose;
+    }
+    input.show_skeleton = ui.show_skeleton;
+    ShownDoodle shown = shown_doodle(document);
+    input.doodle = shown.points;
+    input.stroke_starts = shown.stroke_starts;
+    input.tokens = shown.tokens;
+    input.motions = shown.motions;
+    const Animation* animation = document.current_animation();
+    double duration = document.current_duration();
+    bool playing = document.playback.playing || shown.live;
+    if (document.drawing() || !animation ||
+        (!playing && (document.playback.time <= 0 || document.playback.time >= duration - 1e-9)))
+      input.played_until = std::numeric_limits<double>::infinity();
+    else
+      input.played_until = animation->start_time() + document.playback.time;
+    build_scene(input, style, out);
+    // A motion stroke drawn without a vocabulary (nothing recognizes it): the raw stroke.
+    if (document.drawing() && shown.points.empty()) {
+      const auto& stroke = document.live().stroke();
+      add_points_path(out, stroke, 0, stroke.size(), style.doodle_neutral, style.doodle_width, DrawRole::doodle);
+    }
+    // Unknown gestures: a dashed red trace over their points.
+    for (const Motion& motion : shown.motions) {
+      if (motion.type != "unknown") continue;
+      auto [first, end] = motion_points(motion, shown.tokens, shown.points.size());
+      if (end > first) add_points_path(out, shown.points, first, end, rgb_hex(0xd62828), 6.0f, DrawRole::motion_marker, 8, 6);
+    }
+    // The selected gesture: a translucent highlight under the pen path.
+    int selected = document.selected_motion();
+    if (!shown.live && selected >= 0 && selected < int(shown.motions.size())) {
+      auto [first, end] = motion_points(shown.motions[size_t(selected)], shown.tokens, shown.points.size());
+      if (end > first) add_points_path(out, shown.points, first, end, rgb_hex(0xf2c14e, 0.45f), 14.0f, DrawRole::motion_marker);
+    }
+    return;
+  }
+
+  // Character mode: the strokes as drawn, and the inference stages over them.
+  build_scene(input, style, out);
+  const CharacterStages& character = scene.character;
+  for (size_t i = 0; i < character.strokes.size(); ++i) {
+    bool link = int(i) < character.links_needed;
+    add_polyline(out, character.strokes[i], link ? style.ink : style.annotation_ink,
+                 link ? style.character_width : style.annotation_width, link ? DrawRole::character : DrawRole::annotation);
+  }
+  if (ui.show_boxes) {
+    for (const auto& axes : character.axes) {
+      auto box = axes.box();
+      Vec2 closed[5] = {box[0], box[1], box[2], box[3], box[0]};
+      add_polyline(out, closed, rgb_hex(0x7fb3e6), 1.5f, DrawRole::skeleton_bone);
+    }
+  }
+  if (ui.show_axes) {
+    for (const auto& axes : character.axes) {
+      Vec2 major[2] = {axes.major_end_a(), axes.major_end_b()};
+      add_polyline(out, major, rgb_hex(0x3aa66b), 2.0f, DrawRole::skeleton_bone);
+      Vec2 minor[2] = {axes.mean + axes.minor * axes.minor_min, axes.mean + axes.minor * axes.minor_max};
+      add_polyline(out, minor, rgb_hex(0x3aa66b, 0.5f), 1.2f, DrawRole::skeleton_bone);
+    }
+  }
+  if (ui.show_character_skeleton && character.skeleton) {
+    const Skeleton& skeleton = *character.skeleton;
+    Pose sketched;
+    sketched.hip = skeleton.sketched_joints[size_t(JointId::hip)];
+    for (const auto& bone : skeleton.bones) sketched.world_angles.push_back(bone.sketched_angle);
+    for (const auto& frame : bone_frames(skeleton, sketched)) {
+      Vec2 bone[2] = {frame.start, frame.end};
+      add_polyline(out, bone, style.skeleton, style.skeleton_width * 1.5f, DrawRole::skeleton_bone);
+    }
+  }
+  if (ui.show_joints) {
+    for (const auto& joint : character.joints) {
+      Vec2 dot[1] = {joint.position};
+      add_polyline(out, dot, style.skeleton, style.skeleton_joint_size * 1.4f, DrawRole::skeleton_joint);
+    }
+  }
+  if (document.drawing()) {
+    const auto& stroke = document.live().stroke();
+    add_points_path(out, stroke, 0, stroke.size(), style.ink, style.character_width, DrawRole::character);
+  }
+}
+
+void draw_canvas_overlay(EditorUi& ui) {
+  Document& document = ui.document;
+  const SceneState& scene = document.scene();
+  const SceneStyle style;
+  ImDrawList* draw = ImGui::GetBackgroundDrawList();
+  ImVec2 clip_min(ui.canvas.x, ui.canvas.y), clip_max(ui.canvas.x + ui.canvas.w, ui.canvas.y + ui.canvas.h);
+  draw->PushClipRect(clip_min, clip_max, true);
+  char text[160];
+
+  if (document.mode() == EditMode::motion) {
+    ShownDoodle shown = shown_doodle(document);
+    if (ui.show_token_letters) {
+      for (const Token& token : shown.tokens) {
+        size_t middle = std::min((token.first + token.last) / 2, shown.points.size() ? shown.points.size() - 1 : 0);
+        if (shown.points.empty()) break;
+        ImVec2 p = world_to_window(ui, shown.points[middle].position());
+        text[0] = token.symbol, text[1] = 0;
+        draw->AddText(ImVec2(p.x + 5, p.y - 18), to_imgui(style.token_color(token.symbol)), text);
+      }
+    }
+    if (ui.show_gesture_names) {
+      for (size_t i = 0; i < shown.motions.size(); ++i) {
+        const Motion& motion = shown.motions[i];
+        bool unknown = motion.type == "unknown";
+        Vec2 anchor = motion.type == "stand" ? Vec2{motion.start.x, 0.15} : motion.apex;
+        ImVec2 p = world_to_window(ui, anchor);
+        if (motion.rotations > 1) std::snprintf(text, sizeof text, "%s x%d", motion.type.c_str(), motion.rotations);
+        else std::snprintf(text, sizeof text, "%s%s", unknown ? "? " : "", motion.type.c_str());
+        if (motion.direction == Direction::backward) std::snprintf(text + std::strlen(text), sizeof text - std::strlen(text), " (back)");
+        ImVec2 size = ImGui::CalcTextSize(text);
+        ImVec2 at(p.x - size.x * 0.5f, p.y - size.y - 22);
+        bool selected = !shown.live && int(i) == document.selected_motion();
+        ImU32 color = unknown ? IM_COL32(214, 40, 40, 255) : motion_color(motion.type);
+        draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
+                            selected ? IM_COL32(242, 193, 78, 235) : IM_COL32(255, 255, 255, 215), 4.0f);
+        draw->AddRect(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), color, 4.0f, 0, 1.5f);
+        draw->AddText(at, color, text);
+      }
+    }
+    // Hints and status along the top of the canvas.
+    const char* mode_text = document.drawing() ? "Motion: drawing..." : "Motion mode";
+    draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), mode_text);
+    if (!scene.character.skeleton) {
+      draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 28), IM_COL32(200, 60, 40, 255),
+                    ("No character yet: " + scene.character.status).c_str());
+    } else if (scene.motion.points.empty() && !document.drawing()) {
+      const char* hint = "Draw a motion from the character's feet: low arcs walk, high arcs jump, a loop at the top flips,"
+                         " holding the pen still stands.";
+      ImVec2 size = ImGui::CalcTextSize(hint);
+      draw->AddText(ImVec2(ui.canvas.x + (ui.canvas.w - size.x) * 0.5f, ui.canvas.y + 40), IM_COL32(60, 60, 70, 255), hint);
+    }
+  } else {
+    const CharacterStages& character = scene.character;
+    std::snprintf(text, sizeof text, "Character mode: %d of %d links drawn", character.links_drawn(), character.links_needed);
+    draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), text);
+    draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 28),
+                  character.failed ? IM_COL32(200, 40, 40, 255) : IM_COL32(40, 110, 60, 255), character.status.c_str());
+    // Labels on the links once known.
+    for (size_t i = 0; i < character.labels.size() && i < character.axes.size(); ++i) {
+      ImVec2 p = world_to_window(ui, character.axes[i].mean);
+      const char* label = to_string(character.labels[i]);
+      ImVec2 size = ImGui::CalcTextSize(label);
+      draw->AddRectFilled(ImVec2(p.x - 3, p.y - 2), ImVec2(p.x + size.x + 3, p.y + size.y + 2), IM_COL32(255, 255, 255, 200), 3);
+      draw->AddText(p, IM_COL32(150, 30, 30, 255), label);
+    }
+    if (character.labels.empty()) {
+      for (size_t i = 0; i < character.axes.size(); ++i) {
+        ImVec2 p = world_to_window(ui, character.axes[i].mean);
+        std::snprintf(text, sizeof text, "%zu", i + 1);
+        draw->AddText(p, IM_COL32(60, 60, 120, 255), text);
+      }
+    }
+  }
+  draw->PopClipRect();
+}
+
+void process_canvas_input(EditorUi& ui) {
+  Document& document = ui.document;
+  ImGuiIO& io = ImGui::GetIO();
+  bool over_ui = io.WantCaptureMouse && !ui.drawing && !ui.panning;
+  bool modal = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  for (const PointerEvent& event : ui.events) {
+    bool inside = ui.canvas.contains(event.x, event.y) && !over_ui && !modal;
+    switch (event.kind) {
+      case PointerEvent::press:
+        if (event.button == 0 && inside && !ui.panning && !ui.drawing) {
+          document.pen_down(canvas_to_world(ui, event.x, event.y), event.time);
+          ui.drawing = true;
+          ui.pending_latency_events.push_back(event.time);
+        } else if ((event.button == 1 || event.button == 2) && inside && !ui.drawing) {
+          ui.panning = true;
+          ui.pan_last_x = event.x, ui.pan_last_y = event.y;
+        }
+        break;
+      case PointerEvent::move:
+        if (ui.drawing) {
+          document.pen_move(canvas_to_world(ui, event.x, event.y), event.time);
+          ui.pending_latency_events.push_back(event.time);
+        } else if (ui.panning) {
+          double scale = ui.camera.pixels_per_metre;
+          ui.camera.center.x -= (event.x - ui.pan_last_x) / scale;
+          ui.camera.center.y += (event.y - ui.pan_last_y) / scale;
+          ui.pan_last_x = event.x, ui.pan_last_y = event.y;
+        }
+        break;
+      case PointerEvent::release:
+        if (event.button == 0 && ui.drawing) {
+          document.pen_move(canvas_to_world(ui, event.x, event.y), event.time);
+          document.pen_up(event.time);
+          ui.drawing = false;
+        } else if (event.button == 1 || event.button == 2) {
+          ui.panning = false;
+        }
+        break;
+      case PointerEvent::scroll:
+        if (inside) {
+          Vec2 before = canvas_to_world(ui, event.x, event.y);
+          ui.camera.pixels_per_metre = std::clamp(ui.camera.pixels_per_metre * std::pow(1.15, event.wheel), 20.0, 3000.0);
+          Vec2 after = canvas_to_world(ui, event.x, event.y);
+          ui.camera.center += before - after;
+        }
+        break;
+    }
+  }
+  ui.events.clear();
+  // Lost the drag (e.g. a prompt opened): end the stroke rather than leave it hanging.
+  if (ui.drawing && !document.drawing()) ui.drawing = false;
+}
+
+unsigned motion_color(const std::string& type, float alpha) {
+  static const ImU32 palette[] = {
+      IM_COL32(59, 125, 216, 255), IM_COL32(232, 136, 58, 255), IM_COL32(58, 166, 107, 255),
+      IM_COL32(155, 89, 182, 255), IM_COL32(214, 79, 106, 255), IM_COL32(42, 163, 163, 255),
+      IM_COL32(160, 120, 40, 255), IM_COL32(90, 90, 200, 255),
+  };
+  if (type == "unknown") return IM_COL32(214, 40, 40, int(255 * alpha));
+  if (type == "stand") return IM_COL32(120, 120, 130, int(255 * alpha));
+  uint32_t hash = 2166136261u;
+  for (char c : type) hash = (hash ^ uint8_t(c)) * 16777619u;
+  ImU32 color = palette[hash % (sizeof palette / sizeof palette[0])];
+  return (color & 0x00ffffffu) | (ImU32(255 * alpha) << 24);
+}
+
+}  // namespace doodle::editor

@@ -1,0 +1,79 @@
+// The character panel: the inference stages (principal axes, boxes, joints, skeleton) as canvas
+// overlays, the label of each link, the joints found, and the buttons to redraw.
+#include <imgui.h>
+
+#include "app/ui/editor_ui.hpp"
+
+namespace doodle::editor {
+
+void draw_character_panel(EditorUi& ui) {
+  Document& document = ui.document;
+  const CharacterStages& character = document.scene().character;
+  ImGui::TextWrapped("%s", character.status.c_str());
+  ImGui::Text("%s, %s: %d of %d links", to_string(character.kind),
+              character.from_preset ? ("preset '" + character.preset + "'").c_str() : "sketched", character.links_drawn(),
+              character.links_needed);
+  if (ImGui::Button("Redraw character")) document.apply(edit::RedrawCharacter{});
+  ImGui::SameLine();
+  if (ImGui::Button("Use preset")) {
+    document.apply(edit::UsePresetCharacter{""});
+    document.set_mode(EditMode::motion);
+  }
+  ImGui::SameLine();
+  ImGui::BeginDisabled(character.from_preset || character.strokes.empty());
+  if (ImGui::Button("Remove last stroke")) document.apply(edit::RemoveLastCharacterStroke{});
+  ImGui::EndDisabled();
+
+  section_heading("Inference steps (shown in character mode)");
+  ImGui::Checkbox("1. principal axes", &ui.show_axes);
+  ImGui::SameLine();
+  ImGui::Checkbox("oriented boxes", &ui.show_boxes);
+  ImGui::Checkbox("2. joints", &ui.show_joints);
+  ImGui::SameLine();
+  ImGui::Checkbox("4. skeleton", &ui.show_character_skeleton);
+  ImGui::Checkbox("skeleton while animating", &ui.show_skeleton);
+  if (document.mode() != EditMode::character && ImGui::Button("Show the steps on the canvas (character mode)"))
+    document.set_mode(EditMode::character);
+
+  section_heading("3. labels");
+  if (ImGui::BeginTable("links", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+    ImGui::TableSetupColumn("stroke");
+    ImGui::TableSetupColumn("label");
+    ImGui::TableSetupColumn("length");
+    ImGui::TableHeadersRow();
+    for (size_t i = 0; i < character.strokes.size(); ++i) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::Text("%zu", i + 1);
+      ImGui::TableNextColumn();
+      bool link = int(i) < character.links_needed;
+      if (!link) {
+        const char* bound = "?";
+        if (character.skeleton) {
+          size_t a = i - size_t(character.links_needed);
+          const auto& links = character.skeleton->annotation_links;
+          if (a < links.size() && links[a] >= 0 && size_t(links[a]) < character.skeleton->link_labels.size())
+            bound = to_string(character.skeleton->link_labels[size_t(links[a])]);
+        }
+        ImGui::Text("annotation on %s", bound);
+      } else if (i < character.labels.size()) {
+        ImGui::TextUnformatted(to_string(character.labels[i]));
+      } else {
+        ImGui::TextDisabled(character.failed ? "not identified" : "-");
+      }
+      ImGui::TableNextColumn();
+      if (link && i < character.axes.size()) ImGui::Text("%.2f m", character.axes[i].length());
+    }
+    ImGui::EndTable();
+  }
+  section_heading("joints");
+  for (const auto& joint : character.joints)
+    ImGui::BulletText("links %d-%d at (%.2f, %.2f)", joint.link_a + 1, joint.link_b + 1, joint.position.x, joint.position.y);
+  if (character.skeleton) {
+    const Skeleton& s = *character.skeleton;
+    ImGui::Text("hip height %.2f m, leg %.2f m, height %.2f m, %zu bones", s.hip_height, s.leg_length, s.height, s.bones.size());
+  }
+  ImGui::TextDisabled("inference took %.1f ms", document.scene().character_ms);
+}
+
+}  // namespace doodle::editor

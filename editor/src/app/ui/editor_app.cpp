@@ -1,0 +1,753 @@
+// The editor's window and main loop: GLFW + OpenGL 3.3 + Dear ImGui 1.86. Lays out the canvas
+// and the panels, routes shortcuts to commands, asks before unsaved work is lost, autosaves,
+// offers to recover a crashed session, and sleeps in glfwWaitEventsTimeout when nothing moves.
+//
+// [SECTION] Window callbacks (pointer events are queued with their own time stamps)
+// [SECTION] Prompts: unsaved changes, open, save as, export, recovery
+// [SECTION] Menu bar, toolbar, shortcuts
+// [SECTION] Main loop
+#define GLFW_INCLUDE_NONE
+#include <GL/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <thread>
+#include <time.h>
+
+#include "app/ui/editor_app.hpp"
+#include "app/ui/editor_ui.hpp"
+
+namespace doodle::editor {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct KeyPress {
+  int key = 0, mods = 0;
+};
+
+struct App {
+  EditorUi ui;
+  GLFWwindow* window = nullptr;
+  std::vector<KeyPress> keys;
+  int wake_frames = 30;  // the first frames: until the window is surely mapped and exposed
+  std::vector<std::thread> export_threads;
+  std::string stats_path;
+  double last_stats_write = 0;
+  int last_right_tab_mode = -1;
+  bool camera_placed = false;
+  bool popup_enter = false;  // Enter pressed while a prompt is open (the prompt's default button)
+};
+
+App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Window callbacks
+// ---------------------------------------------------------------------------------------------
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+  App& app = app_of(window);
+  app.ui.events.push_back({PointerEvent::move, 0, x, y, 0, glfwGetTime()});
+  app.wake_frames = 3;
+}
+
+void on_button(GLFWwindow* window, int button, int action, int) {
+  App& app = app_of(window);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, x, y, 0, glfwGetTime()});
+  app.wake_frames = 3;
+}
+
+void on_scroll(GLFWwindow* window, double, double dy) {
+  App& app = app_of(window);
+  double x = 0, y = 0;
+  glfwGetCursorPos(window, &x, &y);
+  app.ui.events.push_back({PointerEvent::scroll, 0, x, y, dy, glfwGetTime()});
+  app.wake_frames = 3;
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  App& app = app_of(window);
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) app.keys.push_back({key, mods});
+  app.wake_frames = 3;
+}
+
+void on_char(GLFWwindow* window, unsigned) { app_of(window).wake_frames = 3; }
+void on_refresh(GLFWwindow* window) { app_of(window).wake_frames = 3; }
+void on_size(GLFWwindow* window, int, int) { app_of(window).wake_frames = 3; }
+void on_focus(GLFWwindow* window, int) { app_of(window).wake_frames = 3; }
+
+void request_quit(App& app) {
+  if (app.ui.document.dirty()) {
+    app.ui.pending = PendingAction::quit;
+    app.ui.request_confirm = true;
+  } else {
+    app.ui.quit = true;
+  }
+}
+
+void on_close(GLFWwindow* window) {
+  App& app = app_of(window);
+  glfwSetWindowShouldClose(window, GLFW_FALSE);
+  request_quit(app);
+  app.wake_frames = 3;
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Prompts
+// ---------------------------------------------------------------------------------------------
+
+std::string suggested_path(const Document& document, const std::string& extension) {
+  fs::path base = document.path().empty() ? fs::current_path() / "untitled.json" : fs::path(document.path());
+  base.replace_extension(extension);
+  return base.string();
+}
+
+// Runs what was waiting for unsaved changes to be dealt with.
+void continue_pending(App& app) {
+  EditorUi& ui = app.ui;
+  PendingAction action = ui.pending;
+  ui.pending = PendingAction::none;
+  switch (action) {
+    case PendingAction::new_document: ui.document.new_document(); break;
+    case PendingAction::open:
+      ui.dialog_path = ui.document.path().empty() ? (fs::current_path() / "").string() : ui.document.path();
+      ui.request_open_dialog = true;
+      break;
+    case PendingAction::open_path: ui.document.open(ui.pending_path); break;
+    case PendingAction::quit: ui.quit = true; break;
+    case PendingAction::none: break;
+  }
+}
+
+// Asks first when there are unsaved changes.
+void guarded(App& app, PendingAction action) {
+  app.ui.pending = action;
+  if (app.ui.document.dirty()) app.ui.request_confirm = true;
+  else continue_pending(app);
+}
+
+void save_or_ask(App& app) {
+  if (app.ui.document.path().empty() || !app.ui.document.save()) {
+    app.ui.dialog_path = suggested_path(app.ui.document, ".json");
+    app.ui.request_save_dialog = true;
+  }
+}
+
+std::vector<std::string> sketch_files_near(const std::string& typed) {
+  std::vector<std::string> found;
+  std::error_code error;
+  fs::path dir = fs::path(typed).has_filename() ? fs::path(typed).parent_path() : fs::path(typed);
+  if (dir.empty()) dir = fs::current_path();
+  std::vector<fs::path> dirs = {dir, fs::path(DOODLE_SOURCE_DIR) / "examples"};
+  for (const auto& d : dirs) {
+    for (auto it = fs::directory_iterator(d, error); !error && it != fs::directory_iterator(); it.increment(error)) {
+      if (it->path().extension() == ".json") found.push_back(it->path().string());
+      if (found.size() > 200) break;
+    }
+    error.clear();
+  }
+  std::sort(found.begin(), found.end());
+  found.erase(std::unique(found.begin(), found.end()), found.end());
+  return found;
+}
+
+void start_export(App& app) {
+  EditorUi& ui = app.ui;
+  fs::path temporary = fs::temp_directory_path() / ("doodle-export-" + std::to_string(::getpid()) + "-" +
+                                                    std::to_string(ui.document.revision()) + ".json");
+  auto saved = save_sketch_file(temporary.string(), to_file(ui.document.content()));
+  if (!saved) {
+    ui.document.log.error("export: " + saved.error().text());
+    return;
+  }
+  std::error_code error;
+  std::string exe = fs::read_symlink("/proc/self/exe", error).string();
+  std::string command = "'" + exe + "' " + ui.export_command + " '" + temporary.string() + "' -o '" + ui.export_path + "' 2>&1";
+  ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
+  {
+    std::lock_guard lock(ui.export_mutex);
+    ++ui.exports_running;
+  }
+  app.export_threads.emplace_back([&ui, command, temporary, out = ui.export_path] {
+    std::string output;
+    int status = -1;
+    if (FILE* pipe = ::popen(command.c_str(), "r")) {
+      char buffer[512];
+      while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+      status = ::pclose(pipe);
+    }
+    std::error_code ignored;
+    fs::remove(temporary, ignored);
+    std::lock_guard lock(ui.export_mutex);
+    --ui.exports_running;
+    bool ok = status == 0;
+    ui.export_results.push_back({ok, ok ? "exported " + out : "export to " + out + " failed: " + output});
+  });
+}
+
+void draw_prompts(App& app) {
+  EditorUi& ui = app.ui;
+  Document& document = ui.document;
+  ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
+  auto open_popup = [&](bool& request, const char* name) {
+    if (request) {
+      ImGui::OpenPopup(name);
+      request = false;
+    }
+    ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  };
+
+  open_popup(ui.request_recovery, "Recover unsaved work?");
+  if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    if (ui.recovery) {
+      ImGui::Text("doodle did not exit cleanly last time.");
+      ImGui::Text("Work autosaved %.0f s ago%s%s can be restored.", ui.recovery->age_seconds,
+                  ui.recovery->original_path.empty() ? "" : " from ", ui.recovery->original_path.c_str());
+      ImGui::Text("%zu motion strokes, %zu character strokes.", ui.recovery->content.sketch.motion.size(),
+                  ui.recovery->content.sketch.character.strokes.size());
+    }
+    if (ImGui::Button("Restore", ImVec2(120, 0)) || app.popup_enter) {
+      if (ui.recovery) document.restore(ui.recovery->content, ui.recovery->original_path);
+      ui.recovery.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(120, 0))) {
+      discard_recovery(ui.autosaver->files());
+      document.log.info("discarded the autosaved session");
+      ui.recovery.reset();
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  open_popup(ui.request_confirm, "Unsaved changes");
+  if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("Save the changes to %s first?", document.display_name().c_str());
+    if (ImGui::Button("Save", ImVec2(110, 0))) {
+      ImGui::CloseCurrentPopup();
+      if (!document.path().empty() && document.save()) continue_pending(app);
+      else {
+        ui.dialog_path = suggested_path(document, ".json");
+        ui.request_save_dialog = true;  // continues the pending action once saved
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Discard", ImVec2(110, 0))) {
+      ImGui::CloseCurrentPopup();
+      continue_pending(app);
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+      ui.pending = PendingAction::none;
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  open_popup(ui.request_open_dialog, "Open sketch");
+  if (ImGui::BeginPopupModal("Open sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::SetNextItemWidth(560);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    bool enter = ImGui::InputText("##path", &ui.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::BeginListBox("##files", ImVec2(560, 200))) {
+      for (const auto& file : sketch_files_near(ui.dialog_path))
+        if (ImGui::Selectable(file.c_str(), file == ui.dialog_path)) ui.dialog_path = file;
+      ImGui::EndListBox();
+    }
+    if (ImGui::Button("Open", ImVec2(110, 0)) || enter) {
+      if (document.open(ui.dialog_path)) ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    if (!document.last_error().empty()) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", document.last_error().c_str());
+    ImGui::EndPopup();
+  }
+
+  open_popup(ui.request_save_dialog, "Save sketch as");
+  if (ImGui::BeginPopupModal("Save sketch as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::SetNextItemWidth(560);
+    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+    bool enter = ImGui::InputText("##path", &ui.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Save", ImVec2(110, 0)) || enter) {
+      if (document.save_as(ui.dialog_path)) {
+        ImGui::CloseCurrentPopup();
+        if (ui.pending != PendingAction::none) continue_pending(app);
+      }
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+      ui.pending = PendingAction::none;
+      ImGui::CloseCurrentPopup();
+    }
+    if (!document.last_error().empty()) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", document.last_error().c_str());
+    ImGui::EndPopup();
+  }
+
+  open_popup(ui.request_export_dialog, "Export");
+  if (ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("doodle %s: the animation (replay timing) to", ui.export_command.c_str());
+    ImGui::SetNextItemWidth(560);
+    bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
+    if (ImGui::Button("Export", ImVec2(110, 0)) || enter) {
+      start_export(app);
+      ImGui::CloseCurrentPopup();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Menu bar, toolbar, shortcuts
+// ---------------------------------------------------------------------------------------------
+
+void place_camera(EditorUi& ui) {
+  // The character near the left edge, the ground a little above the bottom, 3.4 m of height in view.
+  double ppm = std::max(40.0, ui.canvas.h / 3.4);
+  ui.camera.pixels_per_metre = ppm;
+  ui.camera.center = {ui.canvas.w * 0.5 / ppm - 0.9, ui.canvas.h * 0.5 / ppm - 0.35};
+}
+
+void undo(EditorUi& ui) {
+  if (ui.document.drawing()) return;
+  if (!ui.document.undo()) ui.document.log.info("nothing to undo");
+}
+void redo(EditorUi& ui) {
+  if (ui.document.drawing()) return;
+  if (!ui.document.redo()) ui.document.log.info("nothing to redo");
+}
+
+void request_export(EditorUi& ui, const std::string& command, const std::string& extension) {
+  ui.export_command = command;
+  ui.export_path = suggested_path(ui.document, extension);
+  ui.request_export_dialog = true;
+}
+
+void draw_menu_bar(App& app) {
+  EditorUi& ui = app.ui;
+  Document& document = ui.document;
+  if (!ImGui::BeginMainMenuBar()) return;
+  if (ImGui::BeginMenu("File")) {
+    if (ImGui::MenuItem("New", "Ctrl+N")) guarded(app, PendingAction::new_document);
+    if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded(app, PendingAction::open);
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save_or_ask(app);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
+      ui.dialog_path = suggested_path(document, ".json");
+      ui.request_save_dialog = true;
+    }
+    if (ImGui::BeginMenu("Export")) {
+      bool render = std::count(ui.export_commands.begin(), ui.export_commands.end(), "render") > 0;
+      bool exporter = std::count(ui.export_commands.begin(), ui.export_commands.end(), "export") > 0;
+      if (ImGui::MenuItem("Video (.mp4)...", nullptr, false, render)) request_export(ui, "render", ".mp4");
+      if (ImGui::MenuItem("GIF (.gif)...", nullptr, false, render)) request_export(ui, "render", ".gif");
+      if (ImGui::MenuItem("glTF (.glb)...", nullptr, false, exporter)) request_export(ui, "export", ".glb");
+      if (ImGui::MenuItem("BVH (.bvh)...", nullptr, false, exporter)) request_export(ui, "export", ".bvh");
+      if (!render || !exporter) ImGui::TextDisabled("(this build lacks doodle %s)", !render ? "render" : "export");
+      ImGui::EndMenu();
+    }
+    ImGui::Separator();
+    if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit(app);
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("Edit")) {
+    std::string undo_text = "Undo " + document.undo_label(), redo_text = "Redo " + document.redo_label();
+    if (ImGui::MenuItem(undo_text.c_str(), "Ctrl+Z", false, document.can_undo())) undo(ui);
+    if (ImGui::MenuItem(redo_text.c_str(), "Ctrl+Shift+Z", false, document.can_redo())) redo(ui);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Clear motion", "Ctrl+Backspace")) document.apply(edit::ClearMotion{});
+    if (ImGui::MenuItem("Redraw character", "Ctrl+R")) document.apply(edit::RedrawCharacter{});
+    if (ImGui::MenuItem("Use the preset character")) document.apply(edit::UsePresetCharacter{""});
+    if (ImGui::MenuItem("Reset thresholds")) document.apply(edit::ResetThresholds{});
+    ImGui::EndMenu();
+  }
+  if (ImGui::BeginMenu("View")) {
+    if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character)) document.set_mode(EditMode::character);
+    if (ImGui::MenuItem("Motion mode", "M", document.mode() == EditMode::motion)) document.set_mode(EditMode::motion);
+    ImGui::Separator();
+    ImGui::MenuItem("Gesture sheet", "G", &ui.show_gesture_sheet);
+    ImGui::MenuItem("Token letters", nullptr, &ui.show_token_letters);
+    ImGui::MenuItem("Gesture names", nullptr, &ui.show_gesture_names);
+    ImGui::MenuItem("Skeleton", nullptr, &ui.show_skeleton);
+    ImGui::MenuItem("Follow the character", nullptr, &ui.follow_character);
+    if (ImGui::MenuItem("Reset view", "Home")) place_camera(ui);
+    ImGui::MenuItem("ImGui demo", nullptr, &ui.show_demo);
+    ImGui::EndMenu();
+  }
+  ImGui::EndMainMenuBar();
+}
+
+void draw_toolbar(App& app, const Rect& area) {
+  EditorUi& ui = app.ui;
+  Document& document = ui.document;
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
+  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
+  ImGui::Begin("##toolbar", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  auto mode_button = [&](const char* label, EditMode mode, const char* tip) {
+    bool active = document.mode() == mode;
+    if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.26f, 0.59f, 0.98f, 1.0f));
+    if (ImGui::Button(label)) document.set_mode(mode);
+    if (active) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+    ImGui::SameLine();
+  };
+  mode_button("Character", EditMode::character, "C: draw the 7 links, then annotations");
+  mode_button("Motion", EditMode::motion, "M: draw the motion doodle");
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  if (ImGui::Button("New")) guarded(app, PendingAction::new_document);
+  ImGui::SameLine();
+  if (ImGui::Button("Open")) guarded(app, PendingAction::open);
+  ImGui::SameLine();
+  if (ImGui::Button("Save")) save_or_ask(app);
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!document.can_undo());
+  if (ImGui::Button("Undo")) undo(ui);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Z  %s", document.undo_label().c_str());
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!document.can_redo());
+  if (ImGui::Button("Redo")) redo(ui);
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Shift+Z  %s", document.redo_label().c_str());
+  ImGui::SameLine();
+  if (ImGui::Button("Clear motion")) document.apply(edit::ClearMotion{});
+  ImGui::SameLine();
+  if (ImGui::Button("Redraw character")) document.apply(edit::RedrawCharacter{});
+  ImGui::SameLine();
+  ImGui::TextDisabled("|");
+  ImGui::SameLine();
+  if (ImGui::Button(document.playback.playing ? "Pause" : "Play")) document.toggle_play();
+  ImGui::SameLine();
+  if (ImGui::Button("Replay")) document.replay();
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &document.playback.loop);
+  ImGui::SameLine();
+  ImGui::Checkbox("Gestures", &ui.show_gesture_sheet);
+  ImGui::SameLine();
+  const std::string& vocabulary = document.content().sketch.vocabulary;
+  ImGui::TextDisabled("| %s%s", vocabulary.c_str(), document.dirty() ? "  (unsaved)" : "");
+  ImGui::End();
+}
+
+void handle_shortcuts(App& app) {
+  EditorUi& ui = app.ui;
+  Document& document = ui.document;
+  ImGuiIO& io = ImGui::GetIO();
+  bool popup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  for (const KeyPress& k : app.keys) {
+    bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
+    if (popup && (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER)) app.popup_enter = true;
+    if (popup || io.WantTextInput) continue;
+    if (ctrl) {
+      switch (k.key) {
+        case GLFW_KEY_N: guarded(app, PendingAction::new_document); break;
+        case GLFW_KEY_O: guarded(app, PendingAction::open); break;
+        case GLFW_KEY_S:
+          if (shift) {
+            ui.dialog_path = suggested_path(document, ".json");
+            ui.request_save_dialog = true;
+          } else {
+            save_or_ask(app);
+          }
+          break;
+        case GLFW_KEY_Z: shift ? redo(ui) : undo(ui); break;
+        case GLFW_KEY_Y: redo(ui); break;
+        case GLFW_KEY_BACKSPACE: document.apply(edit::ClearMotion{}); break;
+        case GLFW_KEY_Q: request_quit(app); break;
+        case GLFW_KEY_R: document.apply(edit::RedrawCharacter{}); break;
+        default: break;
+      }
+      continue;
+    }
+    switch (k.key) {
+      case GLFW_KEY_SPACE: document.toggle_play(); break;
+      case GLFW_KEY_R: document.replay(); break;
+      case GLFW_KEY_L: document.playback.loop = !document.playback.loop; break;
+      case GLFW_KEY_C: document.set_mode(EditMode::character); break;
+      case GLFW_KEY_M: document.set_mode(EditMode::motion); break;
+      case GLFW_KEY_G: ui.show_gesture_sheet = !ui.show_gesture_sheet; break;
+      case GLFW_KEY_HOME: place_camera(ui); break;
+      default: break;
+    }
+  }
+  app.keys.clear();
+}
+
+void draw_right_column(App& app, const Rect& area) {
+  EditorUi& ui = app.ui;
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
+  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
+  ImGui::Begin("##panels", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
+                                        ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  int mode = int(ui.document.mode());
+  if (mode != app.last_right_tab_mode) {  // character mode brings the character panel forward
+    if (app.last_right_tab_mode >= 0) ui.right_tab_request = ui.document.mode() == EditMode::character ? 1 : 0;
+    app.last_right_tab_mode = mode;
+  }
+  if (ImGui::BeginTabBar("tabs")) {
+    const char* names[] = {"Inspector", "Character", "Vocabulary", "Log"};
+    void (*panels[])(EditorUi&) = {draw_inspector_panel, draw_character_panel, draw_vocabulary_panel, draw_log_panel};
+    for (int i = 0; i < 4; ++i) {
+      ImGuiTabItemFlags flags = ui.right_tab_request == i ? ImGuiTabItemFlags_SetSelected : 0;
+      if (ImGui::BeginTabItem(names[i], nullptr, flags)) {
+        ImGui::BeginChild("panel");
+        panels[i](ui);
+        ImGui::EndChild();
+        ImGui::EndTabItem();
+      }
+    }
+    ui.right_tab_request = -1;
+    ImGui::EndTabBar();
+  }
+  ImGui::End();
+}
+
+void follow(EditorUi& ui) {
+  if (!ui.follow_character || ui.document.drawing() || !ui.document.animating()) return;
+  Pose pose;
+  if (!ui.document.current_pose(pose)) return;
+  double half = ui.canvas.w * 0.5 / ui.camera.pixels_per_metre;
+  double offset = pose.hip.x - ui.camera.center.x;
+  if (offset > half * 0.6) ui.camera.center.x = pose.hip.x - half * 0.6;
+  if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
+}
+
+double process_cpu_seconds() {
+  timespec now{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
+}
+
+float percentile(std::vector<float> values, double p) {
+  if (values.empty()) return 0;
+  size_t k = size_t(p * double(values.size() - 1));
+  std::nth_element(values.begin(), values.begin() + long(k), values.end());
+  return values[k];
+}
+
+// Figures for tests and benchmarks, written when DOODLE_EDITOR_STATS names a file.
+void write_stats(App& app) {
+  if (app.stats_path.empty()) return;
+  const PerformanceStats& s = app.ui.stats;
+  nlohmann::json out = {{"frames", s.frames},
+                        {"idle_waits", s.idle_waits},
+                        {"busy_frame_ms", {{"count", s.frame_ms.size()}, {"median", percentile(s.frame_ms, 0.5)},
+                                           {"p95", percentile(s.frame_ms, 0.95)}, {"worst", percentile(s.frame_ms, 1.0)}}},
+                        {"busy_frame_cpu_ms", {{"median", percentile(s.frame_cpu_ms, 0.5)},
+                                               {"p95", percentile(s.frame_cpu_ms, 0.95)},
+                                               {"worst", percentile(s.frame_cpu_ms, 1.0)}}},
+                        {"latency_ms", {{"count", s.latency_ms.size()}, {"median", percentile(s.latency_ms, 0.5)},
+                                        {"p95", percentile(s.latency_ms, 0.95)}, {"worst", percentile(s.latency_ms, 1.0)}}},
+                        {"recompute_ms", {{"recognition", app.ui.document.scene().recognition_ms},
+                                          {"synthesis", app.ui.document.scene().synthesis_ms}}},
+                        {"motion_points", app.ui.document.scene().motion.points.size()}};
+  std::string temporary = app.stats_path + ".tmp";
+  { std::ofstream(temporary) << out.dump(2) << "\n"; }
+  std::error_code error;
+  fs::rename(temporary, app.stats_path, error);
+}
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+// [SECTION] Main loop
+// ---------------------------------------------------------------------------------------------
+
+int run_editor(const EditorOptions& options) {
+  if (!glfwInit()) {
+    std::cerr << "doodle: error: cannot open a window (no display? DISPLAY=" << (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "")
+              << "). Without a display use: doodle render FILE -o OUT.mp4\n";
+    return 1;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  auto app = std::make_unique<App>();
+  EditorUi& ui = app->ui;
+  Document& document = ui.document;
+  app->window = glfwCreateWindow(1280, 720, "doodle", nullptr, nullptr);
+  if (!app->window) {
+    std::cerr << "doodle: error: cannot create an OpenGL 3.3 window\n";
+    glfwTerminate();
+    return 1;
+  }
+  GLFWwindow* window = app->window;
+  glfwSetWindowUserPointer(window, app.get());
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  // Ours first: ImGui_ImplGlfw_InitForOpenGL(window, true) chains to them.
+  glfwSetCursorPosCallback(window, on_cursor);
+  glfwSetMouseButtonCallback(window, on_button);
+  glfwSetScrollCallback(window, on_scroll);
+  glfwSetKeyCallback(window, on_key);
+  glfwSetCharCallback(window, on_char);
+  glfwSetWindowRefreshCallback(window, on_refresh);
+  glfwSetFramebufferSizeCallback(window, on_size);
+  glfwSetWindowFocusCallback(window, on_focus);
+  glfwSetWindowCloseCallback(window, on_close);
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  ImGui::StyleColorsLight();
+  ImGui::GetStyle().FrameRounding = 3;
+  ImGui::GetStyle().WindowRounding = 0;
+  const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
+  std::error_code font_error;
+  if (fs::exists(font, font_error)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330 core");
+
+  auto renderer = GlRenderer::create();
+  if (!renderer) {
+    std::cerr << "doodle: error: " << renderer.error().text() << "\n";
+    return 1;
+  }
+  ui.export_commands = options.export_commands;
+  ui.autosaver = std::make_unique<Autosaver>(default_session_files());
+  if (const char* stats = std::getenv("DOODLE_EDITOR_STATS")) app->stats_path = stats;
+  document.log.info("doodle editor: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
+  if (!options.file.empty()) {
+    std::error_code error;
+    if (fs::exists(options.file, error)) document.open(options.file);
+    else {
+      // A new file of that name: saved there on the first Ctrl+S.
+      document.set_path(options.file);
+      document.log.info("new sketch " + options.file + " (written on the first save)");
+    }
+  } else {
+    document.log.info(document.scene().character.status);
+  }
+  ui.recovery = find_recovery(ui.autosaver->files());
+  if (ui.recovery) ui.request_recovery = true;
+
+  DrawList scene;
+  std::string title;
+  double next_frame = 0, last_frame = glfwGetTime();
+  while (!ui.quit) {
+    bool busy = document.animating() || app->wake_frames > 0 || ui.drawing;
+    if (busy) {
+      double wait = next_frame - glfwGetTime();
+      if (wait > 0) glfwWaitEventsTimeout(wait);
+      else glfwPollEvents();
+      if (glfwGetTime() < next_frame) continue;  // an event came early: it is queued with its time
+    } else {
+      glfwWaitEventsTimeout(1.0);
+      ++ui.stats.idle_waits;
+      ui.autosaver->update(document, glfwGetTime());
+      if (app->wake_frames == 0 && !document.animating()) continue;
+    }
+    const double frame_start = glfwGetTime(), frame_cpu_start = process_cpu_seconds();
+    next_frame = frame_start + 1.0 / 60.0;
+    const double dt = std::min(0.1, frame_start - last_frame);
+    last_frame = frame_start;
+    const bool animating = document.animating() || ui.drawing;
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    float width = io.DisplaySize.x, height = io.DisplaySize.y;
+    float menu_h = ImGui::GetFrameHeight(), tool_h = ImGui::GetFrameHeightWithSpacing() + 12;
+    float right_w = std::min(400.0f, width * 0.34f), timeline_h = std::min(150.0f, height * 0.25f);
+    Rect toolbar{0, menu_h, width, tool_h};
+    Rect right{width - right_w, menu_h + tool_h, right_w, height - menu_h - tool_h};
+    Rect timeline{0, height - timeline_h, width - right_w, timeline_h};
+    ui.canvas = Rect{0, menu_h + tool_h, width - right_w, std::max(10.0f, height - menu_h - tool_h - timeline_h)};
+    if (!app->camera_placed) {
+      place_camera(ui);
+      app->camera_placed = true;
+    }
+
+    handle_shortcuts(*app);
+    process_canvas_input(ui);
+    document.tick(dt, frame_start);
+    follow(ui);
+    ui.autosaver->update(document, frame_start);
+    {
+      std::lock_guard lock(ui.export_mutex);
+      for (auto& [ok, text] : ui.export_results) document.log.add(ok ? LogLevel::info : LogLevel::error, text);
+      ui.export_results.clear();
+    }
+
+    draw_menu_bar(*app);
+    draw_toolbar(*app, toolbar);
+    draw_right_column(*app, right);
+    draw_timeline_panel(ui, timeline);
+    draw_gesture_sheet(ui);
+    if (ui.show_demo) ImGui::ShowDemoWindow(&ui.show_demo);
+    draw_prompts(*app);
+    app->popup_enter = false;
+    draw_canvas_overlay(ui);
+    ImGui::Render();
+
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.93f, 0.93f, 0.93f, 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    float scale_x = width > 0 ? fb_w / width : 1, scale_y = height > 0 ? fb_h / height : 1;
+    build_canvas_scene(ui, scene);
+    View view;
+    view.x = int(ui.canvas.x * scale_x);
+    view.width = int(ui.canvas.w * scale_x);
+    view.height = int(ui.canvas.h * scale_y);
+    view.y = fb_h - int((ui.canvas.y + ui.canvas.h) * scale_y);
+    view.pixel_ratio = scale_y;
+    (*renderer)->draw(scene, ui.camera, view);
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    glfwSwapBuffers(window);
+
+    const double frame_end = glfwGetTime();
+    ++ui.stats.frames;
+    if (animating) {
+      ui.stats.frame_ms.push_back(float((frame_end - frame_start) * 1000));
+      ui.stats.frame_cpu_ms.push_back(float((process_cpu_seconds() - frame_cpu_start) * 1000));
+    }
+    for (double t : ui.pending_latency_events) ui.stats.latency_ms.push_back(float((frame_end - t) * 1000));
+    ui.pending_latency_events.clear();
+    if (app->wake_frames > 0) --app->wake_frames;
+    if (document.title() != title) {
+      title = document.title();
+      glfwSetWindowTitle(window, title.c_str());
+    }
+    if (frame_end - app->last_stats_write > 1.0) {
+      write_stats(*app);
+      app->last_stats_write = frame_end;
+    }
+  }
+
+  write_stats(*app);
+  for (auto& thread : app->export_threads) thread.join();
+  ui.autosaver->clean_exit();
+  ui.autosaver.reset();
+  renderer->reset();
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  glfwDestroyWindow(window);
+  glfwTerminate();
+  return 0;
+}
+
+}  // namespace doodle::editor

@@ -1,0 +1,103 @@
+// State the panels share that is not part of the document: camera, overlays, layout rectangles,
+// pending prompts, performance figures. One struct, no globals (STYLE.md, Dear ImGui section).
+#pragma once
+#include <doodle/render.hpp>
+
+#include <functional>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "app/model/autosave.hpp"
+#include "app/model/document.hpp"
+
+struct ImVec2;
+
+namespace doodle::editor {
+
+// Pixel rectangle, top-left origin (ImGui's).
+struct Rect {
+  float x = 0, y = 0, w = 0, h = 0;
+  bool contains(double px, double py) const { return px >= x && py >= y && px < x + w && py < y + h; }
+};
+
+// A mouse event as GLFW reported it, stamped when it arrived (not when the frame ran).
+struct PointerEvent {
+  enum Kind { move, press, release, scroll } kind = move;
+  int button = 0;
+  double x = 0, y = 0;  // window pixels
+  double wheel = 0;     // scroll: wheel steps, + away from the user
+  double time = 0;      // glfwGetTime() at the callback
+};
+
+// What is waiting for the user to confirm that unsaved changes may go.
+enum class PendingAction { none, new_document, open, quit, open_path };
+
+struct PerformanceStats {
+  std::vector<float> frame_ms;         // every rendered frame while drawing or animating (wall clock)
+  std::vector<float> frame_cpu_ms;     // the same frames: CPU time of the whole process (llvmpipe included)
+  std::vector<float> latency_ms;       // pointer event -> frame with that point swapped
+  std::vector<float> recompute_ms;     // full recognition + synthesis after an edit
+  uint64_t frames = 0, idle_waits = 0;
+};
+
+struct EditorUi {
+  Document document;
+  std::unique_ptr<Autosaver> autosaver;
+  std::vector<std::string> export_commands;
+
+  // Canvas
+  Rect canvas;
+  Camera2D camera;
+  bool show_token_letters = true;
+  bool show_gesture_names = true;
+  bool show_skeleton = false;
+  bool follow_character = false;
+  bool show_axes = true, show_boxes = false, show_joints = true, show_character_skeleton = true;
+  std::vector<PointerEvent> events;  // filled by the GLFW callbacks, drained by the canvas
+  bool panning = false;
+  double pan_last_x = 0, pan_last_y = 0;
+  bool drawing = false;
+  std::vector<double> pending_latency_events;  // event times drawn this frame
+
+  // Windows and prompts
+  bool show_gesture_sheet = false;
+  bool show_demo = false;
+  PendingAction pending = PendingAction::none;
+  std::string pending_path;
+  bool request_open_dialog = false, request_save_dialog = false, request_confirm = false;
+  bool request_export_dialog = false, request_recovery = false;
+  std::string dialog_path;
+  std::string export_command, export_path;
+  std::optional<Recovery> recovery;
+  bool quit = false;
+  int right_tab_request = -1;  // select a tab of the right column next frame
+
+  // Exports running in the background report here.
+  std::mutex export_mutex;
+  std::vector<std::pair<bool, std::string>> export_results;
+  int exports_running = 0;
+
+  PerformanceStats stats;
+};
+
+// --- Panels: each draws from the document and changes it only through commands --------------
+void draw_canvas_overlay(EditorUi& ui);        // labels, hints and status over the canvas
+void process_canvas_input(EditorUi& ui);       // drawing, pan, zoom from ui.events
+void build_canvas_scene(EditorUi& ui, DrawList& out);  // the world-space picture for GlRenderer
+void draw_timeline_panel(EditorUi& ui, const Rect& area);
+void draw_inspector_panel(EditorUi& ui);
+void draw_character_panel(EditorUi& ui);
+void draw_vocabulary_panel(EditorUi& ui);
+void draw_gesture_sheet(EditorUi& ui);
+void draw_log_panel(EditorUi& ui);
+
+// A separator with a heading (ImGui 1.86 has no SeparatorText).
+void section_heading(const char* text);
+
+// Shared look: a colour per motion type (stable across runs), for the timeline and labels.
+unsigned motion_color(const std::string& type, float alpha = 1.0f);  // ImU32
+
+}  // namespace doodle::editor

@@ -1,0 +1,168 @@
+// The inspector: the selected gesture's token word, the expressions it matched and why it became
+// what it became, its parameters and the pen speed over it (corners and pauses marked); then
+// every threshold as a slider that re-runs recognition and synthesis at once.
+#include <imgui.h>
+
+#include <doodle/thresholds.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "app/ui/editor_ui.hpp"
+
+namespace doodle::editor {
+
+namespace {
+
+const RegisteredMotion* find_motion(const Vocabulary& vocabulary, const std::string& name) {
+  for (const auto& motion : vocabulary.motions)
+    if (motion->name == name) return motion.get();
+  return nullptr;
+}
+
+// Pen speed (m/s) at each point of [first, last], averaged over a short window.
+void pen_speeds(std::span<const TimedPoint> points, size_t first, size_t last, std::vector<float>& out) {
+  out.clear();
+  for (size_t i = first; i <= last; ++i) {
+    size_t a = i > first + 2 ? i - 3 : first, b = std::min(last, i + 3);
+    double dt = points[b].t - points[a].t;
+    double distance = 0;
+    for (size_t k = a; k < b; ++k) distance += glm::distance(points[k].position(), points[k + 1].position());
+    out.push_back(dt > 1e-9 ? float(distance / dt) : 0.0f);
+  }
+}
+
+void draw_selected_motion(EditorUi& ui) {
+  Document& document = ui.document;
+  const SceneState& scene = document.scene();
+  const Recognition& recognition = scene.recognition;
+  int index = document.selected_motion();
+  if (index < 0 || index >= int(recognition.motions.size())) {
+    ImGui::TextWrapped(recognition.motions.empty() ? "Draw a motion; then pick a gesture on the timeline or below."
+                                                   : "Pick a gesture on the timeline or in the list below.");
+    return;
+  }
+  const Motion& motion = recognition.motions[size_t(index)];
+  const WordTrace* trace = size_t(index) < recognition.traces.size() ? &recognition.traces[size_t(index)] : nullptr;
+  ImGui::Text("Gesture %d of %zu:", index + 1, recognition.motions.size());
+  ImGui::SameLine();
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(motion_color(motion.type)), "%s%s", motion.type.c_str(),
+                     motion.direction == Direction::backward ? " (backward)" : "");
+  std::string word = trace ? trace->word : "";
+  if (word.empty())
+    for (size_t i = motion.first_token; i <= motion.last_token && i < recognition.tokens.size(); ++i)
+      word.push_back(recognition.tokens[i].symbol);
+  ImGui::Text("tokens: %s", motion.type == "stand" ? "(pen at rest)" : word.c_str());
+  if (trace) {
+    if (trace->matched.empty()) ImGui::TextDisabled("matched no expression");
+    for (const auto& name : trace->matched) {
+      const RegisteredMotion* registered = scene.vocabulary ? find_motion(*scene.vocabulary, name) : nullptr;
+      bool chosen = name == trace->chosen;
+      ImGui::BulletText("%s%s  %s", name.c_str(), chosen ? " (chosen)" : "", registered ? registered->expression.c_str() : "");
+    }
+    ImGui::TextWrapped("why: %s", trace->reason.empty() ? "-" : trace->reason.c_str());
+  }
+  if (ImGui::BeginTable("parameters", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
+    auto row = [](const char* name, const char* format, auto... values) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name);
+      ImGui::TableNextColumn();
+      ImGui::Text(format, values...);
+    };
+    row("time", "%.2f - %.2f s (%.2f s)", motion.t0, motion.t1, motion.duration());
+    row("from / to", "x %.2f -> %.2f m", motion.start.x, motion.end.x);
+    row("height", "%.2f m (jump line %.2f)", motion.height, scene.thresholds.h_walk);
+    double alpha = motion.duration() > 1e-9 ? (motion.t_apex - motion.t0) / motion.duration() : 0;
+    row("apex", "(%.2f, %.2f) at %.2f s, alpha %.2f", motion.apex.x, motion.apex.y, motion.t_apex, alpha);
+    if (motion.rotations) row("rotations", "%d", motion.rotations);
+    if (motion.twists) row("twists", "%d", motion.twists);
+    row("feet", "%s", motion.feet_together ? "together" : "apart");
+    row("plugin / program", "%s / %s", motion.plugin.c_str(), motion.program.c_str());
+    ImGui::EndTable();
+  }
+  // Pen speed over the word, corners and pauses marked.
+  const auto& points = scene.motion.points;
+  if (motion.type != "stand" && motion.first_token < recognition.tokens.size() && !points.empty()) {
+    size_t last_token = std::min(motion.last_token, recognition.tokens.size() - 1);
+    size_t first = recognition.tokens[motion.first_token].first;
+    size_t last = std::min(recognition.tokens[last_token].last, points.size() - 1);
+    if (last > first) {
+      static std::vector<float> speeds;
+      pen_speeds(points, first, last, speeds);
+      float top = *std::max_element(speeds.begin(), speeds.end());
+      ImGui::TextUnformatted("pen speed (m/s):  ^ corner  | pause");
+      ImGui::PlotLines("##speed", speeds.data(), int(speeds.size()), 0, nullptr, 0.0f, top * 1.1f + 1e-3f,
+                       ImVec2(ImGui::GetContentRegionAvail().x, 70));
+      ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+      ImDrawList* draw = ImGui::GetWindowDrawList();
+      auto x_of = [&](size_t i) { return min.x + float(double(i - first) / double(last - first)) * (max.x - min.x); };
+      double pause_min = scene.thresholds.tokenizer.pause_min_time;
+      for (size_t k = motion.first_token; k <= last_token; ++k) {
+        const Token& token = recognition.tokens[k];
+        if (token.last < first || token.last > last) continue;
+        float x = x_of(token.last);
+        draw->AddLine(ImVec2(x, min.y), ImVec2(x, max.y), IM_COL32(150, 150, 160, 120));
+        if (token.corner_after)
+          draw->AddTriangleFilled(ImVec2(x, max.y - 10), ImVec2(x - 5, max.y), ImVec2(x + 5, max.y), IM_COL32(232, 136, 58, 255));
+        if (token.pause_after >= pause_min)
+          draw->AddRectFilled(ImVec2(x - 2, min.y), ImVec2(x + 2, max.y), IM_COL32(59, 125, 216, 200));
+      }
+    }
+  }
+}
+
+void draw_motion_list(EditorUi& ui) {
+  Document& document = ui.document;
+  const auto& motions = document.scene().recognition.motions;
+  if (motions.empty()) return;
+  if (ImGui::BeginListBox("##gestures", ImVec2(-1, std::min(6.0f, float(motions.size())) * ImGui::GetTextLineHeightWithSpacing() + 6))) {
+    for (size_t i = 0; i < motions.size(); ++i) {
+      char label[96];
+      std::snprintf(label, sizeof label, "%zu. %s%s  %.2f s##m%zu", i + 1, motions[i].type.c_str(),
+                    motions[i].direction == Direction::backward ? " (back)" : "", motions[i].duration(), i);
+      if (ImGui::Selectable(label, int(i) == document.selected_motion())) document.select_motion(int(i));
+    }
+    ImGui::EndListBox();
+  }
+}
+
+void draw_thresholds(EditorUi& ui) {
+  Document& document = ui.document;
+  const SceneState& scene = document.scene();
+  if (!scene.vocabulary) return;
+  ImGui::TextDisabled("last run: recognition %.1f ms, synthesis %.1f ms", scene.recognition_ms, scene.synthesis_ms);
+  if (ImGui::Button("Reset all")) document.apply(edit::ResetThresholds{});
+  ImGui::SameLine();
+  if (ImGui::Button("Save thresholds to vocabulary")) document.save_thresholds_to_vocabulary();
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Writes the changed thresholds into %s/vocabulary.json", scene.vocabulary->path.c_str());
+  for (const auto& info : threshold_table()) {
+    ImGui::PushID(info.name.c_str());
+    bool overridden = document.content().thresholds.count(info.name) != 0;
+    float value = float(info.get(*scene.vocabulary));
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 160);
+    if (overridden) ImGui::PushStyleColor(ImGuiCol_FrameBg, ImVec4(0.95f, 0.85f, 0.55f, 1));
+    bool changed = ImGui::SliderFloat("##value", &value, float(info.min), float(info.max), "%.3f");
+    bool started = ImGui::IsItemActivated();
+    if (overridden) ImGui::PopStyleColor();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s (range %.3g .. %.3g)", info.name.c_str(), info.doc.c_str(), info.min, info.max);
+    if (changed) document.apply(edit::SetThreshold{info.name, double(value)}, !started);
+    ImGui::SameLine();
+    ImGui::TextUnformatted(info.name.c_str());
+    ImGui::PopID();
+  }
+}
+
+}  // namespace
+
+void draw_inspector_panel(EditorUi& ui) {
+  if (ImGui::CollapsingHeader("Gesture", ImGuiTreeNodeFlags_DefaultOpen)) {
+    draw_selected_motion(ui);
+    draw_motion_list(ui);
+  }
+  if (ImGui::CollapsingHeader("Thresholds", ImGuiTreeNodeFlags_DefaultOpen)) draw_thresholds(ui);
+}
+
+}  // namespace doodle::editor

@@ -1,0 +1,106 @@
+// The timeline: one block per recognized motion with its duration, the playhead, scrubbing,
+// play/pause, replay, loop and playback speed. Clicking a block selects its gesture.
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include "app/ui/editor_ui.hpp"
+
+namespace doodle::editor {
+
+void draw_timeline_panel(EditorUi& ui, const Rect& area) {
+  Document& document = ui.document;
+  Playback& playback = document.playback;
+  const double duration = document.current_duration();
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
+  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
+  ImGui::Begin("Timeline", nullptr, ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse |
+                                        ImGuiWindowFlags_NoBringToFrontOnFocus);
+  if (ImGui::Button(playback.playing ? "Pause" : "Play")) document.toggle_play();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Space");
+  ImGui::SameLine();
+  if (ImGui::Button("Replay")) document.replay();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("R: from the start");
+  ImGui::SameLine();
+  ImGui::Checkbox("Loop", &playback.loop);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(140);
+  float speed = float(playback.speed);
+  if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) playback.speed = speed;
+  ImGui::SameLine();
+  ImGui::Text("%6.2f / %.2f s", playback.time, duration);
+  if (document.playing_live() || document.drawing()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.2f, 0.55f, 0.3f, 1), "live");
+  }
+
+  // The track: a ruler to scrub, then the motion blocks.
+  const SceneState& scene = document.scene();
+  const auto& motions = scene.recognition.motions;
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  ImVec2 origin = ImGui::GetCursorScreenPos();
+  float width = std::max(50.0f, ImGui::GetContentRegionAvail().x);
+  float ruler_h = 18, block_h = 34;
+  float height = ruler_h + block_h + 6;
+  ImGui::InvisibleButton("##track", ImVec2(width, height));
+  bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
+  const Animation* animation = scene.animation ? &*scene.animation : nullptr;
+  double start_time = animation ? animation->start_time() : (motions.empty() ? 0 : motions[0].t0);
+  double span = std::max(duration, 0.5);
+  if (!motions.empty()) span = std::max(span, motions.back().t1 - start_time);
+  auto x_of = [&](double t) { return origin.x + float(t / span) * width; };
+  auto t_of = [&](float x) { return std::clamp(double(x - origin.x) / width * span, 0.0, duration); };
+
+  draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(250, 248, 242, 255), 3);
+  for (double t = 0; t <= span + 1e-9; t += span > 8 ? 1.0 : 0.5) {
+    float x = x_of(t);
+    draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + 6), IM_COL32(120, 120, 130, 255));
+    char label[16];
+    std::snprintf(label, sizeof label, "%.1f", t);
+    draw->AddText(ImVec2(x + 2, origin.y + 2), IM_COL32(120, 120, 130, 255), label);
+  }
+  int clicked_block = -1;
+  ImVec2 mouse = ImGui::GetIO().MousePos;
+  for (size_t i = 0; i < motions.size(); ++i) {
+    const Motion& m = motions[i];
+    float x0 = x_of(m.t0 - start_time), x1 = std::max(x_of(m.t1 - start_time), x0 + 3);
+    ImVec2 a(x0, origin.y + ruler_h), b(x1 - 1, origin.y + ruler_h + block_h);
+    bool selected = int(i) == document.selected_motion();
+    draw->AddRectFilled(a, b, motion_color(m.type, selected ? 1.0f : 0.55f), 4);
+    if (selected) draw->AddRect(a, b, IM_COL32(30, 30, 30, 255), 4, 0, 2);
+    char label[64];
+    std::snprintf(label, sizeof label, "%s %.2fs", m.type.c_str(), m.duration());
+    draw->PushClipRect(a, b, true);
+    draw->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(20, 20, 25, 255), m.type.c_str());
+    std::snprintf(label, sizeof label, "%.2f s", m.duration());
+    draw->AddText(ImVec2(a.x + 4, a.y + 17), IM_COL32(40, 40, 50, 255), label);
+    draw->PopClipRect();
+    if (hovered && mouse.x >= a.x && mouse.x < b.x && mouse.y >= a.y && mouse.y < b.y) {
+      clicked_block = int(i);
+      ImGui::SetTooltip("%s%s  %.2f - %.2f s (%.2f s)\nheight %.2f m%s", m.type.c_str(),
+                        m.direction == Direction::backward ? " (backward)" : "", m.t0, m.t1, m.duration(), m.height,
+                        i < scene.recognition.traces.size() ? ("\n" + scene.recognition.traces[i].reason).c_str() : "");
+    }
+  }
+  if (ImGui::IsItemClicked()) {
+    if (clicked_block >= 0) {
+      document.select_motion(clicked_block);
+      document.seek(motions[size_t(clicked_block)].t0 - start_time);
+      ui.right_tab_request = 0;
+    }
+  }
+  // Scrubbing: drag anywhere on the ruler, or drag on the blocks after the click.
+  if (active && (mouse.y < origin.y + ruler_h || ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))) {
+    document.seek(t_of(mouse.x));
+  }
+  float px = x_of(playback.time);
+  draw->AddLine(ImVec2(px, origin.y), ImVec2(px, origin.y + height), IM_COL32(200, 40, 40, 255), 2);
+  draw->AddTriangleFilled(ImVec2(px - 5, origin.y), ImVec2(px + 5, origin.y), ImVec2(px, origin.y + 7),
+                          IM_COL32(200, 40, 40, 255));
+  if (motions.empty()) ImGui::TextDisabled("No motion yet: draw one on the canvas.");
+  else ImGui::TextDisabled("%zu motions; click a block to inspect it, drag to scrub.", motions.size());
+  ImGui::End();
+}
+
+}  // namespace doodle::editor

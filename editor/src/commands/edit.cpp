@@ -1,0 +1,31 @@
+// `doodle` / `doodle edit [FILE]`: opens the editor (editor/src/app), or says why it cannot.
+#include <iostream>
+
+#include "cli/command.hpp"
+#ifdef DOODLE_HAVE_EDITOR_UI
+#include "app/ui/editor_app.hpp"
+#endif
+
+namespace doodle::cli {
+namespace {
+
+int run(const Args& args) {
+  if (args.positional.size() > 1) return report_usage("edit", "at most one FILE");
+#ifdef DOODLE_HAVE_EDITOR_UI
+  editor::EditorOptions options;
+  if (!args.positional.empty()) options.file = args.positional[0];
+  for (const char* name : {"render", "export"})
+    if (command_registry().count(name)) options.export_commands.push_back(name);
+  return editor::run_editor(options);
+#else
+  std::cerr << "doodle: error: this doodle was built without the editor (GLFW 3.3 and Dear ImGui were not found,\n"
+               "or DOODLE_EDITOR was off). Install libglfw3-dev and libimgui-dev and rebuild, or use the\n"
+               "headless commands: doodle render FILE -o OUT, doodle recognize FILE (see doodle --help).\n";
+  return kExitBadInput;
+#endif
+}
+
+DOODLE_COMMAND({"edit", "edit [FILE]", "open the editor (the default with no command)", {}, &run});
+
+}  // namespace
+}  // namespace doodle::cli

@@ -1,0 +1,308 @@
+#!/usr/bin/env python3
+"""End-to-end test of the editor under Xvfb, driven by xdotool like a user with a mouse.
+
+Starts its own Xvfb, runs `doodle edit FILE` with a temporary HOME, draws a motion doodle (the
+character animates while it is drawn), saves with Ctrl+S, redraws the character with 7 links,
+draws more motion, saves again, checks that the file reads back with the strokes drawn, measures
+idle CPU, kills the editor with SIGKILL and checks that the restarted editor offers the autosave.
+Screenshots land in OUT_DIR. Skips (exit 0, "SKIP") when Xvfb, xdotool or import are missing.
+
+usage: tests/editor_e2e/editor_e2e.py [BUILD_DIR] [OUT_DIR]
+"""
+import json
+import math
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT, "build")
+OUT = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else tempfile.mkdtemp(prefix="doodle-e2e-")
+DOODLE = os.path.join(BUILD, "bin", "doodle")
+DISPLAY = os.environ.get("DOODLE_E2E_DISPLAY", ":99")
+STEP = 0.05  # seconds between mouse events: at least one frame (PLATFORM.md)
+
+failures = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message, flush=True)
+    if not condition:
+        failures.append(message)
+
+
+def xdo(*args):
+    subprocess.run(["xdotool", *map(str, args)], check=True, env=ENV)
+
+
+def shot(name, background=False):
+    path = os.path.join(OUT, name)
+    command = ["import", "-window", "root", path]
+    if background:
+        return subprocess.Popen(command, env=ENV)
+    subprocess.run(command, check=True, env=ENV)
+    return path
+
+
+# --- Where the canvas is: the editor's default view (app/ui/editor_app.cpp place_camera) -------
+# Menu bar 21 px + toolbar 37 px on top, timeline 150 px below, right column 400 px wide: the
+# canvas is 880 x 512 at (0, 58); 3.4 m of height in view; the feet of the character at x = 0 are
+# 0.9 m from the left edge, the ground 0.35 m above the bottom.
+CANVAS_Y, CANVAS_H = 58, 512
+PPM = CANVAS_H / 3.4
+GROUND_Y = CANVAS_Y + CANVAS_H - 0.35 * PPM
+X0 = 0.9 * PPM
+
+
+def px(x, y):
+    return int(round(X0 + x * PPM)), int(round(GROUND_Y - y * PPM))
+
+
+def stroke(points, background_shot=None):
+    """Draws one pen-down stroke through world points (metres) with one xdotool command chain, a
+    frame's sleep between events; optionally takes a screenshot two thirds of the way."""
+    def chain(pts):
+        args = []
+        for p in pts:
+            x, y = px(*p)
+            args += ["mousemove", x, y, "sleep", STEP]
+        return args
+    split = len(points) * 2 // 3 if background_shot else len(points)
+    x, y = px(*points[0])
+    xdo("mousemove", x, y, "sleep", STEP, "mousedown", 1, "sleep", STEP, *chain(points[1:split]))
+    process = shot(background_shot, background=True) if background_shot else None
+    xdo(*chain(points[split:]), "sleep", STEP, "mouseup", 1, "sleep", STEP)
+    return process
+
+
+def arc(x0, x1, height, n=8, loop=None):
+    """A gesture as world points: an arc from x0 to x1, optionally with a loop at its top."""
+    points = []
+    for i in range(n + 1):
+        u = i / n
+        points.append((x0 + (x1 - x0) * u, height * math.sin(math.pi * u)))
+        if loop and i == n // 2:
+            cx, cy = points[-1][0], points[-1][1] - loop
+            sign = -1 if x1 > x0 else 1  # clockwise when travelling forward: a front flip
+            for k in range(1, 13):
+                a = math.pi / 2 + sign * 2 * math.pi * k / 12
+                points.append((cx + loop * math.cos(a), cy + loop * math.sin(a)))
+    return points
+
+
+def doodle():
+    """Walk, walk, jump, front flip, walk: one stroke."""
+    points = arc(0.0, 0.6, 0.2)
+    points += arc(0.6, 1.2, 0.2)[1:]
+    points += arc(1.2, 2.4, 0.85, n=10)[1:]
+    points += arc(2.4, 3.6, 0.9, n=10, loop=0.15)[1:]
+    points += arc(3.6, 4.2, 0.2)[1:]
+    return points
+
+
+def link_outline(a, b, half_width, n=14):
+    """A closed-ish ellipse around segment a-b, as a child draws a body part."""
+    (ax, ay), (bx, by) = a, b
+    cx, cy = (ax + bx) / 2, (ay + by) / 2
+    length = math.hypot(bx - ax, by - ay) / 2
+    ux, uy = (bx - ax) / (2 * length), (by - ay) / (2 * length)
+    points = []
+    for k in range(n + 1):
+        t = 2 * math.pi * k / n
+        along, across = length * 1.08 * math.cos(t), half_width * math.sin(t)
+        points.append((cx + ux * along - uy * across, cy + uy * along + ux * across))
+    return points
+
+
+def character_links(x):
+    """The 7 links of a side-view human standing at x, about 1.75 m tall."""
+    hip, knee, ankle, toe = (x, 0.9), (x + 0.06, 0.5), (x, 0.09), (x + 0.24, 0.04)
+    neck, top, shoulder, elbow, wrist = (x, 1.45), (x, 1.75), (x, 1.38), (x + 0.16, 1.12), (x + 0.36, 0.98)
+    return [
+        link_outline((x, 1.46), top, 0.11),        # head
+        link_outline(hip, neck, 0.14),             # torso
+        link_outline(shoulder, elbow, 0.045),      # upper arm
+        link_outline(elbow, wrist, 0.04),          # lower arm
+        link_outline(hip, knee, 0.065),            # upper leg
+        link_outline(knee, ankle, 0.055),          # lower leg
+        link_outline(ankle, toe, 0.04),            # foot
+    ]
+
+
+def cpu_seconds(pid):
+    with open(f"/proc/{pid}/stat") as f:
+        fields = f.read().rsplit(")", 1)[1].split()
+    return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
+
+
+def wait_for_window(process, timeout=30):
+    deadline = time.time() + timeout
+    while time.time() < deadline:
+        if process.poll() is not None:
+            return None
+        found = subprocess.run(["xdotool", "search", "--name", "doodle"], capture_output=True, text=True, env=ENV)
+        if found.returncode == 0 and found.stdout.strip():
+            return found.stdout.split()[0]
+        time.sleep(0.2)
+    return None
+
+
+def read_json(path):
+    with open(path) as f:
+        return json.load(f)
+
+
+def start_editor(path, stats):
+    env = dict(ENV, DOODLE_EDITOR_STATS=stats)
+    process = subprocess.Popen([DOODLE, "edit", path], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    window = wait_for_window(process)
+    time.sleep(1.0)  # first frames
+    return process, window
+
+
+def main():
+    global ENV
+    for tool in ("Xvfb", "xdotool", "import"):
+        if not shutil.which(tool):
+            print(f"SKIP: {tool} is not installed (apt-get install xvfb xdotool imagemagick)")
+            return 0
+    if not os.access(DOODLE, os.X_OK):
+        print(f"SKIP: {DOODLE} is not built")
+        return 0
+    os.makedirs(OUT, exist_ok=True)
+    home = tempfile.mkdtemp(prefix="doodle-e2e-home-")
+    ENV = dict(os.environ, DISPLAY=DISPLAY, HOME=home)
+    ENV.pop("XDG_DATA_HOME", None)
+    xvfb = subprocess.Popen(["Xvfb", DISPLAY, "-screen", "0", "1280x720x24", "-nolisten", "tcp"],
+                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    editor = None
+    try:
+        for _ in range(50):
+            if subprocess.run(["xdotool", "getmouselocation"], capture_output=True, env=ENV).returncode == 0:
+                break
+            time.sleep(0.1)
+        sketch = os.path.join(OUT, "e2e_doodle.json")
+        if os.path.exists(sketch):
+            os.remove(sketch)
+        stats_path = os.path.join(OUT, "stats.json")
+        editor, window = start_editor(sketch, stats_path)
+        check(window is not None, "the editor opens a window titled doodle")
+        if window is None:
+            print(editor.stdout.read().decode(errors="replace") if editor.stdout else "")
+            return 1
+        shot("01_start.png")
+
+        # Motion mode is the default: draw the doodle; a screenshot while the pen is still down.
+        start = time.time()
+        background = stroke(doodle(), background_shot="02_while_drawing.png")
+        drawing_seconds = time.time() - start
+        if background:
+            background.wait()
+        time.sleep(2.5)  # the live animation plays out
+        shot("03_after_motion.png")
+        xdo("key", "--clearmodifiers", "ctrl+s")
+        time.sleep(0.8)
+        check(os.path.exists(sketch), "Ctrl+S writes the file named on the command line")
+        saved = read_json(sketch) if os.path.exists(sketch) else {}
+        motion = saved.get("motion", [])
+        check(len(motion) == 1, f"the saved file has the one motion stroke drawn (got {len(motion)})")
+        check(len(motion) == 1 and len(motion[0]) >= len(doodle()),
+              f"the stroke has at least its {len(doodle())} mouse points ({len(motion[0]) if motion else 0})")
+        if motion:
+            xs = [p[0] for p in motion[0]]
+            check(abs(xs[0] - 0.0) < 0.05 and abs(xs[-1] - 4.2) < 0.05,
+                  f"the points are where the mouse went, in metres (x {xs[0]:.2f} .. {xs[-1]:.2f})")
+            ts = [p[2] for p in motion[0]]
+            check(all(b >= a for a, b in zip(ts, ts[1:])), "time never goes backwards")
+            check(abs((ts[-1] - ts[0]) - drawing_seconds) < 1.0,
+                  f"the times follow the drawing ({ts[-1] - ts[0]:.2f} s drawn in {drawing_seconds:.2f} s)")
+
+        # Play it again and catch a frame of the replay.
+        xdo("key", "r")
+        time.sleep(1.2)
+        shot("04_replay.png")
+
+        # Idle: once the replay is over nothing moves, and the editor should sleep.
+        time.sleep(max(3.0, drawing_seconds))
+        c0 = cpu_seconds(editor.pid)
+        time.sleep(5.0)
+        idle_cpu = (cpu_seconds(editor.pid) - c0) / 5.0 * 100
+        check(idle_cpu < 10, f"idle CPU {idle_cpu:.1f}% over 5 s")
+
+        # Character mode: redraw the character with 7 links.
+        xdo("key", "--clearmodifiers", "ctrl+r")
+        time.sleep(0.3)
+        for i, link in enumerate(character_links(3.0)):
+            stroke(link)
+            if i == 3:
+                shot("05_character_half.png")
+        time.sleep(0.5)
+        shot("06_character_done.png")
+        xdo("key", "m")
+        time.sleep(0.3)
+        stroke(arc(3.0, 3.6, 0.2) + arc(3.6, 4.2, 0.2)[1:])
+        time.sleep(2.0)
+        shot("07_sketched_character_moves.png")
+        xdo("key", "--clearmodifiers", "ctrl+s")
+        time.sleep(0.8)
+        saved = read_json(sketch)
+        check(len(saved.get("character", {}).get("strokes", [])) == 7, "the 7 character links are saved as strokes")
+        check(len(saved.get("motion", [])) == 2, f"both motion strokes are saved ({len(saved.get('motion', []))})")
+        recognized = subprocess.run([DOODLE, "character", "--json", sketch], capture_output=True, text=True)
+        check(recognized.returncode == 0, "doodle character reads the saved character: " +
+              (recognized.stdout.strip()[:200] if recognized.returncode == 0 else recognized.stderr.strip()))
+
+        # Crash: an unsaved stroke, a few seconds for the autosave, then SIGKILL.
+        stroke(arc(4.2, 4.7, 0.18))
+        time.sleep(3.5)
+        editor.send_signal(signal.SIGKILL)
+        editor.wait()
+        autosave = os.path.join(home, ".local/share/doodle/autosave.json")
+        check(os.path.exists(autosave), "an autosave survives kill -9")
+        if os.path.exists(autosave):
+            check(len(read_json(autosave).get("motion", [])) == 3, "the autosave has the unsaved third stroke")
+        editor, window = start_editor(sketch, stats_path + ".2")
+        shot("08_recovery_offered.png")
+        xdo("key", "Return")
+        time.sleep(0.6)
+        shot("09_recovered.png")
+        xdo("key", "--clearmodifiers", "ctrl+s")
+        time.sleep(0.8)
+        check(len(read_json(sketch).get("motion", [])) == 3, "the recovered stroke is saved back to the file")
+        xdo("key", "--clearmodifiers", "ctrl+q")
+        try:
+            editor.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            pass
+        check(editor.poll() == 0, "Ctrl+Q quits cleanly with nothing unsaved")
+        check(not os.path.exists(autosave), "a clean exit removes the autosave")
+
+        if os.path.exists(stats_path):
+            stats = read_json(stats_path)
+            frame, latency = stats["busy_frame_ms"], stats["latency_ms"]
+            print(f"figures: frame ms while drawing/animating median {frame['median']:.1f} p95 {frame['p95']:.1f} "
+                  f"worst {frame['worst']:.1f} ({frame['count']} frames); pointer event -> swapped frame ms median "
+                  f"{latency['median']:.1f} p95 {latency['p95']:.1f} worst {latency['worst']:.1f}; idle CPU {idle_cpu:.1f}%; "
+                  f"recognition {stats['recompute_ms']['recognition']:.2f} ms + synthesis "
+                  f"{stats['recompute_ms']['synthesis']:.2f} ms for {stats['motion_points']} points")
+    finally:
+        if editor and editor.poll() is None:
+            editor.kill()
+            editor.wait()
+        xvfb.terminate()
+        xvfb.wait()
+        shutil.rmtree(home, ignore_errors=True)
+    print(f"screenshots in {OUT}")
+    if failures:
+        print(f"{len(failures)} checks failed")
+        return 1
+    print("all checks passed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
