@@ -49,8 +49,8 @@ TEST(BlenderImport, GlbAndBvhBonesFollowTheJoints) {
   const double bvh = worst_blender_error(dir + "/walk.bvh", skeleton, clip);
   EXPECT_LT(glb, 1e-3);
   EXPECT_LT(bvh, 1e-3);
-  RecordProperty("blender_glb_worst_joint_error_m", std::to_string(glb));
-  RecordProperty("blender_bvh_worst_joint_error_m", std::to_string(bvh));
+  RecordProperty("blender_glb_worst_joint_error_m", testing::PrintToString(glb));
+  RecordProperty("blender_bvh_worst_joint_error_m", testing::PrintToString(bvh));
 }
 
 }  // namespace

@@ -27,20 +27,18 @@ class ExportCommand : public ::testing::Test {
   }
   // The example animated in this process, or a skip when synthesis cannot animate it yet.
   const AnimatedScene* animated() {
-    static std::optional<Result<AnimatedScene>> scene;
-    if (!scene) {
+    if (!scene_) {
       auto sketch = read_sketch_file(example());
-      scene = sketch ? animate_scene(*sketch) : Result<AnimatedScene>(sketch.error());
+      scene_ = sketch ? animate_scene(*sketch) : Result<AnimatedScene>(sketch.error());
     }
-    return scene->ok() ? &scene->value() : nullptr;
+    return scene_->ok() ? &scene_->value() : nullptr;
   }
-  std::string why_not_animated() { return "the example cannot be animated yet: " + animate_scene_error(); }
-  std::string animate_scene_error() {
-    auto sketch = read_sketch_file(example());
-    if (!sketch) return sketch.error().text();
-    auto scene = animate_scene(*sketch);
-    return scene ? "" : scene.error().text();
+  std::string why_not_animated() {
+    animated();
+    return "the example cannot be animated yet: " + scene_->error().text();
   }
+  // Once for all the tests: animating the example is the slow part.
+  static inline std::optional<Result<AnimatedScene>> scene_;
   std::string dir_;
 };
 
@@ -150,7 +148,7 @@ TEST_F(ExportCommand, BvhMatchesBakeAtTheSameFps) {
     }
   }
   EXPECT_LT(worst, 1e-3);
-  RecordProperty("bvh_worst_joint_error_m", std::to_string(worst));
+  RecordProperty("bvh_worst_joint_error_m", testing::PrintToString(worst));
 }
 
 TEST_F(ExportCommand, ExampleIsCleanForKhronosValidatorAndPlaysInThreeJs) {
@@ -190,7 +188,7 @@ TEST_F(ExportCommand, ExampleIsCleanForKhronosValidatorAndPlaysInThreeJs) {
       worst = std::max(worst, glm::length(Vec2{p[0].get<double>(), p[1].get<double>()} - frames[k].joints[size_t(id)]));
     }
   EXPECT_LT(worst, 1e-3);
-  RecordProperty("three_js_worst_joint_error_m", std::to_string(worst));
+  RecordProperty("three_js_worst_joint_error_m", testing::PrintToString(worst));
 }
 
 }  // namespace
