@@ -24,7 +24,9 @@ BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT
 OUT = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else tempfile.mkdtemp(prefix="doodle-e2e-")
 DOODLE = os.path.join(BUILD, "bin", "doodle")
 DISPLAY = os.environ.get("DOODLE_E2E_DISPLAY", ":99")
-STEP = 0.05  # seconds between mouse events: at least one frame (PLATFORM.md)
+# Seconds between mouse events: 50 Hz, like a slow mouse. The editor stamps each event in the GLFW
+# callback, so events that arrive within one frame keep their own times and none is lost.
+STEP = 0.02
 
 failures = []
 
@@ -79,18 +81,29 @@ def stroke(points, background_shot=None):
     return process
 
 
-def arc(x0, x1, height, n=8, loop=None):
-    """A gesture as world points: an arc from x0 to x1, optionally with a loop at its top."""
-    points = []
-    for i in range(n + 1):
-        u = i / n
-        points.append((x0 + (x1 - x0) * u, height * math.sin(math.pi * u)))
-        if loop and i == n // 2:
-            cx, cy = points[-1][0], points[-1][1] - loop
-            sign = -1 if x1 > x0 else 1  # clockwise when travelling forward: a front flip
-            for k in range(1, 13):
-                a = math.pi / 2 + sign * 2 * math.pi * k / 12
-                points.append((cx + loop * math.cos(a), cy + loop * math.sin(a)))
+def arc(x0, x1, height, n=20):
+    """A gesture as world points: an arc from x0 to x1."""
+    return [(x0 + (x1 - x0) * i / n, height * math.sin(math.pi * i / n)) for i in range(n + 1)]
+
+
+def flip_arc(x0, x1, height, radius=0.2, n=30, steps=30):
+    """A jump arc with one clockwise loop (a front flip) entered on its rising side, as
+    tests/support/doodle_generator.cpp draws them: the loop top is the highest point."""
+    base = arc(x0, x1, height, n)
+    entry = n // 5
+    (ax, ay), (bx, by) = base[entry - 1], base[entry + 1]
+    length = math.hypot(bx - ax, by - ay)
+    tx, ty = (bx - ax) / length, (by - ay) / length
+    sx, sy = base[entry]
+    cx, cy = sx + radius * ty, sy - radius * tx  # centre to the right of the travel: clockwise
+    rx, ry = sx - cx, sy - cy
+    advance = 0.4 * radius
+    points = base[:entry + 1]
+    for k in range(1, steps + 1):
+        phi = -2 * math.pi * k / steps
+        points.append((cx + rx * math.cos(phi) - ry * math.sin(phi) + advance * k / steps,
+                       cy + rx * math.sin(phi) + ry * math.cos(phi)))
+    points += [(x + advance, y) for x, y in base[entry + 1:]]
     return points
 
 
@@ -98,9 +111,9 @@ def doodle():
     """Walk, walk, jump, front flip, walk: one stroke."""
     points = arc(0.0, 0.6, 0.2)
     points += arc(0.6, 1.2, 0.2)[1:]
-    points += arc(1.2, 2.4, 0.85, n=10)[1:]
-    points += arc(2.4, 3.6, 0.9, n=10, loop=0.15)[1:]
-    points += arc(3.6, 4.2, 0.2)[1:]
+    points += arc(1.2, 2.4, 0.85, n=30)[1:]
+    points += flip_arc(2.4, 3.5, 1.1)[1:]
+    points += arc(3.58, 4.2, 0.2)[1:]
     return points
 
 
@@ -156,9 +169,10 @@ def read_json(path):
         return json.load(f)
 
 
-def start_editor(path, stats):
+def start_editor(path, stats, log_name):
     env = dict(ENV, DOODLE_EDITOR_STATS=stats)
-    process = subprocess.Popen([DOODLE, "edit", path], env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT)
+    log = open(os.path.join(OUT, log_name), "w")
+    process = subprocess.Popen([DOODLE, "edit", path], env=env, stdout=log, stderr=subprocess.STDOUT)
     window = wait_for_window(process)
     time.sleep(1.0)  # first frames
     return process, window
@@ -189,10 +203,9 @@ def main():
         if os.path.exists(sketch):
             os.remove(sketch)
         stats_path = os.path.join(OUT, "stats.json")
-        editor, window = start_editor(sketch, stats_path)
+        editor, window = start_editor(sketch, stats_path, "editor1.log")
         check(window is not None, "the editor opens a window titled doodle")
         if window is None:
-            print(editor.stdout.read().decode(errors="replace") if editor.stdout else "")
             return 1
         shot("01_start.png")
 
@@ -265,7 +278,8 @@ def main():
         check(os.path.exists(autosave), "an autosave survives kill -9")
         if os.path.exists(autosave):
             check(len(read_json(autosave).get("motion", [])) == 3, "the autosave has the unsaved third stroke")
-        editor, window = start_editor(sketch, stats_path + ".2")
+        editor, window = start_editor(sketch, stats_path + ".2", "editor2.log")
+        check(window is not None and editor.poll() is None, "the editor starts again after the crash")
         shot("08_recovery_offered.png")
         xdo("key", "Return")
         time.sleep(0.6)
@@ -284,8 +298,13 @@ def main():
         if os.path.exists(stats_path):
             stats = read_json(stats_path)
             frame, latency = stats["busy_frame_ms"], stats["latency_ms"]
-            print(f"figures: frame ms while drawing/animating median {frame['median']:.1f} p95 {frame['p95']:.1f} "
-                  f"worst {frame['worst']:.1f} ({frame['count']} frames); pointer event -> swapped frame ms median "
+            cpu = stats["busy_frame_cpu_ms"]
+            with open("/proc/loadavg") as f:
+                load = f.read().split()[0]
+            print(f"figures (load average {load} on {os.cpu_count()} cores): frame ms while drawing/animating median "
+                  f"{frame['median']:.1f} p95 {frame['p95']:.1f} worst {frame['worst']:.1f} ({frame['count']} frames), "
+                  f"process CPU ms per frame median {cpu['median']:.1f} worst {cpu['worst']:.1f}; "
+                  f"pointer event -> swapped frame ms median "
                   f"{latency['median']:.1f} p95 {latency['p95']:.1f} worst {latency['worst']:.1f}; idle CPU {idle_cpu:.1f}%; "
                   f"recognition {stats['recompute_ms']['recognition']:.2f} ms + synthesis "
                   f"{stats['recompute_ms']['synthesis']:.2f} ms for {stats['motion_points']} points")

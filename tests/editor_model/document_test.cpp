@@ -7,12 +7,15 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <random>
 
 #include "character_generator.hpp"
+#include "doodle_generator.hpp"
 #include "test_support.hpp"
 
 namespace doodle::editor {
@@ -384,6 +387,40 @@ TEST(VocabularyThresholds, SavedIntoACopyOfTheVocabulary) {
   EXPECT_EQ(root["name"], "human") << "the rest of the file is kept";
   EXPECT_FALSE(fs::exists(dir / "vocabulary.json.tmp"));
   fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace doodle::editor
+
+namespace doodle::editor {
+namespace {
+
+// A slider change re-runs recognition and synthesis synchronously: it must stay well within a
+// frame or two even for a long doodle (the inspector shows the figure; docs/editor.md).
+TEST(DocumentPerformance, ThresholdChangeOnALongDoodleIsFast) {
+  auto rng = test::seeded_rng(77);
+  test::DoodleOptions options;
+  options.gestures = 80;
+  options.profile = test::InputProfile::tablet;
+  test::GeneratedDoodle doodle = test::generate_doodle(rng, options);
+  Document document;
+  for (const auto& stroke : doodle.motion) document.apply(edit::AddMotionStroke{stroke});
+  size_t points = document.scene().motion.points.size();
+  ASSERT_GT(points, 5000u);
+  double worst = 0, total = 0;
+  const int runs = 5;
+  for (int i = 0; i < runs; ++i) {
+    auto start = std::chrono::steady_clock::now();
+    document.apply(edit::SetThreshold{"h_walk", 0.38 + 0.01 * i});
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    worst = std::max(worst, ms);
+    total += ms;
+  }
+  std::printf("slider change on %zu points, %zu motions: mean %.1f ms, worst %.1f ms (recognition %.1f, synthesis %.1f)\n",
+              points, document.scene().recognition.motions.size(), total / runs, worst, document.scene().recognition_ms,
+              document.scene().synthesis_ms);
+  EXPECT_GE(document.scene().recognition.motions.size(), 40u);
+  EXPECT_LT(worst, 500.0) << "even on a loaded 2-core machine";
 }
 
 }  // namespace

@@ -47,7 +47,10 @@ struct App {
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
-  bool popup_enter = false;  // Enter pressed while a prompt is open (the prompt's default button)
+  bool popup_enter = false;
+  // Where the last cursor event put the pointer: button and wheel events happen there (asking
+  // glfwGetCursorPos would give where the pointer is by the time the event is processed).
+  double cursor_x = 0, cursor_y = 0;  // Enter pressed while a prompt is open (the prompt's default button)
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -58,23 +61,21 @@ App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPoi
 
 void on_cursor(GLFWwindow* window, double x, double y) {
   App& app = app_of(window);
+  app.cursor_x = x, app.cursor_y = y;
   app.ui.events.push_back({PointerEvent::move, 0, x, y, 0, glfwGetTime()});
   app.wake_frames = 3;
 }
 
 void on_button(GLFWwindow* window, int button, int action, int) {
   App& app = app_of(window);
-  double x = 0, y = 0;
-  glfwGetCursorPos(window, &x, &y);
-  app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, x, y, 0, glfwGetTime()});
+  app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, app.cursor_x,
+                           app.cursor_y, 0, glfwGetTime()});
   app.wake_frames = 3;
 }
 
 void on_scroll(GLFWwindow* window, double, double dy) {
   App& app = app_of(window);
-  double x = 0, y = 0;
-  glfwGetCursorPos(window, &x, &y);
-  app.ui.events.push_back({PointerEvent::scroll, 0, x, y, dy, glfwGetTime()});
+  app.ui.events.push_back({PointerEvent::scroll, 0, app.cursor_x, app.cursor_y, dy, glfwGetTime()});
   app.wake_frames = 3;
 }
 
@@ -604,6 +605,7 @@ int run_editor(const EditorOptions& options) {
   glfwSetFramebufferSizeCallback(window, on_size);
   glfwSetWindowFocusCallback(window, on_focus);
   glfwSetWindowCloseCallback(window, on_close);
+  glfwGetCursorPos(window, &app->cursor_x, &app->cursor_y);
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();

@@ -36,8 +36,11 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   }
 
   // The track: a ruler to scrub, then the motion blocks.
+  // While drawing (and while the live animation plays out) the blocks are the live motions.
   const SceneState& scene = document.scene();
-  const auto& motions = scene.recognition.motions;
+  const bool live = (document.drawing() || document.playing_live()) && document.live().target() == DrawTarget::motion;
+  const Recognition& recognition = live ? document.live().recognition() : scene.recognition;
+  const auto& motions = recognition.motions;
   ImDrawList* draw = ImGui::GetWindowDrawList();
   ImVec2 origin = ImGui::GetCursorScreenPos();
   float width = std::max(50.0f, ImGui::GetContentRegionAvail().x);
@@ -45,7 +48,7 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   float height = ruler_h + block_h + 6;
   ImGui::InvisibleButton("##track", ImVec2(width, height));
   bool hovered = ImGui::IsItemHovered(), active = ImGui::IsItemActive();
-  const Animation* animation = scene.animation ? &*scene.animation : nullptr;
+  const Animation* animation = document.current_animation();
   double start_time = animation ? animation->start_time() : (motions.empty() ? 0 : motions[0].t0);
   double span = std::max(duration, 0.5);
   if (!motions.empty()) span = std::max(span, motions.back().t1 - start_time);
@@ -80,11 +83,11 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
       clicked_block = int(i);
       ImGui::SetTooltip("%s%s  %.2f - %.2f s (%.2f s)\nheight %.2f m%s", m.type.c_str(),
                         m.direction == Direction::backward ? " (backward)" : "", m.t0, m.t1, m.duration(), m.height,
-                        i < scene.recognition.traces.size() ? ("\n" + scene.recognition.traces[i].reason).c_str() : "");
+                        i < recognition.traces.size() ? ("\n" + recognition.traces[i].reason).c_str() : "");
     }
   }
   if (ImGui::IsItemClicked()) {
-    if (clicked_block >= 0) {
+    if (clicked_block >= 0 && !live) {
       document.select_motion(clicked_block);
       document.seek(motions[size_t(clicked_block)].t0 - start_time);
       ui.right_tab_request = 0;
