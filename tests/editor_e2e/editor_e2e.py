@@ -23,7 +23,17 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT, "build")
 OUT = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else tempfile.mkdtemp(prefix="doodle-e2e-")
 DOODLE = os.path.join(BUILD, "bin", "doodle")
-DISPLAY = os.environ.get("DOODLE_E2E_DISPLAY", ":99")
+def free_display():
+    """The first X display number from 99 up with no server (no lock file)."""
+    if os.environ.get("DOODLE_E2E_DISPLAY"):
+        return os.environ["DOODLE_E2E_DISPLAY"]
+    for n in range(99, 140):
+        if not os.path.exists(f"/tmp/.X{n}-lock") and not os.path.exists(f"/tmp/.X11-unix/X{n}"):
+            return f":{n}"
+    return ":99"
+
+
+DISPLAY = free_display()
 # Seconds between mouse events: 50 Hz, like a slow mouse. The editor stamps each event in the GLFW
 # callback, so events that arrive within one frame keep their own times and none is lost.
 STEP = 0.02
@@ -196,9 +206,13 @@ def main():
     editor = None
     try:
         for _ in range(50):
-            if subprocess.run(["xdotool", "getmouselocation"], capture_output=True, env=ENV).returncode == 0:
+            if xvfb.poll() is None and subprocess.run(["xdotool", "getmouselocation"], capture_output=True,
+                                                      env=ENV).returncode == 0:
                 break
             time.sleep(0.1)
+        if xvfb.poll() is not None:
+            print(f"SKIP: Xvfb could not start on {DISPLAY}")
+            return 0
         sketch = os.path.join(OUT, "e2e_doodle.json")
         if os.path.exists(sketch):
             os.remove(sketch)
@@ -238,6 +252,17 @@ def main():
         xdo("key", "r")
         time.sleep(1.2)
         shot("04_replay.png")
+
+        # The gesture sheet (G) and the vocabulary panel.
+        xdo("key", "g")
+        time.sleep(0.6)
+        shot("04b_gesture_sheet.png")
+        xdo("key", "g")
+        xdo("mousemove", 1078, 76, "sleep", STEP, "click", 1)
+        time.sleep(0.6)
+        shot("04c_vocabulary_panel.png")
+        xdo("mousemove", 921, 76, "sleep", STEP, "click", 1)
+        time.sleep(0.3)
 
         # Idle: once the replay is over nothing moves, and the editor should sleep.
         time.sleep(max(3.0, drawing_seconds))
@@ -287,6 +312,19 @@ def main():
         xdo("key", "--clearmodifiers", "ctrl+s")
         time.sleep(0.8)
         check(len(read_json(sketch).get("motion", [])) == 3, "the recovered stroke is saved back to the file")
+        # Unsaved work: quitting asks first; Escape cancels; undoing back to the saved state
+        # makes the document clean again, and then Ctrl+Q quits at once.
+        stroke(arc(4.7, 5.1, 0.15))
+        time.sleep(0.5)
+        xdo("key", "--clearmodifiers", "ctrl+q")
+        time.sleep(0.8)
+        shot("10_unsaved_prompt.png")
+        check(editor.poll() is None, "Ctrl+Q with unsaved changes asks instead of quitting")
+        xdo("key", "Escape")
+        time.sleep(0.5)
+        xdo("key", "--clearmodifiers", "ctrl+z")
+        time.sleep(0.5)
+        check(editor.poll() is None, "Escape cancels the quit")
         xdo("key", "--clearmodifiers", "ctrl+q")
         try:
             editor.wait(timeout=10)

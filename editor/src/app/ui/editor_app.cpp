@@ -47,10 +47,12 @@ struct App {
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
-  bool popup_enter = false;
+  // Enter / Escape pressed while a prompt is open: its default button / Cancel. From our key
+  // callback, so that a tap shorter than a frame is not missed.
+  bool popup_enter = false, popup_escape = false;
   // Where the last cursor event put the pointer: button and wheel events happen there (asking
   // glfwGetCursorPos would give where the pointer is by the time the event is processed).
-  double cursor_x = 0, cursor_y = 0;  // Enter pressed while a prompt is open (the prompt's default button)
+  double cursor_x = 0, cursor_y = 0;
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -238,7 +240,7 @@ void draw_prompts(App& app) {
   open_popup(ui.request_confirm, "Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::Text("Save the changes to %s first?", document.display_name().c_str());
-    if (ImGui::Button("Save", ImVec2(110, 0))) {
+    if (ImGui::Button("Save", ImVec2(110, 0)) || app.popup_enter) {
       ImGui::CloseCurrentPopup();
       if (!document.path().empty() && document.save()) continue_pending(app);
       else {
@@ -252,7 +254,7 @@ void draw_prompts(App& app) {
       continue_pending(app);
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) {
       ui.pending = PendingAction::none;
       ImGui::CloseCurrentPopup();
     }
@@ -269,11 +271,11 @@ void draw_prompts(App& app) {
         if (ImGui::Selectable(file.c_str(), file == ui.dialog_path)) ui.dialog_path = file;
       ImGui::EndListBox();
     }
-    if (ImGui::Button("Open", ImVec2(110, 0)) || enter) {
+    if (ImGui::Button("Open", ImVec2(110, 0)) || enter || app.popup_enter) {
       if (document.open(ui.dialog_path)) ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) ImGui::CloseCurrentPopup();
     if (!document.last_error().empty()) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", document.last_error().c_str());
     ImGui::EndPopup();
   }
@@ -283,14 +285,14 @@ void draw_prompts(App& app) {
     ImGui::SetNextItemWidth(560);
     if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
     bool enter = ImGui::InputText("##path", &ui.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Save", ImVec2(110, 0)) || enter) {
+    if (ImGui::Button("Save", ImVec2(110, 0)) || enter || app.popup_enter) {
       if (document.save_as(ui.dialog_path)) {
         ImGui::CloseCurrentPopup();
         if (ui.pending != PendingAction::none) continue_pending(app);
       }
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) {
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) {
       ui.pending = PendingAction::none;
       ImGui::CloseCurrentPopup();
     }
@@ -303,12 +305,12 @@ void draw_prompts(App& app) {
     ImGui::Text("doodle %s: the animation (replay timing) to", ui.export_command.c_str());
     ImGui::SetNextItemWidth(560);
     bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Export", ImVec2(110, 0)) || enter) {
+    if (ImGui::Button("Export", ImVec2(110, 0)) || enter || app.popup_enter) {
       start_export(app);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || ImGui::IsKeyPressed(GLFW_KEY_ESCAPE)) ImGui::CloseCurrentPopup();
+    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 }
@@ -456,6 +458,7 @@ void handle_shortcuts(App& app) {
   for (const KeyPress& k : app.keys) {
     bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     if (popup && (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER)) app.popup_enter = true;
+    if (popup && k.key == GLFW_KEY_ESCAPE) app.popup_escape = true;
     if (popup || io.WantTextInput) continue;
     if (ctrl) {
       switch (k.key) {
@@ -698,7 +701,7 @@ int run_editor(const EditorOptions& options) {
     draw_gesture_sheet(ui);
     if (ui.show_demo) ImGui::ShowDemoWindow(&ui.show_demo);
     draw_prompts(*app);
-    app->popup_enter = false;
+    app->popup_enter = app->popup_escape = false;
     draw_canvas_overlay(ui);
     ImGui::Render();
 
