@@ -337,6 +337,16 @@ bool siblings(LinkLabel a, LinkLabel b) {
   return a != b && on_torso(a) && on_torso(b);
 }
 
+// Whether two outlines' bounding boxes come within `margin` of each other: a cheap test that
+// spares most pairs the point-by-point distance.
+bool boxes_within(const Polyline& a, const Polyline& b, double margin) {
+  Vec2 lo_a{1e300}, hi_a{-1e300}, lo_b{1e300}, hi_b{-1e300};
+  for (Vec2 p : a) lo_a = glm::min(lo_a, p), hi_a = glm::max(hi_a, p);
+  for (Vec2 p : b) lo_b = glm::min(lo_b, p), hi_b = glm::max(hi_b, p);
+  return lo_a.x - margin <= hi_b.x && lo_b.x - margin <= hi_a.x && lo_a.y - margin <= hi_b.y &&
+         lo_b.y - margin <= hi_a.y;
+}
+
 double outline_gap(const Polyline& from, const Polyline& to) {
   double gap = 1e300;
   for (Vec2 p : from) gap = std::min(gap, distance_to_outline(to, p).signed_distance);
@@ -351,8 +361,9 @@ bool well_separated(const Figure& f, const std::vector<Polyline>& outlines, cons
       LinkLabel a = f.links[i].label, b = f.links[j].label;
       if (i == j || adjacent(a, b)) continue;
       // Siblings meet near the torso: they may come close but not overlap.
+      if (!boxes_within(outlines[i], outlines[j], std::max(clearance, free_clearance))) continue;
       double needed = siblings(a, b) ? 0.0 : clearance;
-      if (std::min(outline_gap(outlines[i], outlines[j]), outline_gap(outlines[j], outlines[i])) < needed)
+      if (j > i && std::min(outline_gap(outlines[i], outlines[j]), outline_gap(outlines[j], outlines[i])) < needed)
         return false;
       bool free_end = a == LinkLabel::head || a == LinkLabel::lower_arm || a == LinkLabel::foot;
       if (free_end && distance_to_outline(outlines[j], f.links[i].b).signed_distance < free_clearance) return false;
