@@ -57,6 +57,12 @@ const std::vector<ThresholdInfo>& threshold_table() {
     character("joint_merge_fraction", &C::joint_merge_fraction, "joints closer than this * height merge", 0, 0.3);
     character("waist_fraction", &C::waist_fraction, "waist joint along the torso from the hip", 0.05, 0.95);
     character("upper_back_fraction", &C::upper_back_fraction, "upper back joint along the torso from the hip", 0.05, 0.95);
+    character("blend_axes_deg", &C::blend_axes_deg, "between parallel_axes_deg and this the joint blends midpoint to intersection (deg)", 0, 90);
+    character("free_end_fraction", &C::free_end_fraction, "an axis end farther than this * sketch size from every link is free", 0, 0.5);
+    character("contact_tie_fraction", &C::contact_tie_fraction, "ends about this close to two links join the one that reaches back", 0, 0.3);
+    character("round_link_aspect", &C::round_link_aspect, "links with length/width below this are round (heads)", 1, 3);
+    character("intersection_reach_fraction", &C::intersection_reach_fraction, "axis intersections farther than this * link length fall back to the midpoint", 0, 3);
+    character("head_foot_separation_fraction", &C::head_foot_separation_fraction, "mech-bot: the foot end must reach this much lower than the head end", 0, 1);
     character("ball_fraction", &C::ball_fraction, "ball of the foot along the foot from the ankle", 0.05, 0.95);
     return t;
   }();
