@@ -379,6 +379,13 @@ TEST(TokenizerStreaming, HostileInputNeverCrashes) {
 
 struct Tally { int right = 0, total = 0; double rate() const { return total ? double(right) / total : 1; } };
 
+// Corpus accuracy: the token word of every generated gesture against the word it should give.
+// What still fails (seeds 2024 and 77: 99.4 % of single gestures, 98.2 % of gestures in doodles):
+//  - one half of a low, lopsided walk arc (a tiptoe's long fall, a stomp walk's long rise) bows
+//    too little and reads as h ("ah", "hb");
+//  - the short rise after a small moonwalk loop reads as h or e ("abhb");
+//  - on the 60 Hz mouse a fast arc landing into a shuffle keeps no corner at the landing, so the
+//    shuffle joins the arc's b; one stomp-in-place stroke pair merged into one g after a walk.
 TEST(TokenizerCorpus, SingleGesturesUnderEveryProfile) {
   auto rng = seeded_rng(2024);
   std::map<std::string, Tally> by_kind, by_profile;
