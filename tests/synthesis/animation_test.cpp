@@ -55,6 +55,18 @@ TEST(Animation, StartsStandingWithFeetAtTheFirstMotionPoint) {
   EXPECT_GT(joints[size_t(JointId::head_top)].y, 0.95 * human.height);
 }
 
+TEST(Animation, TimeZeroCanBeTheFirstMotionPointBeforeTheFirstMotion) {
+  SynthesisOptions options;
+  options.start_time = 3.5;
+  options.end_time = 5.0;
+  auto animation = make(make_preset_human(), {make_motion("walk", 1.0, 1.6, 4.0, 4.5, 0.15)}, options);
+  EXPECT_DOUBLE_EQ(animation.start_time(), 3.5);
+  EXPECT_NEAR(animation.duration(), 1.5, 1e-12);
+  EXPECT_EQ(animation.motion_at(0.25), -1);
+  EXPECT_EQ(animation.motion_at(0.75), 0);
+  EXPECT_NEAR(joints_at(animation, 0.1)[size_t(JointId::left_ankle)].x, 1.0, 1e-6);
+}
+
 TEST(Animation, ReplayTimingFollowsTheDrawingAndPausesBetweenMotions) {
   Skeleton human = make_preset_human();
   std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 1.0, 1.5, 0.15), make_motion("walk", 0.6, 1.2, 2.0, 2.5, 0.15)};
@@ -150,6 +162,7 @@ TEST(Bake, JsonHasContractSchemaAndJoints) {
     auto frames = bake(animation, 30);
     nlohmann::json out = bake_to_json(animation, frames, 30);
     EXPECT_EQ(out["fps"], 30);
+    EXPECT_TRUE(out["fps"].is_number_integer());
     EXPECT_DOUBLE_EQ(out["duration"].get<double>(), 0.5);
     ASSERT_EQ(out["frames"].size(), frames.size());
     const auto& frame = out["frames"][3];

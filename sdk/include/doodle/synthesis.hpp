@@ -7,6 +7,7 @@
 #include <doodle/motion.hpp>
 
 #include <array>
+#include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
@@ -23,6 +24,8 @@ struct SynthesisOptions {
   Timing timing = Timing::replay;
   std::vector<double> commit_times;  // live: per motion, the sketch time it was committed
   double end_time = -1;              // the doodle's end (sketch time); < 0: the last motion's end
+  // Sketch time of t = 0, the first motion point; NaN (default): the first motion's t0.
+  double start_time = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Ground contact of one foot at a moment: planted (fixed on the ground, IK holds it), sliding

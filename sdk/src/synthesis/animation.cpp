@@ -117,7 +117,8 @@ nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedF
     }
     out_frames.push_back({{"t", frame.t}, {"motion", frame.motion}, {"joints", std::move(joints)}});
   }
-  return {{"fps", fps}, {"duration", animation.duration()}, {"frames", std::move(out_frames)}};
+  nlohmann::json rate = fps == std::floor(fps) && fps < 1e9 ? nlohmann::json(static_cast<long long>(fps)) : nlohmann::json(fps);
+  return {{"fps", std::move(rate)}, {"duration", animation.duration()}, {"frames", std::move(out_frames)}};
 }
 
 }  // namespace doodle

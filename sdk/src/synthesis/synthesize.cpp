@@ -253,7 +253,7 @@ Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> m
   }
 
   // Schedule: replay starts each motion at its drawn time, live at its commit time when later.
-  const double start_time = motions.empty() ? 0 : motions[0].t0;
+  const double start_time = std::isfinite(options.start_time) ? options.start_time : motions.empty() ? 0 : motions[0].t0;
   std::vector<Scheduled> schedule;
   std::vector<const ProgramSpec*> chosen;
   double previous_end = 0;
