@@ -2,7 +2,7 @@
 // mixed sequences, for the preset human, the mech-bot and characters of unusual proportions:
 // planted feet do not slide, feet stay out of the ground, land where the gesture ends, the COM
 // apex matches the drawn height, each motion lasts as long as its drawing, and nothing pops.
-// Prints one row of figures per motion: build-syn/bin/synthesis_tests --gtest_filter='MotionQuality*'
+// Prints one row of figures per motion: build-syn/bin/synthesis_tests --gtest_filter='*MotionQuality*'
 #include <gtest/gtest.h>
 
 #include <algorithm>
