@@ -28,6 +28,6 @@ tools="$build_dir/node_tools"
 if command -v npm >/dev/null 2>&1 && { [ ! -f "$tools/node_modules/gltf-validator/package.json" ] ||
                                       [ ! -f "$tools/node_modules/three/package.json" ]; }; then
   mkdir -p "$tools"
-  npm install --prefix "$tools" --no-audit --no-fund --silent gltf-validator three >/dev/null 2>&1 ||
+  npm install --prefix "$tools" --no-audit --no-fund --silent gltf-validator@2.0.0-dev.3.10 three@0.187.0 >/dev/null 2>&1 ||
     echo "setup: npm could not install gltf-validator and three; the glTF validation tests will skip" >&2
 fi
