@@ -197,6 +197,9 @@ class PngFolderSink : public FrameSink {
     static const std::regex frame_name(R"(frame_\d{4,}\.png)");
     for (const auto& entry : fs::directory_iterator(folder, error))
       if (std::regex_match(entry.path().filename().string(), frame_name)) fs::remove(entry.path(), error);
+    // Flat-coloured drawings compress better unfiltered, and skipping stb's per-row filter search
+    // makes each frame nearly twice as fast to encode.
+    stbi_write_force_png_filter = 0;
     std::unique_ptr<PngFolderSink> sink(new PngFolderSink());
     sink->folder_ = folder;
     sink->width_ = width;

@@ -9,16 +9,25 @@
 #include <doodle/render.hpp>
 
 #include <cstring>
-#include <map>
+
+#if defined(__SANITIZE_ADDRESS__)
+#include <sanitizer/lsan_interface.h>
+#define DOODLE_LSAN_IGNORE_BEGIN() __lsan_disable()
+#define DOODLE_LSAN_IGNORE_END() __lsan_enable()
+#else
+#define DOODLE_LSAN_IGNORE_BEGIN() (void)0
+#define DOODLE_LSAN_IGNORE_END() (void)0
+#endif
 #include <mutex>
 
 namespace doodle {
 
 namespace {
 
-// EGL displays are process-wide: terminate one only when its last context is gone.
+// The EGL display is process-wide and stays initialized once opened: eglTerminate would unload the
+// driver (Mesa leaks what it allocated in eglInitialize then), and the next context would pay for
+// loading it again. Contexts are created and destroyed as usual.
 std::mutex display_mutex;
-std::map<EGLDisplay, int> display_users;
 
 std::string egl_error_name(EGLint error) {
   switch (error) {
@@ -98,18 +107,26 @@ Result<std::unique_ptr<OffscreenContext>> OffscreenContext::create(int width, in
   if (width <= 0 || height <= 0 || width > 16384 || height > 16384)
     return make_error("render", "frame size " + std::to_string(width) + "x" + std::to_string(height) +
                                     " is outside 1x1 .. 16384x16384");
-  std::string tried;
-  OpenedDisplay opened = open_display(tried);
-  if (opened.display == EGL_NO_DISPLAY)
-    return make_error("render", "no headless OpenGL: " + tried);
+  static OpenedDisplay opened;
+  static std::string tried;
+  {
+    std::lock_guard lock(display_mutex);
+    if (opened.display == EGL_NO_DISPLAY && tried.empty()) {
+      // Mesa's driver keeps once-per-process state from eglInitialize that it never frees (seen by
+      // LeakSanitizer as a leak with a stack it cannot unwind); it is not ours to free.
+      DOODLE_LSAN_IGNORE_BEGIN();
+      opened = open_display(tried);
+      DOODLE_LSAN_IGNORE_END();
+    }
+    if (opened.display == EGL_NO_DISPLAY) {
+      if (tried.empty()) tried = "no EGL display";
+      return make_error("render", "no headless OpenGL: " + tried);
+    }
+  }
   EGLDisplay display = opened.display;
   std::unique_ptr<OffscreenContext> self(new OffscreenContext());
   self->display_ = display;
   self->platform_ = opened.platform;
-  {
-    std::lock_guard lock(display_mutex);
-    ++display_users[display];
-  }
   auto fail = [&](const std::string& step) -> Diagnostic {
     return make_error("render", "headless OpenGL (" + opened.platform + "): " + step + " (" +
                                     egl_error_name(eglGetError()) + ")");
@@ -159,12 +176,6 @@ OffscreenContext::~OffscreenContext() {
     }
     eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT);
     eglDestroyContext(display, context_);
-  }
-  std::lock_guard lock(display_mutex);
-  if (--display_users[display] == 0) {
-    display_users.erase(display);
-    eglTerminate(display);
-    eglReleaseThread();
   }
 }
 
