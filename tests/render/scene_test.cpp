@@ -1,9 +1,11 @@
 // The scene-building stage: where the character, the doodle, the ground and the jump line land in
 // the world, for given poses and recognitions. No GL.
+#include <doodle/pipeline.hpp>
 #include <doodle/render.hpp>
 #include <gtest/gtest.h>
 
 #include "render_fixture.hpp"
+#include "test_support.hpp"
 
 #include <cmath>
 
@@ -322,6 +324,51 @@ TEST(Camera, FollowMovesOnlyWhenTheSubjectLeavesTheDeadZone) {
   EXPECT_LT(px.x, 1280);
   Vec2 ground = moved.world_to_pixel({0, 0}, 1280, 720);
   EXPECT_NEAR(ground.y, 720 * 0.9, 1);
+}
+
+}  // namespace
+}  // namespace doodle
+
+namespace doodle {
+namespace {
+
+// The renderer draws strokes exactly where the character stage says they are, for the preset
+// human in its reference pose and in a pose with every bone turned.
+TEST(Scene, StrokesOfThePresetHumanAreWhereTheCharacterStagePutsThem) {
+  SketchFile sketch;
+  sketch.character.preset = "human";
+  auto scene = load_scene(sketch);
+  if (!scene) GTEST_SKIP() << "the preset human does not load here: " << scene.error().text();
+  const Skeleton& skeleton = scene->skeleton;
+  Pose turned = reference_pose(skeleton);
+  turned.hip += Vec2{0.7, 0.2};
+  auto rng = test::seeded_rng(7);
+  std::uniform_real_distribution<double> turn(-0.8, 0.8);
+  for (double& angle : turned.world_angles) angle += turn(rng);
+  for (const Pose& pose : {reference_pose(skeleton), turned}) {
+    SceneInput input;
+    input.skeleton = &skeleton;
+    input.pose = &pose;
+    DrawList list = build_scene(input);
+    auto joints = joint_positions(skeleton, pose);
+    auto frames = bone_frames(skeleton, pose);
+    for (size_t b = 0; b < skeleton.bones.size(); ++b)
+      EXPECT_NEAR(glm::distance(frames[b].end, joints[size_t(skeleton.bones[b].end)]), 0, 1e-9) << "bone " << b;
+    size_t checked = 0;
+    for (const auto& stroke : skeleton.strokes) {
+      DrawRole role = stroke.is_link ? DrawRole::character : DrawRole::annotation;
+      const DrawPath* path = path_of_stroke(list, role, stroke.stroke);
+      ASSERT_NE(path, nullptr) << "stroke " << stroke.stroke;
+      Polyline expected = stroke_in_pose(skeleton, pose, stroke);
+      auto drawn = list.path_points(*path);
+      ASSERT_EQ(drawn.size(), expected.size());
+      for (size_t k = 0; k < drawn.size(); ++k) EXPECT_NEAR(glm::distance(drawn[k], expected[k]), 0, 1e-9);
+      ++checked;
+    }
+    EXPECT_EQ(checked, skeleton.strokes.size());
+    EXPECT_GE(list.paths_with(DrawRole::character).size(), 7u);
+    EXPECT_FALSE(list.paths_with(DrawRole::character_far).empty());
+  }
 }
 
 }  // namespace

@@ -12,33 +12,8 @@ namespace doodle {
 
 namespace {
 
-// The far (left) twin of a right limb's end joint; hip for joints without a twin.
-JointId far_twin(JointId id) {
-  switch (id) {
-    case JointId::right_shoulder: return JointId::left_shoulder;
-    case JointId::right_elbow: return JointId::left_elbow;
-    case JointId::right_wrist: return JointId::left_wrist;
-    case JointId::right_knee: return JointId::left_knee;
-    case JointId::right_ankle: return JointId::left_ankle;
-    case JointId::right_ball: return JointId::left_ball;
-    case JointId::right_toe: return JointId::left_toe;
-    default: return JointId::hip;
-  }
-}
-
-// Skeleton::bone_of, kept local so that drawing depends on nothing but the skeleton's data.
-int bone_ending_at(const Skeleton& skeleton, JointId end) {
-  for (size_t b = 0; b < skeleton.bones.size(); ++b)
-    if (skeleton.bones[b].end == end) return int(b);
-  return -1;
-}
-
 Pose pose_or_reference(const Skeleton& skeleton, const Pose* pose) {
-  if (pose) return *pose;
-  Pose standing;
-  standing.hip = {0, skeleton.hip_height};
-  for (const auto& bone : skeleton.bones) standing.world_angles.push_back(bone.reference_angle);
-  return standing;
+  return pose ? *pose : reference_pose(skeleton);
 }
 
 // A doodle segment's colour class: which token or motion it belongs to (-1: none).
@@ -237,8 +212,8 @@ void add_character(const SceneInput& input, const SceneStyle& style, DrawList& o
   if (input.show_far_limbs) {
     for (const auto& stroke : skeleton.strokes) {
       if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) continue;
-      JointId twin = far_twin(skeleton.bones[size_t(stroke.bone)].end);
-      int far_bone = twin == JointId::hip ? -1 : bone_ending_at(skeleton, twin);
+      JointId twin = left_twin(skeleton.bones[size_t(stroke.bone)].end);
+      int far_bone = twin == JointId::count ? -1 : skeleton.bone_of(twin);
       if (far_bone < 0) continue;
       add_stroke(stroke, far_bone, stroke.is_link ? style.ink_far : mix(style.annotation_ink, style.paper, 0.55f),
                  stroke.is_link ? style.character_width : style.annotation_width,
