@@ -77,7 +77,7 @@ Gl& shared_gl() {
   return gl;
 }
 
-// First, while no other context holds the EGL display: each iteration initializes it anew.
+// First, so that its first iteration also pays for opening the EGL display (kept afterwards).
 void BM_OffscreenContextCreate(benchmark::State& state) {
   for (auto _ : state) {
     auto context = OffscreenContext::create(kWidth, kHeight);
@@ -88,7 +88,7 @@ void BM_OffscreenContextCreate(benchmark::State& state) {
     auto renderer = GlRenderer::create();
     benchmark::DoNotOptimize(renderer.ok());
   }
-  state.SetLabel("EGL display init + 3.3 core context + FBO + shaders");
+  state.SetLabel("3.3 core context + FBO + shaders; the EGL display opens once per process");
 }
 BENCHMARK(BM_OffscreenContextCreate)->Iterations(5)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -63,7 +63,7 @@ FrameSequence::FrameSequence(AnimatedSceneView scene, FrameSettings settings)
     return;
   }
   // The follow shot shows a few character heights and the jump line, whatever the doodle's size.
-  double view_height = std::max(2.6 * character_height, 1.6 * scene_.jump_line_height + character_height);
+  double view_height = std::max(2.2 * character_height, 1.6 * scene_.jump_line_height + character_height);
   Camera2D camera;
   camera.center.x = character[0].empty() ? 0 : character[0].center().x;
   for (int i = 0; i < n; ++i) {
