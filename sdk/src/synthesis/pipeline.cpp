@@ -46,7 +46,11 @@ Result<AnimatedScene> animate_scene(const SketchFile& sketch) {
   animated.recognition = recognize(animated.scene.motion, *animated.scene.vocabulary, animated.scene.thresholds);
   SynthesisOptions options;
   options.timing = Timing::replay;
-  if (!animated.scene.motion.points.empty()) options.end_time = animated.scene.motion.points.back().t;
+  if (!animated.scene.motion.points.empty()) {
+    // CONTRACT: t = 0 is the first motion point, even when the first motion starts later.
+    options.start_time = animated.scene.motion.points.front().t;
+    options.end_time = animated.scene.motion.points.back().t;
+  }
   auto animation = synthesize(animated.scene.skeleton, animated.recognition.motions,
                               animated.scene.vocabulary->programs, options);
   if (!animation) return animation.error();
