@@ -12,19 +12,6 @@ namespace doodle {
 
 namespace {
 
-// The far (left) twin of a near limb's bone end; hip when it has none.
-JointId far_twin(JointId id) {
-  switch (id) {
-    case JointId::right_elbow: return JointId::left_elbow;
-    case JointId::right_wrist: return JointId::left_wrist;
-    case JointId::right_knee: return JointId::left_knee;
-    case JointId::right_ankle: return JointId::left_ankle;
-    case JointId::right_ball: return JointId::left_ball;
-    case JointId::right_toe: return JointId::left_toe;
-    default: return JointId::hip;
-  }
-}
-
 // Appends typed data to the one buffer, each view 4-byte aligned (glTF's alignment rule for
 // every accessor component type we use).
 class BufferWriter {
@@ -244,8 +231,8 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
     };
     place(stroke.bone, near_ribbon, layer);
     if (options.far_limb_strokes) {
-      const JointId twin = far_twin(skeleton.bones[size_t(stroke.bone)].end);
-      const int far_bone = twin == JointId::hip ? -1 : skeleton.bone_of(twin);
+      // left_twin gives JointId::count for bones without a twin; bone_of then finds none.
+      const int far_bone = skeleton.bone_of(left_twin(skeleton.bones[size_t(stroke.bone)].end));
       if (far_bone >= 0) place(far_bone, far_ribbon, layer);
     }
   }
