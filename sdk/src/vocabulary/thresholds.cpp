@@ -4,29 +4,32 @@
 
 namespace doodle {
 
+namespace {
+
+// One table entry: `select` picks the threshold group inside a (const or mutable) Vocabulary.
+template <class Group, class Select>
+ThresholdInfo make_threshold(const char* name, double Group::*field, const char* doc, double lo, double hi,
+                             Select select) {
+  ThresholdInfo info;
+  info.name = name, info.doc = doc, info.min = lo, info.max = hi;
+  info.get = [field, select](const Vocabulary& v) { return select(v).*field; };
+  info.set = [field, select](Vocabulary& v, double value) { select(v).*field = value; };
+  return info;
+}
+
+}  // namespace
+
 const std::vector<ThresholdInfo>& threshold_table() {
   static const std::vector<ThresholdInfo> table = [] {
     std::vector<ThresholdInfo> t;
     auto recognition = [&](const char* name, double RecognitionThresholds::*field, const char* doc, double lo, double hi) {
-      ThresholdInfo info;
-      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
-      info.get = [field](const Vocabulary& v) { return v.thresholds.*field; };
-      info.set = [field](Vocabulary& v, double value) { v.thresholds.*field = value; };
-      t.push_back(info);
+      t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.thresholds; }));
     };
     auto tokenizer = [&](const char* name, double TokenizerThresholds::*field, const char* doc, double lo, double hi) {
-      ThresholdInfo info;
-      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
-      info.get = [field](const Vocabulary& v) { return v.thresholds.tokenizer.*field; };
-      info.set = [field](Vocabulary& v, double value) { v.thresholds.tokenizer.*field = value; };
-      t.push_back(info);
+      t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.thresholds.tokenizer; }));
     };
     auto character = [&](const char* name, double CharacterThresholds::*field, const char* doc, double lo, double hi) {
-      ThresholdInfo info;
-      info.name = name, info.doc = doc, info.min = lo, info.max = hi;
-      info.get = [field](const Vocabulary& v) { return v.character_thresholds.*field; };
-      info.set = [field](Vocabulary& v, double value) { v.character_thresholds.*field = value; };
-      t.push_back(info);
+      t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.character_thresholds; }));
     };
     using R = RecognitionThresholds;
     using T = TokenizerThresholds;
