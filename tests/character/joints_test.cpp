@@ -94,7 +94,8 @@ TEST(FindJoints, ATJunctionJoinsOnTheAxisOfTheLinkItMeets) {
 
 TEST(FindJoints, AnEndTouchingTwoLinksJoinsTheOneThatTouchesItBack) {
   // A head sitting on the torso's end with the upper arm passing just under it: the head's lower
-  // end is as near the arm as the torso, but only the torso has an end near the head.
+  // end is as near the arm as the torso, but only the torso has an end near the head. The arm
+  // is only a secondary contact of the head, which labelling may leave out.
   std::vector<Polyline> links = {
       link_around({0, 1.5}, {0, 1.75}, 0.08, 0.0),     // head, its lower end at y = 1.5
       link_around({0, 0.9}, {0, 1.49}, 0.12, 0.0),     // torso, its top at 1.49
@@ -104,7 +105,7 @@ TEST(FindJoints, AnEndTouchingTwoLinksJoinsTheOneThatTouchesItBack) {
   bool head_torso = false, head_arm = false;
   for (const LinkJoint& j : joints) {
     head_torso |= j.link_a == 0 && j.link_b == 1;
-    head_arm |= j.link_a == 0 && j.link_b == 2;
+    head_arm |= j.link_a == 0 && j.link_b == 2 && !j.secondary;
   }
   EXPECT_TRUE(head_torso);
   EXPECT_FALSE(head_arm);

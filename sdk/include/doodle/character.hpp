@@ -43,6 +43,11 @@ struct CharacterThresholds {
   // its joints are the middle of where its outline meets the other link's, and the far end of a
   // round head is taken along the line from the neck through its centre.
   double round_link_aspect = 1.35;
+  // Three links that all touch (the head, the torso and an arm starting just under the head) meet
+  // at one junction, not in a loop, when their three joints lie within this * the shortest of
+  // the three links of each other: labelling may then leave one of the contacts out. A hand
+  // touching the torso far from the shoulder still closes a loop and is refused.
+  double junction_fraction = 0.5;
   double waist_fraction = 0.33;         // along the torso from the hip: waist joint
   double upper_back_fraction = 0.66;    // along the torso from the hip: upper back joint
   double ball_fraction = 0.70;          // along the foot from the ankle to the toe: ball of foot
@@ -89,6 +94,10 @@ OutlineDistance distance_to_outline(std::span<const Vec2> outline, Vec2 point);
 struct LinkJoint {
   Vec2 position{0, 0};
   int link_a = -1, link_b = -1;  // link_a < link_b
+  // No end chose this pair first: each end that made it lies about as close to another link it
+  // joined (an arm starting just under the head touches the head and the torso). Labelling may
+  // leave such a contact out of the figure.
+  bool secondary = false;
 };
 std::vector<LinkJoint> find_joints(std::span<const Polyline> links, std::span<const LinkAxes> axes,
                                    const CharacterThresholds& thresholds);

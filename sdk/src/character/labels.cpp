@@ -2,6 +2,8 @@
 // alone, and the names of kinds, labels and joints. A graph that is not the expected figure fails.
 #include <doodle/character.hpp>
 
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <limits>
 #include <set>
@@ -204,26 +206,10 @@ Result<std::vector<LinkLabel>> label_mechbot(const Graph& graph, std::span<const
   return labels;
 }
 
-}  // namespace
-
-Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::span<const LinkJoint> joints,
+// Labels of a joint graph, or why it is not a figure of `kind`.
+Result<std::vector<LinkLabel>> label_graph(CharacterKind kind, int count, const Graph& graph,
                                            std::span<const LinkAxes> axes, const CharacterThresholds& thresholds) {
-  if (count != link_count(kind))
-    return make_error(kWhere, std::string("a ") + to_string(kind) + " is drawn with " +
-                                  std::to_string(link_count(kind)) + " links, got " + std::to_string(count));
-  if (axes.size() != size_t(count))
-    return make_error(kWhere, "internal: " + std::to_string(axes.size()) + " link axes for " +
-                                  std::to_string(count) + " links");
-  Graph graph(static_cast<size_t>(count));
-  for (const LinkJoint& joint : joints) {
-    if (joint.link_a < 0 || joint.link_b < 0 || joint.link_a >= count || joint.link_b >= count ||
-        joint.link_a == joint.link_b)
-      return make_error(kWhere, "internal: a joint between links " + std::to_string(joint.link_a) + " and " +
-                                    std::to_string(joint.link_b) + " of " + std::to_string(count));
-    graph[size_t(joint.link_a)].insert(joint.link_b);
-    graph[size_t(joint.link_b)].insert(joint.link_a);
-  }
-  if (joints.empty())
+  if (std::all_of(graph.begin(), graph.end(), [](const std::set<int>& g) { return g.empty(); }))
     return make_error(kWhere, "could not identify the links: no two links touch; redraw each link touching "
                               "the neighbour it hangs from");
   // A loop means a link touches one that is not its neighbour: the paper's known failure cases
@@ -252,6 +238,114 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
   // Connected and loop-free: a tree with count - 1 joints.
   if (kind == CharacterKind::mechbot) return label_mechbot(graph, axes, thresholds);
   return label_human(graph);
+}
+
+}  // namespace
+
+Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::span<const LinkJoint> joints,
+                                           std::span<const LinkAxes> axes, const CharacterThresholds& thresholds) {
+  if (count != link_count(kind))
+    return make_error(kWhere, std::string("a ") + to_string(kind) + " is drawn with " +
+                                  std::to_string(link_count(kind)) + " links, got " + std::to_string(count));
+  if (axes.size() != size_t(count))
+    return make_error(kWhere, "internal: " + std::to_string(axes.size()) + " link axes for " +
+                                  std::to_string(count) + " links");
+  Graph graph(static_cast<size_t>(count));
+  for (const LinkJoint& joint : joints) {
+    if (joint.link_a < 0 || joint.link_b < 0 || joint.link_a >= count || joint.link_b >= count ||
+        joint.link_a == joint.link_b)
+      return make_error(kWhere, "internal: a joint between links " + std::to_string(joint.link_a) + " and " +
+                                    std::to_string(joint.link_b) + " of " + std::to_string(count));
+    graph[size_t(joint.link_a)].insert(joint.link_b);
+    graph[size_t(joint.link_b)].insert(joint.link_a);
+  }
+  auto direct = label_graph(kind, count, graph, axes, thresholds);
+  if (direct) return direct;
+
+  // An arm drawn from just under the neck touches the head as well as the torso: three links
+  // meeting at one junction rather than a loop. An end about as close to two links joins both,
+  // the second only as a secondary contact. Look for the figures that leave out such head-arm
+  // and secondary contacts; one figure is the answer, none or several refuse. Any other extra
+  // contact (a hand on the head or the hip, a foot near the other leg) still closes a loop.
+  if (kind != CharacterKind::human) return direct;
+  struct Edge {
+    int a, b;
+    Vec2 position;
+    bool secondary;
+  };
+  std::vector<Edge> edges;
+  for (const LinkJoint& joint : joints) {
+    auto [a, b] = std::minmax(joint.link_a, joint.link_b);
+    auto same = [&](const Edge& e) { return e.a == a && e.b == b; };
+    auto found = std::find_if(edges.begin(), edges.end(), same);
+    if (found == edges.end())
+      edges.push_back({a, b, joint.position, joint.secondary});
+    else
+      found->secondary = found->secondary && joint.secondary;
+  }
+  const size_t tree_edges = size_t(count) - 1;
+  if (edges.size() <= tree_edges) return direct;
+  // Only a secondary contact, or one that closes a triangle (the arm's under the head), can go.
+  std::vector<size_t> droppable;
+  for (size_t k = 0; k < edges.size(); ++k)
+    if (edges[k].secondary)
+      droppable.push_back(k);
+    else
+      for (int c = 0; c < count; ++c)
+      if (graph[size_t(edges[k].a)].count(c) && graph[size_t(edges[k].b)].count(c)) {
+        droppable.push_back(k);
+        break;
+      }
+  const size_t drop = edges.size() - tree_edges;
+  if (droppable.size() < drop) return direct;
+
+  auto position_of = [&](int a, int b) {
+    for (const Edge& e : edges)
+      if (e.a == std::min(a, b) && e.b == std::max(a, b)) return e.position;
+    return Vec2{0, 0};
+  };
+  // The left-out contact is between the head and the upper arm, and it, the neck and the
+  // shoulder lie close together for the size of the three links.
+  auto is_neck_junction = [&](const std::vector<LinkLabel>& labels, const Edge& e) {
+    auto link_labelled = [&](LinkLabel label) {
+      return int(std::find(labels.begin(), labels.end(), label) - labels.begin());
+    };
+    const int head = link_labelled(LinkLabel::head), torso = link_labelled(LinkLabel::torso),
+              arm = link_labelled(LinkLabel::upper_arm);
+    if (std::min(head, arm) != e.a || std::max(head, arm) != e.b) return false;
+    const double shortest =
+        std::min({axes[size_t(head)].length(), axes[size_t(torso)].length(), axes[size_t(arm)].length()});
+    const Vec2 neck = position_of(head, torso), shoulder = position_of(torso, arm);
+    const double spread =
+        std::max({glm::length(e.position - neck), glm::length(e.position - shoulder), glm::length(neck - shoulder)});
+    return spread <= thresholds.junction_fraction * shortest;
+  };
+  std::vector<std::vector<LinkLabel>> figures;
+  std::vector<bool> chosen(droppable.size(), false);
+  std::fill(chosen.begin(), chosen.begin() + std::ptrdiff_t(drop), true);
+  do {
+    std::vector<bool> dropped(edges.size(), false);
+    for (size_t k = 0; k < droppable.size(); ++k)
+      if (chosen[k]) dropped[droppable[k]] = true;
+    Graph tree(static_cast<size_t>(count));
+    for (size_t k = 0; k < edges.size(); ++k)
+      if (!dropped[k]) {
+        tree[size_t(edges[k].a)].insert(edges[k].b);
+        tree[size_t(edges[k].b)].insert(edges[k].a);
+      }
+    auto labels = label_graph(kind, count, tree, axes, thresholds);
+    if (!labels) continue;
+    bool explained = true;
+    for (size_t k = 0; k < edges.size() && explained; ++k)
+      if (dropped[k]) explained = edges[k].secondary || is_neck_junction(*labels, edges[k]);
+    if (explained && std::find(figures.begin(), figures.end(), *labels) == figures.end()) figures.push_back(*labels);
+  } while (std::prev_permutation(chosen.begin(), chosen.end()));
+  if (figures.size() == 1) return figures[0];
+  if (figures.size() > 1)
+    return make_error(kWhere, "could not identify the links: the strokes touch in ways that make " +
+                                  std::to_string(figures.size()) +
+                                  " different figures; redraw so that each link touches only its neighbours");
+  return direct;
 }
 
 }  // namespace doodle

@@ -325,7 +325,37 @@ Result<Skeleton> infer_skeleton(CharacterKind kind, std::span<const Polyline> st
   std::vector<LinkJoint> joints = find_joints(links, axes, thresholds);
   auto labels = label_links(kind, int(n), joints, axes, thresholds);
   if (!labels) return labels.error();
-  return build_skeleton(kind, strokes, axes, joints, *labels, thresholds);
+  auto skeleton = build_skeleton(kind, strokes, axes, joints, *labels, thresholds);
+  if (!skeleton) return skeleton;
+  // Labelling may leave out a contact that came second at a crowded junction; a free end (the
+  // hand, the toe) touching a link other than its own still closes a loop, as in find_joints.
+  Vec2 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+  for (const Polyline& link : links)
+    for (Vec2 p : link) {
+      lo = glm::min(lo, p);
+      hi = glm::max(hi, p);
+    }
+  const double free_end_gap = thresholds.free_end_fraction * std::max(hi.x - lo.x, hi.y - lo.y);
+  struct FreeEnd {
+    JointId end;
+    LinkLabel link, parent;
+    const char* name;
+  };
+  std::vector<FreeEnd> free_ends = {{JointId::right_toe, LinkLabel::foot, LinkLabel::lower_leg, "toe"}};
+  if (kind == CharacterKind::human)
+    free_ends.push_back({JointId::right_wrist, LinkLabel::lower_arm, LinkLabel::upper_arm, "hand"});
+  for (const FreeEnd& free : free_ends) {
+    const Vec2 at = skeleton->sketched_joints[size_t(free.end)];
+    for (size_t j = 0; j < n; ++j) {
+      if ((*labels)[j] == free.link || (*labels)[j] == free.parent) continue;
+      if (distance_to_outline(links[j], at).signed_distance <= free_end_gap)
+        return make_error("character", std::string("could not identify the links: the ") + free.name +
+                                           " touches stroke " + std::to_string(j) +
+                                           ", which is not its neighbour; redraw with each free end (hand, toe, "
+                                           "top of the head) clear of the other links");
+    }
+  }
+  return skeleton;
 }
 
 }  // namespace doodle

@@ -63,6 +63,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     character("blend_axes_deg", &C::blend_axes_deg, "between parallel_axes_deg and this the joint blends midpoint to intersection (deg)", 0, 90);
     character("free_end_fraction", &C::free_end_fraction, "an axis end farther than this * sketch size from every link is free", 0, 0.5);
     character("contact_tie_fraction", &C::contact_tie_fraction, "ends about this close to two links join the one that reaches back", 0, 0.3);
+    character("junction_fraction", &C::junction_fraction, "three links touching with joints within this * the shortest link meet at one junction, not a loop", 0, 2);
     character("round_link_aspect", &C::round_link_aspect, "links with length/width below this are round (heads)", 1, 3);
     character("intersection_reach_fraction", &C::intersection_reach_fraction, "axis intersections farther than this * link length fall back to the midpoint", 0, 3);
     character("head_foot_separation_fraction", &C::head_foot_separation_fraction, "mech-bot: the foot end must reach this much lower than the head end", 0, 1);
