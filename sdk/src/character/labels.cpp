@@ -259,8 +259,22 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
     graph[size_t(joint.link_a)].insert(joint.link_b);
     graph[size_t(joint.link_b)].insert(joint.link_a);
   }
+  // A figure that rests on secondary contacts must give a round link (one with no direction of
+  // its own) the only label drawn round: the head.
+  const bool any_secondary =
+      std::any_of(joints.begin(), joints.end(), [](const LinkJoint& j) { return j.secondary; });
+  auto secondaries_fit = [&](const std::vector<LinkLabel>& labels, const Graph&) {
+    if (!any_secondary) return true;
+    for (size_t k = 0; k < labels.size(); ++k)
+      if (labels[k] != LinkLabel::head && axes[k].length() < thresholds.round_link_aspect * axes[k].width())
+        return false;
+    return true;
+  };
   auto direct = label_graph(kind, count, graph, axes, thresholds);
-  if (direct) return direct;
+  if (direct && secondaries_fit(*direct, graph)) return direct;
+  if (direct)
+    direct = make_error(kWhere, "could not identify the links: some links touch about as closely as they join "
+                                "their neighbours; redraw so that each link touches only its neighbours");
 
   // An arm drawn from just under the neck touches the head as well as the torso: three links
   // meeting at one junction rather than a loop. An end about as close to two links joins both,
@@ -338,7 +352,7 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
     bool explained = true;
     for (size_t k = 0; k < edges.size() && explained; ++k)
       if (dropped[k]) explained = edges[k].secondary || is_neck_junction(*labels, edges[k]);
-    if (explained && std::find(figures.begin(), figures.end(), *labels) == figures.end()) figures.push_back(*labels);
+    if (explained && secondaries_fit(*labels, tree) && std::find(figures.begin(), figures.end(), *labels) == figures.end()) figures.push_back(*labels);
   } while (std::prev_permutation(chosen.begin(), chosen.end()));
   if (figures.size() == 1) return figures[0];
   if (figures.size() > 1)
