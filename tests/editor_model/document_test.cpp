@@ -302,6 +302,36 @@ TEST(Document, DrawingFeedsTheStreamingRecognizerWhileThePenIsDown) {
   EXPECT_TRUE(document.playback.playing);
 }
 
+TEST(Playback, SpeedStepsLoopAndStopAtTheEnd) {
+  Playback playback;
+  playback.slower();
+  EXPECT_DOUBLE_EQ(playback.speed, 0.75);
+  for (int i = 0; i < 20; ++i) playback.slower();
+  EXPECT_DOUBLE_EQ(playback.speed, 0.1) << "never below the slowest step";
+  for (int i = 0; i < 20; ++i) playback.faster();
+  EXPECT_DOUBLE_EQ(playback.speed, 4.0) << "never above the fastest step";
+  playback.speed = 1.2;  // from the slider, between steps
+  playback.faster();
+  EXPECT_DOUBLE_EQ(playback.speed, 1.5);
+  playback.speed = 1.2;
+  playback.slower();
+  EXPECT_DOUBLE_EQ(playback.speed, 1.0);
+
+  playback.speed = 2.0;
+  playback.play(3.0);
+  EXPECT_TRUE(playback.advance(1.0, 3.0));
+  EXPECT_DOUBLE_EQ(playback.time, 2.0) << "2x speed: one wall second is two seconds of animation";
+  playback.advance(1.0, 3.0);
+  EXPECT_DOUBLE_EQ(playback.time, 3.0);
+  EXPECT_FALSE(playback.playing) << "stops at the end without loop";
+  playback.loop = true;
+  playback.play(3.0);
+  EXPECT_DOUBLE_EQ(playback.time, 0.0) << "play from the end starts again";
+  playback.advance(2.0, 3.0);
+  EXPECT_NEAR(playback.time, 1.0, 1e-12) << "loop wraps around";
+  EXPECT_TRUE(playback.playing);
+}
+
 TEST(Document, PenHeldStillBecomesAStand) {
   Document document;
   use_sketched_human(document);

@@ -19,6 +19,7 @@ struct SessionFiles {
   std::string directory;
   std::string autosave() const { return directory + "/autosave.json"; }
   std::string clean_exit_marker() const { return directory + "/clean-exit"; }
+  std::string recent_files() const { return directory + "/recent.json"; }  // File > Open Recent
 };
 SessionFiles default_session_files();  // from $XDG_DATA_HOME or $HOME
 

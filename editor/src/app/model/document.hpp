@@ -53,6 +53,7 @@ class Document {
   // Crash recovery: the autosaved content becomes the document, dirty, with its original path.
   void restore(DocumentContent content, const std::string& original_path);
   std::string last_error() const { return last_error_; }
+  void clear_error() { last_error_.clear(); }  // a prompt that shows last_error() opens afresh
 
   // --- Vocabularies -------------------------------------------------------------------------
   VocabularyLibrary& library() { return library_; }

@@ -14,6 +14,26 @@ struct Playback {
     playing = true;
   }
   void pause() { playing = false; }
+  // The [ and ] keys: the next speed step down or up (0.1x .. 4x); a speed between steps (the
+  // timeline's slider) goes to the nearest step that way.
+  void slower() {
+    for (int i = kSpeedSteps - 1; i >= 0; --i) {
+      if (kSpeeds[i] < speed - 1e-6) {
+        speed = kSpeeds[i];
+        return;
+      }
+    }
+  }
+  void faster() {
+    for (int i = 0; i < kSpeedSteps; ++i) {
+      if (kSpeeds[i] > speed + 1e-6) {
+        speed = kSpeeds[i];
+        return;
+      }
+    }
+  }
+  static constexpr int kSpeedSteps = 9;
+  static constexpr double kSpeeds[kSpeedSteps] = {0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
   void toggle(double duration) { playing ? pause() : play(duration); }
   void replay() { time = 0, playing = true; }
   void seek(double t, double duration) {
