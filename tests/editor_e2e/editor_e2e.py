@@ -4,7 +4,8 @@
 Starts its own Xvfb, runs `doodle edit FILE` with a temporary HOME, draws a motion doodle (the
 character animates while it is drawn), saves with Ctrl+S, redraws the character with 7 links,
 draws more motion, saves again, checks that the file reads back with the strokes drawn, measures
-idle CPU, kills the editor with SIGKILL and checks that the restarted editor offers the autosave.
+idle CPU, kills the editor with SIGKILL and checks that the restarted editor offers the autosave, browses to and opens a file with the Open
+dialog and saves it under new names with Save as.
 Screenshots land in OUT_DIR. Skips (exit 0, "SKIP") when Xvfb, xdotool or import are missing.
 
 usage: tests/editor_e2e/editor_e2e.py [BUILD_DIR] [OUT_DIR]
@@ -174,6 +175,79 @@ def wait_for_window(process, timeout=30):
     return None
 
 
+def window_name(window):
+    found = subprocess.run(["xdotool", "getwindowname", window], capture_output=True, text=True, env=ENV)
+    return found.stdout.strip()
+
+
+# Rows of the Open / Save-as browser (app/ui/file_dialog.cpp), centred in the 1280x720 window:
+# the folder listing starts at x 487; its first row (the ".." entry) is at y 230, 19 px a row.
+LISTING_X, LISTING_ROW0, LISTING_ROW_H = 540, 230, 19
+
+
+def listing_row(i):
+    return LISTING_X, LISTING_ROW0 + i * LISTING_ROW_H
+
+
+def replace_field_text(text):
+    """Ctrl+A in the focused text field, then types text. The keys are held for a while: Dear
+    ImGui 1.86 reads key state once a frame and misses a press and release within one frame."""
+    xdo("keydown", "ctrl", "sleep", 0.1, "keydown", "a", "sleep", 0.1, "keyup", "a", "sleep", 0.05, "keyup", "ctrl",
+        "sleep", 0.1)
+    xdo("type", "--delay", 30, text)
+    time.sleep(0.2)
+
+
+def browse_and_save_as(window, home):
+    """Ctrl+O, click into two folders, double-click a sketch; Save as with a typed name (.json is
+    added); Save as over another file asks first; the recent files remember both."""
+    browse = os.path.join(OUT, "browse")
+    shutil.rmtree(browse, ignore_errors=True)
+    os.makedirs(os.path.join(browse, "sub"))
+    copy = os.path.join(browse, "sub", "copy.json")
+    shutil.copy(os.path.join(OUT, "e2e_doodle.json"), copy)
+    for name in ("walk10.json", "walk2.json", "notes.txt"):
+        shutil.copy(os.path.join(OUT, "e2e_doodle.json"), os.path.join(browse, name))
+    # The dialog shows the folder of the open file (OUT): "..", "browse/", then OUT's sketches.
+    xdo("key", "--clearmodifiers", "ctrl+o")
+    time.sleep(0.8)
+    shot("11_open_dialog.png")
+    xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1)
+    time.sleep(0.5)
+    shot("12_open_dialog_browse.png")  # "..", "sub/", walk2.json, walk10.json; no notes.txt
+    xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1)
+    time.sleep(0.5)
+    xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1, "sleep", 0.1, "click", 1)
+    time.sleep(0.8)
+    check(window_name(window).startswith("copy.json"),
+          f"clicking into browse/sub/ and double-clicking copy.json opens it (title '{window_name(window)}')")
+    xdo("key", "--clearmodifiers", "ctrl+shift+s")
+    time.sleep(0.6)
+    replace_field_text("renamed")
+    xdo("key", "Return")
+    time.sleep(0.8)
+    renamed = os.path.join(browse, "sub", "renamed.json")
+    check(os.path.exists(renamed), "Save as with a typed name writes renamed.json beside the open file")
+    check(window_name(window).startswith("renamed.json"), f"the title follows ({window_name(window)})")
+    before = os.path.getmtime(copy)
+    xdo("key", "--clearmodifiers", "ctrl+shift+s")
+    time.sleep(0.6)
+    replace_field_text("copy.json")
+    xdo("key", "Return")
+    time.sleep(0.6)
+    shot("13_replace_prompt.png")
+    check(os.path.getmtime(copy) == before and window_name(window).startswith("renamed.json"),
+          "Save as over another file asks before replacing it")
+    xdo("key", "Return")
+    time.sleep(0.8)
+    check(os.path.getmtime(copy) > before or window_name(window).startswith("copy.json"),
+          "Replace (Enter) writes it")
+    recent = os.path.join(home, ".local/share/doodle/recent.json")
+    listed = read_json(recent) if os.path.exists(recent) else []
+    check(len(listed) >= 2 and listed[0] == copy and renamed in listed,
+          f"the recent files list the files opened and saved, newest first ({listed[:3]})")
+
+
 def read_json(path):
     with open(path) as f:
         return json.load(f)
@@ -312,6 +386,7 @@ def main():
         xdo("key", "--clearmodifiers", "ctrl+s")
         time.sleep(0.8)
         check(len(read_json(sketch).get("motion", [])) == 3, "the recovered stroke is saved back to the file")
+        browse_and_save_as(window, home)
         # Unsaved work: quitting asks first; Escape cancels; undoing back to the saved state
         # makes the document clean again, and then Ctrl+Q quits at once.
         stroke(arc(4.7, 5.1, 0.15))

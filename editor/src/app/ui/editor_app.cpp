@@ -118,6 +118,37 @@ std::string suggested_path(const Document& document, const std::string& extensio
   return base.string();
 }
 
+void remember_recent(EditorUi& ui, const std::string& path) {
+  ui.recent_files = add_recent(ui.recent_files, path);
+  if (!ui.recent_list_file.empty()) write_recent_files(ui.recent_list_file, ui.recent_files);
+}
+
+bool open_file(EditorUi& ui, const std::string& path) {
+  if (!ui.document.open(path)) return false;
+  remember_recent(ui, path);
+  return true;
+}
+
+bool save_file_as(EditorUi& ui, const std::string& path) {
+  if (!ui.document.save_as(path)) return false;
+  remember_recent(ui, path);
+  return true;
+}
+
+void start_open_dialog(EditorUi& ui) {
+  const std::string& current = ui.document.path();
+  ui.browser.start(current.empty() ? "" : (fs::path(current).parent_path() / "").string(), false);
+  ui.document.clear_error();
+  ui.request_open_dialog = true;
+}
+
+void start_save_dialog(EditorUi& ui) {
+  ui.browser.start(suggested_path(ui.document, ".json"), true);
+  ui.confirm_replace.clear();
+  ui.document.clear_error();
+  ui.request_save_dialog = true;
+}
+
 // Runs what was waiting for unsaved changes to be dealt with.
 void continue_pending(App& app) {
   EditorUi& ui = app.ui;
@@ -125,11 +156,8 @@ void continue_pending(App& app) {
   ui.pending = PendingAction::none;
   switch (action) {
     case PendingAction::new_document: ui.document.new_document(); break;
-    case PendingAction::open:
-      ui.dialog_path = ui.document.path().empty() ? (fs::current_path() / "").string() : ui.document.path();
-      ui.request_open_dialog = true;
-      break;
-    case PendingAction::open_path: ui.document.open(ui.pending_path); break;
+    case PendingAction::open: start_open_dialog(ui); break;
+    case PendingAction::open_path: open_file(ui, ui.pending_path); break;
     case PendingAction::quit: ui.quit = true; break;
     case PendingAction::none: break;
   }
@@ -143,28 +171,8 @@ void guarded(App& app, PendingAction action) {
 }
 
 void save_or_ask(App& app) {
-  if (app.ui.document.path().empty() || !app.ui.document.save()) {
-    app.ui.dialog_path = suggested_path(app.ui.document, ".json");
-    app.ui.request_save_dialog = true;
-  }
-}
-
-std::vector<std::string> sketch_files_near(const std::string& typed) {
-  std::vector<std::string> found;
-  std::error_code error;
-  fs::path dir = fs::path(typed).has_filename() ? fs::path(typed).parent_path() : fs::path(typed);
-  if (dir.empty()) dir = fs::current_path();
-  std::vector<fs::path> dirs = {dir, fs::path(DOODLE_SOURCE_DIR) / "examples"};
-  for (const auto& d : dirs) {
-    for (auto it = fs::directory_iterator(d, error); !error && it != fs::directory_iterator(); it.increment(error)) {
-      if (it->path().extension() == ".json") found.push_back(it->path().string());
-      if (found.size() > 200) break;
-    }
-    error.clear();
-  }
-  std::sort(found.begin(), found.end());
-  found.erase(std::unique(found.begin(), found.end()), found.end());
-  return found;
+  if (app.ui.document.path().empty() || !app.ui.document.save()) start_save_dialog(app.ui);
+  else remember_recent(app.ui, app.ui.document.path());
 }
 
 void start_export(App& app) {
@@ -242,10 +250,11 @@ void draw_prompts(App& app) {
     ImGui::Text("Save the changes to %s first?", document.display_name().c_str());
     if (ImGui::Button("Save", ImVec2(110, 0)) || app.popup_enter) {
       ImGui::CloseCurrentPopup();
-      if (!document.path().empty() && document.save()) continue_pending(app);
-      else {
-        ui.dialog_path = suggested_path(document, ".json");
-        ui.request_save_dialog = true;  // continues the pending action once saved
+      if (!document.path().empty() && document.save()) {
+        remember_recent(ui, document.path());
+        continue_pending(app);
+      } else {
+        start_save_dialog(ui);  // continues the pending action once saved
       }
     }
     ImGui::SameLine();
@@ -263,40 +272,43 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_open_dialog, "Open sketch");
   if (ImGui::BeginPopupModal("Open sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::SetNextItemWidth(560);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool enter = ImGui::InputText("##path", &ui.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::BeginListBox("##files", ImVec2(560, 200))) {
-      for (const auto& file : sketch_files_near(ui.dialog_path))
-        if (ImGui::Selectable(file.c_str(), file == ui.dialog_path)) ui.dialog_path = file;
-      ImGui::EndListBox();
-    }
-    if (ImGui::Button("Open", ImVec2(110, 0)) || enter || app.popup_enter) {
-      if (document.open(ui.dialog_path)) ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) ImGui::CloseCurrentPopup();
-    if (!document.last_error().empty()) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", document.last_error().c_str());
+    FileDialogChoice choice = draw_file_dialog(ui, false, app.popup_enter, app.popup_escape);
+    if (choice.cancelled || (!choice.path.empty() && open_file(ui, choice.path))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
   }
 
   open_popup(ui.request_save_dialog, "Save sketch as");
+  // Kept in the middle as its size changes (the replace question is smaller than the browser).
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Save sketch as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
-    ImGui::SetNextItemWidth(560);
-    if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
-    bool enter = ImGui::InputText("##path", &ui.dialog_path, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Save", ImVec2(110, 0)) || enter || app.popup_enter) {
-      if (document.save_as(ui.dialog_path)) {
+    auto save_and_continue = [&](const std::string& path) {
+      if (!save_file_as(ui, path)) return;
+      ImGui::CloseCurrentPopup();
+      if (ui.pending != PendingAction::none) continue_pending(app);
+    };
+    if (!ui.confirm_replace.empty()) {
+      ImGui::Text("%s already exists.", fs::path(ui.confirm_replace).filename().string().c_str());
+      ImGui::TextDisabled("%s", fs::path(ui.confirm_replace).parent_path().string().c_str());
+      ImGui::Text("Replace it with this sketch?");
+      if (ImGui::Button("Replace", ImVec2(110, 0)) || app.popup_enter) {
+        std::string path = ui.confirm_replace;
+        ui.confirm_replace.clear();
+        save_and_continue(path);
+      }
+      ImGui::SameLine();
+      if (ImGui::Button("Back", ImVec2(110, 0)) || app.popup_escape) ui.confirm_replace.clear();
+    } else {
+      FileDialogChoice choice = draw_file_dialog(ui, true, app.popup_enter, app.popup_escape);
+      std::error_code error;
+      if (choice.cancelled) {
+        ui.pending = PendingAction::none;
         ImGui::CloseCurrentPopup();
-        if (ui.pending != PendingAction::none) continue_pending(app);
+      } else if (!choice.path.empty()) {
+        bool other_file = fs::absolute(choice.path, error) != fs::absolute(document.path(), error);
+        if (fs::exists(choice.path, error) && (document.path().empty() || other_file)) ui.confirm_replace = choice.path;
+        else save_and_continue(choice.path);
       }
     }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) {
-      ui.pending = PendingAction::none;
-      ImGui::CloseCurrentPopup();
-    }
-    if (!document.last_error().empty()) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", document.last_error().c_str());
     ImGui::EndPopup();
   }
 
@@ -326,6 +338,11 @@ void place_camera(EditorUi& ui) {
   ui.camera.center = {ui.canvas.w * 0.5 / ppm - 0.9, ui.canvas.h * 0.5 / ppm - 0.35};
 }
 
+// Zooms about the middle of the canvas (the wheel zooms about the pointer).
+void zoom_canvas(EditorUi& ui, double factor) {
+  ui.camera.pixels_per_metre = std::clamp(ui.camera.pixels_per_metre * factor, 20.0, 3000.0);
+}
+
 void undo(EditorUi& ui) {
   if (ui.document.drawing()) return;
   if (!ui.document.undo()) ui.document.log.info("nothing to undo");
@@ -348,11 +365,23 @@ void draw_menu_bar(App& app) {
   if (ImGui::BeginMenu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) guarded(app, PendingAction::new_document);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded(app, PendingAction::open);
-    if (ImGui::MenuItem("Save", "Ctrl+S")) save_or_ask(app);
-    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) {
-      ui.dialog_path = suggested_path(document, ".json");
-      ui.request_save_dialog = true;
+    if (ImGui::BeginMenu("Open Recent", !ui.recent_files.empty())) {
+      std::string chosen;  // opened after the loop: opening reorders the list
+      for (const std::string& recent : ui.recent_files)
+        if (ImGui::MenuItem(recent.c_str())) chosen = recent;
+      if (!chosen.empty()) {
+        ui.pending_path = chosen;
+        guarded(app, PendingAction::open_path);
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Clear the list")) {
+        ui.recent_files.clear();
+        if (!ui.recent_list_file.empty()) write_recent_files(ui.recent_list_file, ui.recent_files);
+      }
+      ImGui::EndMenu();
     }
+    if (ImGui::MenuItem("Save", "Ctrl+S")) save_or_ask(app);
+    if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) start_save_dialog(ui);
     if (ImGui::BeginMenu("Export")) {
       bool render = std::count(ui.export_commands.begin(), ui.export_commands.end(), "render") > 0;
       bool exporter = std::count(ui.export_commands.begin(), ui.export_commands.end(), "export") > 0;
@@ -378,6 +407,18 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Reset thresholds")) document.apply(edit::ResetThresholds{});
     ImGui::EndMenu();
   }
+  if (ImGui::BeginMenu("Play")) {
+    if (ImGui::MenuItem(document.playback.playing ? "Pause" : "Play", "Space")) document.toggle_play();
+    if (ImGui::MenuItem("Replay from the start", "R")) document.replay();
+    ImGui::MenuItem("Loop", "L", &document.playback.loop);
+    ImGui::Separator();
+    if (ImGui::MenuItem("Slower", "[", false, document.playback.speed > Playback::kSpeeds[0] + 1e-6)) document.playback.slower();
+    if (ImGui::MenuItem("Faster", "]", false, document.playback.speed < Playback::kSpeeds[Playback::kSpeedSteps - 1] - 1e-6))
+      document.playback.faster();
+    if (ImGui::MenuItem("Normal speed", "\\", false, document.playback.speed != 1.0)) document.playback.speed = 1.0;
+    ImGui::TextDisabled("speed %.2fx", document.playback.speed);
+    ImGui::EndMenu();
+  }
   if (ImGui::BeginMenu("View")) {
     if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character)) document.set_mode(EditMode::character);
     if (ImGui::MenuItem("Motion mode", "M", document.mode() == EditMode::motion)) document.set_mode(EditMode::motion);
@@ -387,6 +428,8 @@ void draw_menu_bar(App& app) {
     ImGui::MenuItem("Gesture names", nullptr, &ui.show_gesture_names);
     ImGui::MenuItem("Skeleton", nullptr, &ui.show_skeleton);
     ImGui::MenuItem("Follow the character", nullptr, &ui.follow_character);
+    if (ImGui::MenuItem("Zoom in", "+")) zoom_canvas(ui, 1.25);
+    if (ImGui::MenuItem("Zoom out", "-")) zoom_canvas(ui, 1 / 1.25);
     if (ImGui::MenuItem("Reset view", "Home")) place_camera(ui);
     ImGui::MenuItem("ImGui demo", nullptr, &ui.show_demo);
     ImGui::EndMenu();
@@ -413,11 +456,17 @@ void draw_toolbar(App& app, const Rect& area) {
   mode_button("Motion", EditMode::motion, "M: draw the motion doodle");
   ImGui::TextDisabled("|");
   ImGui::SameLine();
+  auto tooltip = [](const char* text) {
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", text);
+  };
   if (ImGui::Button("New")) guarded(app, PendingAction::new_document);
+  tooltip("Ctrl+N: start over with the preset character and no motion");
   ImGui::SameLine();
   if (ImGui::Button("Open")) guarded(app, PendingAction::open);
+  tooltip("Ctrl+O");
   ImGui::SameLine();
   if (ImGui::Button("Save")) save_or_ask(app);
+  tooltip("Ctrl+S (Save as: Ctrl+Shift+S)");
   ImGui::SameLine();
   ImGui::TextDisabled("|");
   ImGui::SameLine();
@@ -432,18 +481,24 @@ void draw_toolbar(App& app, const Rect& area) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Shift+Z  %s", document.redo_label().c_str());
   ImGui::SameLine();
   if (ImGui::Button("Clear motion")) document.apply(edit::ClearMotion{});
+  tooltip("Ctrl+Backspace: keep the character, draw the motion again");
   ImGui::SameLine();
   if (ImGui::Button("Redraw character")) document.apply(edit::RedrawCharacter{});
+  tooltip("Ctrl+R: forget the character and draw its links again (the motion stays)");
   ImGui::SameLine();
   ImGui::TextDisabled("|");
   ImGui::SameLine();
   if (ImGui::Button(document.playback.playing ? "Pause" : "Play")) document.toggle_play();
+  tooltip("Space");
   ImGui::SameLine();
   if (ImGui::Button("Replay")) document.replay();
+  tooltip("R: from the start");
   ImGui::SameLine();
   ImGui::Checkbox("Loop", &document.playback.loop);
+  tooltip("L");
   ImGui::SameLine();
   ImGui::Checkbox("Gestures", &ui.show_gesture_sheet);
+  tooltip("G: the gesture sheet");
   ImGui::SameLine();
   const std::string& vocabulary = document.content().sketch.vocabulary;
   ImGui::TextDisabled("| %s%s", vocabulary.c_str(), document.dirty() ? "  (unsaved)" : "");
@@ -465,12 +520,8 @@ void handle_shortcuts(App& app) {
         case GLFW_KEY_N: guarded(app, PendingAction::new_document); break;
         case GLFW_KEY_O: guarded(app, PendingAction::open); break;
         case GLFW_KEY_S:
-          if (shift) {
-            ui.dialog_path = suggested_path(document, ".json");
-            ui.request_save_dialog = true;
-          } else {
-            save_or_ask(app);
-          }
+          if (shift) start_save_dialog(ui);
+          else save_or_ask(app);
           break;
         case GLFW_KEY_Z: shift ? redo(ui) : undo(ui); break;
         case GLFW_KEY_Y: redo(ui); break;
@@ -489,6 +540,13 @@ void handle_shortcuts(App& app) {
       case GLFW_KEY_M: document.set_mode(EditMode::motion); break;
       case GLFW_KEY_G: ui.show_gesture_sheet = !ui.show_gesture_sheet; break;
       case GLFW_KEY_HOME: place_camera(ui); break;
+      case GLFW_KEY_LEFT_BRACKET: document.playback.slower(); break;
+      case GLFW_KEY_RIGHT_BRACKET: document.playback.faster(); break;
+      case GLFW_KEY_BACKSLASH: document.playback.speed = 1.0; break;
+      case GLFW_KEY_EQUAL:
+      case GLFW_KEY_KP_ADD: zoom_canvas(ui, 1.25); break;
+      case GLFW_KEY_MINUS:
+      case GLFW_KEY_KP_SUBTRACT: zoom_canvas(ui, 1 / 1.25); break;
       default: break;
     }
   }
@@ -630,11 +688,13 @@ int run_editor(const EditorOptions& options) {
   }
   ui.export_commands = options.export_commands;
   ui.autosaver = std::make_unique<Autosaver>(default_session_files());
+  ui.recent_list_file = ui.autosaver->files().recent_files();
+  ui.recent_files = read_recent_files(ui.recent_list_file);
   if (const char* stats = std::getenv("DOODLE_EDITOR_STATS")) app->stats_path = stats;
   document.log.info("doodle editor: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   if (!options.file.empty()) {
     std::error_code error;
-    if (fs::exists(options.file, error)) document.open(options.file);
+    if (fs::exists(options.file, error)) open_file(ui, options.file);
     else {
       // A new file of that name: saved there on the first Ctrl+S.
       document.set_path(options.file);

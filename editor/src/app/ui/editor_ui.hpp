@@ -12,6 +12,7 @@
 
 #include "app/model/autosave.hpp"
 #include "app/model/document.hpp"
+#include "app/model/file_browser.hpp"
 
 struct ImVec2;
 
@@ -69,7 +70,10 @@ struct EditorUi {
   std::string pending_path;
   bool request_open_dialog = false, request_save_dialog = false, request_confirm = false;
   bool request_export_dialog = false, request_recovery = false;
-  std::string dialog_path;
+  FileBrowser browser;                     // the Open and Save-as prompts
+  std::string confirm_replace;             // Save as: the existing file waiting for "Replace"
+  std::vector<std::string> recent_files;   // most recent first
+  std::string recent_list_file;            // where they are kept ("" : not kept)
   std::string export_command, export_path;
   std::optional<Recovery> recovery;
   bool quit = false;
@@ -93,6 +97,14 @@ void draw_character_panel(EditorUi& ui);
 void draw_vocabulary_panel(EditorUi& ui);
 void draw_gesture_sheet(EditorUi& ui);
 void draw_log_panel(EditorUi& ui);
+
+// The body of the Open / Save-as prompt (drawn inside its popup). `path` is the file chosen (a
+// click on Open/Save, Enter, a double-click), "" while browsing; cancelled: Cancel or Escape.
+struct FileDialogChoice {
+  std::string path;
+  bool cancelled = false;
+};
+FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_pressed, bool escape_pressed);
 
 // A separator with a heading (ImGui 1.86 has no SeparatorText).
 void section_heading(const char* text);

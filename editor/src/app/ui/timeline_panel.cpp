@@ -24,10 +24,12 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("R: from the start");
   ImGui::SameLine();
   ImGui::Checkbox("Loop", &playback.loop);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("L");
   ImGui::SameLine();
   ImGui::SetNextItemWidth(140);
   float speed = float(playback.speed);
   if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) playback.speed = speed;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("[ slower, ] faster, \\ normal; Ctrl+click to type");
   ImGui::SameLine();
   ImGui::Text("%6.2f / %.2f s", playback.time, duration);
   if (document.playing_live() || document.drawing()) {
