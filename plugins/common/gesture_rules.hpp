@@ -20,13 +20,17 @@ inline bool is_in_place(const doodle_gesture* g, const doodle_thresholds* t) {
 inline bool is_low_step(const doodle_gesture* g, const doodle_thresholds* t) {
   return !is_airborne(g, t) && !is_in_place(g, t);
 }
-// An arc may come out partly straight (a long flat rise is an 'h' or 'e'): it still counts as an
-// arc while one of its tokens is curved and it leaves the ground.
-constexpr const char* kArcExpression = "[aeh]+[bfh]+";
+// An arc may come out partly straight (a long flat rise is an 'h' or 'e', a steep one a 'g'): it
+// still counts as an arc while one of its tokens is curved and it rises above step_min_height.
+constexpr const char* kArcExpression = "[aegh]+[bfgh]+";
+// Anything that goes up and comes down, with turns on the way: loops and dips are told apart by
+// the word's geometry (doodle_gesture::loops, dips), not by its tokens, because a loop drawn
+// above the path ("l") gives "ab" while one hanging below gives "abab".
+constexpr const char* kCurlExpression = "[aegh]+([bfgh]+[aegh]+)*[bfgh]+";
 inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t) {
   bool curved = false;
   for (const char* c = g->word; c && *c; ++c) curved |= (*c == 'a' || *c == 'b');
-  return curved && g->loops == 0 && g->height > threshold(t, "ground_tolerance", 0.08);
+  return curved && g->loops == 0 && g->height > threshold(t, "step_min_height", 0.03);
 }
 
 inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }

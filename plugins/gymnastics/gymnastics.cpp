@@ -6,7 +6,7 @@ namespace {
 using namespace doodle_rules;
 
 int butterfly(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_airborne(g, t) || !g->flat_top) return 0;
+  if (!is_airborne(g, t) || !g->flat_top || g->loops != 0 || g->dips != 0) return 0;
   out->twists = 1;
   return 1;
 }
@@ -18,8 +18,8 @@ int front_handspring(void*, const doodle_gesture* g, const doodle_thresholds* t,
 
 int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
-      motion("butterfly", "a[efh]*h[efh]*b", 0, 10, butterfly, "a jump arc with a flat top"),
-      motion("front_handspring", "a(ba)+b", 1, 10, front_handspring, "a jump arc with a dip at its top (an m)"),
+      motion("butterfly", kCurlExpression, 0, 10, butterfly, "a jump arc with a flat top"),
+      motion("front_handspring", kCurlExpression, 1, 10, front_handspring, "a jump arc with a dip at its top (an m)"),
   };
   return register_all(host, motions);
 }

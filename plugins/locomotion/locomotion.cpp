@@ -45,7 +45,7 @@ int init(const doodle_host* host) {
       motion("walk", kArcExpression, 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
       motion("stomp_in_place", "[efg][efg]", 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
       motion("stiff_walk", "[efg][efg]", 1, 10, stiff_walk, "a low inverted V of two straight strokes"),
-      motion("moonwalk", "a(ba)+b", 1, 10, moonwalk, "a low arc with a loop at its top"),
+      motion("moonwalk", kCurlExpression, 1, 10, moonwalk, "a low arc with a loop at its top"),
       motion("shuffle", "h+", 1, 10, shuffle, "a short straight stroke along the ground"),
       motion("slide", "h+", 1, 10, slide, "a straight stroke along the ground longer than d_maxstep"),
   };

@@ -1,5 +1,8 @@
 // doodle_generate: writes a generated doodle as a sketch file, to look at what the tests draw.
-// usage: doodle_generate [--kind NAME] [--backward] [--profile NAME] [--seed N] [--gestures N]
+// usage: doodle_generate [--kind NAME | --sequence NAME,NAME,...] [--backward] [--profile NAME] [--clean]
+//                        [--seed N] [--gestures N] [--explain]
+// --clean draws without noise, hesitations or lifts (scripts/make_gesture_examples.py uses it for
+// the vocabulary's gesture sheet); a sequence item prefixed with '-' is drawn backwards.
 #include <doodle/recognizer.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/vocabulary.hpp>
@@ -7,14 +10,16 @@
 #include <cstdio>
 #include <cstring>
 #include <iostream>
+#include <optional>
+#include <sstream>
 #include <string>
 
 #include "doodle_generator.hpp"
 
 int main(int argc, char** argv) {
   using namespace doodle;
-  std::string kind_name, profile_name = "tablet";
-  bool backward = false, explain = false;
+  std::string kind_name, sequence, profile_name = "tablet";
+  bool backward = false, explain = false, clean = false;
   unsigned long long seed = 1;
   size_t gestures = 6;
   for (int i = 1; i < argc; ++i) {
@@ -23,11 +28,14 @@ int main(int argc, char** argv) {
     if (arg == "--kind") kind_name = next();
     else if (arg == "--backward") backward = true;
     else if (arg == "--explain") explain = true;
+    else if (arg == "--clean") clean = true;
+    else if (arg == "--sequence") sequence = next();
     else if (arg == "--profile") profile_name = next();
     else if (arg == "--seed") seed = std::stoull(next());
     else if (arg == "--gestures") gestures = std::stoul(next());
     else {
-      std::cerr << "usage: doodle_generate [--kind NAME] [--backward] [--profile NAME] [--seed N] [--gestures N]\n";
+      std::cerr << "usage: doodle_generate [--kind NAME | --sequence NAME,...] [--backward] [--profile NAME] [--clean]"
+                   " [--seed N] [--gestures N] [--explain]\n";
       return 2;
     }
   }
@@ -40,9 +48,33 @@ int main(int argc, char** argv) {
     return 2;
   }
   options.gestures = gestures;
+  if (clean) {
+    test::InputConditions still;
+    still.rate_hz = 100;
+    still.hesitation_probability = 0;
+    options.conditions = still;
+  }
+  auto find_kind = [](const std::string& name) -> std::optional<test::GestureKind> {
+    for (auto k : test::kGestureKinds)
+      if (name == test::gesture_name(k)) return k;
+    return std::nullopt;
+  };
   std::mt19937_64 rng(seed);
   test::GeneratedDoodle doodle;
-  if (kind_name.empty()) {
+  if (!sequence.empty()) {
+    std::vector<std::pair<test::GestureKind, Direction>> items;
+    std::stringstream list(sequence);
+    for (std::string item; std::getline(list, item, ',');) {
+      bool back = !item.empty() && item[0] == '-';
+      auto kind = find_kind(back ? item.substr(1) : item);
+      if (!kind) {
+        std::cerr << "unknown gesture kind " << item << "\n";
+        return 2;
+      }
+      items.push_back({*kind, back ? Direction::backward : Direction::forward});
+    }
+    doodle = test::draw_gestures(rng, items, options);
+  } else if (kind_name.empty()) {
     doodle = test::generate_doodle(rng, options);
   } else {
     bool found = false;

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <regex>
 
 namespace doodle::cli {
 
@@ -35,6 +36,15 @@ std::optional<double> positive_option(const std::string& command, const Args& ar
     return std::nullopt;
   }
   return value;
+}
+
+bool parse_size(const std::string& text, int& width, int& height) {
+  static const std::regex size(R"((\d{1,5})[xX](\d{1,5}))");
+  std::smatch match;
+  if (!std::regex_match(text, match, size)) return false;
+  width = std::stoi(match[1]);
+  height = std::stoi(match[2]);
+  return width >= 16 && height >= 16 && width <= 8192 && height <= 8192;
 }
 
 }  // namespace doodle::cli

@@ -15,6 +15,8 @@ std::optional<std::string> single_file_argument(const std::string& command, cons
 // Reads the sketch file; on failure reports it (exit code in exit_code) and returns nullopt.
 std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::string& path, int& exit_code);
 
+// "WxH" with both in 16..8192.
+bool parse_size(const std::string& text, int& width, int& height);
 // A positive number option (--fps), or the fallback; reports a usage error when malformed.
 std::optional<double> positive_option(const std::string& command, const Args& args, const std::string& name,
                                       double fallback, int& exit_code);

@@ -312,15 +312,6 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
 
-bool parse_size(const std::string& text, int& width, int& height) {
-  static const std::regex size(R"((\d{1,5})[xX](\d{1,5}))");
-  std::smatch match;
-  if (!std::regex_match(text, match, size)) return false;
-  width = std::stoi(match[1]);
-  height = std::stoi(match[2]);
-  return width >= 16 && height >= 16 && width <= 8192 && height <= 8192;
-}
-
 int run(const Args& args) {
   int exit_code = kExitOk;
   auto file = single_file_argument("render", args, exit_code);

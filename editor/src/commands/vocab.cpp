@@ -1,15 +1,32 @@
-// `doodle vocab list` and `doodle vocab show NAME [--json]`: the vocabularies found, and one
-// with its motions, plugins, thresholds and whatever failed to load.
+// `doodle vocab list`, `doodle vocab show NAME [--json]` and `doodle vocab sheet NAME -o DIR`: the
+// vocabularies found; one with its motions, plugins, thresholds and whatever failed to load; and
+// its gesture sheet as one SVG picture per motion.
 #include <doodle/recognizer.hpp>
+#include <doodle/render.hpp>
+#include <doodle/synthesis.hpp>
 #include <doodle/thresholds.hpp>
 #include <doodle/vocabulary.hpp>
 
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 
 #include "cli/command.hpp"
+#include "cli/scene_loading.hpp"
 
 namespace doodle::cli {
 namespace {
+
+// Loader errors, and the keyframe programs that do not parse (checked here because the synthesis
+// stage, which reads programs, sits above the vocabulary stage).
+std::vector<Diagnostic> vocabulary_errors(const Vocabulary& vocabulary) {
+  std::vector<Diagnostic> errors = vocabulary.errors;
+  for (Diagnostic problem : validate_programs(vocabulary.programs)) {
+    problem.where = vocabulary.path + "/programs: " + problem.where;
+    errors.push_back(std::move(problem));
+  }
+  return errors;
+}
 
 nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
   nlohmann::json motions = nlohmann::json::array();
@@ -21,7 +38,10 @@ nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
     motions.push_back(std::move(item));
   }
   nlohmann::json errors = nlohmann::json::array();
-  for (const auto& error : vocabulary.errors) errors.push_back({{"file", error.where}, {"message", error.message}});
+  for (const auto& error : vocabulary_errors(vocabulary))
+    errors.push_back({{"file", error.where}, {"message", error.message}});
+  nlohmann::json gestures = nlohmann::json::array();
+  for (const auto& example : vocabulary.gesture_examples) gestures.push_back(example.motion);
   return {{"name", vocabulary.name},
           {"path", vocabulary.path},
           {"character", vocabulary.character_preset},
@@ -29,6 +49,7 @@ nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
           {"plugin_files", vocabulary.plugin_paths},
           {"motions", motions},
           {"thresholds", vocabulary.threshold_values},
+          {"gesture_examples", gestures},
           {"errors", errors}};
 }
 
@@ -57,19 +78,58 @@ int show(const Args& args) {
     std::cout << "\nthresholds:\n";
     for (const auto& info : threshold_table())
       std::cout << "  " << info.name << " = " << v.threshold_values.at(info.name) << "  (" << info.doc << ")\n";
-    for (const auto& error : v.errors) std::cout << "error: " << error.text() << "\n";
+    for (const auto& error : vocabulary_errors(v)) std::cout << "error: " << error.text() << "\n";
+  }
+  return kExitOk;
+}
+
+// One SVG per gesture example: DIR/<motion>.svg.
+int sheet(const Args& args) {
+  if (args.positional.size() != 2) return report_usage("vocab", "vocab sheet needs one NAME");
+  if (!args.has("-o") || args.get("-o").empty()) return report_usage("vocab", "vocab sheet needs -o DIR");
+  int width = 420, height = 260;
+  if (args.has("--size") && !parse_size(args.get("--size"), width, height))
+    return report_usage("vocab", "--size must be WxH, e.g. 420x260");
+  auto vocabulary = load_vocabulary(args.positional[1]);
+  if (!vocabulary) return report_error(args, "", vocabulary.error().text());
+  const Vocabulary& v = **vocabulary;
+  if (v.gesture_examples.empty()) return report_error(args, v.path, "this vocabulary has no gestures.json examples");
+  namespace fs = std::filesystem;
+  fs::path dir = args.get("-o");
+  std::error_code error;
+  fs::create_directories(dir, error);
+  if (error) return report_error(args, dir.string(), "cannot create the folder: " + error.message());
+  for (const GestureExample& example : v.gesture_examples) {
+    GesturePicture picture = picture_of_gesture(example, v, width, height);
+    std::string svg = draw_list_svg(picture.list, picture.camera, width, height, float(height) / 260.0f, picture.labels);
+    fs::path file = dir / (example.motion + ".svg");
+    fs::path temporary = file;
+    temporary += ".tmp";
+    {
+      std::ofstream out(temporary, std::ios::binary);
+      out << svg;
+      if (!out.flush()) return report_error(args, file.string(), "cannot write the picture");
+    }
+    fs::rename(temporary, file, error);
+    if (error) return report_error(args, file.string(), "cannot write the picture: " + error.message());
+    bool shown = false;
+    for (const Motion& m : picture.recognition.motions) shown |= m.type == example.motion;
+    std::cout << file.string() << (shown ? "" : "   (warning: the example is not recognized as " + example.motion + ")")
+              << "\n";
   }
   return kExitOk;
 }
 
 int run(const Args& args) {
-  if (args.positional.empty()) return report_usage("vocab", "vocab needs 'list' or 'show NAME'");
+  if (args.positional.empty()) return report_usage("vocab", "vocab needs 'list', 'show NAME' or 'sheet NAME -o DIR'");
   if (args.positional[0] == "list") return list(args);
   if (args.positional[0] == "show") return show(args);
+  if (args.positional[0] == "sheet") return sheet(args);
   return report_usage("vocab", "unknown vocab action '" + args.positional[0] + "'");
 }
 
-DOODLE_COMMAND({"vocab", "vocab list | vocab show NAME [--json]", "the vocabularies found, or one in detail", {}, &run});
+DOODLE_COMMAND({"vocab", "vocab list | vocab show NAME [--json] | vocab sheet NAME -o DIR [--size WxH]",
+                "the vocabularies found, one in detail, or its gesture sheet as SVG pictures", {"-o", "--size"}, &run});
 
 }  // namespace
 }  // namespace doodle::cli

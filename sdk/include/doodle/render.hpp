@@ -4,6 +4,8 @@
 #include <doodle/character.hpp>
 #include <doodle/diagnostics.hpp>
 #include <doodle/motion.hpp>
+#include <doodle/recognizer.hpp>
+#include <doodle/vocabulary.hpp>
 #include <doodle/tokenizer.hpp>
 
 #include <cstdint>
@@ -178,6 +180,29 @@ Camera2D fit_camera(const Bounds& bounds, int width, int height, double margin_f
 // keeps the ground near the bottom unless the subject rises above the view.
 Camera2D follow_camera(const Camera2D& previous, const Bounds& subject, int width, int height,
                        double view_height, double dead_zone = 0.4);
+
+// A label placed in the world (its baseline centred on `at`), for draw_list_svg.
+struct SvgText {
+  Vec2 at{0, 0};
+  std::string text;
+  Rgba color = rgb_hex(0x26262e);
+  float size = 15;  // reference pixels, scaled by pixel_ratio like widths
+};
+
+// The draw list as an SVG document of width x height pixels seen through `camera`: fills, then
+// paths (round caps, dashes), then the texts. Roles are kept as data-role attributes.
+std::string draw_list_svg(const DrawList& list, const Camera2D& camera, int width, int height, float pixel_ratio = 1,
+                          std::span<const SvgText> texts = {});
+
+// One gesture example of a vocabulary (gestures.json) recognized and laid out for a picture of
+// width x height pixels: the doodle by token, each motion's name above it, each token's letter.
+struct GesturePicture {
+  DrawList list;
+  Camera2D camera;
+  std::vector<SvgText> labels;
+  Recognition recognition;
+};
+GesturePicture picture_of_gesture(const GestureExample& example, const Vocabulary& vocabulary, int width, int height);
 
 // ---------------------------------------------------------------------------------------------
 // [SECTION] Frames of an animation: the camera planned over the whole animation, one scene per frame

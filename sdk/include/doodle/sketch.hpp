@@ -37,6 +37,10 @@ struct SketchLimits {
 
 // Parses the text of a sketch file. Errors name the JSON place: "motion[0][17]: t goes backwards".
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits = {});
+// Reads motion strokes ([[[x, y, t], ...], ...], t non-decreasing) from JSON found elsewhere (a
+// vocabulary's gesture examples); errors name the place below `where`: "gestures[3].motion[0][2]".
+Result<std::vector<TimedStroke>> parse_motion_strokes(const nlohmann::json& value, const std::string& where,
+                                                      const SketchLimits& limits = {});
 // Reads and parses a file; errors are prefixed with the file name.
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits = {});
 

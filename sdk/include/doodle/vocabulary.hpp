@@ -28,9 +28,23 @@ struct RecognitionThresholds {
   double ground_tolerance = 0.08; // the pen within this of y = 0 counts as on the ground
   double min_clearance = 0.0;     // jumps whose start/end lack clearance get a vertical offset
   double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop
+  double loop_heading_back = 0.6;   // ... while heading back: backtrack >= this * the chord since
+                                    // the pen was farthest (a retraced up-and-down stroke is not a loop)
+  double step_min_height = 0.03;    // arcs lower than this are not steps (noise on a shuffle)
+  double flat_top_fraction = 0.4;   // an airborne arc staying within 5 % of its apex for this
+                                    // fraction of its length has a flat top (butterfly)
   double low_dip_fraction = 0.5;  // a junction lower than this * the arc before it (and * h_walk) ends a word
   double in_place_max = 0.15;     // words travelling less than this are done in place
   double word_pause = 0.25;       // a pause this long on the ground ends a word (shuffles)
+};
+
+// How one motion is drawn, as data (gestures.json): the doodle a learner copies, shown on the
+// gesture sheet and in docs/vocabulary.md. `strokes` may hold gestures before the one shown (a
+// leap needs a walking step first); the example is the last motion named `motion`.
+struct GestureExample {
+  std::string motion;
+  std::string caption;
+  std::vector<TimedStroke> strokes;
 };
 
 struct Vocabulary {
@@ -47,6 +61,7 @@ struct Vocabulary {
   std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order
   std::vector<std::string> feet_apart_after;       // motions that end with the feet apart (a jump after them is a leap)
   double preset_leg_length = 0.84;                 // leg length h_walk and d_maxstep are given for
+  std::vector<GestureExample> gesture_examples;    // from "gestures" (default gestures.json), in file order
   std::vector<Diagnostic> errors;  // what failed to load (where = file)
 };
 

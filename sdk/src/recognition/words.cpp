@@ -18,38 +18,51 @@ int travel_direction(std::span<const TimedPoint> points, size_t first, size_t la
 }
 
 // Loops so far: each run in which the pen travels back (against the word's direction) by more
-// than `min_backtrack` is one loop (a figure of eight has two). `inside` when the span ends
-// before the pen has passed its farthest point again since the last loop.
+// than `min_backtrack`, heading back while it does so (the backtrack is at least `heading_back`
+// of the chord from the farthest point: a curl, not a stroke retraced up and down with some
+// drift), is one loop (a figure of eight has two). `inside` when the span ends before the pen has
+// passed its farthest point again since the last loop.
 struct LoopScan {
   int loops = 0;
   bool inside = false;
 };
 LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
-                    double min_backtrack) {
+                    double min_backtrack, double heading_back) {
   double x0 = points[first].x, furthest = 0;
   double run_max = 0, run_min = 0;  // extremes of the current forward / backward run
-  bool backward = false;
+  size_t run_max_at = first;
+  bool backward = false, counted = false;
   LoopScan scan;
   for (size_t i = first; i <= last; ++i) {
     double u = direction * (points[i].x - x0);
     if (!backward) {
-      run_max = std::max(run_max, u);
+      if (u >= run_max) run_max = u, run_max_at = i;
       if (run_max - u > min_backtrack) {
         backward = true;
+        counted = false;
         run_min = u;
-        ++scan.loops;
-        scan.inside = true;
       }
     } else {
       run_min = std::min(run_min, u);
       if (u - run_min > min_backtrack) {
         backward = false;
         run_max = u;
+        run_max_at = i;
+        continue;
+      }
+    }
+    if (backward && !counted) {
+      double back = run_max - u;
+      double chord = glm::length(points[i].position() - points[run_max_at].position());
+      if (back > min_backtrack && back >= heading_back * chord) {
+        counted = true;
+        ++scan.loops;
+        scan.inside = true;
       }
     }
     if (u >= furthest) {
       furthest = u;
-      scan.inside = backward;
+      scan.inside = backward && counted;
     }
   }
   return scan;
@@ -111,7 +124,9 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   size_t first_point = tokens[word_first].first;
   int direction = travel_direction(points, first_point, token.last);
   // The bottom of a loop is not the end of the word, however low it is drawn.
-  if (scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack).inside) return false;
+  if (scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back)
+          .inside)
+    return false;
   if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   if (on_ground) return true;
   double apex = -INFINITY;
@@ -145,7 +160,7 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.alpha = g.length > 1e-6 ? (g.apex_x - g.start_x) / dx : 0.5;
   g.pause_after = word.pause_after;
 
-  g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack).loops;
+  g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back).loops;
   for (size_t i = word.first_token; i <= word.last_token; ++i) {
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;
@@ -153,6 +168,19 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
     if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
         std::min(t.start.y, t.end.y) > 0.5 * g.height)
       g.flat_top = 1;
+  }
+  // A flat top drawn smoothly has no 'h' token of its own: the longest stretch of x that the pen
+  // covers within 5 % of the apex (and over the jump line) also tells it.
+  if (!g.flat_top && g.length > 0 && g.height > thresholds.h_walk) {
+    double run_start = 0, longest = 0;
+    bool in_run = false;
+    for (size_t i = p0; i <= p1; ++i) {
+      bool high = points[i].y >= 0.95 * g.height;
+      if (high && !in_run) run_start = points[i].x, in_run = true;
+      if (!high) in_run = false;
+      if (in_run) longest = std::max(longest, std::abs(points[i].x - run_start));
+    }
+    if (longest >= thresholds.flat_top_fraction * g.length) g.flat_top = 1;
   }
   int minima = 0;  // interior junctions where the pen stops falling and rises again
   for (size_t i = word.first_token; i < word.last_token; ++i) {

@@ -112,12 +112,13 @@ Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes)
   return character;
 }
 
-Result<std::vector<TimedStroke>> read_motion(const json& value, StrokeReader& strokes) {
-  if (!value.is_array()) return make_error("motion", "must be an array of strokes");
+Result<std::vector<TimedStroke>> read_motion(const json& value, StrokeReader& strokes,
+                                             const std::string& base = "motion") {
+  if (!value.is_array()) return make_error(base, "must be an array of strokes");
   std::vector<TimedStroke> motion;
   double last_t = -INFINITY;
   for (size_t i = 0; i < value.size(); ++i) {
-    std::string where = index_path("motion", i);
+    std::string where = index_path(base, i);
     bool saw_time = false;
     auto stroke = strokes.read(value[i], where, true, saw_time);
     if (!stroke) return stroke.error();
@@ -146,6 +147,12 @@ json stroke_json(const TimedStroke& stroke, bool with_time) {
 
 bool MotionPoints::is_stroke_start(size_t index) const {
   return std::binary_search(stroke_starts.begin(), stroke_starts.end(), index);
+}
+
+Result<std::vector<TimedStroke>> parse_motion_strokes(const nlohmann::json& value, const std::string& where,
+                                                      const SketchLimits& limits) {
+  StrokeReader strokes{limits};
+  return read_motion(value, strokes, where);
 }
 
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {

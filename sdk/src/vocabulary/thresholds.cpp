@@ -42,6 +42,9 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("ground_tolerance", &R::ground_tolerance, "pen this close to y = 0 is on the ground (m)", 0.0, 0.5);
     recognition("min_clearance", &R::min_clearance, "jumps lacking this clearance get a vertical offset (m)", 0.0, 1.0);
     recognition("loop_min_backtrack", &R::loop_min_backtrack, "a curl turning back in x this much is a loop (m)", 0.005, 0.5);
+    recognition("loop_heading_back", &R::loop_heading_back, "a loop's backtrack is at least this * its chord", 0.0, 1.0);
+    recognition("step_min_height", &R::step_min_height, "arcs lower than this are not steps (m)", 0.0, 0.3);
+    recognition("flat_top_fraction", &R::flat_top_fraction, "near-apex stretch this * length makes a flat top", 0.1, 1.0);
     recognition("low_dip_fraction", &R::low_dip_fraction, "a junction lower than this * the arc before it ends a word", 0.0, 0.95);
     recognition("in_place_max", &R::in_place_max, "gestures travelling less than this are in place (m)", 0.0, 0.5);
     recognition("word_pause", &R::word_pause, "a pause this long ends a word (s)", 0.05, 2.0);

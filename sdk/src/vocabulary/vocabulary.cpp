@@ -86,6 +86,44 @@ void load_programs(Vocabulary& vocabulary, const fs::path& dir) {
   }
 }
 
+// gestures.json: {"gestures": [{"motion": NAME, "caption": TEXT, "strokes": [[[x, y, t], ...], ...]}]}.
+// A missing file is not an error (a vocabulary without a gesture sheet); a broken entry is skipped.
+void load_gesture_examples(Vocabulary& vocabulary, const fs::path& file, bool named) {
+  std::error_code error;
+  if (!fs::exists(file, error)) {
+    if (named) vocabulary.errors.push_back(make_error(file.string(), "gestures file not found"));
+    return;
+  }
+  auto root = read_json_file(file);
+  if (!root) {
+    vocabulary.errors.push_back(root.error());
+    return;
+  }
+  if (!root->is_object() || !root->contains("gestures") || !(*root)["gestures"].is_array()) {
+    vocabulary.errors.push_back(make_error(file.string(), "must be an object with a \"gestures\" array"));
+    return;
+  }
+  const json& list = (*root)["gestures"];
+  for (size_t i = 0; i < list.size(); ++i) {
+    std::string where = "gestures[" + std::to_string(i) + "]";
+    const json& item = list[i];
+    if (!item.is_object() || !item.contains("motion") || !item["motion"].is_string()) {
+      vocabulary.errors.push_back(make_error(file.string(), where + ": needs \"motion\": a motion name"));
+      continue;
+    }
+    auto strokes = parse_motion_strokes(item.value("strokes", json()), where + ".strokes");
+    if (!strokes) {
+      vocabulary.errors.push_back(make_error(file.string(), strokes.error().text()));
+      continue;
+    }
+    GestureExample example;
+    example.motion = item["motion"].get<std::string>();
+    if (item.contains("caption") && item["caption"].is_string()) example.caption = item["caption"].get<std::string>();
+    example.strokes = std::move(strokes.value());
+    vocabulary.gesture_examples.push_back(std::move(example));
+  }
+}
+
 void add_builtin_motions(Vocabulary& vocabulary) {
   // `stand` is not drawn with tokens but with a pause, so the host itself provides it.
   auto stand = std::make_shared<RegisteredMotion>();
@@ -147,6 +185,9 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_p
     }
   }
   load_programs(*vocabulary, dir / root->value("programs", std::string("programs")));
+  bool gestures_named = root->contains("gestures") && (*root)["gestures"].is_string();
+  load_gesture_examples(*vocabulary, dir / (gestures_named ? (*root)["gestures"].get<std::string>() : "gestures.json"),
+                        gestures_named);
   vocabulary->threshold_values = threshold_values(*vocabulary);
   return vocabulary;
 }
