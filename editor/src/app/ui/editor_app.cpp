@@ -190,7 +190,7 @@ void start_export(App& app) {
   ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
   {
     std::lock_guard lock(ui.export_mutex);
-    ++ui.exports_running;
+    if (ui.exports_running++ == 0) ui.export_started = glfwGetTime();
   }
   app.export_threads.emplace_back([&ui, command, temporary, out = ui.export_path] {
     std::string output;
@@ -206,6 +206,7 @@ void start_export(App& app) {
     --ui.exports_running;
     bool ok = status == 0;
     ui.export_results.push_back({ok, ok ? "exported " + out : "export to " + out + " failed: " + output});
+    glfwPostEmptyEvent();  // wake the idle loop: the log shows the result without waiting for input
   });
 }
 
@@ -502,6 +503,16 @@ void draw_toolbar(App& app, const Rect& area) {
   ImGui::SameLine();
   const std::string& vocabulary = document.content().sketch.vocabulary;
   ImGui::TextDisabled("| %s%s", vocabulary.c_str(), document.dirty() ? "  (unsaved)" : "");
+  int exporting = 0;
+  {
+    std::lock_guard lock(ui.export_mutex);
+    exporting = ui.exports_running;
+  }
+  if (exporting > 0) {  // `doodle render` reports frames only to a terminal: elapsed time, no fraction
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s", exporting > 1 ? " (several)" : "",
+                       glfwGetTime() - ui.export_started);
+  }
   ImGui::End();
 }
 
@@ -719,6 +730,11 @@ int run_editor(const EditorOptions& options) {
     } else {
       glfwWaitEventsTimeout(1.0);
       ++ui.stats.idle_waits;
+      {
+        // A running export's elapsed time is redrawn once a second; a finished one is logged.
+        std::lock_guard lock(ui.export_mutex);
+        if (ui.exports_running > 0 || !ui.export_results.empty()) app->wake_frames = std::max(app->wake_frames, 1);
+      }
       ui.autosaver->update(document, glfwGetTime());
       if (app->wake_frames == 0 && !document.animating()) continue;
     }

@@ -83,6 +83,7 @@ struct EditorUi {
   std::mutex export_mutex;
   std::vector<std::pair<bool, std::string>> export_results;
   int exports_running = 0;
+  double export_started = 0;  // glfwGetTime() when the first of the running exports began
 
   PerformanceStats stats;
 };
