@@ -1,8 +1,12 @@
-// `doodle bake --json FILE [--fps N]` end to end (skipped when the executable was not built).
+// `doodle bake --json FILE [--fps N]` end to end.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <doodle/geometry.hpp>
+
 #include <filesystem>
+#include <fstream>
+#include <unistd.h>
 #include <nlohmann/json.hpp>
 
 #include "test_support.hpp"
@@ -10,10 +14,10 @@
 namespace doodle::test {
 namespace {
 
-bool have_doodle() { return std::filesystem::exists(doodle_executable()); }
+void require_doodle() { ASSERT_TRUE(std::filesystem::exists(doodle_executable())) << "build the doodle target"; }
 
 TEST(BakeCommand, WritesContractJsonFrames) {
-  if (!have_doodle()) GTEST_SKIP() << "build the doodle target for this test";
+  require_doodle();
   std::string out, err;
   int status = run_command(doodle_executable() + " bake --json " + source_path("examples/walk_and_flip.json") + " --fps 30",
                            &out, &err);
@@ -30,11 +34,46 @@ TEST(BakeCommand, WritesContractJsonFrames) {
     for (const char* name : {"hip", "neck", "head_top", "right_knee", "right_ankle", "right_toe", "left_knee",
                              "left_ankle", "left_toe", "right_wrist", "left_wrist"})
       ASSERT_EQ(frame["joints"][name].size(), 2u) << name;
+    ASSERT_EQ(frame["com"].size(), 2u);
   }
 }
 
+// The centre of mass in the frames rises to the height recognize reports for each jump drawn
+// higher than the character can jump at least (lower arcs get the paper's vertical offset).
+TEST(BakeCommand, CentreOfMassApexIsTheDrawnHeightOfEachFlight) {
+  require_doodle();
+  nlohmann::json stroke = nlohmann::json::array();
+  for (int i = 0; i <= 200; ++i) {  // two tall jump arcs, 1.7 m and 1.5 m, drawn in 1 s each
+    double u = (i % 100) / 100.0, arc = i < 100 ? 0 : 1;
+    if (i == 200) u = 1, arc = 1;
+    double height = arc == 0 ? 1.7 : 1.5;
+    stroke.push_back({1.8 * (arc + u), height * std::sin(kPi * u), (arc + u) * 1.0});
+  }
+  nlohmann::json sketch = {{"format", "motion-doodle"}, {"version", 1}, {"character", {{"preset", "human"}}},
+                           {"motion", {stroke}}};
+  std::string file = (std::filesystem::temp_directory_path() / ("doodle-bake-com-" + std::to_string(::getpid()) + ".json")).string();
+  std::ofstream(file) << sketch.dump();
+  std::string baked_text, recognized_text, err;
+  ASSERT_EQ(run_command(doodle_executable() + " bake --json " + file, &baked_text, &err), 0) << err;
+  ASSERT_EQ(run_command(doodle_executable() + " recognize --json " + file, &recognized_text, &err), 0) << err;
+  auto baked = nlohmann::json::parse(baked_text), motions = nlohmann::json::parse(recognized_text)["motions"];
+  size_t flights = 0;
+  for (size_t m = 0; m < motions.size(); ++m) {
+    std::string type = motions[m]["type"];
+    if (type != "jump" && type != "leap" && type != "front_flip" && type != "back_flip") continue;
+    double top = -1;
+    for (const auto& frame : baked["frames"])
+      if (frame["motion"] == int(m)) top = std::max(top, frame["com"][1].get<double>());
+    double height = motions[m]["height"];
+    EXPECT_NEAR(top, height, 0.1 * height) << type << " " << m;
+    ++flights;
+  }
+  std::filesystem::remove(file);
+  EXPECT_EQ(flights, 2u);
+}
+
 TEST(BakeCommand, ReportsBadInputAndUsage) {
-  if (!have_doodle()) GTEST_SKIP() << "build the doodle target for this test";
+  require_doodle();
   std::string out, err;
   EXPECT_EQ(run_command(doodle_executable() + " bake --json /no/such/file.json", &out, &err), 1);
   EXPECT_TRUE(nlohmann::json::parse(out).contains("error"));

@@ -60,6 +60,7 @@ struct BakedFrame {
   double t = 0;
   int motion = -1;
   std::array<Vec2, size_t(JointId::count)> joints{};
+  Vec2 com{0, 0};  // centre of mass (center_of_mass of the pose), what a jump's height is drawn for
 };
 std::vector<BakedFrame> bake(const Animation& animation, double fps);
 

@@ -81,6 +81,8 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps) {
     frame.t = double(i) / fps;
     frame.motion = animation.motion_at(frame.t);
     animation.joints_into(frame.t, scratch, frame.joints);
+    animation.sample_into(frame.t, scratch);
+    frame.com = center_of_mass(animation.skeleton(), scratch);
   }
   return frames;
 }
@@ -115,7 +117,8 @@ nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedF
       Vec2 p = frame.joints[size_t(ids[k])];
       joints[names[k]] = {p.x, p.y};
     }
-    out_frames.push_back({{"t", frame.t}, {"motion", frame.motion}, {"joints", std::move(joints)}});
+    out_frames.push_back(
+        {{"t", frame.t}, {"motion", frame.motion}, {"joints", std::move(joints)}, {"com", {frame.com.x, frame.com.y}}});
   }
   nlohmann::json rate = fps == std::floor(fps) && fps < 1e9 ? nlohmann::json(static_cast<long long>(fps)) : nlohmann::json(fps);
   return {{"fps", std::move(rate)}, {"duration", animation.duration()}, {"frames", std::move(out_frames)}};
