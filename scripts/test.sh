@@ -5,6 +5,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
+# setup.sh installs ffmpeg, Mesa's EGL, gltf-validator and three.js: tests needing them must run.
+export DOODLE_REQUIRE_TOOLS=${DOODLE_REQUIRE_TOOLS:-1}
 if [ "${1:-}" = "--sanitize" ]; then
   BUILD_DIR=build-sanitize scripts/setup.sh -DDOODLE_SANITIZE=ON -DDOODLE_BENCHMARKS=OFF
   cd build-sanitize

@@ -262,15 +262,23 @@ def start_editor(path, stats, log_name):
     return process, window
 
 
+def skip(reason):
+    """Exit 0 with SKIP on a developer's machine; a failure where the tools must be
+    (DOODLE_REQUIRE_TOOLS, set by scripts/test.sh after it installed them)."""
+    if os.environ.get("DOODLE_REQUIRE_TOOLS", "0") not in ("", "0"):
+        print(f"FAIL: {reason} (DOODLE_REQUIRE_TOOLS is set)")
+        return 1
+    print(f"SKIP: {reason}")
+    return 0
+
+
 def main():
     global ENV
     for tool in ("Xvfb", "xdotool", "import"):
         if not shutil.which(tool):
-            print(f"SKIP: {tool} is not installed (apt-get install xvfb xdotool imagemagick)")
-            return 0
+            return skip(f"{tool} is not installed (apt-get install xvfb xdotool imagemagick)")
     if not os.access(DOODLE, os.X_OK):
-        print(f"SKIP: {DOODLE} is not built")
-        return 0
+        return skip(f"{DOODLE} is not built")
     os.makedirs(OUT, exist_ok=True)
     home = tempfile.mkdtemp(prefix="doodle-e2e-home-")
     ENV = dict(os.environ, DISPLAY=DISPLAY, HOME=home)
@@ -285,8 +293,7 @@ def main():
                 break
             time.sleep(0.1)
         if xvfb.poll() is not None:
-            print(f"SKIP: Xvfb could not start on {DISPLAY}")
-            return 0
+            return skip(f"Xvfb could not start on {DISPLAY}")
         sketch = os.path.join(OUT, "e2e_doodle.json")
         if os.path.exists(sketch):
             os.remove(sketch)

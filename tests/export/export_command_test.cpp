@@ -22,10 +22,10 @@ int doodle(const std::string& arguments, std::string* err = nullptr) {
 class ExportCommand : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(doodle_executable())) GTEST_SKIP() << "no " << doodle_executable() << ": build the doodle target";
+    ASSERT_TRUE(fs::exists(doodle_executable())) << "no " << doodle_executable() << ": build the doodle target";
     dir_ = scratch_dir(::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
-  // The example animated in this process, or a skip when synthesis cannot animate it yet.
+  // The example animated in this process (null, and a failure, when synthesis cannot animate it).
   const AnimatedScene* animated() {
     if (!scene_) {
       auto sketch = read_sketch_file(example());
@@ -65,7 +65,7 @@ TEST_F(ExportCommand, BadInputExitsOneWithTheFileNamed) {
 }
 
 TEST_F(ExportCommand, UnwritableOutputExitsOneAndLeavesNothing) {
-  if (!animated()) GTEST_SKIP() << why_not_animated();
+  if (!animated()) FAIL() << why_not_animated();
   std::string err;
   EXPECT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(dir_ + "/no/such/folder/a.glb"), &err), 1);
   EXPECT_NE(err.find("a.glb"), std::string::npos) << err;
@@ -102,7 +102,7 @@ double worst_gltf_error(const std::string& path, const AnimatedScene& scene, dou
 }
 
 TEST_F(ExportCommand, GlbAndGltfMatchBakeAtTheSameFps) {
-  if (!animated()) GTEST_SKIP() << why_not_animated();
+  if (!animated()) FAIL() << why_not_animated();
   for (auto [name, fps] : {std::pair{"walk.glb", 60.0}, std::pair{"walk.gltf", 24.0}}) {
     SCOPED_TRACE(name);
     const std::string out = dir_ + "/" + name;
@@ -121,7 +121,7 @@ TEST_F(ExportCommand, GlbAndGltfMatchBakeAtTheSameFps) {
 }
 
 TEST_F(ExportCommand, DefaultFpsIsBakesSixty) {
-  if (!animated()) GTEST_SKIP() << why_not_animated();
+  if (!animated()) FAIL() << why_not_animated();
   const std::string out = dir_ + "/walk.bvh";
   ASSERT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(out)), 0);
   const std::string text = read_file(out);
@@ -130,7 +130,7 @@ TEST_F(ExportCommand, DefaultFpsIsBakesSixty) {
 }
 
 TEST_F(ExportCommand, BvhMatchesBakeAtTheSameFps) {
-  if (!animated()) GTEST_SKIP() << why_not_animated();
+  if (!animated()) FAIL() << why_not_animated();
   const std::string out = dir_ + "/walk.bvh";
   ASSERT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(out) + " --fps 30"), 0);
   BvhFile bvh = parse_bvh(read_file(out));
@@ -152,11 +152,11 @@ TEST_F(ExportCommand, BvhMatchesBakeAtTheSameFps) {
 }
 
 TEST_F(ExportCommand, ExampleIsCleanForKhronosValidatorAndPlaysInThreeJs) {
-  if (!animated()) GTEST_SKIP() << why_not_animated();
+  if (!animated()) FAIL() << why_not_animated();
   const std::string tools = node_tools_with("gltf-validator");
   if (tools.empty() || node_tools_with("three").empty())
-    GTEST_SKIP() << "gltf-validator and three are not installed: run scripts/setup.sh (npm install --prefix "
-                 << binary_path("node_tools") << " gltf-validator three)";
+    DOODLE_SKIP_WITHOUT_TOOL("gltf-validator and three are not installed: run scripts/setup.sh (npm install --prefix "
+                 << binary_path("node_tools") << " gltf-validator three)");
   const double fps = 30;
   const std::string out = dir_ + "/walk.glb";
   ASSERT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(out) + " --fps 30"), 0);

@@ -194,8 +194,8 @@ void expect_clean_report(const nlohmann::json& report) {
 TEST(GltfValidator, GlbAndGltfHaveNoErrorsAndNoWarnings) {
   const std::string tools = node_tools_with("gltf-validator");
   if (tools.empty())
-    GTEST_SKIP() << "Khronos' gltf-validator is not installed: run scripts/setup.sh (npm install --prefix "
-                 << binary_path("node_tools") << " gltf-validator), or set DOODLE_NODE_TOOLS";
+    DOODLE_SKIP_WITHOUT_TOOL("Khronos' gltf-validator is not installed: run scripts/setup.sh (npm install --prefix "
+                 << binary_path("node_tools") << " gltf-validator), or set DOODLE_NODE_TOOLS");
   const std::string dir = scratch_dir("validator");
   Skeleton skeleton = make_stroked_human();
   auto model = build_gltf_model(skeleton, moving_clip(skeleton));
@@ -217,8 +217,8 @@ TEST(GltfValidator, GlbAndGltfHaveNoErrorsAndNoWarnings) {
 TEST(GltfInThreeJs, PlaysTheJointsAndSkinsTheStrokes) {
   const std::string tools = node_tools_with("three");
   if (tools.empty())
-    GTEST_SKIP() << "three.js is not installed: run scripts/setup.sh (npm install --prefix " << binary_path("node_tools")
-                 << " three), or set DOODLE_NODE_TOOLS";
+    DOODLE_SKIP_WITHOUT_TOOL("three.js is not installed: run scripts/setup.sh (npm install --prefix " << binary_path("node_tools")
+                 << " three), or set DOODLE_NODE_TOOLS");
   const std::string dir = scratch_dir("three");
   Skeleton skeleton = make_stroked_human();
   ExportClip clip = moving_clip(skeleton);

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "render_fixture.hpp"
+#include "test_support.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -74,7 +75,7 @@ class OffscreenRender : public ::testing::Test {
     failure_ = nullptr;
   }
   void SetUp() override {
-    if (failure_) GTEST_SKIP() << "no headless OpenGL here: " << *failure_;
+    if (failure_) DOODLE_SKIP_WITHOUT_TOOL("no headless OpenGL here: " << *failure_);
   }
 
   Image render(const DrawList& list, const Camera2D& camera, const std::string& name) {

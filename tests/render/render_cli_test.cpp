@@ -23,10 +23,7 @@ std::string shell_quoted(const std::string& text) { return "'" + text + "'"; }
 class RenderCli : public ::testing::Test {
  protected:
   void SetUp() override {
-    if (!fs::exists(doodle_executable())) GTEST_SKIP() << "no " << doodle_executable();
-    std::string out;
-    if (run_command(shell_quoted(doodle_executable()) + " render --help", &out) != 0)
-      GTEST_SKIP() << "this doodle has no render command";
+    ASSERT_TRUE(fs::exists(doodle_executable())) << "no " << doodle_executable();
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
     dir_ = fs::temp_directory_path() / ("doodle-render-" + std::string(info->name()) + "-" + std::to_string(getpid()));
     fs::remove_all(dir_);
@@ -89,7 +86,7 @@ class RenderCli : public ::testing::Test {
 
 #define REQUIRE_PIPELINE(fps, frames)                                                     \
   size_t frames = baked_frames(fps);                                                      \
-  if (frames == 0) GTEST_SKIP() << "`doodle bake` cannot animate the test sketch yet";
+  ASSERT_GT(frames, 0u) << "`doodle bake` cannot animate the test sketch";
 
 TEST_F(RenderCli, UsageErrorsExitWithTwo) {
   std::string err;
@@ -149,7 +146,7 @@ TEST_F(RenderCli, AFolderGetsOnePngPerBakedFrame) {
 }
 
 TEST_F(RenderCli, AnMp4HasTheBakedFramesAtTheAskedRate) {
-  if (!have("ffmpeg") || !have("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  if (!have("ffmpeg") || !have("ffprobe")) DOODLE_SKIP_WITHOUT_TOOL("ffmpeg/ffprobe not installed");
   REQUIRE_PIPELINE(10, expected);
   std::string video = (dir_ / "walk.mp4").string(), err;
   ASSERT_EQ(doodle("render " + shell_quoted(sketch_) + " -o " + shell_quoted(video) + " --fps 10 --size 320x180", &err), 0) << err;
@@ -159,7 +156,7 @@ TEST_F(RenderCli, AnMp4HasTheBakedFramesAtTheAskedRate) {
 }
 
 TEST_F(RenderCli, AGifHasTheBakedFrames) {
-  if (!have("ffmpeg") || !have("ffprobe")) GTEST_SKIP() << "ffmpeg/ffprobe not installed";
+  if (!have("ffmpeg") || !have("ffprobe")) DOODLE_SKIP_WITHOUT_TOOL("ffmpeg/ffprobe not installed");
   REQUIRE_PIPELINE(10, expected);
   std::string video = (dir_ / "walk.gif").string(), err;
   ASSERT_EQ(doodle("render " + shell_quoted(sketch_) + " -o " + shell_quoted(video) + " --fps 10 --size 320x180", &err), 0) << err;

@@ -338,7 +338,7 @@ TEST(Scene, StrokesOfThePresetHumanAreWhereTheCharacterStagePutsThem) {
   SketchFile sketch;
   sketch.character.preset = "human";
   auto scene = load_scene(sketch);
-  if (!scene) GTEST_SKIP() << "the preset human does not load here: " << scene.error().text();
+  ASSERT_TRUE(scene) << "the preset human does not load: " << scene.error().text();
   const Skeleton& skeleton = scene->skeleton;
   Pose turned = reference_pose(skeleton);
   turned.hip += Vec2{0.7, 0.2};

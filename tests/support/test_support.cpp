@@ -50,4 +50,9 @@ std::mt19937_64 seeded_rng(uint64_t default_seed) {
   return std::mt19937_64(default_seed);
 }
 
+bool tools_required() {
+  const char* value = std::getenv("DOODLE_REQUIRE_TOOLS");
+  return value && *value && std::string(value) != "0";
+}
+
 }  // namespace doodle::test

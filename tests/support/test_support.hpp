@@ -15,4 +15,15 @@ int run_command(const std::string& command, std::string* stdout_text, std::strin
 // A reproducible generator: seed from DOODLE_TEST_SEED when set, else the given default.
 std::mt19937_64 seeded_rng(uint64_t default_seed);
 
+// True when DOODLE_REQUIRE_TOOLS is set (scripts/test.sh sets it after installing everything):
+// a missing tool (ffmpeg, headless OpenGL, gltf-validator, three.js) is then a failure, not a skip.
+bool tools_required();
+
 }  // namespace doodle::test
+
+// Skips a test whose tool is missing on a developer's machine; fails it where the tools must be.
+#define DOODLE_SKIP_WITHOUT_TOOL(message)                                                          \
+  do {                                                                                             \
+    if (::doodle::test::tools_required()) FAIL() << message << " (DOODLE_REQUIRE_TOOLS is set)"; \
+    GTEST_SKIP() << message;                                                                       \
+  } while (0)
