@@ -12,7 +12,7 @@ int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_iden
   return is_arc(g, t) && is_airborne(g, t) && !g->feet_together;
 }
 int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_airborne(g, t) && !is_in_place(g, t);
+  return is_airborne(g, t) && !is_in_place(g, t) && g->loops == 0 && is_inverted_v(g);
 }
 int tuck_jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_in_place(g, t) || g->height <= threshold(t, "h_walk", 0.40)) return 0;
@@ -25,7 +25,7 @@ int init(const doodle_host* host) {
       motion("jump", kArcExpression, 1, 5, jump, "an arc over the jump line taken with the feet together"),
       motion("leap", kArcExpression, 1, 5, leap, "an arc over the jump line taken with the feet apart"),
       motion("tuck_jump", "[efg][efg]", 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
-      motion("hop", "[efg][efg]", 1, 5, hop, "a tall inverted V of two straight strokes"),
+      motion("hop", kInvertedVExpression, 1, 8, hop, "a tall inverted V of two straight strokes"),
   };
   return register_all(host, motions);
 }

@@ -15,7 +15,7 @@ int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodl
   return is_arc(g, t) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
 }
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_low_step(g, t);
+  return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g);
 }
 int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_low_step(g, t) || g->loops < 1) return 0;
@@ -44,7 +44,7 @@ int init(const doodle_host* host) {
       motion("stomp_walk", kArcExpression, 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
       motion("walk", kArcExpression, 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
       motion("stomp_in_place", "[efg][efg]", 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
-      motion("stiff_walk", "[efg][efg]", 1, 10, stiff_walk, "a low inverted V of two straight strokes"),
+      motion("stiff_walk", kInvertedVExpression, 1, 25, stiff_walk, "a low inverted V of two straight strokes"),
       motion("moonwalk", kCurlExpression, 1, 10, moonwalk, "a low arc with a loop at its top"),
       motion("shuffle", "h+", 1, 10, shuffle, "a short straight stroke along the ground"),
       motion("slide", "h+", 1, 10, slide, "a straight stroke along the ground longer than d_maxstep"),

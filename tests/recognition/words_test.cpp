@@ -135,6 +135,31 @@ TEST(MeasureWord, ADipIsNotALoop) {
   EXPECT_EQ(g.dips, 1);
 }
 
+TEST(MeasureWord, ALoopDrawnAboveThePathIsALoopAndARetracedStrokeIsNot) {
+  RecognitionThresholds th;
+  // A jump arc with a counter-clockwise loop standing on its top (a cursive "l"): tokens "ab".
+  auto above = sample([](double s) {
+    const double r = 0.2;
+    if (s < 0.4) return arc(s / 0.4 * 0.5, 1.6, 1.2);
+    if (s > 0.6) return arc(0.5 + (s - 0.6) / 0.4 * 0.5, 1.6, 1.2);
+    double a = -kPi / 2 + 2 * kPi * (s - 0.4) / 0.2;  // from the bottom of the circle, anticlockwise
+    return Vec2{0.8 + r * std::cos(a), 1.2 + r + r * std::sin(a)};
+  }, 600);
+  auto tokens = curved_tokens(above);
+  doodle_gesture g = measure_word(whole_word(tokens), tokens, above, th);
+  EXPECT_EQ(g.loops, 1);
+  EXPECT_EQ(g.clockwise_loops, 0);
+  // Straight up and back down, drifting 4 cm back on the way down: no loop, and the word ends
+  // on the ground so that the next gesture is a word of its own.
+  auto retrace = sample([](double s) {
+    return s < 0.5 ? Vec2{0.0, 0.3 * s / 0.5} : Vec2{-0.04 * (s - 0.5) / 0.5, 0.3 * (1 - s) / 0.5};
+  }, 200);
+  auto up_down = curved_tokens(retrace);
+  ASSERT_EQ(up_down.size(), 2u);
+  EXPECT_EQ(measure_word(whole_word(up_down), up_down, retrace, th).loops, 0);
+  EXPECT_TRUE(word_ends_after(up_down, 1, 0, retrace, th));
+}
+
 TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   RecognitionThresholds th;
   // Two walking arcs: the first ends on the ground.

@@ -30,6 +30,10 @@ struct RecognitionThresholds {
   double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop
   double loop_heading_back = 0.6;   // ... while heading back: backtrack >= this * the chord since
                                     // the pen was farthest (a retraced up-and-down stroke is not a loop)
+  double corner_turn_deg = 50;      // a junction where the pen turns this much (over corner_reach
+  double corner_reach = 0.02;       // metres each side) is a corner, even if the tokenizer split there
+                                    // for another reason (the top of an inverted V), when both
+  double nearly_straight_bow = 0.05; // sides bow less than this (|area| / chord^2)
   double step_min_height = 0.03;    // arcs lower than this are not steps (noise on a shuffle)
   double flat_top_fraction = 0.4;   // an airborne arc staying within 5 % of its apex for this
                                     // fraction of its length has a flat top (butterfly)

@@ -103,6 +103,32 @@ std::vector<Vec2> resample(std::span<const TimedPoint> points, size_t first, siz
   return out;
 }
 
+// Turning (radians) of the pen at points[at], between the chords from `reach` metres of path
+// before it and to `reach` metres after it: a corner turns sharply, a smooth arc's top barely.
+double turn_at(std::span<const TimedPoint> points, size_t first, size_t last, size_t at, double reach) {
+  auto walk = [&](int step) {
+    size_t i = at;
+    double travelled = 0;
+    while ((step < 0 ? i > first : i < last) && travelled < reach) {
+      size_t next = step < 0 ? i - 1 : i + 1;
+      travelled += glm::length(points[next].position() - points[i].position());
+      i = next;
+    }
+    return points[i].position();
+  };
+  Vec2 here = points[at].position(), in = here - walk(-1), out = walk(+1) - here;
+  if (glm::length(in) < 1e-9 || glm::length(out) < 1e-9) return 0;
+  return std::abs(std::atan2(in.x * out.y - in.y * out.x, glm::dot(in, out)));
+}
+
+// Straight, or curved so little that a hand meant it straight (a bowed side of an inverted V),
+// unlike the rounded fall of a tip-toe step.
+bool nearly_straight(const Token& token, const RecognitionThresholds& thresholds) {
+  if (!token.curved()) return true;
+  double chord = glm::length(token.end - token.start);
+  return chord > 1e-6 && std::abs(token.signed_area) / (chord * chord) < thresholds.nearly_straight_bow;
+}
+
 double wrap_angle(double a) {
   while (a > kPi) a -= 2 * kPi;
   while (a <= -kPi) a += 2 * kPi;
@@ -164,7 +190,12 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   for (size_t i = word.first_token; i <= word.last_token; ++i) {
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;
-    if (i < word.last_token && t.corner_after) ++g.corners;
+    // A kept corner, or a sharp turn where the token split for another reason (the top of an
+    // inverted V splits on the change of vertical direction).
+    if (i < word.last_token &&
+        (t.corner_after || (nearly_straight(t, thresholds) && nearly_straight(tokens[i + 1], thresholds) &&
+                            turn_at(points, p0, p1, t.last, thresholds.corner_reach) >= thresholds.corner_turn_deg * kPi / 180)))
+      ++g.corners;
     if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
         std::min(t.start.y, t.end.y) > 0.5 * g.height)
       g.flat_top = 1;
