@@ -40,3 +40,17 @@ endforeach()
 # A tool to write generated doodles as sketch files (for looking at what the tests draw).
 add_executable(doodle_generate tools/generate.cpp)
 target_link_libraries(doodle_generate PRIVATE doodle_test_support doodle::sdk)
+
+# The outside-view corpora (tests/outside): doodles and characters drawn from CONTRACT.md alone,
+# with wide variation, held to accuracy floors. Their full reports: run the scripts with --help.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_FOUND AND TARGET doodle)
+  add_test(NAME outside_motion_corpus
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/motion_corpus.py --n 200 --seed 2024
+                   --doodle $<TARGET_FILE:doodle> --min-correct 94 --show 5)
+  add_test(NAME outside_character_corpus
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/character_corpus.py --n 300 --seed 1
+                   --doodle $<TARGET_FILE:doodle> --out ${PROJECT_BINARY_DIR}/outside_character_failures
+                   --min-correct 88 --max-mislabelled 0.5)
+  set_tests_properties(outside_motion_corpus outside_character_corpus PROPERTIES TIMEOUT 600)
+endif()

@@ -670,6 +670,10 @@ def main():
     ap.add_argument("--joint-fail", type=float, default=10.0, help="joint error (%% of height) saved as failure")
     ap.add_argument("--verbose", action="store_true")
     ap.add_argument("--sweep", action="store_true", help="only the joint-gap sweep")
+    ap.add_argument("--min-correct", type=float, default=0.0, metavar="PCT",
+                    help="exit 1 when fewer characters than this percentage are labelled right (the ctest floor)")
+    ap.add_argument("--max-mislabelled", type=float, default=100.0, metavar="PCT",
+                    help="exit 1 when more characters than this percentage are mislabelled")
     args = ap.parse_args()
     if args.sweep:
         sweep(args.doodle, args.seed)
@@ -763,7 +767,15 @@ def main():
     for k, v in worst_joint.most_common():
         print("  %3d  %s" % (v, k))
     print("\nfailing files: %s" % args.out)
+    everyone = groups["all"]
+    correct = 100.0 * sum(r["status"] == "correct" for r in everyone) / max(1, len(everyone))
+    mislabelled = 100.0 * sum(r["status"] == "mislabelled" for r in everyone) / max(1, len(everyone))
+    if correct < args.min_correct or mislabelled > args.max_mislabelled:
+        print("FAIL: %.1f%% labelled right (at least %.1f%% wanted), %.1f%% mislabelled (at most %.1f%%)"
+              % (correct, args.min_correct, mislabelled, args.max_mislabelled))
+        return 1
+    return 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -589,6 +589,8 @@ def main():
     ap.add_argument("--write", metavar="DIR", help="only write the corpus")
     ap.add_argument("--only", help="comma-separated gesture kinds to draw (jumparc for jump/leap)")
     ap.add_argument("--show", type=int, default=15, help="failing doodles to print")
+    ap.add_argument("--min-correct", type=float, default=0.0, metavar="PCT",
+                    help="exit 1 when fewer gestures than this percentage come out right (the ctest floor)")
     args = ap.parse_args()
     binary = os.path.abspath(args.doodle)
     only = set(args.only.split(",")) if args.only else None
@@ -703,6 +705,10 @@ def main():
     if args.save_failures:
         print("\nfailing cases written to %s (NAME.json sketch, NAME.expected.json expected/got/recognize)"
               % os.path.abspath(args.save_failures))
+    if errors or 100.0 * ok / max(1, tot) < args.min_correct:
+        print("FAIL: %.1f%% of gestures right (at least %.1f%% wanted), %d recognize errors"
+              % (100.0 * ok / max(1, tot), args.min_correct, errors))
+        return 1
     return 0
 
 
