@@ -412,6 +412,26 @@ struct StreamingTokenizer::State {
     size_t used = 0;
     while (used < events.size() && events[used].index < h) consume(events[used++]);
     if (used) events.erase(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(used));
+    flush_decided_pending(h);
+  }
+
+  // A pending curved segment that ended on a turn of the vertical direction can only still take
+  // in a tiny next segment (curved neighbours merge only across corners, and a curved segment
+  // never merges as colinear). Once every stage has decided the pen went min_segment_length past
+  // it, the next segment cannot be tiny, so it is final now rather than when the next segment
+  // ends: this takes about half a gesture off the recognition delay, with the same tokens.
+  // The same holds after a pause or a pen lift whatever the segment's shape: only a tiny stroke
+  // followed by more rest could still join it.
+  void flush_decided_pending(size_t horizon) {
+    if (!pending || horizon == 0 || points.empty()) return;
+    bool after_rest = is_break(pending->end);
+    if (!after_rest && pending->end != Break::vertical) return;
+    size_t decided = std::min(horizon, points.size()) - 1;
+    if (decided <= segment_start || (!after_rest && pending->b != segment_start)) return;
+    if (point_stroke[decided] != point_stroke[segment_start]) return;
+    if (arclen[decided] - arclen[segment_start] < th.min_segment_length) return;
+    if (!after_rest && (tiny(*pending) || shape(pending->a, pending->b).straight)) return;
+    flush_pending();
   }
 
   void consume(const Event& e) {
