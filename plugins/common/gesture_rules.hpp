@@ -43,6 +43,18 @@ inline bool is_inverted_v(const doodle_gesture* g) {
   return straight == 2 || (g->corners >= 1 && straight >= 1);
 }
 
+// A stroke along the ground: horizontal straight tokens, or tokens that came out curved but stay
+// lower than a step (a lone rising or falling token, or anything under step_min_height).
+constexpr const char* kGroundExpression = "[abh]+";
+inline bool is_along_ground(const doodle_gesture* g, const doodle_thresholds* t) {
+  bool all_h = true;
+  int count = 0;
+  for (const char* c = g->word; c && *c; ++c, ++count) all_h &= *c == 'h';
+  if (all_h) return true;
+  if (count == 1) return g->height <= threshold(t, "ground_tolerance", 0.08);
+  return g->height <= threshold(t, "step_min_height", 0.03);
+}
+
 inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }
 inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha", 0.65); }
 

@@ -23,12 +23,12 @@ int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_
   return 1;
 }
 int shuffle(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (g->length > threshold(t, "d_maxstep", 1.0)) return 0;
+  if (!is_along_ground(g, t) || g->length > threshold(t, "d_maxstep", 1.0)) return 0;
   out->height = 0;
   return 1;
 }
 int slide(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (g->length <= threshold(t, "d_maxstep", 1.0)) return 0;
+  if (!is_along_ground(g, t) || g->length <= threshold(t, "d_maxstep", 1.0)) return 0;
   out->height = 0;
   return 1;
 }
@@ -43,11 +43,11 @@ int init(const doodle_host* host) {
       motion("tiptoe", kArcExpression, 1, 20, tiptoe, "a low arc whose apex comes early (alpha < tiptoe_alpha)"),
       motion("stomp_walk", kArcExpression, 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
       motion("walk", kArcExpression, 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
-      motion("stomp_in_place", "[efg][efg]", 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
+      motion("stomp_in_place", kInvertedVExpression, 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
       motion("stiff_walk", kInvertedVExpression, 1, 25, stiff_walk, "a low inverted V of two straight strokes"),
       motion("moonwalk", kCurlExpression, 1, 10, moonwalk, "a low arc with a loop at its top"),
-      motion("shuffle", "h+", 1, 10, shuffle, "a short straight stroke along the ground"),
-      motion("slide", "h+", 1, 10, slide, "a straight stroke along the ground longer than d_maxstep"),
+      motion("shuffle", kGroundExpression, 1, 10, shuffle, "a short straight stroke along the ground"),
+      motion("slide", kGroundExpression, 1, 10, slide, "a straight stroke along the ground longer than d_maxstep"),
   };
   return register_all(host, motions);
 }

@@ -269,6 +269,17 @@ TEST_F(Identification, StraightGestures) {
   EXPECT_EQ(identify("h", arc_gesture(1.5, 0.0, 0.5)), "slide");
 }
 
+TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutAs) {
+  // Straight up and back down with a curved fall (or rise) is still a stomp or a tuck jump.
+  EXPECT_EQ(identify("gb", arc_gesture(0.02, 0.28, 0.5)), "stomp_in_place");
+  EXPECT_EQ(identify("ag", arc_gesture(0.03, 0.9, 0.5)), "tuck_jump");
+  // A stroke along the ground that came out as a lone falling curve, or wobbles lower than a step.
+  EXPECT_EQ(identify("b", arc_gesture(0.5, 0.02, 0.0)), "shuffle");
+  EXPECT_EQ(identify("abab", arc_gesture(1.6, 0.02, 0.5)), "slide");
+  // ... but an arc as high as a step is a step, not a shuffle.
+  EXPECT_EQ(identify("ab", arc_gesture(0.5, 0.07, 0.5)), "walk");
+}
+
 TEST_F(Identification, WhatFitsNothingIsUnknown) {
   EXPECT_EQ(identify("ba", arc_gesture(0.6, 0.2, 0.5)), "unknown");
   EXPECT_EQ(identify("g", arc_gesture(0.0, 0.3, 0.5)), "unknown");

@@ -34,6 +34,7 @@ struct RecognitionThresholds {
   double corner_reach = 0.02;       // metres each side) is a corner, even if the tokenizer split there
                                     // for another reason (the top of an inverted V), when both
   double nearly_straight_bow = 0.05; // sides bow less than this (|area| / chord^2)
+  double min_gesture_length = 0.08; // a lone token shorter than this that fits nothing is a tick, not a gesture
   double step_min_height = 0.03;    // arcs lower than this are not steps (noise on a shuffle)
   double flat_top_fraction = 0.4;   // an airborne arc staying within 5 % of its apex for this
                                     // fraction of its length has a flat top (butterfly)

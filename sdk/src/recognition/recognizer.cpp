@@ -179,8 +179,12 @@ struct StreamingRecognizer::State {
     gesture.previous = previous.c_str();
     WordTrace trace;
     Motion motion = identify_word(word, gesture, *vocabulary, thresholds, &trace);
-    commit(std::move(motion), std::move(trace));
     word_open = false;
+    // A lone short token that fits nothing is a tick of the pen (touching down before a lift, a
+    // slip), not a gesture: it is left out rather than reported as unknown.
+    if (motion.type == "unknown" && word.first_token == last && tokens[last].arc_length < thresholds.min_gesture_length)
+      return;
+    commit(std::move(motion), std::move(trace));
   }
 
   void commit_stand(double t0, double t1, Vec2 position) {

@@ -46,6 +46,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("corner_turn_deg", &R::corner_turn_deg, "a junction turning this much is a corner (deg)", 10, 170);
     recognition("corner_reach", &R::corner_reach, "the turn at a junction is measured over this much path (m)", 0.005, 0.2);
     recognition("nearly_straight_bow", &R::nearly_straight_bow, "sides bowing less than this meet at a corner", 0.0, 0.3);
+    recognition("min_gesture_length", &R::min_gesture_length, "a lone token shorter than this fitting nothing is ignored (m)", 0.0, 0.5);
     recognition("step_min_height", &R::step_min_height, "arcs lower than this are not steps (m)", 0.0, 0.3);
     recognition("flat_top_fraction", &R::flat_top_fraction, "near-apex stretch this * length makes a flat top", 0.1, 1.0);
     recognition("low_dip_fraction", &R::low_dip_fraction, "a junction lower than this * the arc before it ends a word", 0.0, 0.95);
