@@ -14,6 +14,8 @@ int run(const Args& args) {
 #ifdef DOODLE_HAVE_EDITOR_UI
   editor::EditorOptions options;
   if (!args.positional.empty()) options.file = args.positional[0];
+  options.record_input = args.get("--record");
+  options.replay_input = args.get("--replay");
   for (const char* name : {"render", "export"})
     if (command_registry().count(name)) options.export_commands.push_back(name);
   return editor::run_editor(options);
@@ -25,7 +27,10 @@ int run(const Args& args) {
 #endif
 }
 
-DOODLE_COMMAND({"edit", "edit [FILE]", "open the editor (the default with no command)", {}, &run});
+DOODLE_COMMAND({"edit", "edit [FILE] [--record LOG] [--replay LOG]",
+                "open the editor (the default with no command); --record writes the session's input log at exit,"
+                " --replay plays one into the document at start",
+                {"--record", "--replay"}, &run});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -258,23 +258,39 @@ bool Document::save_thresholds_to_vocabulary() {
   return true;
 }
 
+void Document::record(InputEvent::Kind kind, Vec2 world, double wall) {
+  if (input_events_.size() >= max_input_events && !input_events_.empty())
+    input_events_.erase(input_events_.begin(), input_events_.begin() + std::ptrdiff_t(input_events_.size() / 2));
+  input_events_.push_back({kind, world, wall});
+}
+
 void Document::set_mode(EditMode mode) {
   if (mode == mode_) return;
+  record(mode == EditMode::character ? InputEvent::Kind::character_mode : InputEvent::Kind::motion_mode, {0, 0},
+         input_events_.empty() ? 0 : input_events_.back().wall);
   pen_cancel();
   mode_ = mode;
 }
 
 void Document::pen_down(Vec2 world, double wall) {
+  record(InputEvent::Kind::down, world, wall);
   live_playback_ = false;
   playback.playing = false;
   DrawTarget target = mode_ == EditMode::motion ? DrawTarget::motion : DrawTarget::character;
   live_.begin(target, scene_, content_, world, wall, last_stroke_end_wall_, drawing_settings);
 }
 
-void Document::pen_move(Vec2 world, double wall) { live_.add(world, wall); }
-void Document::pen_hold(double wall) { live_.hold(wall); }
+void Document::pen_move(Vec2 world, double wall) {
+  record(InputEvent::Kind::move, world, wall);
+  live_.add(world, wall);
+}
+void Document::pen_hold(double wall) {
+  record(InputEvent::Kind::hold, {0, 0}, wall);
+  live_.hold(wall);
+}
 
 void Document::pen_up(double wall) {
+  record(InputEvent::Kind::up, {0, 0}, wall);
   if (!live_.active()) return;
   live_.add(live_.stroke().back().position(), wall);
   DrawTarget target = live_.target();
@@ -297,6 +313,7 @@ void Document::pen_up(double wall) {
 }
 
 void Document::pen_cancel() {
+  if (live_.active()) record(InputEvent::Kind::cancel, {0, 0}, input_events_.empty() ? 0 : input_events_.back().wall);
   live_.cancel();
   live_playback_ = false;
 }

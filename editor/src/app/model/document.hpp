@@ -9,6 +9,7 @@
 
 #include "app/model/content.hpp"
 #include "app/model/event_log.hpp"
+#include "app/model/input_log.hpp"
 #include "app/model/live_drawing.hpp"
 #include "app/model/playback.hpp"
 #include "app/model/scene_state.hpp"
@@ -77,6 +78,10 @@ class Document {
   // The live animation of the last motion stroke keeps playing after pen-up until it ends.
   bool playing_live() const { return live_playback_; }
   DrawingSettings drawing_settings;
+  // Every pen event and mode switch since the document was made (see input_log.hpp), so that a
+  // session can be written out and replayed. Bounded: the oldest events go first.
+  const std::vector<InputEvent>& input_events() const { return input_events_; }
+  size_t max_input_events = 2'000'000;
 
   // --- Selection and playback ---------------------------------------------------------------
   int selected_motion() const { return selected_motion_; }
@@ -119,6 +124,8 @@ class Document {
   bool live_playback_ = false;
   double last_stroke_end_wall_ = -1;
   int selected_motion_ = -1;
+  std::vector<InputEvent> input_events_;
+  void record(InputEvent::Kind kind, Vec2 world, double wall);
 };
 
 // Writes `values` into the "thresholds" object of <vocabulary_dir>/vocabulary.json atomically

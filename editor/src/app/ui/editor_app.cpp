@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 #include <time.h>
 
@@ -714,6 +715,18 @@ int run_editor(const EditorOptions& options) {
   } else {
     document.log.info(document.scene().character.status);
   }
+  if (!options.replay_input.empty()) {
+    std::ifstream in(options.replay_input, std::ios::binary);
+    std::stringstream text;
+    text << in.rdbuf();
+    auto events = in ? parse_input_log(text.str()) : Result<std::vector<InputEvent>>(make_error("", "cannot open file"));
+    if (events) {
+      replay_input(document, *events);
+      document.log.info("replayed " + std::to_string(events->size()) + " input events from " + options.replay_input);
+    } else {
+      document.log.error(options.replay_input + ": " + events.error().text());
+    }
+  }
   ui.recovery = find_recovery(ui.autosaver->files());
   if (ui.recovery) ui.request_recovery = true;
 
@@ -819,6 +832,13 @@ int run_editor(const EditorOptions& options) {
   }
 
   write_stats(*app);
+  if (!options.record_input.empty()) {
+    std::string temporary = options.record_input + ".tmp";
+    std::ofstream(temporary, std::ios::binary) << write_input_log(document.input_events());
+    std::error_code error;
+    fs::rename(temporary, options.record_input, error);
+    if (error) std::cerr << "doodle: error: " << options.record_input << ": " << error.message() << "\n";
+  }
   for (auto& thread : app->export_threads) thread.join();
   ui.autosaver->clean_exit();
   ui.autosaver.reset();
