@@ -87,6 +87,40 @@ TEST(InferSkeleton, ATidyHumanGetsItsLabelsJointsAndBones) {
   }
 }
 
+// The tidy human with its arm bent away from the body and the hand back on the torso, well below
+// the shoulder: the hand-torso contact closes a loop that labelling may leave out.
+TEST(InferSkeleton, AForearmBentBackOntoTheTorsoIsStillAnArm) {
+  TidyHuman h;
+  for (size_t k = 0; k < h.strokes.size(); ++k) {
+    if (h.labels[k] == LinkLabel::upper_arm) h.strokes[k] = link_around(h.shoulder, {0.58, 1.24}, 0.045, 0.03, 0.02);
+    if (h.labels[k] == LinkLabel::lower_arm) h.strokes[k] = link_around({0.58, 1.24}, {0.40, 1.08}, 0.04, 0.02, 0.03);
+  }
+  auto skeleton = infer_skeleton(CharacterKind::human, h.strokes);
+  ASSERT_TRUE(skeleton) << skeleton.error().text();
+  EXPECT_EQ(skeleton->link_labels, h.labels);
+  EXPECT_LT(distance(skeleton->sketched_joints[size_t(JointId::right_shoulder)], h.shoulder), 0.04);
+  EXPECT_LT(distance(skeleton->sketched_joints[size_t(JointId::right_elbow)], {0.58, 1.24}), 0.04);
+}
+
+// The same contact with the arm lying along the torso (the paper's failure case) is refused, and
+// so is a hand on the torso that is not clearly below the shoulder.
+TEST(InferSkeleton, AnArmAlongTheTorsoOrAHandBesideTheShoulderIsRefused) {
+  TidyHuman along;
+  for (size_t k = 0; k < along.strokes.size(); ++k) {
+    if (along.labels[k] == LinkLabel::upper_arm) along.strokes[k] = link_around(along.shoulder, {0.33, 1.18}, 0.045, 0.03, 0.02);
+    if (along.labels[k] == LinkLabel::lower_arm) along.strokes[k] = link_around({0.33, 1.18}, {0.36, 0.92}, 0.04, 0.02, 0.0);
+  }
+  EXPECT_FALSE(infer_skeleton(CharacterKind::human, along.strokes));
+  CharacterThresholds strict;
+  strict.hand_rest_fraction = 0.9;  // the hand would have to touch below the hip
+  TidyHuman bent;
+  for (size_t k = 0; k < bent.strokes.size(); ++k) {
+    if (bent.labels[k] == LinkLabel::upper_arm) bent.strokes[k] = link_around(bent.shoulder, {0.58, 1.24}, 0.045, 0.03, 0.02);
+    if (bent.labels[k] == LinkLabel::lower_arm) bent.strokes[k] = link_around({0.58, 1.24}, {0.40, 1.08}, 0.04, 0.02, 0.03);
+  }
+  EXPECT_FALSE(infer_skeleton(CharacterKind::human, bent.strokes, strict));
+}
+
 TEST(InferSkeleton, TheSketchedPoseReproducesTheSketchedJointsAndStrokes) {
   TidyHuman h;
   auto skeleton = infer_skeleton(CharacterKind::human, h.strokes);

@@ -47,7 +47,16 @@ struct CharacterThresholds {
   // at one junction, not in a loop, when their three joints lie within this * the shortest of
   // the three links of each other: labelling may then leave one of the contacts out. A hand
   // touching the torso far from the shoulder still closes a loop and is refused.
-  double junction_fraction = 0.5;
+  double junction_fraction = 0.75;
+  // A hand touching the torso is a forearm bent back onto the body (labelling may leave that
+  // contact out) when the elbow is clear of the torso's bounding box (or hand_rest_angle_deg
+  // below holds) and the hand touches the
+  // torso farther from the neck than the shoulder by at least this * the torso's length. An arm
+  // lying along the torso (its elbow on it) still closes a loop and is refused.
+  double hand_rest_fraction = 0.25;
+  // ... or when the elbow lies on the torso but the lower arm crosses the torso's axis at this
+  // angle or more (an arm hanging along the torso lies within a few degrees of it).
+  double hand_rest_angle_deg = 25.0;
   double waist_fraction = 0.33;         // along the torso from the hip: waist joint
   double upper_back_fraction = 0.66;    // along the torso from the hip: upper back joint
   double ball_fraction = 0.70;          // along the foot from the ankle to the toe: ball of foot

@@ -2,6 +2,8 @@
 // alone, and the names of kinds, labels and joints. A graph that is not the expected figure fails.
 #include <doodle/character.hpp>
 
+#include "character/hand_rest.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -299,7 +301,8 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
   }
   const size_t tree_edges = size_t(count) - 1;
   if (edges.size() <= tree_edges) return direct;
-  // Only a secondary contact, or one that closes a triangle (the arm's under the head), can go.
+  // Only a secondary contact, or one that closes a triangle (the arm under the head, the hand
+  // resting on the torso), can go.
   std::vector<size_t> droppable;
   for (size_t k = 0; k < edges.size(); ++k)
     if (edges[k].secondary)
@@ -334,6 +337,19 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
         std::max({glm::length(e.position - neck), glm::length(e.position - shoulder), glm::length(neck - shoulder)});
     return spread <= thresholds.junction_fraction * shortest;
   };
+  // The left-out contact is the hand (the lower arm's far end) resting on the torso, the arm
+  // bent away from the body and back (character_detail::hand_rests_on_body).
+  auto is_hand_rest = [&](const std::vector<LinkLabel>& labels, const Edge& e) {
+    auto link_labelled = [&](LinkLabel label) {
+      return int(std::find(labels.begin(), labels.end(), label) - labels.begin());
+    };
+    const int head = link_labelled(LinkLabel::head), torso = link_labelled(LinkLabel::torso),
+              upper = link_labelled(LinkLabel::upper_arm), lower = link_labelled(LinkLabel::lower_arm);
+    if (std::min(torso, lower) != e.a || std::max(torso, lower) != e.b) return false;
+    return character_detail::hand_rests_on_body(axes[size_t(torso)], axes[size_t(lower)], position_of(head, torso),
+                                                position_of(torso, upper), position_of(upper, lower), e.position,
+                                                thresholds);
+  };
   std::vector<std::vector<LinkLabel>> figures;
   std::vector<bool> chosen(droppable.size(), false);
   std::fill(chosen.begin(), chosen.begin() + std::ptrdiff_t(drop), true);
@@ -351,7 +367,8 @@ Result<std::vector<LinkLabel>> label_links(CharacterKind kind, int count, std::s
     if (!labels) continue;
     bool explained = true;
     for (size_t k = 0; k < edges.size() && explained; ++k)
-      if (dropped[k]) explained = edges[k].secondary || is_neck_junction(*labels, edges[k]);
+      if (dropped[k])
+        explained = edges[k].secondary || is_neck_junction(*labels, edges[k]) || is_hand_rest(*labels, edges[k]);
     if (explained && secondaries_fit(*labels, tree) && std::find(figures.begin(), figures.end(), *labels) == figures.end()) figures.push_back(*labels);
   } while (std::prev_permutation(chosen.begin(), chosen.end()));
   if (figures.size() == 1) return figures[0];

@@ -2,6 +2,8 @@
 // reference pose, strokes in bone frames and annotations bound to links; infer_skeleton runs all.
 #include <doodle/character.hpp>
 
+#include "character/hand_rest.hpp"
+
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
@@ -348,6 +350,15 @@ Result<Skeleton> infer_skeleton(CharacterKind kind, std::span<const Polyline> st
     const Vec2 at = skeleton->sketched_joints[size_t(free.end)];
     for (size_t j = 0; j < n; ++j) {
       if ((*labels)[j] == free.link || (*labels)[j] == free.parent) continue;
+      if (free.end == JointId::right_wrist && (*labels)[j] == LinkLabel::torso) {
+        // A forearm bent back onto the body, as labelling allowed it.
+        const auto& joint = skeleton->sketched_joints;
+        const size_t lower = size_t(std::find(labels->begin(), labels->end(), LinkLabel::lower_arm) - labels->begin());
+        if (character_detail::hand_rests_on_body(axes[j], axes[lower], joint[size_t(JointId::neck)],
+                                                 joint[size_t(JointId::right_shoulder)],
+                                                 joint[size_t(JointId::right_elbow)], at, thresholds))
+          continue;
+      }
       if (distance_to_outline(links[j], at).signed_distance <= free_end_gap)
         return make_error("character", std::string("could not identify the links: the ") + free.name +
                                            " touches stroke " + std::to_string(j) +

@@ -71,6 +71,8 @@ const std::vector<ThresholdInfo>& threshold_table() {
     character("free_end_fraction", &C::free_end_fraction, "an axis end farther than this * sketch size from every link is free", 0, 0.5);
     character("contact_tie_fraction", &C::contact_tie_fraction, "ends about this close to two links join the one that reaches back", 0, 0.3);
     character("junction_fraction", &C::junction_fraction, "three links touching with joints within this * the shortest link meet at one junction, not a loop", 0, 2);
+    character("hand_rest_fraction", &C::hand_rest_fraction, "a hand touching the torso this * its length below the shoulder, elbow clear of it, rests on the body", 0, 1);
+    character("hand_rest_angle_deg", &C::hand_rest_angle_deg, "or, the elbow on the torso, a forearm crossing the torso axis at this angle or more (deg)", 0, 90);
     character("round_link_aspect", &C::round_link_aspect, "links with length/width below this are round (heads)", 1, 3);
     character("intersection_reach_fraction", &C::intersection_reach_fraction, "axis intersections farther than this * link length fall back to the midpoint", 0, 3);
     character("head_foot_separation_fraction", &C::head_foot_separation_fraction, "mech-bot: the foot end must reach this much lower than the head end", 0, 1);
