@@ -312,6 +312,23 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
   }
 }
 
+// The falling half of a step is final while the next step is still being drawn (once every stage
+// has decided that nothing but a tiny stroke could still join it), not only when the half-arc
+// after it is finished too: this is what lets the recognizer commit a step during the next one.
+// (The corner stage's look-ahead for the pen's top speed, speed_max_window, is what remains.)
+TEST(TokenizerStreaming, ATokenIsFinalSoonAfterThePenMovesOn) {
+  auto humps = graph(0, 1.2, [](double x) { return 0.075 * (1 - std::cos(2 * kPi * x / 0.6)); });
+  TimedStroke stroke = draw_curve(humps);
+  StreamingTokenizer tokenizer;
+  double final_at = -1;  // pen x when the first step's 'b' (ending at x = 0.6) became final
+  for (size_t i = 0; i < stroke.size(); ++i) {
+    tokenizer.add_point(stroke[i], i == 0);
+    if (final_at < 0 && tokenizer.final_tokens().size() >= 2) final_at = stroke[i].x;
+  }
+  ASSERT_GT(final_at, 0.6) << "the first step's fall is final only when the stroke ends";
+  EXPECT_LT(final_at, 1.05) << "final only at x = " << final_at << ", when the next step is nearly drawn (it ends at 1.2)";
+}
+
 TEST(TokenizerStreaming, ProvisionalTailBecomesTheFinalResult) {
   auto rng = seeded_rng(5);
   GeneratedDoodle d = generate_doodle(rng, {});
