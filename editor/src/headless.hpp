@@ -15,6 +15,7 @@ struct RenderSettings {
   CameraMode camera = CameraMode::automatic;
   bool show_skeleton = false;
   bool progress = true;  // a progress bar on stderr when it is a terminal
+  bool progress_lines = false;  // instead "progress DONE/TOTAL" lines on stderr, for the editor to read
 };
 
 // What OUT names: a video by its extension, otherwise a folder of PNG frames.

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <regex>
 
@@ -143,6 +144,23 @@ TEST_F(RenderCli, AFolderGetsOnePngPerBakedFrame) {
   EXPECT_EQ(std::string(head.begin() + 1, head.begin() + 4), "PNG");
   EXPECT_EQ((head[16] << 24) | (head[17] << 16) | (head[18] << 8) | head[19], 320);
   EXPECT_EQ((head[20] << 24) | (head[21] << 16) | (head[22] << 8) | head[23], 180);
+}
+
+// What the editor's export progress bar reads: "progress DONE/TOTAL" lines, ending at TOTAL/TOTAL.
+TEST_F(RenderCli, ProgressLinesCountTheFramesForAReadingProgram) {
+  REQUIRE_PIPELINE(10, expected);
+  fs::path frames = dir_ / "progress";
+  std::string err;
+  ASSERT_EQ(doodle("render " + shell_quoted(sketch_) + " -o " + shell_quoted(frames.string() + "/") +
+                       " --fps 10 --size 160x90 --progress-lines", &err), 0)
+      << err;
+  std::istringstream lines(err);
+  std::string line, last;
+  size_t count = 0;
+  while (std::getline(lines, line))
+    if (line.rfind("progress ", 0) == 0) last = line, ++count;
+  EXPECT_GE(count, 1u) << err;
+  EXPECT_EQ(last, "progress " + std::to_string(expected) + "/" + std::to_string(expected));
 }
 
 TEST_F(RenderCli, AnMp4HasTheBakedFramesAtTheAskedRate) {

@@ -288,12 +288,18 @@ class PngFolderSink : public FrameSink {
 
 class ProgressBar {
  public:
-  ProgressBar(bool enabled, int total) : enabled_(enabled && isatty(STDERR_FILENO)), total_(total) {}
+  ProgressBar(bool enabled, int total, bool lines = false)
+      : enabled_(enabled && (lines || isatty(STDERR_FILENO))), lines_(lines), total_(total) {}
   void update(int done) {
     if (!enabled_) return;
     auto now = std::chrono::steady_clock::now();
     if (done < total_ && now - last_ < std::chrono::milliseconds(100)) return;
     last_ = now;
+    if (lines_) {  // for a program reading us (the editor's export progress bar)
+      std::fprintf(stderr, "progress %d/%d\n", done, total_);
+      std::fflush(stderr);
+      return;
+    }
     double seconds = std::chrono::duration<double>(now - start_).count();
     constexpr int kBar = 30;
     int filled = total_ > 0 ? done * kBar / total_ : kBar;
@@ -303,11 +309,11 @@ class ProgressBar {
     std::fflush(stderr);
   }
   void abort() {
-    if (enabled_) std::fputc('\n', stderr);
+    if (enabled_ && !lines_) std::fputc('\n', stderr);
   }
 
  private:
-  bool enabled_;
+  bool enabled_, lines_;
   int total_;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
@@ -330,10 +336,11 @@ int run(const Args& args) {
     settings.camera = *camera;
   }
   settings.show_skeleton = args.has("--skeleton");
+  settings.progress_lines = args.has("--progress-lines");
   return render_sketch_file(args, *file, args.get("-o"), settings);
 }
 
-DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]",
+DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines]",
                        "renders the animation headless: .mp4, .gif or a folder of PNG frames",
                        {"-o", "--fps", "--size", "--camera"}, &run});
 
@@ -422,7 +429,7 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
 
   // A dead ffmpeg must show up as a failed write, not kill us.
   auto previous_sigpipe = std::signal(SIGPIPE, SIG_IGN);
-  ProgressBar progress(settings.progress, frames.count());
+  ProgressBar progress(settings.progress, frames.count(), settings.progress_lines);
   DrawList list;
   std::vector<uint8_t> rgba;
   std::string failure;

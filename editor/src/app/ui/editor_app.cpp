@@ -187,18 +187,30 @@ void start_export(App& app) {
   }
   std::error_code error;
   std::string exe = fs::read_symlink("/proc/self/exe", error).string();
-  std::string command = "'" + exe + "' " + ui.export_command + " '" + temporary.string() + "' -o '" + ui.export_path + "' 2>&1";
+  std::string progress = ui.export_command == "render" ? " --progress-lines" : "";
+  std::string command = "'" + exe + "' " + ui.export_command + " '" + temporary.string() + "' -o '" + ui.export_path +
+                        "'" + progress + " 2>&1";
   ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
   {
     std::lock_guard lock(ui.export_mutex);
     if (ui.exports_running++ == 0) ui.export_started = glfwGetTime();
+    ui.export_fraction = -1;
   }
   app.export_threads.emplace_back([&ui, command, temporary, out = ui.export_path] {
     std::string output;
     int status = -1;
     if (FILE* pipe = ::popen(command.c_str(), "r")) {
       char buffer[512];
-      while (std::fgets(buffer, sizeof buffer, pipe)) output += buffer;
+      while (std::fgets(buffer, sizeof buffer, pipe)) {
+        int done = 0, total = 0;
+        if (std::sscanf(buffer, "progress %d/%d", &done, &total) == 2 && total > 0) {
+          std::lock_guard lock(ui.export_mutex);
+          ui.export_fraction = double(done) / total;
+          glfwPostEmptyEvent();  // redraw the bar
+          continue;
+        }
+        output += buffer;
+      }
       status = ::pclose(pipe);
     }
     std::error_code ignored;
@@ -505,14 +517,20 @@ void draw_toolbar(App& app, const Rect& area) {
   const std::string& vocabulary = document.content().sketch.vocabulary;
   ImGui::TextDisabled("| %s%s", vocabulary.c_str(), document.dirty() ? "  (unsaved)" : "");
   int exporting = 0;
+  double fraction = -1;
   {
     std::lock_guard lock(ui.export_mutex);
     exporting = ui.exports_running;
+    fraction = ui.export_fraction;
   }
-  if (exporting > 0) {  // `doodle render` reports frames only to a terminal: elapsed time, no fraction
+  if (exporting > 0) {  // a render reports its frames ("progress D/T"); glTF and BVH are quick
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s", exporting > 1 ? " (several)" : "",
                        glfwGetTime() - ui.export_started);
+    if (fraction >= 0) {
+      ImGui::SameLine();
+      ImGui::ProgressBar(float(fraction), ImVec2(140, 0));
+    }
   }
   ImGui::End();
 }

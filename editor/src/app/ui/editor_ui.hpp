@@ -84,6 +84,7 @@ struct EditorUi {
   std::vector<std::pair<bool, std::string>> export_results;
   int exports_running = 0;
   double export_started = 0;  // glfwGetTime() when the first of the running exports began
+  double export_fraction = -1;  // of the latest render export, from its "progress D/T" lines (-1: unknown)
 
   PerformanceStats stats;
 };
