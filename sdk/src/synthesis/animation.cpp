@@ -21,6 +21,14 @@ const Animation::Data& empty_data() {
   }();
   return data;
 }
+// One evaluation at t: the pose (hip and world angles) and the angles the rig's joints need.
+void evaluate_pose(const synthesis::Data& data, double t, Pose& pose, synthesis::BoneAngles& angles) {
+  synthesis::evaluate(data, t, pose.hip, angles);
+  const size_t n = data.rig.bone_count;
+  if (pose.world_angles.size() != n) pose.world_angles.resize(n);
+  std::copy(angles.begin(), angles.begin() + long(n), pose.world_angles.begin());
+}
+
 }  // namespace
 
 Animation::Animation() = default;
@@ -43,10 +51,7 @@ void Animation::sample_into(double t, Pose& pose) const {
     return;
   }
   synthesis::BoneAngles angles;
-  synthesis::evaluate(*data, t, pose.hip, angles);
-  const size_t n = data->rig.bone_count;
-  if (pose.world_angles.size() != n) pose.world_angles.resize(n);
-  std::copy(angles.begin(), angles.begin() + long(n), pose.world_angles.begin());
+  evaluate_pose(*data, t, pose, angles);
 }
 
 void Animation::joints_into(double t, Pose& scratch, std::array<Vec2, size_t(JointId::count)>& joints) const {
@@ -80,8 +85,10 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps) {
     BakedFrame& frame = frames[i];
     frame.t = double(i) / fps;
     frame.motion = animation.motion_at(frame.t);
-    animation.joints_into(frame.t, scratch, frame.joints);
-    animation.sample_into(frame.t, scratch);
+    if (!animation.data) continue;  // no animation: joints at the origin
+    synthesis::BoneAngles angles;  // one evaluation gives both the joints and the centre of mass
+    evaluate_pose(*animation.data, frame.t, scratch, angles);
+    synthesis::joint_positions(animation.data->rig, scratch.hip, angles, frame.joints);
     frame.com = center_of_mass(animation.skeleton(), scratch);
   }
   return frames;
