@@ -96,25 +96,20 @@ void Document::set_content(DocumentContent content, uint64_t id, Stage from) {
 std::string Document::undo_label() const { return undo_.empty() ? "" : undo_.back().label; }
 std::string Document::redo_label() const { return redo_.empty() ? "" : redo_.back().label; }
 
-bool Document::undo() {
-  if (undo_.empty()) return false;
-  Snapshot previous = std::move(undo_.back());
-  undo_.pop_back();
-  Stage from = stage_between(content_, previous.content);
-  redo_.push_back({content_, state_id_, previous.label, ""});
-  set_content(std::move(previous.content), previous.id, from);
+// Undo and redo are the same move between the two stacks: the top of `from` becomes the content,
+// and the current content goes on `to` under that snapshot's label.
+bool Document::step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to) {
+  if (from.empty()) return false;
+  Snapshot target = std::move(from.back());
+  from.pop_back();
+  Stage stage = stage_between(content_, target.content);
+  to.push_back({content_, state_id_, target.label, ""});
+  set_content(std::move(target.content), target.id, stage);
   return true;
 }
 
-bool Document::redo() {
-  if (redo_.empty()) return false;
-  Snapshot next = std::move(redo_.back());
-  redo_.pop_back();
-  Stage from = stage_between(content_, next.content);
-  undo_.push_back({content_, state_id_, next.label, ""});
-  set_content(std::move(next.content), next.id, from);
-  return true;
-}
+bool Document::undo() { return step_history(undo_, redo_); }
+bool Document::redo() { return step_history(redo_, undo_); }
 
 std::string Document::display_name() const {
   return path_.empty() ? "untitled" : fs::path(path_).filename().string();

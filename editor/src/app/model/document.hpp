@@ -111,6 +111,7 @@ class Document {
   void recompute(Stage from);
   void set_content(DocumentContent content, uint64_t id, Stage from);
   void finish_live_playback();
+  bool step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to);
 
   DocumentContent content_;
   SceneState scene_;
