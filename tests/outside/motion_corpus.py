@@ -135,6 +135,18 @@ def densify(pts, step=0.004):
     return out
 
 
+def inverted_v(rng, info, heights, angles_deg, min_length):
+    """Two straight strokes up to a corner and down, at slopes drawn from angles_deg."""
+    H = rng.uniform(*heights)
+    a1, a2 = math.radians(rng.uniform(*angles_deg)), math.radians(rng.uniform(*angles_deg))
+    L1, L2 = H / math.tan(a1), H / math.tan(a2)
+    if L1 + L2 < min_length:
+        s = min_length / (L1 + L2)
+        L1, L2 = L1 * s, L2 * s
+    info.update(length=L1 + L2, height=H, angles=[round(math.degrees(a1)), round(math.degrees(a2))])
+    return [straight((0, 0), (L1, H), rng), straight((L1, H), (L1 + L2, 0), rng)], info
+
+
 def make_gesture(kind, rng, direction=1):
     """Returns (segments, info). info holds the drawn parameters."""
     del BOWS[:]
@@ -164,14 +176,7 @@ def _make_gesture(kind, rng, direction):
         info.update(length=L, height=H, alpha=alpha)
         return [arc_keypoints([(0, 0), (alpha * L, H), (L, 0)], rng)], info
     if kind == "stiff_walk":
-        H = rng.uniform(0.12, 0.34)
-        a1, a2 = math.radians(rng.uniform(38, 70)), math.radians(rng.uniform(38, 70))
-        L1, L2 = H / math.tan(a1), H / math.tan(a2)
-        if L1 + L2 < 0.2:
-            s = 0.2 / (L1 + L2)
-            L1, L2 = L1 * s, L2 * s
-        info.update(length=L1 + L2, height=H, angles=[round(math.degrees(a1)), round(math.degrees(a2))])
-        return [straight((0, 0), (L1, H), rng), straight((L1, H), (L1 + L2, 0), rng)], info
+        return inverted_v(rng, info, (0.12, 0.34), (38, 70), 0.2)
     if kind in ("stomp_in_place", "tuck_jump"):
         H = rng.uniform(0.12, 0.34) if kind == "stomp_in_place" else rng.uniform(0.55, 1.8)
         xt = rng.uniform(-0.05, 0.05)
@@ -179,14 +184,7 @@ def _make_gesture(kind, rng, direction):
         info.update(height=H, top_dx=xt, end_dx=xe)
         return [straight((0, 0), (xt, H), rng, bow=0.02), straight((xt, H), (xe, 0), rng, bow=0.02)], info
     if kind == "hop":
-        H = rng.uniform(0.55, 1.6)
-        a1, a2 = math.radians(rng.uniform(45, 78)), math.radians(rng.uniform(45, 78))
-        L1, L2 = H / math.tan(a1), H / math.tan(a2)
-        if L1 + L2 < 0.3:
-            s = 0.3 / (L1 + L2)
-            L1, L2 = L1 * s, L2 * s
-        info.update(length=L1 + L2, height=H, angles=[round(math.degrees(a1)), round(math.degrees(a2))])
-        return [straight((0, 0), (L1, H), rng), straight((L1, H), (L1 + L2, 0), rng)], info
+        return inverted_v(rng, info, (0.55, 1.6), (45, 78), 0.3)
     if kind in ("shuffle", "slide"):
         L = rng.uniform(0.2, 0.8) if kind == "shuffle" else rng.uniform(1.25, 2.5)
         info.update(length=L)

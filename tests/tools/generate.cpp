@@ -1,8 +1,8 @@
 // doodle_generate: writes a generated doodle as a sketch file, to look at what the tests draw.
 // usage: doodle_generate [--kind NAME | --sequence NAME,NAME,...] [--backward] [--profile NAME] [--clean]
 //                        [--seed N] [--gestures N] [--explain]
-// --clean draws without noise, hesitations or lifts (scripts/make_gesture_examples.py uses it for
-// the vocabulary's gesture sheet); a sequence item prefixed with '-' is drawn backwards.
+// --clean draws without noise, hesitations or lifts (to look at a gesture's ideal shape); a
+// sequence item prefixed with '-' is drawn backwards.
 #include <doodle/recognizer.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/vocabulary.hpp>
