@@ -24,17 +24,6 @@ ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)
 BUILD = os.path.abspath(sys.argv[1]) if len(sys.argv) > 1 else os.path.join(ROOT, "build")
 OUT = os.path.abspath(sys.argv[2]) if len(sys.argv) > 2 else tempfile.mkdtemp(prefix="doodle-e2e-")
 DOODLE = os.path.join(BUILD, "bin", "doodle")
-def free_display():
-    """The first X display number from 99 up with no server (no lock file)."""
-    if os.environ.get("DOODLE_E2E_DISPLAY"):
-        return os.environ["DOODLE_E2E_DISPLAY"]
-    for n in range(99, 140):
-        if not os.path.exists(f"/tmp/.X{n}-lock") and not os.path.exists(f"/tmp/.X11-unix/X{n}"):
-            return f":{n}"
-    return ":99"
-
-
-DISPLAY = free_display()
 # Seconds between mouse events: 50 Hz, like a slow mouse. The editor stamps each event in the GLFW
 # callback, so events that arrive within one frame keep their own times and none is lost.
 STEP = 0.02
@@ -272,6 +261,53 @@ def skip(reason):
     return 0
 
 
+def tail(path, lines=15):
+    try:
+        with open(path, errors="replace") as f:
+            return "".join(f.readlines()[-lines:]).strip() or "(empty)"
+    except OSError:
+        return "(none)"
+
+
+def start_xvfb():
+    """Starts Xvfb on a display it picks itself (-displayfd: no clash with a server we cannot see,
+    such as one in another mount namespace) and waits until it answers. Returns (process, ":N")."""
+    log = open(os.path.join(OUT, "xvfb.log"), "w")
+    if os.environ.get("DOODLE_E2E_DISPLAY"):
+        display = os.environ["DOODLE_E2E_DISPLAY"]
+        process = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x720x24", "-nolisten", "tcp"],
+                                   stdout=subprocess.DEVNULL, stderr=log)
+    else:
+        read_end, write_end = os.pipe()
+        process = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x720x24",
+                                    "-nolisten", "tcp"], stdout=subprocess.DEVNULL, stderr=log,
+                                   pass_fds=(write_end,))
+        os.close(write_end)
+        number = b""
+        with os.fdopen(read_end, "rb") as pipe:  # Xvfb writes "N\n" once it listens, or closes on failure
+            number = pipe.readline().strip()
+        if not number:
+            process.wait()
+            return None, "it never reported a display"
+        display = ":" + number.decode()
+    for _ in range(100):
+        if process.poll() is not None:
+            return None, f"it exited with {process.returncode} on {display}"
+        probe = subprocess.run(["xdotool", "getmouselocation"], capture_output=True, env=dict(ENV, DISPLAY=display))
+        if probe.returncode == 0:
+            return process, display
+        time.sleep(0.1)
+    process.terminate()
+    process.wait()
+    return None, f"no answer on {display} in 10 s"
+
+
+def report_no_window(editor, log_name):
+    state = "still running" if editor.poll() is None else f"exited with {editor.returncode}"
+    print(f"the editor showed no window ({state}); {log_name}:\n{tail(os.path.join(OUT, log_name))}\n"
+          f"xvfb.log:\n{tail(os.path.join(OUT, 'xvfb.log'))}", flush=True)
+
+
 def main():
     global ENV
     for tool in ("Xvfb", "xdotool", "import"):
@@ -281,24 +317,28 @@ def main():
         return skip(f"{DOODLE} is not built")
     os.makedirs(OUT, exist_ok=True)
     home = tempfile.mkdtemp(prefix="doodle-e2e-home-")
-    ENV = dict(os.environ, DISPLAY=DISPLAY, HOME=home)
+    ENV = dict(os.environ, HOME=home)
     ENV.pop("XDG_DATA_HOME", None)
-    xvfb = subprocess.Popen(["Xvfb", DISPLAY, "-screen", "0", "1280x720x24", "-nolisten", "tcp"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    xvfb, display = start_xvfb()
+    if xvfb is None:
+        return skip(f"Xvfb could not start ({display}); its log: {tail(os.path.join(OUT, 'xvfb.log'))}")
+    ENV["DISPLAY"] = display
     editor = None
     try:
-        for _ in range(50):
-            if xvfb.poll() is None and subprocess.run(["xdotool", "getmouselocation"], capture_output=True,
-                                                      env=ENV).returncode == 0:
-                break
-            time.sleep(0.1)
-        if xvfb.poll() is not None:
-            return skip(f"Xvfb could not start on {DISPLAY}")
         sketch = os.path.join(OUT, "e2e_doodle.json")
         if os.path.exists(sketch):
             os.remove(sketch)
         stats_path = os.path.join(OUT, "stats.json")
         editor, window = start_editor(sketch, stats_path, "editor1.log")
+        if window is None:
+            # Say why, then try once more: a first start can lose a race with a loaded machine.
+            report_no_window(editor, "editor1.log")
+            if editor.poll() is None:
+                editor.kill()
+            editor.wait()
+            editor, window = start_editor(sketch, stats_path, "editor1_retry.log")
+            if window is None:
+                report_no_window(editor, "editor1_retry.log")
         check(window is not None, "the editor opens a window titled doodle")
         if window is None:
             return 1

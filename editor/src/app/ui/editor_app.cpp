@@ -664,6 +664,10 @@ void write_stats(App& app) {
 // ---------------------------------------------------------------------------------------------
 
 int run_editor(const EditorOptions& options) {
+  // GLFW says why a display or a context was refused; without this the user sees only "cannot".
+  glfwSetErrorCallback([](int code, const char* description) {
+    std::cerr << "doodle: glfw error " << code << ": " << (description ? description : "") << "\n";
+  });
   if (!glfwInit()) {
     std::cerr << "doodle: error: cannot open a window (no display? DISPLAY=" << (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "")
               << "). Without a display use: doodle render FILE -o OUT.mp4\n";
