@@ -77,6 +77,7 @@ class StreamingRecognizer {
  public:
   StreamingRecognizer(std::shared_ptr<const Vocabulary> vocabulary, const RecognitionThresholds& thresholds);
   void add_point(const TimedPoint& point, bool pen_down = false);
+  void reserve(size_t points);  // room for this many points
   void finish();
   const Recognition& result() const;  // committed motions so far
   size_t committed_count() const;

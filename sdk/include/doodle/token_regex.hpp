@@ -30,7 +30,9 @@ class TokenRegex {
   std::string pattern_;
   std::vector<State> states_;
   int start_ = -1;
-  void closure(std::vector<int>& set, std::vector<uint32_t>& mark, uint32_t stamp, int s) const;
+  // stack: scratch shared by the closures of one run (one allocation per run, not per state).
+  void closure(std::vector<int>& set, std::vector<uint32_t>& mark, std::vector<int>& stack, uint32_t stamp,
+               int s) const;
   std::vector<int> run(std::string_view word) const;
 };
 

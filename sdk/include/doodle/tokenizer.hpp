@@ -73,6 +73,8 @@ class StreamingTokenizer {
   explicit StreamingTokenizer(const TokenizerThresholds& thresholds = {});
   // pen_down: true for the first point of a new pen-down stroke (the pen was lifted before it).
   void add_point(const TimedPoint& point, bool pen_down = false);
+  // Room for this many points (batch callers know the count; saves regrowing the buffers).
+  void reserve(size_t points);
   // The sketch is over: the tail becomes final.
   void finish();
   const std::vector<Token>& final_tokens() const;

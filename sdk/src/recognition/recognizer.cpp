@@ -50,11 +50,10 @@ std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& 
   return out.str();
 }
 
-}  // namespace
-
-Motion identify_word(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
-                     const RecognitionThresholds& thresholds, WordTrace* trace) {
-  ThresholdView view = make_view(vocabulary, thresholds);
+// identify_word with the plugins' threshold view already built (a recognizer builds it once:
+// building it per word was a tenth of the whole recognition time).
+Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
+                          const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace) {
   doodle_thresholds thresholds_c{&view, &ThresholdView::get};
   doodle_gesture gesture = gesture_in;
   std::string word_storage = word.symbols;
@@ -111,6 +110,13 @@ Motion identify_word(const Word& word, const doodle_gesture& gesture_in, const V
   return motion;
 }
 
+}  // namespace
+
+Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
+                     const RecognitionThresholds& thresholds, WordTrace* trace) {
+  return identify_with_view(word, gesture, vocabulary, thresholds, make_view(vocabulary, thresholds), trace);
+}
+
 struct StreamingRecognizer::State {
   std::shared_ptr<const Vocabulary> vocabulary;
   RecognitionThresholds thresholds;
@@ -130,8 +136,10 @@ struct StreamingRecognizer::State {
   size_t judged_token = SIZE_MAX;
   bool judged_ends = false;
 
+  ThresholdView view;  // what plugins read thresholds from, built once
+
   State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
-      : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer) {}
+      : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer), view(make_view(*vocabulary, th)) {}
 
   double now() const {
     const auto& points = tokenizer.points();
@@ -178,7 +186,7 @@ struct StreamingRecognizer::State {
     gesture.feet_together = feet_together ? 1 : 0;
     gesture.previous = previous.c_str();
     WordTrace trace;
-    Motion motion = identify_word(word, gesture, *vocabulary, thresholds, &trace);
+    Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, &trace);
     word_open = false;
     // A lone short token that fits nothing is a tick of the pen (touching down before a lift, a
     // slip), not a gesture: it is left out rather than reported as unknown.
@@ -254,6 +262,8 @@ StreamingRecognizer::StreamingRecognizer(std::shared_ptr<const Vocabulary> vocab
                                          const RecognitionThresholds& thresholds)
     : state_(std::make_shared<State>(std::move(vocabulary), thresholds)) {}
 
+void StreamingRecognizer::reserve(size_t points) { state_->tokenizer.reserve(points); }
+
 void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
   State& s = *state_;
   if (s.finished) return;
@@ -279,6 +289,7 @@ Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,
   // Non-owning view of the vocabulary for the streaming state.
   std::shared_ptr<const Vocabulary> view(&vocabulary, [](const Vocabulary*) {});
   StreamingRecognizer recognizer(view, thresholds);
+  recognizer.reserve(motion.points.size());
   for (size_t i = 0; i < motion.points.size(); ++i)
     recognizer.add_point(motion.points[i], i > 0 && motion.is_stroke_start(i));
   recognizer.finish();

@@ -304,9 +304,10 @@ Result<TokenRegex> TokenRegex::compile(std::string_view pattern) {
   return regex;
 }
 
-void TokenRegex::closure(std::vector<int>& set, std::vector<uint32_t>& mark, uint32_t stamp, int s) const {
+void TokenRegex::closure(std::vector<int>& set, std::vector<uint32_t>& mark, std::vector<int>& stack,
+                         uint32_t stamp, int s) const {
   // Iterative, so deep chains of splits cannot overflow the stack.
-  std::vector<int> stack{s};
+  stack.assign(1, s);
   while (!stack.empty()) {
     int state = stack.back();
     stack.pop_back();
@@ -323,17 +324,17 @@ void TokenRegex::closure(std::vector<int>& set, std::vector<uint32_t>& mark, uin
 }
 
 std::vector<int> TokenRegex::run(std::string_view word) const {
-  std::vector<int> current, next;
+  std::vector<int> current, next, stack;
   if (start_ < 0) return current;
   std::vector<uint32_t> mark(states_.size(), 0);
   uint32_t stamp = 1;
-  closure(current, mark, stamp, start_);
+  closure(current, mark, stack, stamp, start_);
   for (char ch : word) {
     ++stamp;
     next.clear();
     for (int s : current)
       if (states_[s].kind == State::symbol && accepts(states_[s], static_cast<unsigned char>(ch)))
-        closure(next, mark, stamp, states_[s].next);
+        closure(next, mark, stack, stamp, states_[s].next);
     current.swap(next);
     if (current.empty()) break;
   }

@@ -30,6 +30,7 @@ bool is_break(Break b) { return b == Break::pause || b == Break::pen_up || b == 
 
 struct Sample {
   double x, y, t;
+  double arc;       // along the stroke from its start
   size_t orig;      // nearest input point
   uint32_t stroke;  // pen-down stroke it lies on
 };
@@ -82,7 +83,8 @@ struct StreamingTokenizer::State {
   // corners
   std::vector<double> sharpness;  // 0: not a candidate, else 180 - opening angle
   size_t candidates_done = 0, corners_done = 0;
-  std::vector<Vec2> before_dirs, after_dirs;  // scratch
+  struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
+  std::vector<Side> before_sides, after_sides;  // scratch
 
   // vertical
   size_t vertical_done = 0;
@@ -121,8 +123,8 @@ struct StreamingTokenizer::State {
   }
   Vec2 pos(size_t i) const { return {points[i].x, points[i].y}; }
 
-  void add_sample(double x, double y, double t, size_t orig) {
-    samples.push_back({x, y, t, orig, static_cast<uint32_t>(stroke_count() - 1)});
+  void add_sample(double x, double y, double t, double arc, size_t orig) {
+    samples.push_back({x, y, t, arc, orig, static_cast<uint32_t>(stroke_count() - 1)});
   }
 
   void add_point(TimedPoint p, bool pen_down) {
@@ -144,7 +146,7 @@ struct StreamingTokenizer::State {
       point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
       arclen.push_back(i ? arclen.back() : 0.0);
       cross.push_back(i ? cross.back() : 0.0);
-      add_sample(p.x, p.y, p.t, i);
+      add_sample(p.x, p.y, p.t, 0.0, i);
       next_sample_at = th.resample_spacing;
     } else {
       point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
@@ -160,7 +162,7 @@ struct StreamingTokenizer::State {
       while (edge > 0 && next_sample_at <= s0 + edge) {
         double f = (next_sample_at - s0) / edge;
         add_sample(a.x + f * (b.x - a.x), a.y + f * (b.y - a.y),
-                   points[i - 1].t + f * (p.t - points[i - 1].t), f < 0.5 ? i - 1 : i);
+                   points[i - 1].t + f * (p.t - points[i - 1].t), next_sample_at, f < 0.5 ? i - 1 : i);
         next_sample_at += step;
       }
       if (step > th.resample_spacing) next_sample_at = std::max(next_sample_at, s0 + edge + 1e-12);
@@ -174,7 +176,7 @@ struct StreamingTokenizer::State {
     size_t last = points.size() - 1;
     const Sample& s = samples.back();
     if (s.orig != last || s.x != points[last].x || s.y != points[last].y)
-      add_sample(points[last].x, points[last].y, points[last].t, last);
+      add_sample(points[last].x, points[last].y, points[last].t, arclen[last] - arclen[stroke_first.back()], last);
     add_event({last, pen_up ? Break::pen_up : Break::end, 0, gap});
   }
 
@@ -243,27 +245,51 @@ struct StreamingTokenizer::State {
     const double dmin2 = th.corner_min_distance * th.corner_min_distance;
     const double dmax2 = th.corner_max_distance * th.corner_max_distance;
     const size_t stride = static_cast<size_t>(std::max(1, th.corner_side_stride));
-    auto collect = [&](std::vector<Vec2>& dirs, int step) {
-      dirs.clear();
-      for (size_t m = 1; m <= corner_span; ++m) {
-        if (step < 0 && m > k) break;
-        size_t j = step < 0 ? k - m : k + m;
-        if (j >= samples.size() || samples[j].stroke != c.stroke) break;
-        double dx = samples[j].x - c.x, dy = samples[j].y - c.y, d2 = dx * dx + dy * dy;
+    // The stroke's samples within corner_span of k: no per-step stroke or bounds checks below.
+    const size_t first = stroke_first_sample[c.stroke];
+    const size_t end = std::min(stroke_sample_end(c.stroke), samples.size());
+    const size_t before_span = std::min(corner_span, k - first);
+    const size_t after_span = std::min(corner_span, end - 1 - k);
+    // Sides end on every stride-th sample (m a multiple of stride); a counter, not m % stride,
+    // because an integer division per step was most of this function's time.
+    auto collect = [&](std::vector<Side>& sides, size_t span, bool backwards) {
+      sides.clear();
+      // A chord is never longer than its arc: samples nearer than d_min along the curve can be
+      // neither a side nor too far, so the walk starts past them.
+      const double near_arc = th.corner_min_distance - 1e-9;
+      size_t m = 1;
+      while (m <= span && std::abs(samples[backwards ? k - m : k + m].arc - c.arc) < near_arc) ++m;
+      size_t phase = m % stride;
+      for (; m <= span; ++m, phase = phase + 1 == stride ? 0 : phase + 1) {
+        const Sample& o = samples[backwards ? k - m : k + m];
+        double dx = o.x - c.x, dy = o.y - c.y, d2 = dx * dx + dy * dy;
         if (d2 > dmax2) break;  // IPAN: the search stops at the first point too far
-        if (d2 >= dmin2 && m % stride == 0) {
-          double inv = 1.0 / std::sqrt(d2);
-          dirs.push_back({dx * inv, dy * inv});
-        }
+        if (phase == 0 && d2 >= dmin2) sides.push_back({{dx, dy}, d2});
       }
     };
-    collect(before_dirs, -1);
-    if (before_dirs.empty()) return 0;
-    collect(after_dirs, +1);
-    if (after_dirs.empty()) return 0;
+    collect(before_sides, before_span, true);
+    if (before_sides.empty()) return 0;
+    collect(after_sides, after_span, false);
+    if (after_sides.empty()) return 0;
+    // Most samples lie on smooth stretches where every triangle is too open. Decide that without
+    // square roots: cos >= c  <=>  compare dot^2 with c^2 |u|^2 |v|^2 by the signs. The bound is
+    // loosened by 1e-9 so that no triangle the exact test below would take is missed.
+    const double loose = cos_max_angle - 1e-9, loose2 = loose * loose;
+    bool any = false;
+    for (const Side& u : before_sides) {
+      for (const Side& v : after_sides) {
+        double dot = u.d.x * v.d.x + u.d.y * v.d.y, scaled = loose2 * u.d2 * v.d2;
+        any = loose < 0 ? (dot >= 0 || dot * dot <= scaled) : (dot >= 0 && dot * dot >= scaled);
+        if (any) break;
+      }
+      if (any) break;
+    }
+    if (!any) return 0;
+    for (auto* sides : {&before_sides, &after_sides})
+      for (Side& side : *sides) side.d *= 1.0 / std::sqrt(side.d2);
     double best = -2;  // largest cosine = smallest opening angle
-    for (const Vec2& u : before_dirs)
-      for (const Vec2& v : after_dirs) best = std::max(best, u.x * v.x + u.y * v.y);
+    for (const Side& u : before_sides)
+      for (const Side& v : after_sides) best = std::max(best, u.d.x * v.d.x + u.d.y * v.d.y);
     if (best < cos_max_angle) return 0;  // every admissible triangle is too open
     return 180.0 - std::acos(std::min(best, 1.0)) * 180.0 / kPi;
   }
@@ -585,6 +611,18 @@ struct StreamingTokenizer::State {
 StreamingTokenizer::StreamingTokenizer(const TokenizerThresholds& thresholds)
     : state_(std::make_shared<State>(thresholds)) {}
 
+void StreamingTokenizer::reserve(size_t count) {
+  State& s = *state_;
+  s.points.reserve(count);
+  s.point_stroke.reserve(count);
+  s.arclen.reserve(count);
+  s.cross.reserve(count);
+  // About one sample per point (resample_spacing at ordinary pen speeds); more only regrow.
+  s.samples.reserve(count);
+  s.speed.reserve(count);
+  s.sharpness.reserve(count);
+}
+
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
   if (state_->finished) return;  // the sketch is over
   state_->add_point(point, pen_down);
@@ -614,6 +652,7 @@ const std::vector<TimedPoint>& StreamingTokenizer::points() const { return state
 std::vector<Token> tokenize(std::span<const TimedPoint> points, std::span<const size_t> stroke_starts,
                             const TokenizerThresholds& thresholds) {
   StreamingTokenizer tokenizer(thresholds);
+  tokenizer.reserve(points.size());
   size_t next_start = 0;
   for (size_t i = 0; i < points.size(); ++i) {
     bool pen_down = false;
