@@ -138,8 +138,9 @@ TEST(TokenizerCorners, NonMaximumSuppressionKeepsOneCornerPerTurn) {
 
 TEST(TokenizerCorners, CornersPassedQuicklyAreDropped) {
   // The same polyline drawn at an even speed: the pen is as fast at the vertex as anywhere, so it
-  // is no corner (step 3) and the bent stroke is one curved token.
-  std::vector<Vec2> v{{0, 0}, {0.4, 0}, {0.4 + 0.3 * std::cos(kPi / 4), 0.3 * std::sin(kPi / 4)}};
+  // is no corner (step 3) and the bent stroke is one curved token. (Drawn in the air: on the
+  // ground, the level run would be split off as a ground stroke.)
+  std::vector<Vec2> v{{0, 0.3}, {0.4, 0.3}, {0.4 + 0.3 * std::cos(kPi / 4), 0.3 + 0.3 * std::sin(kPi / 4)}};
   auto tokens = tokens_of({draw(v, 1.0, 200, /*slow_corners=*/false)});
   EXPECT_EQ(word(tokens), "a");
   // With the fraction at 100 %, every corner candidate is kept.
@@ -178,6 +179,7 @@ TEST(TokenizerStraightness, ColinearStraightNeighboursMerge) {
   EXPECT_EQ(word(tokens_of({draw(v, 1.0, 200, false)})), "h");
   TokenizerThresholds no_merge;
   no_merge.colinear_angle_deg = 1;
+  no_merge.ground_run_length = 2.0;  // and no ground-run splits either
   EXPECT_EQ(word(tokens_of({draw(v, 1.0, 200, false)}, no_merge)), "hh");
   // Straight up and back down is two g: opposite directions never merge.
   EXPECT_EQ(word(tokens_of({draw({{0, 0}, {0.005, 0.25}, {0.01, 0}})})), "gg");
@@ -235,6 +237,32 @@ TEST(TokenizerPauses, PenUpSplitsAndCountsAsPause) {
   EXPECT_NEAR(tokens[0].pause_after, 0.3, 1e-9);
   EXPECT_EQ(tokens[0].last, a.size() - 1);
   EXPECT_EQ(tokens[1].first, a.size());
+}
+
+// ---- ground runs (ours) -------------------------------------------------------------------------
+// A slide drawn straight into a jump at full speed: no corner survives step 3 and the rise shares
+// nothing with the slide, yet the slide must come out as its own ground stroke.
+TEST(TokenizerGround, ASlideDrawnCursivelyIntoAnArcIsSplitWhereItLiftsOff) {
+  std::vector<Vec2> path = graph(0, 1.5, [](double) { return 0.005; });
+  for (const Vec2& p : graph(0, 1.0, [](double x) { return 0.6 * std::sin(kPi * x); })) path.push_back({1.5 + p.x, 0.005 + p.y});
+  auto tokens = tokens_of({draw_curve(path, 1.5, 120)});
+  ASSERT_EQ(word(tokens), "hab");
+  EXPECT_NEAR(tokens[0].end.x, 1.5, 0.04) << "the split is where the pen leaves the ground";
+  // ... and the same after a landing: an arc that comes down into a slide.
+  std::vector<Vec2> landing = graph(0, 1.0, [](double x) { return 0.6 * std::sin(kPi * x); });
+  for (const Vec2& p : graph(0, 1.2, [](double) { return 0.0; })) landing.push_back({1.0 + p.x, p.y});
+  auto landed = tokens_of({draw_curve(landing, 1.5, 120)});
+  ASSERT_EQ(word(landed), "abh");
+  EXPECT_NEAR(landed[2].start.x, 1.0, 0.04);
+}
+
+TEST(TokenizerGround, TheFeetOfWalkingArcsAreNoGroundRuns) {
+  // Low, long steps touch down and lift off again within less than ground_run_length.
+  std::vector<Vec2> path;
+  for (int step = 0; step < 3; ++step)
+    for (const Vec2& p : graph(0, 0.9, [](double x) { return 0.12 * std::sin(kPi * x / 0.9); }))
+      path.push_back({0.9 * step + p.x, p.y});
+  EXPECT_EQ(word(tokens_of({draw_curve(path, 1.2, 120)})), "ababab");
 }
 
 // ---- step 6: symbols ------------------------------------------------------------------------------

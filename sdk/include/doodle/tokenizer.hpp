@@ -44,6 +44,13 @@ struct TokenizerThresholds {
                                        // short straight stroke
   bool merge_curved_across_corners = true;  // a corner between two curved segments going the same
                                             // vertical way is noise on a curl: they become one
+  double ground_band = 0.06;           // a stroke along the ground (a shuffle or slide drawn
+  double ground_flatness = 0.02;       // cursively into the next gesture) is split off where it
+  double ground_run_length = 0.15;     // leaves the ground and where it lands: a stretch below
+                                       // ground_band, level within ground_flatness, travelling
+                                       // at least ground_run_length (the feet of arcs are shorter)
+  double ground_snap = 0.06;           // ... and those splits yield to a corner or turn this near
+  double ground_liftoff_rise = 0.004;  // the pen lifts off where it last was this near the floor
   int max_samples_per_edge = 10000;   // an absurd jump between two points gets no more samples
                                        // than this (keeps hostile coordinates linear)
   int pause_max_points = 4096;         // a stillness test looks at no more points than this (keeps

@@ -23,6 +23,9 @@ struct RecognitionThresholds {
   double h_walk = 0.40;           // jump line above the ground (metres, for the preset's legs)
   double d_maxstep = 1.00;        // longest walking step
   double stand_pause = 0.5;       // pen still this long: the character stands
+  double hold_window = 0.1;       // the pen counts as held (for stand_pause) where it moves less
+  double hold_radius = 0.004;     // than this in hold_window: the slow end of one stroke and the
+                                  // slow start of the next are not part of the stand
   double tiptoe_alpha = 0.35;     // apex ratio below this: tip-toe
   double stomp_alpha = 0.65;      // apex ratio above this: stomp walk
   double ground_tolerance = 0.08; // the pen within this of y = 0 counts as on the ground

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <sstream>
 
 namespace doodle {
@@ -137,6 +138,9 @@ struct StreamingRecognizer::State {
   bool judged_ends = false;
 
   ThresholdView view;  // what plugins read thresholds from, built once
+  // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
+  // pixels of several millimetres, and a held pen jitters by one.
+  double input_quantum = std::numeric_limits<double>::infinity();
 
   State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
       : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer), view(make_view(*vocabulary, th)) {}
@@ -148,6 +152,56 @@ struct StreamingRecognizer::State {
 
   // Seconds the pen has rested (or been lifted) after the token, judged from the points that
   // followed it; `still` says whether it is resting yet.
+  // How long the pen was really held after `token`, for stand_pause: the rest (the pen within
+  // pause_radius of the token's end, or lifted) without the slow end of the stroke before it and
+  // the slow start of the next one. A point is held when the pen moves less than hold_radius
+  // within hold_window after it (at the start) or before it (at the end); a lift is all rest.
+  double held_after(const Token& token, double rest) const {
+    const auto& points = tokenizer.points();
+    // The rest's points: from the token's end to the last point within `rest` (or the lift).
+    auto past = std::upper_bound(points.begin() + static_cast<std::ptrdiff_t>(token.last), points.end(),
+                                 token.t1 + rest + 1e-9, [](double t, const TimedPoint& p) { return t < p.t; });
+    size_t end = static_cast<size_t>(past - points.begin());
+    bool lifted = false;
+    auto lift = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last);
+    if (lift != stroke_starts.end() && *lift < end + 1 && *lift < points.size()) {
+      end = *lift;
+      lifted = true;
+    }
+    const double hold = std::max(thresholds.hold_radius, 2 * (std::isfinite(input_quantum) ? input_quantum : 0.0));
+    const double window = thresholds.hold_window, r2 = hold * hold;
+    auto moved2 = [&](size_t a, size_t b) {
+      Vec2 d = points[a].position() - points[b].position();
+      return d.x * d.x + d.y * d.y;
+    };
+    size_t first = end;
+    for (size_t j = token.last, k = token.last; j < end; ++j) {
+      k = std::max(k, j);
+      while (k + 1 < end && points[k].t < points[j].t + window) ++k;
+      if (moved2(k, j) <= r2) {
+        first = j;
+        break;
+      }
+    }
+    if (first == end) return lifted ? points[end].t - points[end - 1].t : 0.0;
+    double until;
+    if (end == points.size()) until = now();
+    else if (lifted) until = points[end].t;
+    else {
+      size_t last = first;
+      for (size_t j = end - 1, k = end - 1; j > first; --j) {
+        k = std::min(k, j);
+        while (k > first && points[k].t > points[j].t - window) --k;
+        if (moved2(j, k) <= r2) {
+          last = j;
+          break;
+        }
+      }
+      until = points[last].t;
+    }
+    return std::max(0.0, until - points[first].t);
+  }
+
   double rest_after(const Token& token, bool* still) const {
     const auto& points = tokenizer.points();
     Vec2 anchor = points[token.last].position();
@@ -253,7 +307,7 @@ struct StreamingRecognizer::State {
   void close_rest() {
     const Token& token = tokenizer.final_tokens()[rest_token];
     double rest = rest_after(token, nullptr);
-    if (rest >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end);
+    if (held_after(token, rest) >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end);
     resting = false;
   }
 };
@@ -267,7 +321,12 @@ void StreamingRecognizer::reserve(size_t points) { state_->tokenizer.reserve(poi
 void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
   State& s = *state_;
   if (s.finished) return;
-  if (pen_down || s.tokenizer.points().empty()) s.stroke_starts.push_back(s.tokenizer.points().size());
+  const auto& points = s.tokenizer.points();
+  if (!points.empty() && !pen_down) {
+    double step = std::max(std::abs(point.x - points.back().x), std::abs(point.y - points.back().y));
+    if (step > 0 && std::isfinite(step)) s.input_quantum = std::min(s.input_quantum, step);
+  }
+  if (pen_down || points.empty()) s.stroke_starts.push_back(points.size());
   s.tokenizer.add_point(point, pen_down);
   s.advance();
 }

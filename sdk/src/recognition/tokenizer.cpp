@@ -8,6 +8,7 @@
 //   corners    Chetverikov-Szabo candidates, non-maximum suppression, dropped when fast (step 2, 3)
 //   vertical   turns of the vertical direction with hysteresis, at the extreme (step 1)
 //   pauses     the pen within pause_radius for pause_min_time; pen-up gaps (step 5)
+//   ground     where a long level stretch along the ground begins and ends (ours, not the paper's)
 //   segments   split events in index order -> raw segments -> tiny ones absorbed, colinear
 //              straight neighbours merged (step 4), symbols assigned (step 6)
 #include <doodle/tokenizer.hpp>
@@ -24,7 +25,7 @@ namespace {
 constexpr size_t kNever = std::numeric_limits<size_t>::max();
 
 // Why a raw segment ends.
-enum class Break : uint8_t { vertical, corner, pause, pen_up, end };
+enum class Break : uint8_t { vertical, corner, ground, pause, pen_up, end };
 
 bool is_break(Break b) { return b == Break::pause || b == Break::pen_up || b == Break::end; }
 
@@ -97,9 +98,16 @@ struct StreamingTokenizer::State {
   bool region_open = false;
   size_t region_start = 0, region_end = 0;
 
+  // ground: the open run of samples below ground_band and level within ground_flatness
+  size_t ground_done = 0;
+  bool run_open = false, run_long = false;  // long: its start split is out
+  size_t run_start = 0, run_last = 0;
+  double run_low = 0, run_high = 0, run_min_x = 0, run_max_x = 0;
+
   // segments
   std::vector<Event> events;  // decided, not yet consumed, sorted
   size_t segment_start = 0;
+  Break segment_start_kind = Break::end;  // what split there (end: a stroke's start)
   std::optional<Segment> pending;
   std::vector<Token> tokens;
 
@@ -362,6 +370,63 @@ struct StreamingTokenizer::State {
     }
   }
 
+  // ---- ground runs ------------------------------------------------------------------------
+  // A shuffle or slide drawn straight into a jump (or landed on from one) shares a vertical
+  // direction with it, and the turn at full speed is no corner (step 3), so nothing else
+  // separates the two: split where a long level run along the ground begins and where it ends.
+  void end_run() {
+    if (run_open && run_long) {
+      // Turns of the vertical direction inside a level run are noise (the hysteresis is about
+      // the run's flatness): its two ends are the splits. They are all still unconsumed, as
+      // the horizon stays at the run's start while it is open.
+      size_t a = samples[run_start].orig, b = samples[run_last].orig;
+      events.erase(std::remove_if(events.begin(), events.end(),
+                                  [&](const Event& e) { return e.kind == Break::vertical && e.index > a && e.index <= b; }),
+                   events.end());
+      // No split at the stroke's end: the pen-up or end event is there. Else split where the pen
+      // lifts off: the last sample near the floor of the run's final stretch (the run itself
+      // ends up to ground_flatness into the rise).
+      if (run_last + 1 < samples.size() && samples[run_last + 1].stroke == samples[run_last].stroke) {
+        double floor = samples[run_last].y;
+        for (size_t j = run_last; j > run_start && samples[run_last].arc - samples[j].arc <= th.ground_run_length; --j)
+          floor = std::min(floor, samples[j - 1].y);
+        size_t lift = run_last;
+        while (lift > run_start && samples[lift].y > floor + th.ground_liftoff_rise) --lift;
+        add_event({samples[lift].orig, Break::ground, 0, 0});
+      }
+    }
+    run_open = run_long = false;
+  }
+
+  void run_ground() {
+    for (; ground_done < samples.size(); ++ground_done) {
+      size_t k = ground_done;
+      const Sample& sm = samples[k];
+      if (k == stroke_first_sample[sm.stroke]) end_run();
+      bool in_band = sm.y <= th.ground_band;
+      if (run_open && in_band && std::max(run_high, sm.y) - std::min(run_low, sm.y) <= th.ground_flatness) {
+        run_last = k;
+        run_low = std::min(run_low, sm.y);
+        run_high = std::max(run_high, sm.y);
+        run_min_x = std::min(run_min_x, sm.x);
+        run_max_x = std::max(run_max_x, sm.x);
+      } else {
+        end_run();
+        if (in_band) {
+          run_open = true;
+          run_start = run_last = k;
+          run_low = run_high = sm.y;
+          run_min_x = run_max_x = sm.x;
+        }
+      }
+      if (run_open && !run_long && run_max_x - run_min_x >= th.ground_run_length) {
+        run_long = true;
+        if (run_start != stroke_first_sample[sm.stroke]) add_event({samples[run_start].orig, Break::ground, 0, 0});
+      }
+    }
+    if (finished) end_run();
+  }
+
   // ---- pauses -----------------------------------------------------------------------------
   void close_region() {
     region_open = false;
@@ -420,6 +485,10 @@ struct StreamingTokenizer::State {
     // corners
     if (corners_done < samples.size()) h = std::min(h, samples[corners_done].orig);
     else if (!samples.empty()) h = std::min(h, samples.back().orig);
+    // ground: a split can still come at the open run's start (until it is long), and the
+    // vertical turns inside it may still be dropped
+    if (ground_done < samples.size()) h = std::min(h, samples[ground_done].orig);
+    if (run_open) h = std::min(h, samples[run_start].orig + (run_long ? 1 : 0));
     // pauses
     h = std::min(h, region_open ? region_start : still_done);
     return h;
@@ -429,6 +498,7 @@ struct StreamingTokenizer::State {
     run_speed();
     run_corners();
     run_vertical();
+    run_ground();
     run_pauses();
   }
 
@@ -464,14 +534,22 @@ struct StreamingTokenizer::State {
     switch (e.kind) {
       case Break::vertical:
       case Break::corner:
+      case Break::ground:
         if (e.index <= segment_start) return;  // a duplicate, or inside a pause
+        // A ground run's end next to a corner or a turn (the pen slowing where it leaves the
+        // ground) is one split, not two with a sliver between them.
+        if ((e.kind == Break::ground || segment_start_kind == Break::ground) && segment_start_kind != Break::end &&
+            arclen[e.index] - arclen[segment_start] < th.ground_snap)
+          return;
         raw_segment({segment_start, e.index, e.kind});
         segment_start = e.index;
+        segment_start_kind = e.kind;
         return;
       case Break::pause: {
         size_t end = std::max(segment_start, e.index);
         Segment seg{segment_start, end, Break::pause, e.seconds, false};
         segment_start = std::max(segment_start, e.pause_end);
+        segment_start_kind = Break::pause;
         raw_segment(seg);
         return;
       }
@@ -480,6 +558,7 @@ struct StreamingTokenizer::State {
         size_t end = std::max(segment_start, e.index);
         raw_segment({segment_start, end, e.kind, e.seconds, e.kind == Break::pen_up});
         segment_start = e.index + 1;
+        segment_start_kind = Break::end;
         return;
       }
     }

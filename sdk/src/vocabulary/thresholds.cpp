@@ -37,6 +37,8 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("h_walk", &R::h_walk, "jump line: arcs higher than this are jumps (m)", 0.05, 2.0);
     recognition("d_maxstep", &R::d_maxstep, "longest walking step; longer arcs are jumps (m)", 0.2, 3.0);
     recognition("stand_pause", &R::stand_pause, "pen still this long brings a stand (s)", 0.1, 3.0);
+    recognition("hold_window", &R::hold_window, "a held pen moves less than hold_radius in this (s)", 0.02, 1.0);
+    recognition("hold_radius", &R::hold_radius, "a held pen moves less than this in hold_window (m)", 0.0005, 0.05);
     recognition("tiptoe_alpha", &R::tiptoe_alpha, "apex ratio below this: tip-toe", 0.05, 0.5);
     recognition("stomp_alpha", &R::stomp_alpha, "apex ratio above this: stomp walk", 0.5, 0.95);
     recognition("ground_tolerance", &R::ground_tolerance, "pen this close to y = 0 is on the ground (m)", 0.0, 0.5);
@@ -60,6 +62,11 @@ const std::vector<ThresholdInfo>& threshold_table() {
     tokenizer("colinear_angle_deg", &T::colinear_angle_deg, "straight neighbours this close in angle merge (deg)", 0, 45);
     tokenizer("vertical_hysteresis", &T::vertical_hysteresis, "travel against the vertical direction before it turns (m)", 0.0, 0.2);
     tokenizer("pause_radius", &T::pause_radius, "pen within this radius ... (m)", 0.001, 0.1);
+    tokenizer("ground_band", &T::ground_band, "a ground stroke runs below this height (m)", 0.0, 0.3);
+    tokenizer("ground_flatness", &T::ground_flatness, "... level within this (m)", 0.001, 0.1);
+    tokenizer("ground_liftoff_rise", &T::ground_liftoff_rise, "a ground run ends where the pen was last this near its floor (m)", 0.0, 0.1);
+    tokenizer("ground_snap", &T::ground_snap, "a ground split this near another split is dropped (m)", 0.0, 0.5);
+    tokenizer("ground_run_length", &T::ground_run_length, "... for at least this long: split where it starts and ends (m)", 0.03, 2.0);
     tokenizer("pause_min_time", &T::pause_min_time, "... this long is a pause (s)", 0.02, 1.0);
     tokenizer("angle_rule_deg", &T::angle_rule_deg, "within this of vertical: g, of horizontal: h (deg)", 5, 44);
     tokenizer("min_segment_length", &T::min_segment_length, "shorter segments are absorbed (m)", 0.0, 0.2);

@@ -1,0 +1,105 @@
+// When a rest between two gestures is a stand: the pen held for more than stand_pause. A slowly
+// ended stroke and a slowly started one are not part of the hold, and a coarse mouse that jitters
+// by one whole pixel while held is still holding.
+#include <doodle/recognizer.hpp>
+#include <doodle/vocabulary.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace doodle {
+namespace {
+
+// Minimum-jerk progress 0..1: a hand starts and stops slowly.
+double min_jerk(double u) { return u * u * u * (10 - 15 * u + 6 * u * u); }
+
+struct Drawing {
+  MotionPoints motion;
+  double t = 0;
+  double rate = 120;
+  double pixel = 0;  // > 0: positions snap to this grid and repeated positions send no event
+
+  void add(Vec2 p) {
+    if (pixel > 0) {
+      p = {std::round(p.x / pixel) * pixel, std::round(p.y / pixel) * pixel};
+      if (!motion.points.empty() && motion.points.back().x == p.x && motion.points.back().y == p.y) return;
+    }
+    motion.points.push_back({p.x, p.y, t});
+  }
+  // A shuffle along the ground from x0 to x1, slow at both ends.
+  void shuffle(double x0, double x1, double seconds) {
+    int n = int(seconds * rate);
+    for (int i = 0; i <= n; ++i, t += 1 / rate) add({x0 + (x1 - x0) * min_jerk(double(i) / n), 0.0});
+    t -= 1 / rate;
+  }
+  // The pen held at p with a tremor of `tremor` metres.
+  void hold(Vec2 p, double seconds, double tremor, std::mt19937& rng) {
+    std::uniform_real_distribution<double> jitter(-tremor, tremor);
+    int n = int(seconds * rate);
+    for (int i = 1; i <= n; ++i) {
+      t += 1 / rate;
+      add({p.x + jitter(rng), p.y + jitter(rng)});
+    }
+  }
+  // A walking step from x0 to x1 (an arc of the given height), slow at both ends.
+  void step(double x0, double x1, double height, double seconds) {
+    int n = int(seconds * rate);
+    for (int i = 1; i <= n; ++i) {
+      t += 1 / rate;
+      double s = min_jerk(double(i) / n);
+      add({x0 + (x1 - x0) * s, height * 4 * s * (1 - s)});
+    }
+  }
+};
+
+class Stands : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    auto loaded = load_vocabulary("human");
+    ASSERT_TRUE(loaded) << loaded.error().text();
+    vocabulary = loaded.value();
+  }
+  // The motions recognized for: a slow shuffle, the pen held `held` seconds, a slow step.
+  std::vector<std::string> shuffle_hold_step(double held, double pixel, double tremor) {
+    std::mt19937 rng(7);
+    Drawing d;
+    d.pixel = pixel;
+    d.rate = pixel > 0 ? 60 : 120;
+    d.shuffle(0.0, 0.3, 1.0);
+    d.hold({0.3, 0.0}, held, tremor, rng);
+    d.step(0.3, 0.8, 0.15, 1.2);
+    std::vector<std::string> types;
+    for (const Motion& m : recognize(d.motion, *vocabulary, vocabulary->thresholds).motions) types.push_back(m.type);
+    return types;
+  }
+  std::shared_ptr<const Vocabulary> vocabulary;
+};
+
+std::string joined(const std::vector<std::string>& v) {
+  std::string out;
+  for (const auto& s : v) out += (out.empty() ? "" : " ") + s;
+  return out;
+}
+
+TEST_F(Stands, AShortPauseBetweenSlowStrokesIsNoStand) {
+  // 0.25 s held; with the slow end of the shuffle and the slow start of the step the pen stays
+  // within pause_radius for over stand_pause, but it is held for less.
+  EXPECT_EQ(joined(shuffle_hold_step(0.25, 0, 0.001)), "shuffle walk");
+}
+
+TEST_F(Stands, APenHeldLongerThanStandPauseIsAStand) {
+  EXPECT_EQ(joined(shuffle_hold_step(0.8, 0, 0.001)), "shuffle stand walk");
+  // A shaky hand: 3 mm of tremor while holding.
+  EXPECT_EQ(joined(shuffle_hold_step(0.8, 0, 0.003)), "shuffle stand walk");
+}
+
+TEST_F(Stands, ACoarseMouseJitteringByAPixelIsHolding) {
+  // A zoomed-out canvas: 5 mm pixels, events only when the pointer moves, one pixel of jitter.
+  EXPECT_EQ(joined(shuffle_hold_step(0.8, 0.005, 0.003)), "shuffle stand walk");
+  EXPECT_EQ(joined(shuffle_hold_step(0.25, 0.005, 0.003)), "shuffle walk");
+}
+
+}  // namespace
+}  // namespace doodle
