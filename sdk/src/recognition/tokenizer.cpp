@@ -404,7 +404,12 @@ struct StreamingTokenizer::State {
       const Sample& sm = samples[k];
       if (k == stroke_first_sample[sm.stroke]) end_run();
       bool in_band = sm.y <= th.ground_band;
-      if (run_open && in_band && std::max(run_high, sm.y) - std::min(run_low, sm.y) <= th.ground_flatness) {
+      bool level = std::max(run_high, sm.y) - std::min(run_low, sm.y) <= th.ground_flatness;
+      // A long run that sinks is still the same stroke along the ground (drawn sloping, or
+      // sagging): it takes the new level. Rising out of it is lifting off.
+      bool sinking = run_open && run_long && in_band && sm.y < run_low;
+      if (sinking && !level) run_low = run_high = sm.y;
+      if (run_open && in_band && (level || sinking)) {
         run_last = k;
         run_low = std::min(run_low, sm.y);
         run_high = std::max(run_high, sm.y);
