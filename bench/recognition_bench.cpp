@@ -16,11 +16,12 @@ std::shared_ptr<Vocabulary> human() {
   return vocabulary ? vocabulary.value() : nullptr;
 }
 
-// A doodle of about `points` points, drawn with the mouse profile.
-MotionPoints long_doodle(size_t points) {
+// A doodle of about `points` points, drawn with the mouse profile (60 Hz: the fewest points per
+// metre, so the most work per point) or another.
+MotionPoints long_doodle(size_t points, test::InputProfile profile = test::InputProfile::mouse) {
   auto rng = test::seeded_rng(99);
   test::DoodleOptions options;
-  options.profile = test::InputProfile::mouse;
+  options.profile = profile;
   MotionPoints all;
   double t_offset = 0, x_offset = 0;
   while (all.points.size() < points) {
@@ -51,6 +52,18 @@ void BM_RecognizeBatch(benchmark::State& state) {
   state.counters["motions"] = double(motions);
 }
 BENCHMARK(BM_RecognizeBatch)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
+
+// The same on a 200 Hz tablet doodle: more points for the same drawing.
+void BM_RecognizeBatchTablet(benchmark::State& state) {
+  auto vocabulary = human();
+  MotionPoints doodle = long_doodle(size_t(state.range(0)), test::InputProfile::tablet);
+  for (auto _ : state) {
+    Recognition r = recognize(doodle, *vocabulary, vocabulary->thresholds);
+    benchmark::DoNotOptimize(r.motions.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * doodle.points.size()));
+}
+BENCHMARK(BM_RecognizeBatchTablet)->Arg(100'000)->Unit(benchmark::kMillisecond);
 
 void BM_RecognizeStreamingPerPoint(benchmark::State& state) {
   auto vocabulary = human();
