@@ -121,6 +121,32 @@ TEST(MeasureWord, LoopsAndTheirDirection) {
   }
 }
 
+TEST(MeasureWord, AShortOrTiltedFlatTopIsFlatAndARoundTopIsNot) {
+  RecognitionThresholds th;
+  // Rise (a quarter sine), a straight top of `flat` metres tilted by `tilt`, fall; 1.6 m long.
+  auto butterfly = [](double flat, double tilt) {
+    double r = (1.6 - flat) / 2, h = 1.0;
+    return sample([=](double s) -> Vec2 {
+      double x = s * 1.6;
+      if (x < r) return {x, h * std::sin(kPi / 2 * x / r)};
+      if (x < r + flat) return {x, h + tilt * (x - r) / flat};
+      double u = (x - r - flat) / r;
+      return {x, (h + tilt) * std::cos(kPi / 2 * u)};
+    }, 400, 2.0);
+  };
+  for (auto [flat, tilt] : {std::pair{0.3, 0.0}, std::pair{0.35, 0.03}, std::pair{0.8, -0.08}}) {
+    auto points = butterfly(flat, tilt);
+    auto tokens = curved_tokens(points);
+    EXPECT_EQ(measure_word(whole_word(tokens), tokens, points, th).flat_top, 1) << flat << " m top, tilt " << tilt;
+  }
+  // A plain jump arc, even a long low one, is level only at its apex.
+  for (double height : {1.0, 0.6}) {
+    auto points = sample([=](double s) -> Vec2 { return arc(s, 2.2, height); }, 400, 2.0);
+    auto tokens = curved_tokens(points);
+    EXPECT_EQ(measure_word(whole_word(tokens), tokens, points, th).flat_top, 0) << height << " m high";
+  }
+}
+
 TEST(MeasureWord, ADipIsNotALoop) {
   RecognitionThresholds th;
   auto points = sample([](double s) {

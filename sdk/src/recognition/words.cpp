@@ -213,6 +213,20 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
     }
     if (longest >= thresholds.flat_top_fraction * g.length) g.flat_top = 1;
   }
+  // ... and so does a level stretch near the top: the pen heading within flat_top_slope_deg of
+  // horizontal for flat_top_level_fraction of the length (the top of an arc is level only for
+  // an instant; a drawn flat top can be short, or tilted out of the 5 % band).
+  if (!g.flat_top && g.length > 0 && g.height > thresholds.h_walk) {
+    std::vector<Vec2> path = resample(points, p0, p1, 0.01);
+    double slope = std::tan(thresholds.flat_top_slope_deg * kPi / 180), run = 0, longest = 0;
+    for (size_t i = 1; i < path.size(); ++i) {
+      Vec2 d = path[i] - path[i - 1];
+      bool level = std::abs(d.y) <= slope * std::abs(d.x) && std::min(path[i].y, path[i - 1].y) >= 0.8 * g.height;
+      run = level ? run + std::abs(d.x) : 0;
+      longest = std::max(longest, run);
+    }
+    if (longest >= thresholds.flat_top_level_fraction * g.length) g.flat_top = 1;
+  }
   int minima = 0;  // interior junctions where the pen stops falling and rises again
   for (size_t i = word.first_token; i < word.last_token; ++i) {
     const Token& a = tokens[i];
