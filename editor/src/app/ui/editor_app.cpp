@@ -445,7 +445,8 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Zoom in", "+")) zoom_canvas(ui, 1.25);
     if (ImGui::MenuItem("Zoom out", "-")) zoom_canvas(ui, 1 / 1.25);
     if (ImGui::MenuItem("Reset view", "Home")) place_camera(ui);
-    ImGui::MenuItem("ImGui demo", nullptr, &ui.show_demo);
+    // A developer's aid, not a user's: only with DOODLE_IMGUI_DEMO set.
+    if (std::getenv("DOODLE_IMGUI_DEMO")) ImGui::MenuItem("ImGui demo", nullptr, &ui.show_demo);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();
