@@ -664,7 +664,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--n", type=int, default=400)
     ap.add_argument("--seed", type=int, default=1)
-    ap.add_argument("--out", default="/work/character_corpus_failures")
+    ap.add_argument("--out", default=None, help="where failing cases go (default: a new temporary folder)")
     ap.add_argument("--doodle", default=os.path.join(REPO, "build", "bin", "doodle"))
     ap.add_argument("--only", choices=["human", "mechbot"])
     ap.add_argument("--joint-fail", type=float, default=10.0, help="joint error (%% of height) saved as failure")
@@ -678,7 +678,9 @@ def main():
     if args.sweep:
         sweep(args.doodle, args.seed)
         return
-    if os.path.isdir(args.out):
+    if args.out is None:
+        args.out = tempfile.mkdtemp(prefix="character-corpus-")
+    elif os.path.isdir(args.out):
         shutil.rmtree(args.out)
     os.makedirs(args.out, exist_ok=True)
     tmp = tempfile.mkdtemp(prefix="charcorpus-")
