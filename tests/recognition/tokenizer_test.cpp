@@ -316,7 +316,7 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
         if (i % 97 == 0) {
           // The provisional tail continues the final tokens and leaves the state untouched.
           auto tail = stream.provisional_tokens();
-          if (!tail.empty() && !now.empty()) EXPECT_GE(tail.front().first, now.back().last);
+          if (!tail.empty() && !now.empty()) { EXPECT_GE(tail.front().first, now.back().last); }
           ASSERT_EQ(stream.final_tokens().size(), now.size());
         }
       }
@@ -335,7 +335,7 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
       // plus the speed window) are final.
       size_t old_enough = 0;
       for (const Token& t : batch) old_enough += t.t1 < m.points.back().t - 0.6;
-      if (d.gestures.back().kind != GestureKind::stand) EXPECT_GE(seen.size() + 2, old_enough) << profile_name(profile);
+      if (d.gestures.back().kind != GestureKind::stand) { EXPECT_GE(seen.size() + 2, old_enough) << profile_name(profile); }
     }
   }
 }
@@ -393,7 +393,7 @@ TEST(TokenizerStreaming, TokensDescribeTheirPoints) {
       EXPECT_GE(t.arc_length, glm::length(t.end - t.start) - 1e-9);
       if (k + 1 < tokens.size()) {
         EXPECT_LE(t.last, tokens[k + 1].first);
-        if (!t.pen_up_after && t.pause_after == 0) EXPECT_EQ(t.last, tokens[k + 1].first);
+        if (!t.pen_up_after && t.pause_after == 0) { EXPECT_EQ(t.last, tokens[k + 1].first); }
       }
     }
   }
