@@ -12,7 +12,7 @@ namespace {
 using namespace doodle;
 
 std::shared_ptr<Vocabulary> human() {
-  static auto vocabulary = load_vocabulary("human");
+  const auto& vocabulary = test::human_vocabulary();
   return vocabulary ? vocabulary.value() : nullptr;
 }
 

@@ -18,7 +18,7 @@ using test::ExpectedGesture;
 using test::GeneratedDoodle;
 
 std::shared_ptr<Vocabulary> human() {
-  static auto vocabulary = load_vocabulary("human");
+  const auto& vocabulary = test::human_vocabulary();
   return vocabulary ? vocabulary.value() : nullptr;
 }
 

@@ -5,6 +5,8 @@
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <random>
@@ -54,13 +56,8 @@ struct Drawing {
   }
 };
 
-class Stands : public ::testing::Test {
+class Stands : public test::WithHumanVocabulary {
  protected:
-  void SetUp() override {
-    auto loaded = load_vocabulary("human");
-    ASSERT_TRUE(loaded) << loaded.error().text();
-    vocabulary = loaded.value();
-  }
   // The motions recognized for: a slow shuffle, the pen held `held` seconds, a slow step.
   std::vector<std::string> shuffle_hold_step(double held, double pixel, double tremor) {
     std::mt19937 rng(7);
@@ -74,7 +71,6 @@ class Stands : public ::testing::Test {
     for (const Motion& m : recognize(d.motion, *vocabulary, vocabulary->thresholds).motions) types.push_back(m.type);
     return types;
   }
-  std::shared_ptr<const Vocabulary> vocabulary;
 };
 
 std::string joined(const std::vector<std::string>& v) {

@@ -5,6 +5,8 @@
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
 
+#include "test_support.hpp"
+
 #include <cmath>
 #include <functional>
 
@@ -222,13 +224,8 @@ TEST(WordEnds, AtALowJunctionBetweenArcsButNotAtAHighDip) {
   EXPECT_FALSE(word_ends_after(high, 1, 0, handspring, th));
 }
 
-class Identification : public ::testing::Test {
+class Identification : public test::WithHumanVocabulary {
  protected:
-  void SetUp() override {
-    auto loaded = load_vocabulary("human");
-    ASSERT_TRUE(loaded) << loaded.error().text();
-    vocabulary = loaded.value();
-  }
   std::string identify(const char* word, doodle_gesture g, WordTrace* trace = nullptr) {
     Word w;
     w.symbols = word;
@@ -246,7 +243,6 @@ class Identification : public ::testing::Test {
     g.feet_together = feet_together;
     return g;
   }
-  std::shared_ptr<Vocabulary> vocabulary;
 };
 
 TEST_F(Identification, StepsByApexRatio) {

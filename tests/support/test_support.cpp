@@ -55,4 +55,9 @@ bool tools_required() {
   return value && *value && std::string(value) != "0";
 }
 
+const Result<std::shared_ptr<Vocabulary>>& human_vocabulary() {
+  static const Result<std::shared_ptr<Vocabulary>> loaded = load_vocabulary("human");
+  return loaded;
+}
+
 }  // namespace doodle::test

@@ -1,5 +1,9 @@
 // Helpers shared by all tests: where the source tree and the build are, and seeded randomness.
 #pragma once
+#include <doodle/vocabulary.hpp>
+#include <gtest/gtest.h>
+
+#include <memory>
 #include <random>
 #include <string>
 
@@ -18,6 +22,21 @@ std::mt19937_64 seeded_rng(uint64_t default_seed);
 // True when DOODLE_REQUIRE_TOOLS is set (scripts/test.sh sets it after installing everything):
 // a missing tool (ffmpeg, headless OpenGL, gltf-validator, three.js) is then a failure, not a skip.
 bool tools_required();
+
+// The bundled human vocabulary, loaded once per process; the error says why it did not load.
+const Result<std::shared_ptr<Vocabulary>>& human_vocabulary();
+
+// A fixture whose tests run with the human vocabulary (a test fails with the loader's message
+// when it does not load).
+class WithHumanVocabulary : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto& loaded = human_vocabulary();
+    ASSERT_TRUE(loaded) << loaded.error().text();
+    vocabulary = loaded.value();
+  }
+  std::shared_ptr<const Vocabulary> vocabulary;
+};
 
 }  // namespace doodle::test
 

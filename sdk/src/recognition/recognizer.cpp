@@ -150,8 +150,6 @@ struct StreamingRecognizer::State {
     return points.empty() ? 0 : points.back().t;
   }
 
-  // Seconds the pen has rested (or been lifted) after the token, judged from the points that
-  // followed it; `still` says whether it is resting yet.
   // How long the pen was really held after `token`, for stand_pause: the rest (the pen within
   // pause_radius of the token's end, or lifted) without the slow end of the stroke before it and
   // the slow start of the next one. A point is held when the pen moves less than hold_radius
@@ -164,7 +162,7 @@ struct StreamingRecognizer::State {
     size_t end = static_cast<size_t>(past - points.begin());
     bool lifted = false;
     auto lift = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last);
-    if (lift != stroke_starts.end() && *lift < end + 1 && *lift < points.size()) {
+    if (lift != stroke_starts.end() && *lift <= end && *lift < points.size()) {
       end = *lift;
       lifted = true;
     }
@@ -202,6 +200,8 @@ struct StreamingRecognizer::State {
     return std::max(0.0, until - points[first].t);
   }
 
+  // Seconds the pen has rested (or been lifted) after the token, judged from the points that
+  // followed it; `still` says whether it is resting yet.
   double rest_after(const Token& token, bool* still) const {
     const auto& points = tokenizer.points();
     Vec2 anchor = points[token.last].position();
