@@ -7,6 +7,9 @@
 #include "doodle_generator.hpp"
 #include "test_support.hpp"
 
+#include <map>
+#include <utility>
+
 namespace {
 
 using namespace doodle;
@@ -18,7 +21,9 @@ std::shared_ptr<Vocabulary> human() {
 
 // A doodle of about `points` points, drawn with the mouse profile (60 Hz: the fewest points per
 // metre, so the most work per point) or another.
-MotionPoints long_doodle(size_t points, test::InputProfile profile = test::InputProfile::mouse) {
+// Generated once per size and profile: the benchmark function runs several times to pick its
+// iteration count, and generating is slower than recognizing.
+MotionPoints generate_long_doodle(size_t points, test::InputProfile profile) {
   auto rng = test::seeded_rng(99);
   test::DoodleOptions options;
   options.profile = profile;
@@ -38,9 +43,17 @@ MotionPoints long_doodle(size_t points, test::InputProfile profile = test::Input
   return all;
 }
 
+const MotionPoints& long_doodle(size_t points, test::InputProfile profile = test::InputProfile::mouse) {
+  static std::map<std::pair<size_t, test::InputProfile>, MotionPoints> cache;
+  auto key = std::make_pair(points, profile);
+  auto it = cache.find(key);
+  if (it == cache.end()) it = cache.emplace(key, generate_long_doodle(points, profile)).first;
+  return it->second;
+}
+
 void BM_RecognizeBatch(benchmark::State& state) {
   auto vocabulary = human();
-  MotionPoints doodle = long_doodle(size_t(state.range(0)));
+  const MotionPoints& doodle = long_doodle(size_t(state.range(0)));
   size_t motions = 0;
   for (auto _ : state) {
     Recognition r = recognize(doodle, *vocabulary, vocabulary->thresholds);
@@ -56,7 +69,7 @@ BENCHMARK(BM_RecognizeBatch)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(be
 // The same on a 200 Hz tablet doodle: more points for the same drawing.
 void BM_RecognizeBatchTablet(benchmark::State& state) {
   auto vocabulary = human();
-  MotionPoints doodle = long_doodle(size_t(state.range(0)), test::InputProfile::tablet);
+  const MotionPoints& doodle = long_doodle(size_t(state.range(0)), test::InputProfile::tablet);
   for (auto _ : state) {
     Recognition r = recognize(doodle, *vocabulary, vocabulary->thresholds);
     benchmark::DoNotOptimize(r.motions.data());
@@ -67,7 +80,7 @@ BENCHMARK(BM_RecognizeBatchTablet)->Arg(100'000)->Unit(benchmark::kMillisecond);
 
 void BM_RecognizeStreamingPerPoint(benchmark::State& state) {
   auto vocabulary = human();
-  MotionPoints doodle = long_doodle(size_t(state.range(0)));
+  const MotionPoints& doodle = long_doodle(size_t(state.range(0)));
   for (auto _ : state) {
     StreamingRecognizer recognizer(vocabulary, vocabulary->thresholds);
     for (size_t i = 0; i < doodle.points.size(); ++i) recognizer.add_point(doodle.points[i], i > 0 && doodle.is_stroke_start(i));

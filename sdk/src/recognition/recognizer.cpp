@@ -201,14 +201,25 @@ struct StreamingRecognizer::State {
   }
 
   // Seconds the pen has rested (or been lifted) after the token, judged from the points that
-  // followed it; `still` says whether it is resting yet.
+  // followed it; `still` says whether it is resting yet. Asked again after every point while
+  // the pen rests, so the scan for the point that moves away resumes where it stopped.
+  struct RestScan {
+    size_t token_last = SIZE_MAX;  // the token it is for (its last point)
+    size_t next = 0;               // first point not yet looked at
+  };
+  mutable RestScan rest_scan;
+
   double rest_after(const Token& token, bool* still) const {
     const auto& points = tokenizer.points();
+    if (rest_scan.token_last != token.last) rest_scan = {token.last, token.last + 1};
     Vec2 anchor = points[token.last].position();
-    double radius = std::max(thresholds.tokenizer.pause_radius, 1e-6);
-    for (size_t i = token.last + 1; i < points.size(); ++i) {
-      bool lifted = std::binary_search(stroke_starts.begin(), stroke_starts.end(), i);
-      if (lifted || glm::length(points[i].position() - anchor) > radius) {
+    double radius = std::max(thresholds.tokenizer.pause_radius, 1e-6), r2 = radius * radius;
+    auto lift = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last);
+    size_t lift_at = lift == stroke_starts.end() ? SIZE_MAX : *lift;
+    for (size_t& i = rest_scan.next; i < points.size(); ++i) {
+      bool lifted = i == lift_at;
+      Vec2 d = points[i].position() - anchor;
+      if (lifted || d.x * d.x + d.y * d.y > r2) {
         if (still) *still = false;
         double gap_end = lifted ? points[i].t : points[i - 1].t;
         return std::max(token.pause_after, gap_end - token.t1);

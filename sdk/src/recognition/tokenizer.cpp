@@ -80,10 +80,16 @@ struct StreamingTokenizer::State {
   // speed
   std::vector<double> speed;
   size_t speed_done = 0;
+  uint32_t speed_stroke = UINT32_MAX;    // the stroke the window's ends are on
+  size_t window_begin = 0, window_end = 0;  // input points at or before the window's ends
 
   // corners
-  std::vector<double> sharpness;  // 0: not a candidate, else 180 - opening angle
-  size_t candidates_done = 0, corners_done = 0;
+  std::vector<double> sharpness;  // 0: not a candidate, else 180 - opening angle; kUnknown until needed
+  size_t corners_done = 0;
+  // The speeds within speed_max_window of the corner being decided, as a monotone queue of
+  // sample indices (speeds decreasing): the window's maximum is at its head.
+  std::vector<size_t> max_queue;
+  size_t max_queue_head = 0, max_queue_fed = 0;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
   std::vector<Side> before_sides, after_sides;  // scratch
 
@@ -197,20 +203,13 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on stroke s (linear in time between input points); `near`
-  // is an input index close to tau: a few steps from it usually find the place.
-  double arclen_at(uint32_t s, double tau, size_t near) const {
+  // Arc length travelled by time tau on stroke s (linear in time between input points).
+  // `cursor` is the last input point at or before the previous tau asked with it: taus asked
+  // in increasing order on one stroke move it forwards only (amortized constant).
+  double arclen_at(uint32_t s, double tau, size_t& cursor) const {
     size_t first = stroke_first[s], last = stroke_last(s);
-    size_t j = std::clamp(near, first, last);
-    int steps = 64;
-    while (j > first && points[j].t > tau && steps-- > 0) --j;
-    while (j < last && points[j + 1].t <= tau && steps-- > 0) ++j;
-    if (steps <= 0) {  // far away (frozen time stamps): search
-      auto begin = points.begin() + first, end = points.begin() + last + 1;
-      auto it = std::upper_bound(begin, end, tau, [](double v, const TimedPoint& p) { return v < p.t; });
-      if (it == begin) return arclen[first];
-      j = static_cast<size_t>(it - points.begin()) - 1;
-    }
+    size_t& j = cursor;
+    while (j < last && points[j + 1].t <= tau) ++j;
     if (points[j].t > tau) return arclen[first];
     if (j >= last) return arclen[last];
     double dt = points[j + 1].t - points[j].t;
@@ -223,8 +222,12 @@ struct StreamingTokenizer::State {
       uint32_t s = sm.stroke;
       double t_first = points[stroke_first[s]].t, t_last = points[stroke_last(s)].t;
       if (!closed(s) && t_last < sm.t + th.speed_window) break;
+      if (s != speed_stroke) {  // the window's ends start over at the stroke's first point
+        speed_stroke = s;
+        window_begin = window_end = stroke_first[s];
+      }
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
-      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, sm.orig) - arclen_at(s, t0, sm.orig)) / (t1 - t0) : 0.0;
+      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, window_end) - arclen_at(s, t0, window_begin)) / (t1 - t0) : 0.0;
       speed.push_back(v);
       ++speed_done;
     }
@@ -236,13 +239,20 @@ struct StreamingTokenizer::State {
     return finished || (!samples.empty() && samples.back().t > t);
   }
 
-  // The largest speed within speed_max_window of sample k (corners are sparse: after
-  // non-maximum suppression at most one per d_max, so this scan is amortized constant).
-  double window_max_speed(size_t k) const {
-    double t = samples[k].t, best = speed[k];
-    for (size_t j = k; j-- > 0 && samples[j].t >= t - th.speed_max_window;) best = std::max(best, speed[j]);
-    for (size_t j = k + 1; j < speed_done && samples[j].t <= t + th.speed_max_window; ++j) best = std::max(best, speed[j]);
-    return best;
+  // The largest speed within speed_max_window of sample k, for k in increasing order (each
+  // sample enters and leaves the queue once: amortized constant).
+  double window_max_speed(size_t k) {
+    double t = samples[k].t;
+    for (; max_queue_fed < speed_done && samples[max_queue_fed].t <= t + th.speed_max_window; ++max_queue_fed) {
+      while (max_queue.size() > max_queue_head && speed[max_queue.back()] <= speed[max_queue_fed]) max_queue.pop_back();
+      max_queue.push_back(max_queue_fed);
+    }
+    while (samples[max_queue[max_queue_head]].t < t - th.speed_max_window) ++max_queue_head;
+    if (max_queue_head > 1024 && max_queue_head * 2 > max_queue.size()) {
+      max_queue.erase(max_queue.begin(), max_queue.begin() + static_cast<std::ptrdiff_t>(max_queue_head));
+      max_queue_head = 0;
+    }
+    return speed[max_queue[max_queue_head]];
   }
 
   // ---- corners (IPAN99) -------------------------------------------------------------------
@@ -302,34 +312,41 @@ struct StreamingTokenizer::State {
     return 180.0 - std::acos(std::min(best, 1.0)) * 180.0 / kPi;
   }
 
+  static constexpr double kUnknown = -1;
+
+  double sharpness_of(size_t k) {
+    if (sharpness[k] == kUnknown) sharpness[k] = corner_sharpness(k);
+    return sharpness[k];
+  }
+
+  // A corner is a slow sample (step 3: one the pen passed quickly is a sparse sampling of a
+  // curve) that is a candidate and the sharpest within d_max. Sharpness, the costly part, is
+  // computed only for slow samples and the neighbours they are compared with.
   void run_corners() {
-    while (candidates_done < samples.size()) {
-      size_t k = candidates_done;
-      uint32_t s = samples[k].stroke;
-      if (std::min(k + corner_span + 1, stroke_sample_end(s)) > samples.size()) break;
-      sharpness.push_back(corner_sharpness(k));
-      ++candidates_done;
-    }
-    while (corners_done < candidates_done) {
+    if (sharpness.size() < samples.size()) sharpness.resize(samples.size(), kUnknown);
+    const double dmax2 = th.corner_max_distance * th.corner_max_distance;
+    while (corners_done < samples.size()) {
       size_t k = corners_done;
       uint32_t s = samples[k].stroke;
+      // Every sample compared with k (up to corner_span after it) must have its triangle sides.
       size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
-      if (need > candidates_done || !speed_known_until(samples[k].t + th.speed_max_window)) break;
-      double sharp = sharpness[k];
+      size_t sides_need = need == stroke_sample_end(s) ? need : std::min(k + 2 * corner_span + 1, stroke_sample_end(s));
+      if (sides_need > samples.size() || !speed_known_until(samples[k].t + th.speed_max_window)) break;
+      bool slow = speed[k] <= th.corner_speed_fraction * window_max_speed(k);
+      double sharp = slow ? sharpness_of(k) : 0;
       if (sharp > 0) {
         bool best = true;
         Vec2 p{samples[k].x, samples[k].y};
         size_t lo = k > corner_span ? k - corner_span : 0;
         for (size_t j = lo; j < need && best; ++j) {
           if (j == k || samples[j].stroke != s) continue;
-          double other = sharpness[j];
-          if (other < sharp || (other == sharp && j > k)) continue;
           double dx = samples[j].x - p.x, dy = samples[j].y - p.y;
-          if (dx * dx + dy * dy < th.corner_max_distance * th.corner_max_distance) best = false;
+          if (dx * dx + dy * dy >= dmax2) continue;
+          double other = sharpness_of(j);
+          if (other < sharp || (other == sharp && j > k)) continue;
+          best = false;
         }
-        // Step 3: a "corner" the pen passed quickly is a sparse sampling of a curve.
-        if (best && speed[k] <= th.corner_speed_fraction * window_max_speed(k))
-          add_event({samples[k].orig, Break::corner, 0, 0});
+        if (best) add_event({samples[k].orig, Break::corner, 0, 0});
       }
       ++corners_done;
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace doodle {
 namespace {
@@ -79,28 +80,29 @@ bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last,
   return false;
 }
 
-// Resamples by arc length so that turning and tangents do not depend on the input rate.
-std::vector<Vec2> resample(std::span<const TimedPoint> points, size_t first, size_t last, double spacing) {
-  std::vector<Vec2> out;
-  if (first > last) return out;
-  Vec2 previous = points[first].position();
-  out.push_back(previous);
-  double carried = 0;
+// Visits points every `spacing` metres along the path (its first point, then by arc length, and
+// its last point unless one fell within a quarter spacing of it), so that turning and tangents do
+// not depend on the input rate. Positions are interpolated within each input edge: no square
+// root per visited point, and nothing stored.
+template <class Visit>
+void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t last, double spacing, Visit&& visit) {
+  if (first > last) return;
+  Vec2 previous = points[first].position(), last_visited = previous;
+  visit(previous);
+  double next_at = spacing;  // arc length from `previous` of the next visited point
   for (size_t i = first + 1; i <= last; ++i) {
     Vec2 p = points[i].position();
     double length = glm::length(p - previous);
-    while (carried + length >= spacing && length > 0) {
-      double take = spacing - carried;
-      previous = previous + (p - previous) * (take / length);
-      out.push_back(previous);
-      length = glm::length(p - previous);
-      carried = 0;
+    if (length > 0) {
+      for (; next_at <= length; next_at += spacing) {
+        last_visited = previous + (p - previous) * (next_at / length);
+        visit(last_visited);
+      }
+      next_at -= length;
     }
-    carried += length;
     previous = p;
   }
-  if (glm::length(points[last].position() - out.back()) > spacing * 0.25) out.push_back(points[last].position());
-  return out;
+  if (glm::length(points[last].position() - last_visited) > spacing * 0.25) visit(points[last].position());
 }
 
 // Turning (radians) of the pen at points[at], between the chords from `reach` metres of path
@@ -217,14 +219,17 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   // horizontal for flat_top_level_fraction of the length (the top of an arc is level only for
   // an instant; a drawn flat top can be short, or tilted out of the 5 % band).
   if (!g.flat_top && g.length > 0 && g.height > thresholds.h_walk) {
-    std::vector<Vec2> path = resample(points, p0, p1, 0.01);
     double slope = std::tan(thresholds.flat_top_slope_deg * kPi / 180), run = 0, longest = 0;
-    for (size_t i = 1; i < path.size(); ++i) {
-      Vec2 d = path[i] - path[i - 1];
-      bool level = std::abs(d.y) <= slope * std::abs(d.x) && std::min(path[i].y, path[i - 1].y) >= 0.8 * g.height;
-      run = level ? run + std::abs(d.x) : 0;
-      longest = std::max(longest, run);
-    }
+    std::optional<Vec2> before;
+    for_each_resampled(points, p0, p1, 0.01, [&](Vec2 here) {
+      if (before) {
+        Vec2 d = here - *before;
+        bool level = std::abs(d.y) <= slope * std::abs(d.x) && std::min(here.y, before->y) >= 0.8 * g.height;
+        run = level ? run + std::abs(d.x) : 0;
+        longest = std::max(longest, run);
+      }
+      before = here;
+    });
     if (longest >= thresholds.flat_top_level_fraction * g.length) g.flat_top = 1;
   }
   int minima = 0;  // interior junctions where the pen stops falling and rises again
@@ -238,7 +243,8 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {
-    std::vector<Vec2> path = resample(points, p0, p1, 0.02);
+    std::vector<Vec2> path;
+    for_each_resampled(points, p0, p1, 0.02, [&](Vec2 here) { path.push_back(here); });
     if (path.size() >= 3) {
       double turning = 0;
       for (size_t i = 2; i < path.size(); ++i) {
