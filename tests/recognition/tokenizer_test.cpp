@@ -340,6 +340,50 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
   }
 }
 
+// A long doodle keeps only a window of its samples; what it releases is never needed again. Its
+// parts, drawn one after another with the pen lifted 0.6 s between them (longer than any
+// look-ahead), tokenize exactly as each part does alone followed by a pen lift.
+TEST(TokenizerStreaming, ALongDoodleTokenizesAsItsPartsDoAlone) {
+  auto rng = seeded_rng(7);
+  std::vector<MotionPoints> parts;
+  MotionPoints all;
+  std::vector<Token> expected;
+  double t_offset = 0, x_offset = 0;
+  for (int part = 0; part < 24; ++part) {
+    DoodleOptions options;
+    options.profile = kInputProfiles[size_t(part) % std::size(kInputProfiles)];
+    options.gestures = 12;
+    MotionPoints m = flatten_motion(generate_doodle(rng, options).motion);
+    ASSERT_FALSE(m.points.empty());
+    // Shifted along, starting a new stroke; the part alone tokenizes at the same coordinates.
+    double t_shift = t_offset - m.points.front().t, x_shift = x_offset - m.points.front().x;
+    for (auto& p : m.points) p = {p.x + x_shift, p.y, p.t + t_shift};
+    size_t offset = all.points.size();
+    for (size_t start : m.stroke_starts) all.stroke_starts.push_back(offset + start);
+    all.points.insert(all.points.end(), m.points.begin(), m.points.end());
+    // Alone, the part also ends with the pen lifted: a dot follows it as the next part does.
+    MotionPoints alone = m;
+    alone.stroke_starts.push_back(alone.points.size());
+    alone.points.push_back({m.points.back().x + 0.5, 0, m.points.back().t + 0.6});
+    for (Token t : tokenize(alone.points, alone.stroke_starts)) {
+      if (t.last >= m.points.size()) continue;  // the dot's
+      t.first += offset;
+      t.last += offset;
+      expected.push_back(t);
+    }
+    t_offset = all.points.back().t + 0.6;
+    x_offset = all.points.back().x + 0.5;
+  }
+  ASSERT_GT(all.points.size(), 20000u);  // many times the window the tokenizer keeps
+  auto whole = tokenize(all.points, all.stroke_starts);
+  ASSERT_EQ(whole.size(), expected.size());
+  for (size_t k = 0; k < whole.size(); ++k) {
+    ASSERT_EQ(whole[k].symbol, expected[k].symbol) << "token " << k;
+    ASSERT_EQ(whole[k].first, expected[k].first) << "token " << k;
+    ASSERT_EQ(whole[k].last, expected[k].last) << "token " << k;
+  }
+}
+
 // The falling half of a step is final while the next step is still being drawn (once every stage
 // has decided that nothing but a tiny stroke could still join it), not only when the half-arc
 // after it is finished too: this is what lets the recognizer commit a step during the next one.

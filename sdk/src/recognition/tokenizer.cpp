@@ -36,6 +36,34 @@ struct Sample {
   uint32_t stroke;  // pen-down stroke it lies on
 };
 
+// A vector indexed by absolute position whose front can be released. The sample stages look
+// only a bounded way back, so a long doodle keeps just the samples still in reach: the memory
+// (and the pages a fresh allocation faults in) stays that of a window, not of the whole doodle.
+template <class T>
+class SlidingVector {
+ public:
+  size_t size() const { return base_ + items_.size(); }
+  bool empty() const { return size() == 0; }
+  T& operator[](size_t i) { return items_[i - base_]; }
+  const T& operator[](size_t i) const { return items_[i - base_]; }
+  const T& back() const { return items_.back(); }
+  void push_back(const T& item) { items_.push_back(item); }
+  void resize(size_t n, const T& fill) { items_.resize(n - base_, fill); }
+  void reserve(size_t n) { items_.reserve(n); }
+  // Items before `i` will not be read again. They are dropped in bulk, once they outnumber the
+  // live ones (amortized constant per item).
+  void release_before(size_t i) {
+    size_t dead = std::min(i, size()) - std::min(i, base_);
+    if (dead < 4096 || dead * 2 < items_.size()) return;
+    items_.erase(items_.begin(), items_.begin() + static_cast<std::ptrdiff_t>(dead));
+    base_ += dead;
+  }
+
+ private:
+  std::vector<T> items_;
+  size_t base_ = 0;  // absolute index of items_[0]
+};
+
 struct Event {
   size_t index;      // input point index where the segment ends (pause: where it starts)
   Break kind;
@@ -67,24 +95,25 @@ struct StreamingTokenizer::State {
   // Input, with prefix sums so that any segment's length and area cost O(1).
   std::vector<TimedPoint> points;
   std::vector<uint32_t> point_stroke;
-  std::vector<double> arclen;  // along the path from the doodle start, not across pen-ups
-  std::vector<double> cross;   // prefix of cross(p_i - o, p_i+1 - o), o = the stroke's first point
+  std::vector<double> arclen;  // along the stroke from its first point (small numbers: exact enough
+                               // in a doodle of any length)
+  std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
   std::vector<size_t> stroke_first;        // first point of each stroke
   std::vector<size_t> stroke_first_sample; // first sample of each stroke
   bool finished = false;
 
   // resample
   double next_sample_at = 0;  // arc length (from the stroke start) of the next sample
-  std::vector<Sample> samples;
+  SlidingVector<Sample> samples;
 
   // speed
-  std::vector<double> speed;
+  SlidingVector<double> speed;
   size_t speed_done = 0;
   uint32_t speed_stroke = UINT32_MAX;    // the stroke the window's ends are on
   size_t window_begin = 0, window_end = 0;  // input points at or before the window's ends
 
   // corners
-  std::vector<double> sharpness;  // 0: not a candidate, else 180 - opening angle; kUnknown until needed
+  SlidingVector<double> sharpness;  // 0: not a candidate, else 180 - opening angle; kUnknown until needed
   size_t corners_done = 0;
   // The speeds within speed_max_window of the corner being decided, as a monotone queue of
   // sample indices (speeds decreasing): the window's maximum is at its head.
@@ -158,15 +187,15 @@ struct StreamingTokenizer::State {
       stroke_first.push_back(i);
       stroke_first_sample.push_back(samples.size());
       point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
-      arclen.push_back(i ? arclen.back() : 0.0);
-      cross.push_back(i ? cross.back() : 0.0);
+      arclen.push_back(0.0);
+      cross.push_back(0.0);
       add_sample(p.x, p.y, p.t, 0.0, i);
       next_sample_at = th.resample_spacing;
     } else {
       point_stroke.push_back(static_cast<uint32_t>(stroke_count() - 1));
       Vec2 a = pos(i - 1), b = pos(i), o = pos(stroke_first.back());
       double edge = glm::length(b - a);
-      double s0 = arclen.back() - arclen[stroke_first.back()];
+      double s0 = arclen.back();
       arclen.push_back(arclen.back() + edge);
       Vec2 ra = a - o, rb = b - o;
       cross.push_back(cross.back() + (ra.x * rb.y - ra.y * rb.x));
@@ -190,7 +219,7 @@ struct StreamingTokenizer::State {
     size_t last = points.size() - 1;
     const Sample& s = samples.back();
     if (s.orig != last || s.x != points[last].x || s.y != points[last].y)
-      add_sample(points[last].x, points[last].y, points[last].t, arclen[last] - arclen[stroke_first.back()], last);
+      add_sample(points[last].x, points[last].y, points[last].t, arclen[last], last);
     add_event({last, pen_up ? Break::pen_up : Break::end, 0, gap});
   }
 
@@ -522,6 +551,20 @@ struct StreamingTokenizer::State {
     run_vertical();
     run_ground();
     run_pauses();
+    release_samples();
+  }
+
+  // The earliest sample any stage may still read: corners compare up to corner_span back, with
+  // sides reaching as far again; the window's fastest sample; the vertical extreme; the open
+  // ground run; each stage's cursor.
+  void release_samples() {
+    size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
+    keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
+    if (max_queue_head < max_queue.size()) keep = std::min(keep, max_queue[max_queue_head]);
+    if (run_open) keep = std::min(keep, run_start);
+    samples.release_before(keep);
+    speed.release_before(keep);
+    sharpness.release_before(keep);
   }
 
   void pump() {
