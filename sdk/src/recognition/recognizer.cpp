@@ -360,8 +360,12 @@ Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,
   std::shared_ptr<const Vocabulary> view(&vocabulary, [](const Vocabulary*) {});
   StreamingRecognizer recognizer(view, thresholds);
   recognizer.reserve(motion.points.size());
-  for (size_t i = 0; i < motion.points.size(); ++i)
-    recognizer.add_point(motion.points[i], i > 0 && motion.is_stroke_start(i));
+  auto next_start = motion.stroke_starts.begin();  // sorted: walked along, not searched per point
+  for (size_t i = 0; i < motion.points.size(); ++i) {
+    while (next_start != motion.stroke_starts.end() && *next_start < i) ++next_start;
+    bool pen_down = next_start != motion.stroke_starts.end() && *next_start == i;
+    recognizer.add_point(motion.points[i], i > 0 && pen_down);
+  }
   recognizer.finish();
   return recognizer.result();
 }

@@ -115,10 +115,12 @@ struct StreamingTokenizer::State {
   // corners
   SlidingVector<double> sharpness;  // 0: not a candidate, else 180 - opening angle; kUnknown until needed
   size_t corners_done = 0;
-  // The speeds within speed_max_window of the corner being decided, as a monotone queue of
-  // sample indices (speeds decreasing): the window's maximum is at its head.
-  std::vector<size_t> max_queue;
-  size_t max_queue_head = 0, max_queue_fed = 0;
+  // The samples within speed_max_window of the corner being decided: [window_lo, window_hi).
+  size_t window_lo = 0, window_hi = 0;
+  size_t released_at = 0;  // samples.size() when the window was last trimmed
+  // The largest speed in each block of kSpeedBlock samples (so far): a bound on any window.
+  static constexpr size_t kSpeedBlock = 32;
+  std::vector<double> block_max_speed;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
   std::vector<Side> before_sides, after_sides;  // scratch
 
@@ -258,6 +260,8 @@ struct StreamingTokenizer::State {
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
       double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, window_end) - arclen_at(s, t0, window_begin)) / (t1 - t0) : 0.0;
       speed.push_back(v);
+      if (speed_done / kSpeedBlock >= block_max_speed.size()) block_max_speed.push_back(v);
+      else block_max_speed.back() = std::max(block_max_speed.back(), v);
       ++speed_done;
     }
   }
@@ -268,20 +272,20 @@ struct StreamingTokenizer::State {
     return finished || (!samples.empty() && samples.back().t > t);
   }
 
-  // The largest speed within speed_max_window of sample k, for k in increasing order (each
-  // sample enters and leaves the queue once: amortized constant).
-  double window_max_speed(size_t k) {
+  // Step 3's test: the pen at sample k is slower than corner_speed_fraction of the largest speed
+  // within speed_max_window of it (k in increasing order). Most samples are fast, and the
+  // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
+  bool slow_at(size_t k) {
     double t = samples[k].t;
-    for (; max_queue_fed < speed_done && samples[max_queue_fed].t <= t + th.speed_max_window; ++max_queue_fed) {
-      while (max_queue.size() > max_queue_head && speed[max_queue.back()] <= speed[max_queue_fed]) max_queue.pop_back();
-      max_queue.push_back(max_queue_fed);
-    }
-    while (samples[max_queue[max_queue_head]].t < t - th.speed_max_window) ++max_queue_head;
-    if (max_queue_head > 1024 && max_queue_head * 2 > max_queue.size()) {
-      max_queue.erase(max_queue.begin(), max_queue.begin() + static_cast<std::ptrdiff_t>(max_queue_head));
-      max_queue_head = 0;
-    }
-    return speed[max_queue[max_queue_head]];
+    while (samples[window_lo].t < t - th.speed_max_window) ++window_lo;
+    window_hi = std::max(window_hi, window_lo);
+    while (window_hi < speed_done && samples[window_hi].t <= t + th.speed_max_window) ++window_hi;
+    double bound = 0;
+    for (size_t b = window_lo / kSpeedBlock; b * kSpeedBlock < window_hi; ++b) bound = std::max(bound, block_max_speed[b]);
+    if (!(speed[k] <= th.corner_speed_fraction * bound)) return false;
+    double best = 0;
+    for (size_t j = window_lo; j < window_hi; ++j) best = std::max(best, speed[j]);
+    return speed[k] <= th.corner_speed_fraction * best;
   }
 
   // ---- corners (IPAN99) -------------------------------------------------------------------
@@ -361,7 +365,7 @@ struct StreamingTokenizer::State {
       size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
       size_t sides_need = need == stroke_sample_end(s) ? need : std::min(k + 2 * corner_span + 1, stroke_sample_end(s));
       if (sides_need > samples.size() || !speed_known_until(samples[k].t + th.speed_max_window)) break;
-      bool slow = speed[k] <= th.corner_speed_fraction * window_max_speed(k);
+      bool slow = slow_at(k);
       double sharp = slow ? sharpness_of(k) : 0;
       if (sharp > 0) {
         bool best = true;
@@ -555,12 +559,14 @@ struct StreamingTokenizer::State {
   }
 
   // The earliest sample any stage may still read: corners compare up to corner_span back, with
-  // sides reaching as far again; the window's fastest sample; the vertical extreme; the open
+  // sides reaching as far again; the speed window's start; the vertical extreme; the open
   // ground run; each stage's cursor.
   void release_samples() {
+    if (samples.size() < released_at + 1024) return;  // now and then: the bound costs a little
+    released_at = samples.size();
     size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
     keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
-    if (max_queue_head < max_queue.size()) keep = std::min(keep, max_queue[max_queue_head]);
+    keep = std::min(keep, window_lo);
     if (run_open) keep = std::min(keep, run_start);
     samples.release_before(keep);
     speed.release_before(keep);
