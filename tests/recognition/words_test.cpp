@@ -99,6 +99,24 @@ TEST(MeasureWord, BackwardArcsHaveTheirApexRatioAlongTheirTravel) {
   EXPECT_NEAR(g.alpha, 0.8, 0.02);
 }
 
+// A low flat arc drawn with a mouse on a zoomed-out canvas (4 mm pixels) tops out in a plateau of
+// equal rows many centimetres wide; the apex is in the plateau where the arc's shape puts it, not
+// at its first point (which made late-apex stomps read as walks).
+TEST(MeasureWord, TheApexOfALowArcOnCoarsePixelsIsWhereTheArcPeaks) {
+  RecognitionThresholds th;
+  const double pixel = 0.004;
+  for (double apex : {0.2, 0.5, 0.78}) {
+    auto points = sample([&](double s) {
+      Vec2 p = arc(s, 0.7, 0.065, apex);
+      return Vec2(std::round(p.x / pixel) * pixel, std::round(p.y / pixel) * pixel);
+    });
+    auto tokens = curved_tokens(points);
+    doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+    EXPECT_NEAR(g.alpha, apex, 0.05) << "apex at " << apex;
+    EXPECT_NEAR(g.height, 0.065, pixel) << "apex at " << apex;
+  }
+}
+
 TEST(MeasureWord, LoopsAndTheirDirection) {
   RecognitionThresholds th;
   struct Case {
@@ -203,6 +221,28 @@ TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   EXPECT_LT(loop_tokens[1].end.y, th.ground_tolerance);
   EXPECT_FALSE(word_ends_after(loop_tokens, 1, 0, looped, th));
   EXPECT_TRUE(word_ends_after(loop_tokens, 3, 0, looped, th));
+}
+
+// A flat stroke on the ground ends the word (a shuffle), but the rising half of an arc so low
+// and long that it tokenized straight ('h') does not: the word goes on to its falling half.
+TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {
+  RecognitionThresholds th;
+  auto low_arc = sample([](double s) { return arc(s, 0.7, 0.065, 0.8); });
+  auto tokens = curved_tokens(low_arc);
+  ASSERT_EQ(tokens.size(), 2u);
+  tokens[0].symbol = 'h';  // as the tokenizer gives it: 6.5 cm of rise over 56 cm is straight
+  ASSERT_LT(tokens[0].end.y, th.ground_tolerance);
+  EXPECT_FALSE(word_ends_after(tokens, 0, 0, low_arc, th));
+  EXPECT_TRUE(word_ends_after(tokens, 1, 0, low_arc, th));
+  auto shuffle = sample([](double s) { return Vec2(0.5 * s, 0.01 + 0.01 * s); });
+  Token flat;
+  flat.symbol = 'h';
+  flat.first = 0;
+  flat.last = shuffle.size() - 1;
+  flat.start = shuffle.front().position();
+  flat.end = shuffle.back().position();
+  std::vector<Token> ground{flat};
+  EXPECT_TRUE(word_ends_after(ground, 0, 0, shuffle, th));
 }
 
 TEST(WordEnds, AtALowJunctionBetweenArcsButNotAtAHighDip) {

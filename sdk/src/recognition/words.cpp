@@ -105,6 +105,30 @@ void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t
   if (glm::length(points[last].position() - last_visited) > spacing * 0.25) visit(points[last].position());
 }
 
+// The apex of points[first..last]: the highest point, moved within the stretch around it that
+// stays within `band` of its height. A low arc drawn with a mouse tops out in a plateau of equal
+// pixel rows, and its first point would put the apex early. Where in the stretch: an arc whose
+// rise and fall are the same curve stretched to different lengths (an early or late apex)
+// enters the band at the same fraction of each half, so the apex u divides the stretch [a, b]
+// as it divides the word [x0, x1]: (u - a) / (b - u) = (u - x0) / (x1 - u).
+size_t highest_point(std::span<const TimedPoint> points, size_t first, size_t last, double band) {
+  size_t top = first;
+  for (size_t i = first; i <= last; ++i)
+    if (points[i].y > points[top].y) top = i;
+  double floor = points[top].y - band;
+  size_t a = top, b = top;
+  while (a > first && points[a - 1].y >= floor) --a;
+  while (b < last && points[b + 1].y >= floor) ++b;
+  double xa = points[a].x, xb = points[b].x, x0 = points[first].x, x1 = points[last].x;
+  double denominator = x1 - x0 + xa - xb;
+  double u = std::abs(denominator) > 1e-9 ? (xa * x1 - xb * x0) / denominator : 0.5 * (xa + xb);
+  u = std::clamp(u, std::min(xa, xb), std::max(xa, xb));
+  size_t apex = top;
+  for (size_t i = a; i <= b; ++i)
+    if (std::abs(points[i].x - u) < std::abs(points[apex].x - u)) apex = i;
+  return apex;
+}
+
 // Turning (radians) of the pen at points[at], between the chords from `reach` metres of path
 // before it and to `reach` metres after it: a corner turns sharply, a smooth arc's top barely.
 double turn_at(std::span<const TimedPoint> points, size_t first, size_t last, size_t at, double reach) {
@@ -146,7 +170,9 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   if (token.pen_up_after) return true;
   // A pause ends a word only on the ground: a hesitation in mid-air is part of the gesture.
   if (on_ground && token.pause_after >= thresholds.word_pause) return true;
-  if (token.symbol == 'h') return on_ground;
+  // A flat stroke on the ground ends the word (a shuffle or slide), but not one rising as much
+  // as a step is high: that is the first half of a very low arc, drawn nearly flat.
+  if (token.symbol == 'h') return on_ground && token.end.y - token.start.y < thresholds.step_min_height;
   bool falling = token.end.y < token.start.y;
   if (!falling) return false;
   size_t first_point = tokens[word_first].first;
@@ -175,11 +201,10 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.start_y = points[p0].y;
   g.end_x = points[p1].x;
   g.end_y = points[p1].y;
-  size_t apex = p0;
-  for (size_t i = p0; i <= p1; ++i)
-    if (points[i].y > points[apex].y) apex = i;
+  size_t apex = highest_point(points, p0, p1, thresholds.apex_band);
   g.apex_x = points[apex].x;
-  g.apex_y = points[apex].y;
+  g.apex_y = -INFINITY;  // the height is that of the highest point itself
+  for (size_t i = p0; i <= p1; ++i) g.apex_y = std::max(g.apex_y, points[i].y);
   g.t_apex = points[apex].t;
   g.height = std::max(0.0, g.apex_y);
   double dx = g.end_x - g.start_x;
