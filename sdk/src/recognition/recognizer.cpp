@@ -280,6 +280,18 @@ struct StreamingRecognizer::State {
     commit(std::move(stand), std::move(trace));
   }
 
+  // Every token of first..last lies within ground_tolerance of the ground and is flat: it rises
+  // less than step_min_height above its lower end (a very low step is not a ground stroke).
+  bool along_ground(size_t first, size_t last) const {
+    const auto& tokens = tokenizer.final_tokens();
+    for (size_t k = first; k <= last; ++k) {
+      const Token& t = tokens[k];
+      if (t.max_y > thresholds.ground_tolerance || t.max_y - std::min(t.start.y, t.end.y) >= thresholds.step_min_height)
+        return false;
+    }
+    return true;
+  }
+
   // Looks at final tokens not yet consumed; commits words whose end is certain.
   void advance() {
     const auto& tokens = tokenizer.final_tokens();
@@ -300,6 +312,16 @@ struct StreamingRecognizer::State {
         judged_ends = word_ends_after(tokens, i, word_first, points, thresholds);
       }
       bool ends = judged_ends || (on_ground && rest >= thresholds.word_pause);
+      // A stroke along the ground goes on while the next token stays on the ground too: the
+      // tokenizer may cut one shuffle in two (where it sinks or levels off), and a shuffle is
+      // ended by a pause, a lift or the next gesture, not by its own pieces.
+      if (ends && !tokens[i].pen_up_after && rest < thresholds.word_pause && along_ground(word_first, i)) {
+        if (!has_next && !finished) return;  // wait for the next token
+        if (has_next && along_ground(i + 1, i + 1)) {
+          ++next_token;
+          continue;
+        }
+      }
       if (!ends && !has_next && !finished && still) return;  // a pause may still grow: wait
       if (!ends && has_next) {
         ++next_token;
