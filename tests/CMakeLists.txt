@@ -47,7 +47,7 @@ find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND AND TARGET doodle)
   add_test(NAME outside_motion_corpus
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/motion_corpus.py --n 200 --seed 2024
-                   --doodle $<TARGET_FILE:doodle> --min-correct 96.5 --show 5)
+                   --doodle $<TARGET_FILE:doodle> --min-correct 97.5 --show 5)
   add_test(NAME outside_character_corpus
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/character_corpus.py --n 300 --seed 1
                    --doodle $<TARGET_FILE:doodle> --out ${PROJECT_BINARY_DIR}/outside_character_failures
