@@ -28,9 +28,10 @@ struct RecognitionThresholds {
                                   // slow start of the next are not part of the stand
   double tiptoe_alpha = 0.35;     // apex ratio below this: tip-toe
   double stomp_alpha = 0.65;      // apex ratio above this: stomp walk
-  double apex_band = 0.002;       // the apex is the middle of the stretch around the highest point
-                                  // within this of its height (a low arc's top is a long plateau
-                                  // of equal pixel rows on a mouse: its first point is too early)
+  double apex_band = 0.002;       // the apex is placed within the stretch around the highest point
+                                  // within this of its height, dividing it as it divides the word
+                                  // (a low arc's top is a long plateau of equal pixel rows on a
+                                  // mouse: its first point is too early)
   double ground_tolerance = 0.08; // the pen within this of y = 0 counts as on the ground
   double min_clearance = 0.0;     // jumps whose start/end lack clearance get a vertical offset
   double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop

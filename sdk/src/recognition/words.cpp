@@ -111,7 +111,11 @@ void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t
 // rise and fall are the same curve stretched to different lengths (an early or late apex)
 // enters the band at the same fraction of each half, so the apex u divides the stretch [a, b]
 // as it divides the word [x0, x1]: (u - a) / (b - u) = (u - x0) / (x1 - u).
-size_t highest_point(std::span<const TimedPoint> points, size_t first, size_t last, double band) {
+struct Apex {
+  size_t top;   // the highest point (its height is the word's)
+  size_t apex;  // where the apex is placed
+};
+Apex highest_point(std::span<const TimedPoint> points, size_t first, size_t last, double band) {
   size_t top = first;
   for (size_t i = first; i <= last; ++i)
     if (points[i].y > points[top].y) top = i;
@@ -126,7 +130,7 @@ size_t highest_point(std::span<const TimedPoint> points, size_t first, size_t la
   size_t apex = top;
   for (size_t i = a; i <= b; ++i)
     if (std::abs(points[i].x - u) < std::abs(points[apex].x - u)) apex = i;
-  return apex;
+  return {top, apex};
 }
 
 // Turning (radians) of the pen at points[at], between the chords from `reach` metres of path
@@ -201,11 +205,10 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.start_y = points[p0].y;
   g.end_x = points[p1].x;
   g.end_y = points[p1].y;
-  size_t apex = highest_point(points, p0, p1, thresholds.apex_band);
-  g.apex_x = points[apex].x;
-  g.apex_y = -INFINITY;  // the height is that of the highest point itself
-  for (size_t i = p0; i <= p1; ++i) g.apex_y = std::max(g.apex_y, points[i].y);
-  g.t_apex = points[apex].t;
+  Apex apex = highest_point(points, p0, p1, thresholds.apex_band);
+  g.apex_x = points[apex.apex].x;
+  g.apex_y = points[apex.top].y;  // the height is that of the highest point itself
+  g.t_apex = points[apex.apex].t;
   g.height = std::max(0.0, g.apex_y);
   double dx = g.end_x - g.start_x;
   g.length = std::abs(dx);

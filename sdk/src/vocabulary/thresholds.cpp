@@ -41,7 +41,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("hold_radius", &R::hold_radius, "a held pen moves less than this in hold_window (m)", 0.0005, 0.05);
     recognition("tiptoe_alpha", &R::tiptoe_alpha, "apex ratio below this: tip-toe", 0.05, 0.5);
     recognition("stomp_alpha", &R::stomp_alpha, "apex ratio above this: stomp walk", 0.5, 0.95);
-    recognition("apex_band", &R::apex_band, "the apex is the middle of the top within this of its height (m)", 0.0, 0.05);
+    recognition("apex_band", &R::apex_band, "the apex is placed within the top that stays this near its height (m)", 0.0, 0.05);
     recognition("ground_tolerance", &R::ground_tolerance, "pen this close to y = 0 is on the ground (m)", 0.0, 0.5);
     recognition("min_clearance", &R::min_clearance, "jumps lacking this clearance get a vertical offset (m)", 0.0, 1.0);
     recognition("loop_min_backtrack", &R::loop_min_backtrack, "a curl turning back in x this much is a loop (m)", 0.005, 0.5);
