@@ -49,7 +49,6 @@ class SlidingVector {
   const T& back() const { return items_.back(); }
   void push_back(const T& item) { items_.push_back(item); }
   void resize(size_t n, const T& fill) { items_.resize(n - base_, fill); }
-  void reserve(size_t n) { items_.reserve(n); }
   // Items before `i` will not be read again. They are dropped in bulk, once they outnumber the
   // live ones (amortized constant per item).
   void release_before(size_t i) {
@@ -115,8 +114,8 @@ struct StreamingTokenizer::State {
   // corners
   SlidingVector<double> sharpness;  // 0: not a candidate, else 180 - opening angle; kUnknown until needed
   size_t corners_done = 0;
-  // The samples within speed_max_window of the corner being decided: [window_lo, window_hi).
-  size_t window_lo = 0, window_hi = 0;
+  // The samples within speed_max_window of the corner being decided: [max_window_lo, max_window_hi).
+  size_t max_window_lo = 0, max_window_hi = 0;
   size_t released_at = 0;  // samples.size() when the window was last trimmed
   // The largest speed in each block of kSpeedBlock samples (so far): a bound on any window.
   static constexpr size_t kSpeedBlock = 32;
@@ -277,14 +276,14 @@ struct StreamingTokenizer::State {
   // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
   bool slow_at(size_t k) {
     double t = samples[k].t;
-    while (samples[window_lo].t < t - th.speed_max_window) ++window_lo;
-    window_hi = std::max(window_hi, window_lo);
-    while (window_hi < speed_done && samples[window_hi].t <= t + th.speed_max_window) ++window_hi;
+    while (samples[max_window_lo].t < t - th.speed_max_window) ++max_window_lo;
+    max_window_hi = std::max(max_window_hi, max_window_lo);
+    while (max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window) ++max_window_hi;
     double bound = 0;
-    for (size_t b = window_lo / kSpeedBlock; b * kSpeedBlock < window_hi; ++b) bound = std::max(bound, block_max_speed[b]);
+    for (size_t b = max_window_lo / kSpeedBlock; b * kSpeedBlock < max_window_hi; ++b) bound = std::max(bound, block_max_speed[b]);
     if (!(speed[k] <= th.corner_speed_fraction * bound)) return false;
     double best = 0;
-    for (size_t j = window_lo; j < window_hi; ++j) best = std::max(best, speed[j]);
+    for (size_t j = max_window_lo; j < max_window_hi; ++j) best = std::max(best, speed[j]);
     return speed[k] <= th.corner_speed_fraction * best;
   }
 
@@ -566,7 +565,7 @@ struct StreamingTokenizer::State {
     released_at = samples.size();
     size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
     keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
-    keep = std::min(keep, window_lo);
+    keep = std::min(keep, max_window_lo);
     if (run_open) keep = std::min(keep, run_start);
     samples.release_before(keep);
     speed.release_before(keep);
@@ -767,10 +766,7 @@ void StreamingTokenizer::reserve(size_t count) {
   s.point_stroke.reserve(count);
   s.arclen.reserve(count);
   s.cross.reserve(count);
-  // About one sample per point (resample_spacing at ordinary pen speeds); more only regrow.
-  s.samples.reserve(count);
-  s.speed.reserve(count);
-  s.sharpness.reserve(count);
+  // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
 }
 
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
