@@ -271,16 +271,18 @@ def tail(path, lines=15):
 
 def start_xvfb():
     """Starts Xvfb on a display it picks itself (-displayfd: no clash with a server we cannot see,
-    such as one in another mount namespace) and waits until it answers. Returns (process, ":N")."""
+    such as one in another mount namespace) and waits until it answers. -noreset: an X server
+    resets when its last client leaves (the probe below, the editor killed on purpose), and a
+    client connecting during the reset is refused. Returns (process, ":N")."""
     log = open(os.path.join(OUT, "xvfb.log"), "w")
     if os.environ.get("DOODLE_E2E_DISPLAY"):
         display = os.environ["DOODLE_E2E_DISPLAY"]
-        process = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x720x24", "-nolisten", "tcp"],
+        process = subprocess.Popen(["Xvfb", display, "-screen", "0", "1280x720x24", "-nolisten", "tcp", "-noreset"],
                                    stdout=subprocess.DEVNULL, stderr=log)
     else:
         read_end, write_end = os.pipe()
         process = subprocess.Popen(["Xvfb", "-displayfd", str(write_end), "-screen", "0", "1280x720x24",
-                                    "-nolisten", "tcp"], stdout=subprocess.DEVNULL, stderr=log,
+                                    "-nolisten", "tcp", "-noreset"], stdout=subprocess.DEVNULL, stderr=log,
                                    pass_fds=(write_end,))
         os.close(write_end)
         number = b""
@@ -308,6 +310,22 @@ def report_no_window(editor, log_name):
           f"xvfb.log:\n{tail(os.path.join(OUT, 'xvfb.log'))}", flush=True)
 
 
+def open_editor(path, stats, log_name):
+    """start_editor, and when no window appears, says why and tries once more: a start can lose
+    a race with a loaded machine. Returns (process, window or None)."""
+    editor, window = start_editor(path, stats, log_name)
+    if window is None:
+        report_no_window(editor, log_name)
+        if editor.poll() is None:
+            editor.kill()
+        editor.wait()
+        retry_log = log_name.replace(".log", "_retry.log")
+        editor, window = start_editor(path, stats, retry_log)
+        if window is None:
+            report_no_window(editor, retry_log)
+    return editor, window
+
+
 def main():
     global ENV
     for tool in ("Xvfb", "xdotool", "import"):
@@ -329,16 +347,7 @@ def main():
         if os.path.exists(sketch):
             os.remove(sketch)
         stats_path = os.path.join(OUT, "stats.json")
-        editor, window = start_editor(sketch, stats_path, "editor1.log")
-        if window is None:
-            # Say why, then try once more: a first start can lose a race with a loaded machine.
-            report_no_window(editor, "editor1.log")
-            if editor.poll() is None:
-                editor.kill()
-            editor.wait()
-            editor, window = start_editor(sketch, stats_path, "editor1_retry.log")
-            if window is None:
-                report_no_window(editor, "editor1_retry.log")
+        editor, window = open_editor(sketch, stats_path, "editor1.log")
         check(window is not None, "the editor opens a window titled doodle")
         if window is None:
             return 1
@@ -424,8 +433,10 @@ def main():
         check(os.path.exists(autosave), "an autosave survives kill -9")
         if os.path.exists(autosave):
             check(len(read_json(autosave).get("motion", [])) == 3, "the autosave has the unsaved third stroke")
-        editor, window = start_editor(sketch, stats_path + ".2", "editor2.log")
+        editor, window = open_editor(sketch, stats_path + ".2", "editor2.log")
         check(window is not None and editor.poll() is None, "the editor starts again after the crash")
+        if window is None:
+            return 1
         shot("08_recovery_offered.png")
         xdo("key", "Return")
         time.sleep(0.6)
