@@ -5,6 +5,7 @@
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
 
+#include "identification_fixture.hpp"
 #include "test_support.hpp"
 
 #include <cmath>
@@ -264,26 +265,7 @@ TEST(WordEnds, AtALowJunctionBetweenArcsButNotAtAHighDip) {
   EXPECT_FALSE(word_ends_after(high, 1, 0, handspring, th));
 }
 
-class Identification : public test::WithHumanVocabulary {
- protected:
-  std::string identify(const char* word, doodle_gesture g, WordTrace* trace = nullptr) {
-    Word w;
-    w.symbols = word;
-    g.word = word;
-    return identify_word(w, g, *vocabulary, vocabulary->thresholds, trace).type;
-  }
-  static doodle_gesture arc_gesture(double length, double height, double alpha, bool feet_together = false) {
-    doodle_gesture g{};
-    g.end_x = length;
-    g.length = length;
-    g.height = g.apex_y = height;
-    g.alpha = alpha;
-    g.apex_x = alpha * length;
-    g.direction = 1;
-    g.feet_together = feet_together;
-    return g;
-  }
-};
+using test::Identification;
 
 TEST_F(Identification, StepsByApexRatio) {
   EXPECT_EQ(identify("ab", arc_gesture(0.6, 0.2, 0.5)), "walk");

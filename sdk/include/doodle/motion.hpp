@@ -25,6 +25,9 @@ struct Motion {
   int twists = 0;                // twisting moves
   size_t first_token = 0, last_token = 0;  // token span it came from
   bool feet_together = true;     // the feet were together when it began (jump vs leap)
+  double confidence = 1;         // 0..1: how clear the margin to the next reading was (the
+                                 // smallest margin of a deciding threshold, 1 when clear)
+  std::string runner_up;         // the next reading's type ("" when no threshold was close)
   double ascent_time() const { return t_apex - t0; }
   double descent_time() const { return t1 - t_apex; }
   double duration() const { return t1 - t0; }

@@ -9,7 +9,9 @@
 extern "C" {
 #endif
 
-/* Bumped whenever a struct below changes shape; the host refuses any other version. */
+/* Bumped whenever a struct below changes shape; the host refuses any other version. The structs
+ * the host hands to plugins (doodle_gesture, doodle_identification) may grow at their end without a
+ * bump: the host fills every field, and a plugin built before a field was added never reads it. */
 #define DOODLE_PLUGIN_ABI_VERSION 1u
 
 #if defined(__GNUC__)
@@ -37,6 +39,9 @@ typedef struct doodle_gesture {
   double pause_after;        /* seconds the pen rested (or was lifted) after it */
   int feet_together;         /* 1 when the character stands with its feet together as it begins */
   const char* previous;      /* type of the motion before, "" at the start */
+  /* Added within ABI 1 (read them only from a host at least as new as this header): */
+  double clockwise_measure;  /* clockwise_loops before rounding (from the total turning): its
+                                distance from the nearest half says how clear the loops' sense was */
 } doodle_gesture;
 
 /* Thresholds of the vocabulary by name ("h_walk", "d_maxstep", "tiptoe_alpha", ...), already

@@ -34,6 +34,9 @@ struct WordTrace {
   std::vector<std::string> matched;   // motions whose expression matched, in the order asked
   std::string chosen;                 // the motion that accepted, or "unknown"
   std::string reason;                 // e.g. "height 0.62 > h_walk 0.40; feet apart after walk"
+  double confidence = 1;              // as Motion::confidence
+  std::string runner_up;              // as Motion::runner_up
+  std::string deciding;               // the threshold whose margin set the confidence ("h_walk")
   doodle_gesture features{};          // what identification saw (word/previous point into traces)
   std::string previous_storage;
 };

@@ -51,6 +51,70 @@ std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& 
   return out.str();
 }
 
+// The first of `candidates` (in the order asked) that accepts the gesture, or null.
+const RegisteredMotion* first_accepting(const std::vector<const RegisteredMotion*>& candidates,
+                                        const doodle_gesture& gesture, const doodle_thresholds& thresholds,
+                                        doodle_identification* out) {
+  for (const RegisteredMotion* candidate : candidates) {
+    *out = doodle_identification{gesture.height, gesture.loops, 0, 0};
+    if (candidate->identify(candidate->user, &gesture, &thresholds, out)) return candidate;
+  }
+  return nullptr;
+}
+
+// A deciding comparison of one measure of the word against one threshold. The measure is moved
+// just past the threshold and the plugins are asked again: when the reading changes, the
+// threshold decided, its margin (|value - limit| / scale, 1 = clear) sets the confidence and the
+// changed reading is the runner-up. `scale` is the margin at which a reading counts as clear.
+struct Probe {
+  const char* measure;
+  const char* threshold;
+  double value, limit, scale;
+  enum Field { height, length, alpha, clockwise } field;
+};
+
+std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThresholds& th) {
+  double alpha_scale = std::max(1e-6, 0.5 * (th.stomp_alpha - th.tiptoe_alpha));
+  std::vector<Probe> probes = {
+      {"height", "h_walk", g.height, th.h_walk, 0.5 * th.h_walk, Probe::height},
+      {"length", "d_maxstep", g.length, th.d_maxstep, 0.5 * th.d_maxstep, Probe::length},
+      {"length", "in_place_max", g.length, th.in_place_max, th.in_place_max, Probe::length},
+      {"height", "step_min_height", g.height, th.step_min_height, th.step_min_height, Probe::height},
+      {"height", "ground_tolerance", g.height, th.ground_tolerance, 0.5 * th.ground_tolerance, Probe::height},
+      {"alpha", "tiptoe_alpha", g.alpha, th.tiptoe_alpha, alpha_scale, Probe::alpha},
+      {"alpha", "stomp_alpha", g.alpha, th.stomp_alpha, alpha_scale, Probe::alpha},
+  };
+  if (g.loops > 0) {
+    // The loops' sense: clockwise_loops is clockwise_measure rounded; the nearest half decides.
+    double nearest = std::round(g.clockwise_measure);
+    double limit = g.clockwise_measure >= nearest ? nearest + 0.5 : nearest - 0.5;
+    probes.push_back({"loop sense", "the turning's half-way", g.clockwise_measure, limit, 0.5, Probe::clockwise});
+  }
+  return probes;
+}
+
+// The gesture with the probe's measure moved just past its threshold.
+doodle_gesture crossed(doodle_gesture g, const Probe& probe) {
+  double beyond = probe.limit + (probe.value > probe.limit ? -1 : 1) * std::max(1e-6, 1e-3 * probe.scale);
+  switch (probe.field) {
+    case Probe::height: g.height = g.apex_y = std::max(0.0, beyond); break;
+    case Probe::length: g.length = std::max(0.0, beyond); break;
+    case Probe::alpha: g.alpha = beyond; break;
+    case Probe::clockwise:
+      g.clockwise_measure = beyond;
+      g.clockwise_loops = int(std::clamp(std::round(beyond), 0.0, double(g.loops)));
+      break;
+  }
+  return g;
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(3);
+  out << value;
+  return out.str();
+}
+
 // identify_word with the plugins' threshold view already built (a recognizer builds it once:
 // building it per word was a tenth of the whole recognition time).
 Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
@@ -78,31 +142,73 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
   motion.last_token = word.last_token;
   motion.feet_together = gesture.feet_together != 0;
   motion.direction = gesture.direction < 0 ? Direction::backward : Direction::forward;
-  if (trace) {
-    trace->word = word.symbols;
-    trace->first_token = word.first_token;
-    trace->last_token = word.last_token;
-    trace->reason = format_reason(gesture, thresholds);
-  }
-  for (const RegisteredMotion* candidate : candidates) {
-    if (trace) trace->matched.push_back(candidate->name);
-    doodle_identification out{gesture.height, gesture.loops, 0, 0};
-    if (!candidate->identify(candidate->user, &gesture, &thresholds_c, &out)) continue;
-    motion.type = candidate->name;
-    motion.plugin = candidate->plugin;
-    motion.program = candidate->program;
+  doodle_identification out{};
+  const RegisteredMotion* chosen = first_accepting(candidates, gesture, thresholds_c, &out);
+  if (chosen) {
+    motion.type = chosen->name;
+    motion.plugin = chosen->plugin;
+    motion.program = chosen->program;
     motion.height = out.height;
     motion.rotations = out.rotations;
     motion.twists = out.twists;
     if (out.in_place) motion.direction = Direction::none;
-    break;
-  }
-  if (motion.type == "unknown") {
+  } else {
     motion.program = "unknown";
     motion.direction = Direction::none;
   }
+
+  // Confidence and runner-up: the deciding threshold with the smallest margin.
+  const Probe* closest = nullptr;
+  std::string runner_up;
+  std::string deciding;  // "height 0.38 <= h_walk 0.4 (else jump)", per deciding threshold that came close
+  std::string closest_far;
+  const std::vector<Probe> probes = deciding_probes(gesture, thresholds);
+  for (const Probe& probe : probes) {
+    doodle_gesture other = crossed(gesture, probe);
+    doodle_identification ignored{};
+    const RegisteredMotion* reading = first_accepting(candidates, other, thresholds_c, &ignored);
+    std::string type = reading ? reading->name : "unknown";
+    if (type == motion.type) continue;
+    double margin = std::abs(probe.value - probe.limit) / probe.scale;
+    // The reason names the thresholds that came close (and the closest, however far).
+    std::string comparison = std::string(probe.measure) + " " + format_number(probe.value) +
+                             (probe.value > probe.limit ? " > " : " <= ") + probe.threshold + " " +
+                             format_number(probe.limit) + " (else " + type + ")";
+    if (margin < 1) deciding += (deciding.empty() ? "" : ", ") + comparison;
+    if (!closest || margin < std::abs(closest->value - closest->limit) / closest->scale) {
+      closest = &probe;
+      runner_up = type;
+      motion.confidence = std::clamp(margin, 0.0, 1.0);
+      if (margin >= 1) closest_far = comparison;
+    }
+  }
+  if (closest && std::abs(closest->value - closest->limit) / closest->scale >= 1) deciding = closest_far;
+  motion.runner_up = runner_up;
   if (trace) {
+    trace->word = word.symbols;
+    trace->first_token = word.first_token;
+    trace->last_token = word.last_token;
+    trace->matched.clear();
+    for (const RegisteredMotion* candidate : candidates) {
+      trace->matched.push_back(candidate->name);
+      if (candidate == chosen) break;
+    }
+    std::string features = format_reason(gesture, thresholds);
+    if (motion.type == "unknown") {
+      std::string expected;
+      for (const RegisteredMotion* candidate : candidates)
+        if (candidate->name == runner_up || (runner_up.empty() && expected.empty()))
+          expected = candidate->summary.empty() ? candidate->name : candidate->summary + " (" + candidate->name + ")";
+      trace->reason = (candidates.empty() ? "tokens " + word.symbols + " match no motion's expression"
+                                          : "fits none of " + std::to_string(candidates.size()) + " motions; expected " + expected) +
+                      "; " + features;
+    } else {
+      trace->reason = deciding.empty() ? features : deciding + "; " + features;
+    }
     trace->chosen = motion.type;
+    trace->confidence = motion.confidence;
+    trace->runner_up = runner_up;
+    trace->deciding = closest ? closest->threshold : "";
     trace->features = gesture;
     trace->previous_storage = gesture.previous ? gesture.previous : "";
     trace->features.word = nullptr;
@@ -260,7 +366,7 @@ struct StreamingRecognizer::State {
     commit(std::move(motion), std::move(trace));
   }
 
-  void commit_stand(double t0, double t1, Vec2 position) {
+  void commit_stand(double t0, double t1, Vec2 position, double held) {
     Motion stand;
     stand.type = "stand";
     stand.plugin = "builtin";
@@ -273,8 +379,14 @@ struct StreamingRecognizer::State {
     WordTrace trace;
     trace.chosen = "stand";
     std::ostringstream reason;
-    reason << "the pen rested " << (t1 - t0) << " s (stand_pause " << thresholds.stand_pause << " s)";
+    reason.precision(3);
+    reason << "the pen was held " << held << " s > stand_pause " << thresholds.stand_pause << " s (rested "
+           << (t1 - t0) << " s)";
     trace.reason = reason.str();
+    // The margin past stand_pause: a rest only just long enough nearly was no stand at all.
+    stand.confidence = trace.confidence =
+        std::clamp((held - thresholds.stand_pause) / (0.5 * thresholds.stand_pause), 0.0, 1.0);
+    trace.deciding = "stand_pause";
     size_t count = tokenizer.final_tokens().size();
     stand.first_token = stand.last_token = count ? count - 1 : 0;
     commit(std::move(stand), std::move(trace));
@@ -340,7 +452,8 @@ struct StreamingRecognizer::State {
   void close_rest() {
     const Token& token = tokenizer.final_tokens()[rest_token];
     double rest = rest_after(token, nullptr);
-    if (held_after(token, rest) >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end);
+    double held = held_after(token, rest);
+    if (held >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end, held);
     resting = false;
   }
 };
@@ -417,6 +530,8 @@ nlohmann::json recognition_to_json(const Recognition& recognition, const std::st
       item["matched"] = trace.matched;
       item["reason"] = trace.reason;
     }
+    item["confidence"] = m.confidence;
+    item["runner_up"] = m.runner_up.empty() ? json(nullptr) : json(m.runner_up);
     if (i < recognition.commit_times.size()) item["committed_at"] = recognition.commit_times[i];
     motions.push_back(std::move(item));
   }

@@ -284,8 +284,8 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
       Vec2 end_tangent = path.back() - path[path.size() - 1 - k];
       double base = wrap_angle(std::atan2(end_tangent.y, end_tangent.x) - std::atan2(start_tangent.y, start_tangent.x));
       double loops_turning = (turning - base) / (2 * kPi);  // counter-clockwise minus clockwise
-      double clockwise = std::round((g.loops - loops_turning) / 2);
-      g.clockwise_loops = int(std::clamp(clockwise, 0.0, double(g.loops)));
+      g.clockwise_measure = (g.loops - loops_turning) / 2;
+      g.clockwise_loops = int(std::clamp(std::round(g.clockwise_measure), 0.0, double(g.loops)));
     }
   }
   return g;

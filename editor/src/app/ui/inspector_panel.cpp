@@ -62,6 +62,10 @@ void draw_selected_motion(EditorUi& ui) {
       ImGui::BulletText("%s%s  %s", name.c_str(), chosen ? " (chosen)" : "", registered ? registered->expression.c_str() : "");
     }
     ImGui::TextWrapped("why: %s", trace->reason.empty() ? "-" : trace->reason.c_str());
+    // How close the next reading came, and the threshold to move to get it.
+    ImGui::Text("confidence: %.2f%s%s", motion.confidence, trace->deciding.empty() ? "" : "  (margin to ",
+                trace->deciding.empty() ? "" : (trace->deciding + ")").c_str());
+    ImGui::Text("runner-up: %s", motion.runner_up.empty() ? "none" : motion.runner_up.c_str());
   }
   if (ImGui::BeginTable("parameters", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
     auto row = [](const char* name, const char* format, auto... values) {
