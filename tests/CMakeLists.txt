@@ -27,7 +27,7 @@ target_compile_definitions(doodle_test_support PRIVATE
   DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # Deliberately broken plugins for the plugin host tests, built into build/test-plugins/.
-foreach(broken wrong_abi missing_symbol bad_motions refuses)
+foreach(broken wrong_abi missing_symbol bad_motions refuses marker)
   add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${broken}.cpp)
   target_include_directories(test_plugin_${broken} PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
   set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}

@@ -20,6 +20,8 @@ void print_help() {
   }
   std::cout << "\n  --help, -h                                this text\n"
             << "  --version                                 the version\n"
+            << "  --allow-plugins                           load plugins from outside doodle's own folder that\n"
+            << "                                            nobody approved yet (a plugin is a program)\n"
             << "\nExit status: 0 success, 1 bad input or failed inference, 2 usage error.\n";
 }
 
@@ -36,8 +38,18 @@ bool parse_args(const Command& command, int argc, char** argv, Args& args, std::
         arg = arg.substr(0, eq);
         has_value = true;
       }
-      bool takes_value = false;
+      bool takes_value = false, is_switch = false;
       for (const auto& name : command.value_options) takes_value |= (name == arg);
+      for (const auto& name : command.switches) is_switch |= (name == arg);
+      for (const auto& name : common_switches()) is_switch |= (name == arg);
+      if (!takes_value && !is_switch) {
+        problem = "unknown option " + arg;
+        return false;
+      }
+      if (is_switch && has_value) {
+        problem = "option " + arg + " takes no value";
+        return false;
+      }
       if (takes_value && !has_value) {
         if (i + 1 >= argc) {
           problem = "option " + arg + " needs a value";

@@ -1,4 +1,5 @@
 // Sketch file reader and writer: round trips, located errors, and survival on hostile input.
+#include <doodle/files.hpp>
 #include <doodle/sketch.hpp>
 #include <gtest/gtest.h>
 
@@ -92,6 +93,52 @@ TEST(SketchFile, ErrorsNameTheirPlace) {
             "motion: must be an array of strokes");
   EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0,0]]]})"),
             "motion[0][0]: a point has 2 or 3 numbers, this one has 4");
+}
+
+TEST(SketchFile, AVocabularyOrPresetIsANameNeverAPath) {
+  for (const char* bad : {"/tmp/evil", "../human", "./human", "human/..", "a b", ""}) {
+    std::string text = std::string(R"({"format":"motion-doodle","version":1,"vocabulary":")") + bad +
+                       R"(","character":{"preset":"human"}})";
+    std::string error = error_of(text);
+    EXPECT_EQ(error.rfind("vocabulary: ", 0), 0u) << bad << ": " << error;
+    EXPECT_NE(error.find("never gives a path"), std::string::npos) << error;
+  }
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"../../etc"}})").rfind(
+                "character.preset: ", 0),
+            0u);
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"vocabulary":"my-vocab_2","character":{"preset":"human"}})"),
+            "(no error)");
+}
+
+TEST(SketchFile, AKeyGivenTwiceIsRefusedWithItsPlace) {
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"vocabulary":"human","vocabulary":"mechbot",
+                        "character":{"preset":"human"}})"),
+            "vocabulary: key given twice in one object");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+                        "motion":[[[0,0,0]]],"extra":[{"a":1},{"b":2,"b":3}]})"),
+            "extra[1].b: key given twice in one object");
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human","preset":"mechbot"}})"),
+            "character.preset: key given twice in one object");
+}
+
+TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
+  namespace fs = std::filesystem;
+  fs::path dir = fs::temp_directory_path() / ("doodle-atomic-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "in_the_way");
+  std::string path = (dir / "kept.json").string();
+  ASSERT_TRUE(write_file_atomically(path, "old"));
+  auto onto_directory = write_file_atomically((dir / "in_the_way").string(), "new");
+  ASSERT_FALSE(onto_directory);
+  EXPECT_NE(onto_directory.error().text().find("is a directory"), std::string::npos) << onto_directory.error().text();
+  size_t entries = 0;
+  for (auto& entry : fs::directory_iterator(dir)) (void)entry, ++entries;
+  EXPECT_EQ(entries, 2u) << "no temporary is left behind";
+  std::ifstream in(path);
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  EXPECT_EQ(text, "old");
+  fs::remove_all(dir);
+  auto missing_folder = write_file_atomically((dir / "gone/x.json").string(), "new");
+  EXPECT_FALSE(missing_folder);
 }
 
 TEST(SketchFile, RejectsNonFiniteAndHugeValues) {

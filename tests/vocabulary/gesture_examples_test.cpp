@@ -53,7 +53,7 @@ TEST(GestureExamples, ABrokenEntryIsNamedAndTheOthersLoad) {
       {"motion": "walk", "caption": "ok", "strokes": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6]]]},
       {"motion": "hop", "strokes": [[[0, 0, 1], [0.3, 0.9, 0.5]]]},
       {"caption": "no motion", "strokes": []}]})";
-  auto vocabulary = load_vocabulary(dir.string());
+  auto vocabulary = load_vocabulary_directory(dir.string());
   fs::remove_all(dir);
   ASSERT_TRUE(vocabulary) << vocabulary.error().text();
   ASSERT_EQ((*vocabulary)->gesture_examples.size(), 1u);

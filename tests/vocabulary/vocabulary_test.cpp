@@ -47,6 +47,18 @@ struct TempVocabulary {
 
 std::string test_plugin(const std::string& name) { return test::binary_path("test-plugins/" + name + ".so"); }
 
+// Loads a throwaway vocabulary with the test plugins on the plugin path, all allowed (the tests
+// of the trust rules are in vocabulary_trust_test.cpp).
+std::shared_ptr<Vocabulary> load_with_test_plugins(const TempVocabulary& temp) {
+  ::setenv("DOODLE_PLUGIN_PATH", test::binary_path("test-plugins").c_str(), 1);
+  PluginPolicy policy;
+  policy.allow_all = true;
+  auto vocabulary = load_vocabulary_directory(temp.dir.string(), policy);
+  ::unsetenv("DOODLE_PLUGIN_PATH");
+  EXPECT_TRUE(vocabulary) << (vocabulary ? "" : vocabulary.error().text());
+  return vocabulary ? vocabulary.value() : nullptr;
+}
+
 TEST(Vocabulary, TheBundledVocabulariesAreFound) {
   auto names = list_vocabularies();
   EXPECT_NE(std::find(names.begin(), names.end(), "human"), names.end());
@@ -86,8 +98,8 @@ TEST(Vocabulary, UnknownNameSaysWhatExists) {
 }
 
 TEST(PluginHost, RefusesAPluginOfAnotherAbiVersion) {
-  TempVocabulary temp(R"({"plugins": ["locomotion", ")" + test_plugin("wrong_abi") + R"("]})");
-  auto v = load(temp.dir.string());
+  TempVocabulary temp(R"({"plugins": ["locomotion", "wrong_abi"]})");
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_EQ(v->errors[0].where, test_plugin("wrong_abi"));
@@ -96,8 +108,8 @@ TEST(PluginHost, RefusesAPluginOfAnotherAbiVersion) {
 }
 
 TEST(PluginHost, RefusesAModuleWithoutTheEntryPoint) {
-  TempVocabulary temp(R"({"plugins": [")" + test_plugin("missing_symbol") + R"(", "jumps"]})");
-  auto v = load(temp.dir.string());
+  TempVocabulary temp(R"({"plugins": ["missing_symbol", "jumps"]})");
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_NE(v->errors[0].message.find("missing symbol doodle_plugin_entry"), std::string::npos);
@@ -105,8 +117,8 @@ TEST(PluginHost, RefusesAModuleWithoutTheEntryPoint) {
 }
 
 TEST(PluginHost, RefusesEachBrokenMotionButKeepsTheGoodOne) {
-  TempVocabulary temp(R"({"plugins": ["locomotion", ")" + test_plugin("bad_motions") + R"("]})");
-  auto v = load(temp.dir.string());
+  TempVocabulary temp(R"({"plugins": ["locomotion", "bad_motions"]})");
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   std::string errors = all_errors(*v);
   EXPECT_EQ(v->errors.size(), 3u) << errors;
@@ -122,8 +134,8 @@ TEST(PluginHost, RefusesEachBrokenMotionButKeepsTheGoodOne) {
 }
 
 TEST(PluginHost, APluginThatRefusesLeavesNothingBehind) {
-  TempVocabulary temp(R"({"plugins": [")" + test_plugin("refuses") + R"("]})");
-  auto v = load(temp.dir.string());
+  TempVocabulary temp(R"({"plugins": ["refuses"]})");
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_NE(v->errors[0].message.find("refused to load (status 7)"), std::string::npos);
@@ -132,7 +144,7 @@ TEST(PluginHost, APluginThatRefusesLeavesNothingBehind) {
 
 TEST(PluginHost, AMissingPluginIsNamed) {
   TempVocabulary temp(R"({"plugins": ["no_such_plugin", "flips"]})");
-  auto v = load(temp.dir.string());
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_EQ(v->errors[0].where, "no_such_plugin.so");
@@ -142,7 +154,7 @@ TEST(PluginHost, AMissingPluginIsNamed) {
 TEST(VocabularyData, BrokenThresholdsAreListedAndDefaultsKept) {
   TempVocabulary temp(R"({"plugins": [], "thresholds": {"h_walk": "high", "d_maxstep": -4,
                           "jump_height": 1, "stand_pause": 0.8}})");
-  auto v = load(temp.dir.string());
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   std::string errors = all_errors(*v);
   EXPECT_EQ(v->errors.size(), 3u) << errors;
@@ -156,7 +168,7 @@ TEST(VocabularyData, BrokenThresholdsAreListedAndDefaultsKept) {
 
 TEST(VocabularyData, UnreadableVocabularyJsonIsAnError) {
   TempVocabulary temp("{ not json");
-  auto v = load_vocabulary(temp.dir.string());
+  auto v = load_vocabulary_directory(temp.dir.string());
   ASSERT_FALSE(v);
   EXPECT_NE(v.error().text().find("vocabulary.json: invalid JSON"), std::string::npos) << v.error().text();
 }
@@ -165,7 +177,7 @@ TEST(VocabularyData, BrokenProgramFilesAreListed) {
   TempVocabulary temp(R"({"plugins": []})");
   std::ofstream(temp.dir / "programs" / "walk.json") << "{ \"stages\": [ ";
   std::ofstream(temp.dir / "programs" / "jump.json") << "{ \"stages\": [] }";
-  auto v = load(temp.dir.string());
+  auto v = load_with_test_plugins(temp);
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_NE(v->errors[0].where.find("walk.json"), std::string::npos);

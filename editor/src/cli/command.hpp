@@ -26,7 +26,15 @@ struct Command {
   std::string summary;  // one line
   std::vector<std::string> value_options;  // options that take a value, e.g. "--fps", "-o"
   int (*run)(const Args& args) = nullptr;
+  std::vector<std::string> switches;       // options without a value beyond the common ones
 };
+
+// Switches every command takes: --help/-h, --json, and --allow-plugins (load plugins from
+// outside doodle's own folder that nobody approved yet).
+inline const std::vector<std::string>& common_switches() {
+  static const std::vector<std::string> names{"--help", "-h", "--json", "--allow-plugins"};
+  return names;
+}
 
 std::map<std::string, Command>& command_registry();
 

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <regex>
 
 namespace doodle::cli {
@@ -36,6 +37,38 @@ std::optional<double> positive_option(const std::string& command, const Args& ar
     return std::nullopt;
   }
   return value;
+}
+
+PluginPolicy plugin_policy(const Args& args) {
+  PluginPolicy policy;
+  policy.allow_all = args.has("--allow-plugins");
+  return policy;
+}
+
+void warn_vocabulary_problems(const Vocabulary& vocabulary) {
+  for (const auto& problem : vocabulary.errors) std::cerr << "doodle: warning: " << problem.text() << "\n";
+}
+
+std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
+                                                int& exit_code) {
+  auto scene = load_scene(sketch, plugin_policy(args));
+  if (!scene) {
+    exit_code = report_error(args, path, scene.error().text());
+    return std::nullopt;
+  }
+  warn_vocabulary_problems(*scene->vocabulary);
+  return std::move(scene.value());
+}
+
+std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,
+                                                     const SketchFile& sketch, int& exit_code) {
+  auto animated = animate_scene(sketch, plugin_policy(args));
+  if (!animated) {
+    exit_code = report_error(args, path, animated.error().text());
+    return std::nullopt;
+  }
+  warn_vocabulary_problems(*animated->scene.vocabulary);
+  return std::move(animated.value());
 }
 
 bool parse_size(const std::string& text, int& width, int& height) {

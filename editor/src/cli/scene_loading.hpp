@@ -15,6 +15,19 @@ std::optional<std::string> single_file_argument(const std::string& command, cons
 // Reads the sketch file; on failure reports it (exit code in exit_code) and returns nullopt.
 std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::string& path, int& exit_code);
 
+// The plugin policy the command line asks for (--allow-plugins).
+PluginPolicy plugin_policy(const Args& args);
+// Says on stderr what of the vocabulary failed to load (a missing or broken plugin leaves its
+// gestures unknown: the user must hear which plugin it was).
+void warn_vocabulary_problems(const Vocabulary& vocabulary);
+
+// load_scene / animate_scene with the command line's plugin policy; failures are reported (exit
+// code in exit_code), what of the vocabulary failed to load is warned about on stderr.
+std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
+                                                int& exit_code);
+std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,
+                                                     const SketchFile& sketch, int& exit_code);
+
 // "WxH" with both in 16..8192.
 bool parse_size(const std::string& text, int& width, int& height);
 // A positive number option (--fps), or the fallback; reports a usage error when malformed.

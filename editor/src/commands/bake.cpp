@@ -18,8 +18,8 @@ int run(const Args& args) {
   if (!fps) return code;
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
-  auto animated = animate_scene(*sketch);
-  if (!animated) return report_error(args, *path, animated.error().text());
+  auto animated = animate_scene_or_report(args, *path, *sketch, code);
+  if (!animated) return code;
   const Animation& animation = animated->animation;
   std::vector<BakedFrame> frames = bake(animation, *fps);
   if (args.has("--json")) {
@@ -42,7 +42,7 @@ int run(const Args& args) {
 }
 
 DOODLE_COMMAND({"bake", "bake --json FILE [--fps N]",
-                "the animation's joint positions frame by frame (replay timing)", {"--fps"}, &run});
+                "the animation's joint positions frame by frame (replay timing)", {"--fps"}, &run, {}});
 
 }  // namespace
 }  // namespace doodle::cli

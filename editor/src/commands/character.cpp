@@ -12,8 +12,8 @@ int run(const Args& args) {
   if (!path) return code;
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
-  auto scene = load_scene(*sketch);
-  if (!scene) return report_error(args, *path, scene.error().text());
+  auto scene = load_scene_or_report(args, *path, *sketch, code);
+  if (!scene) return code;
   nlohmann::json out = skeleton_to_json(scene->skeleton);
   if (args.has("--json")) {
     std::cout << out.dump(2) << "\n";
@@ -27,7 +27,7 @@ int run(const Args& args) {
   return kExitOk;
 }
 
-DOODLE_COMMAND({"character", "character [--json] FILE", "infer the skeleton of FILE's character", {}, &run});
+DOODLE_COMMAND({"character", "character [--json] FILE", "infer the skeleton of FILE's character", {}, &run, {}});
 
 }  // namespace
 }  // namespace doodle::cli

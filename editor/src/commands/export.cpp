@@ -63,8 +63,8 @@ int run(const Args& args) {
 
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
-  auto scene = animate_scene(*sketch);
-  if (!scene) return report_error(args, *path, scene.error().text());
+  auto scene = animate_scene_or_report(args, *path, *sketch, code);
+  if (!scene) return code;
   auto bytes = export_animation(scene->animation, *format, *fps);
   if (!bytes) return report_error(args, *path, bytes.error().text());
   if (std::string problem = write_atomically(out, bytes.value()); !problem.empty())
@@ -74,7 +74,7 @@ int run(const Args& args) {
 
 DOODLE_COMMAND(Command{"export", "export FILE -o OUT [--fps N]",
                        "writes the animation as .glb/.gltf (skinned skeleton + animation) or .bvh",
-                       {"-o", "--fps"}, &run});
+                       {"-o", "--fps"}, &run, {}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -13,8 +13,8 @@ int run(const Args& args) {
   if (!path) return code;
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
-  auto scene = load_scene(*sketch);
-  if (!scene) return report_error(args, *path, scene.error().text());
+  auto scene = load_scene_or_report(args, *path, *sketch, code);
+  if (!scene) return code;
   Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
   nlohmann::json out = recognition_to_json(recognition, scene->vocabulary->name);
   if (args.has("--json")) {
@@ -34,7 +34,7 @@ int run(const Args& args) {
   return kExitOk;
 }
 
-DOODLE_COMMAND({"recognize", "recognize [--json] FILE", "tokenize, parse and identify FILE's motion sketch", {}, &run});
+DOODLE_COMMAND({"recognize", "recognize [--json] FILE", "tokenize, parse and identify FILE's motion sketch", {}, &run, {}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -342,7 +342,7 @@ int run(const Args& args) {
 
 DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines]",
                        "renders the animation headless: .mp4, .gif or a folder of PNG frames",
-                       {"-o", "--fps", "--size", "--camera"}, &run});
+                       {"-o", "--fps", "--size", "--camera"}, &run, {"--skeleton", "--progress-lines"}});
 
 }  // namespace
 
@@ -389,8 +389,8 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
   int exit_code = kExitOk;
   auto sketch = read_sketch_or_report(args, sketch_path, exit_code);
   if (!sketch) return exit_code;
-  auto animated = animate_scene(*sketch);
-  if (!animated) return report_error(args, sketch_path, animated.error().text());
+  auto animated = animate_scene_or_report(args, sketch_path, *sketch, exit_code);
+  if (!animated) return exit_code;
   const AnimatedScene& scene = *animated;
 
   auto context = OffscreenContext::create(settings.width, settings.height);

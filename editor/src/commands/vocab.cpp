@@ -5,6 +5,7 @@
 #include <doodle/render.hpp>
 #include <doodle/synthesis.hpp>
 #include <doodle/thresholds.hpp>
+#include <doodle/files.hpp>
 #include <doodle/vocabulary.hpp>
 
 #include <filesystem>
@@ -65,7 +66,7 @@ int list(const Args& args) {
 
 int show(const Args& args) {
   if (args.positional.size() != 2) return report_usage("vocab", "vocab show needs one NAME");
-  auto vocabulary = load_vocabulary(args.positional[1]);
+  auto vocabulary = load_vocabulary(args.positional[1], plugin_policy(args));
   if (!vocabulary) return report_error(args, "", vocabulary.error().text());
   const Vocabulary& v = **vocabulary;
   if (args.has("--json")) {
@@ -90,7 +91,7 @@ int sheet(const Args& args) {
   int width = 420, height = 260;
   if (args.has("--size") && !parse_size(args.get("--size"), width, height))
     return report_usage("vocab", "--size must be WxH, e.g. 420x260");
-  auto vocabulary = load_vocabulary(args.positional[1]);
+  auto vocabulary = load_vocabulary(args.positional[1], plugin_policy(args));
   if (!vocabulary) return report_error(args, "", vocabulary.error().text());
   const Vocabulary& v = **vocabulary;
   if (v.gesture_examples.empty()) return report_error(args, v.path, "this vocabulary has no gestures.json examples");
@@ -102,16 +103,11 @@ int sheet(const Args& args) {
   for (const GestureExample& example : v.gesture_examples) {
     GesturePicture picture = picture_of_gesture(example, v, width, height);
     std::string svg = draw_list_svg(picture.list, picture.camera, width, height, float(height) / 260.0f, picture.labels);
+    // The loader refuses names that are not names; checked again here, where one becomes a file.
+    if (!is_valid_name(example.motion)) return report_error(args, v.path, "gesture '" + example.motion + "' is not a name");
     fs::path file = dir / (example.motion + ".svg");
-    fs::path temporary = file;
-    temporary += ".tmp";
-    {
-      std::ofstream out(temporary, std::ios::binary);
-      out << svg;
-      if (!out.flush()) return report_error(args, file.string(), "cannot write the picture");
-    }
-    fs::rename(temporary, file, error);
-    if (error) return report_error(args, file.string(), "cannot write the picture: " + error.message());
+    if (auto written = write_file_atomically(file.string(), svg); !written)
+      return report_error(args, "", "cannot write the picture: " + written.error().text());
     bool shown = false;
     for (const Motion& m : picture.recognition.motions) shown |= m.type == example.motion;
     std::cout << file.string() << (shown ? "" : "   (warning: the example is not recognized as " + example.motion + ")")
@@ -129,7 +125,7 @@ int run(const Args& args) {
 }
 
 DOODLE_COMMAND({"vocab", "vocab list | vocab show NAME [--json] | vocab sheet NAME -o DIR [--size WxH]",
-                "the vocabularies found, one in detail, or its gesture sheet as SVG pictures", {"-o", "--size"}, &run});
+                "the vocabularies found, one in detail, or its gesture sheet as SVG pictures", {"-o", "--size"}, &run, {}});
 
 }  // namespace
 }  // namespace doodle::cli

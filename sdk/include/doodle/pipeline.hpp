@@ -19,14 +19,15 @@ struct LoadedScene {
   MotionPoints motion;
 };
 
-// Loads the vocabulary the sketch names, resolves a preset, infers the skeleton.
-Result<LoadedScene> load_scene(const SketchFile& sketch);
+// Loads the vocabulary the sketch names, resolves a preset, infers the skeleton. A vocabulary
+// that needs a plugin the policy does not allow is an error that names the plugin.
+Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& policy = {});
 // load_scene + recognize + synthesize (replay timing).
 struct AnimatedScene {
   LoadedScene scene;
   Recognition recognition;
   Animation animation;
 };
-Result<AnimatedScene> animate_scene(const SketchFile& sketch);
+Result<AnimatedScene> animate_scene(const SketchFile& sketch, const PluginPolicy& policy = {});
 
 }  // namespace doodle

@@ -19,7 +19,7 @@ struct CharacterSketch {
 };
 
 struct SketchFile {
-  std::string vocabulary = "human";  // a name on the vocabulary search path, or a directory
+  std::string vocabulary = "human";  // a name on the vocabulary search path (never a path)
   CharacterSketch character;
   std::vector<TimedStroke> motion;  // pen-down strokes in drawing order, t non-decreasing
   nlohmann::json extra_top = nlohmann::json::object();  // unknown keys, preserved on write
@@ -34,6 +34,11 @@ struct SketchLimits {
   double max_abs_time = 1.0e7;          // seconds
   int max_depth = 64;                   // JSON nesting
 };
+
+// A name that data may give for something the program then finds by itself (a vocabulary, a
+// preset, a plugin, a motion that becomes a file name): 1 to 64 letters, digits, '_' and '-', so
+// that no name from a file can reach outside the folders that are searched for it.
+bool is_valid_name(std::string_view name);
 
 // Parses the text of a sketch file. Errors name the JSON place: "motion[0][17]: t goes backwards".
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits = {});

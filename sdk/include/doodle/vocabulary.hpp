@@ -61,9 +61,16 @@ struct GestureExample {
   std::vector<TimedStroke> strokes;
 };
 
+// A plugin that was found but not loaded because nobody approved it yet.
+struct PluginRequest {
+  std::string plugin;  // its name in vocabulary.json
+  std::string path;    // the module that would be loaded
+};
+
 struct Vocabulary {
   std::string name;
   std::string path;               // the directory
+  bool bundled = false;           // one of the vocabularies installed with doodle
   std::string character_preset;   // "human" or "mechbot": the preset of this vocabulary
   CharacterKind kind = CharacterKind::human;
   RecognitionThresholds thresholds;
@@ -71,6 +78,7 @@ struct Vocabulary {
   std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
   std::vector<std::string> plugin_names;
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded
+  std::vector<PluginRequest> unapproved_plugins;        // found, waiting for the user's approval
   nlohmann::json programs = nlohmann::json::object();  // staged keyframe programs by name
   std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order
   std::vector<std::string> feet_apart_after;       // motions that end with the feet apart (a jump after them is a leap)
@@ -79,18 +87,42 @@ struct Vocabulary {
   std::vector<Diagnostic> errors;  // what failed to load (where = file)
 };
 
-// Where vocabularies and plugins are searched: $DOODLE_VOCABULARY_PATH / $DOODLE_PLUGIN_PATH
-// (colon-separated) first, then beside the executable (../share/doodle, ../lib/doodle/plugins and
-// the source tree it was built from).
+// Where vocabularies and plugins are searched, first match wins; never the working directory:
+// $DOODLE_VOCABULARY_PATH (colon-separated), the user's vocabularies
+// ($XDG_DATA_HOME/doodle/vocabularies, default ~/.local/share/doodle/vocabularies), then the bundled
+// ones (beside the executable: ../share/doodle/vocabularies, or the source tree it was built from).
+// Plugins: $DOODLE_PLUGIN_PATH, $XDG_DATA_HOME/doodle/plugins, then the bundled ../lib/doodle/plugins.
 std::vector<std::string> vocabulary_search_path();
 std::vector<std::string> plugin_search_path();
+// The folders the build installed, whose contents are ours and trusted.
+std::vector<std::string> bundled_vocabulary_dirs();
+std::vector<std::string> bundled_plugin_dirs();
 
 // Names of the vocabularies found on the search path.
 std::vector<std::string> list_vocabularies();
 
-// Loads a vocabulary by name or by directory path. Fails only when no such vocabulary exists or
-// its vocabulary.json is unreadable; broken plugins and data are listed in Vocabulary::errors.
-Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_path);
+// A plugin is code: one from outside the bundled plugin folder loads only once the user approved
+// it (the editor asks and remembers; the CLI takes --allow-plugins). Approvals are kept in
+// $XDG_CONFIG_HOME/doodle/approved-plugins.json (default ~/.config), each for one module file
+// as it was (path, size and modification time): a module replaced since is asked about again.
+struct PluginPolicy {
+  bool allow_all = false;                // load every plugin found (the CLI's --allow-plugins)
+  bool use_stored_approvals = true;      // honour approved-plugins.json
+  std::vector<std::string> approved;     // module paths approved for this load
+};
+
+// The approvals store (approved-plugins.json): is this module approved, and approve one.
+bool plugin_is_approved(const std::string& module_path);
+Result<bool> approve_plugin(const std::string& module_path);
+
+// Loads a vocabulary by name (letters, digits, '_' and '-', see is_valid_name) from the search
+// path. Fails only when the name is not a name, no such vocabulary exists or its vocabulary.json
+// is unreadable; broken plugins and data are listed in Vocabulary::errors, plugins waiting for
+// approval in Vocabulary::unapproved_plugins.
+Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name, const PluginPolicy& policy = {});
+// Loads the vocabulary in a folder the caller chose itself (tests, tools): never pass a path read
+// from a data file. Plugins are still found by name on the plugin path only.
+Result<std::shared_ptr<Vocabulary>> load_vocabulary_directory(const std::string& dir, const PluginPolicy& policy = {});
 
 // The preset character's sketch (vocabularies/<preset>/character.json) as link strokes.
 Result<CharacterSketch> load_preset_character(const Vocabulary& vocabulary, const std::string& preset);

@@ -1,5 +1,7 @@
 // Reader and writer of sketch files (CONTRACT.md "Sketch file", version 1). The reader checks
 // every value and names its JSON place; hostile input is bounded before it is parsed.
+#include <doodle/files.hpp>
+#include <doodle/json_text.hpp>
 #include <doodle/sketch.hpp>
 
 #include <algorithm>
@@ -16,34 +18,6 @@ using nlohmann::json;
 
 std::string index_path(const std::string& base, size_t index) {
   return base + "[" + std::to_string(index) + "]";
-}
-
-// Deepest bracket nesting outside strings; lets us refuse deep input before the JSON parser
-// (whose recursion would otherwise be the limit).
-int max_nesting(std::string_view text) {
-  int depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-    else if (c == ']' || c == '}') --depth;
-  }
-  return deepest;
-}
-
-std::string line_and_column(std::string_view text, size_t byte) {
-  size_t line = 1, column = 1;
-  for (size_t i = 0; i < byte && i < text.size(); ++i) {
-    if (text[i] == '\n') ++line, column = 1;
-    else ++column;
-  }
-  return "line " + std::to_string(line) + ", column " + std::to_string(column);
 }
 
 struct StrokeReader {
@@ -93,8 +67,8 @@ Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes)
   if (has_preset == has_strokes)
     return make_error("character", "needs exactly one of \"preset\" and \"strokes\"");
   if (has_preset) {
-    if (!value["preset"].is_string() || value["preset"].get<std::string>().empty())
-      return make_error("character.preset", "must be a preset name such as \"human\"");
+    if (!value["preset"].is_string() || !is_valid_name(value["preset"].get<std::string>()))
+      return make_error("character.preset", "must be a preset name such as \"human\" (letters, digits, '_' and '-')");
     character.preset = value["preset"].get<std::string>();
     return character;
   }
@@ -145,6 +119,13 @@ json stroke_json(const TimedStroke& stroke, bool with_time) {
 
 }  // namespace
 
+bool is_valid_name(std::string_view name) {
+  if (name.empty() || name.size() > 64) return false;
+  return std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
+
 bool MotionPoints::is_stroke_start(size_t index) const {
   return std::binary_search(stroke_starts.begin(), stroke_starts.end(), index);
 }
@@ -159,23 +140,9 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
   if (text.size() > limits.max_bytes)
     return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return make_error("", "empty file");
-  if (int depth = max_nesting(text); depth > limits.max_depth)
-    return make_error("", "nested " + std::to_string(depth) + " levels deep (at most " +
-                              std::to_string(limits.max_depth) + ")");
-  json root;
-  try {
-    root = json::parse(text.begin(), text.end());
-  } catch (const json::parse_error& error) {
-    std::string message = error.what();
-    if (auto pos = message.find("parse error"); pos != std::string::npos) message = message.substr(pos);
-    return make_error("", "invalid JSON at " + line_and_column(text, error.byte ? error.byte - 1 : 0) +
-                              " (" + message + ")");
-  } catch (const json::exception& error) {
-    // Out-of-range numbers ("1e999") are reported by the parser as a different exception.
-    std::string message = error.what();
-    if (auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
-    return make_error("", "invalid JSON: " + message);
-  }
+  auto parsed = parse_json_text(text, limits.max_depth);
+  if (!parsed) return parsed.error();
+  json root = std::move(parsed.value());
   if (!root.is_object()) return make_error("", "a sketch file is a JSON object");
   if (!root.contains("format") || root["format"] != "motion-doodle")
     return make_error("format", "must be \"motion-doodle\"");
@@ -185,8 +152,11 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
 
   SketchFile sketch;
   if (root.contains("vocabulary")) {
-    if (!root["vocabulary"].is_string() || root["vocabulary"].get<std::string>().empty())
-      return make_error("vocabulary", "must be a vocabulary name or directory");
+    if (!root["vocabulary"].is_string()) return make_error("vocabulary", "must be a vocabulary name");
+    if (!is_valid_name(root["vocabulary"].get<std::string>()))
+      return make_error("vocabulary", root["vocabulary"].dump() +
+                                          " is not a vocabulary name (letters, digits, '_' and '-'): a sketch "
+                                          "names its vocabulary, it never gives a path");
     sketch.vocabulary = root["vocabulary"].get<std::string>();
   }
   StrokeReader strokes{limits};
@@ -247,24 +217,7 @@ std::string write_sketch(const SketchFile& sketch) {
 }
 
 Result<bool> save_sketch_file(const std::string& path, const SketchFile& sketch) {
-  std::string temporary = path + ".tmp-" + std::to_string(getpid());
-  {
-    FILE* file = std::fopen(temporary.c_str(), "wb");
-    if (!file) return make_error(path, "cannot write (cannot create " + temporary + ")");
-    std::string text = write_sketch(sketch);
-    bool written = std::fwrite(text.data(), 1, text.size(), file) == text.size();
-    written &= std::fflush(file) == 0 && fsync(fileno(file)) == 0;
-    written &= std::fclose(file) == 0;
-    if (!written) {
-      std::remove(temporary.c_str());
-      return make_error(path, "cannot write (disk full?)");
-    }
-  }
-  if (std::rename(temporary.c_str(), path.c_str()) != 0) {
-    std::remove(temporary.c_str());
-    return make_error(path, "cannot replace the file");
-  }
-  return true;
+  return write_file_atomically(path, write_sketch(sketch));
 }
 
 MotionPoints flatten_motion(const std::vector<TimedStroke>& motion) {

@@ -4,11 +4,16 @@
 
 namespace doodle {
 
-Result<LoadedScene> load_scene(const SketchFile& sketch) {
+Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& policy) {
   LoadedScene scene;
   scene.sketch = sketch;
-  auto vocabulary = load_vocabulary(sketch.vocabulary);
+  auto vocabulary = load_vocabulary(sketch.vocabulary, policy);
   if (!vocabulary) return make_error("vocabulary", vocabulary.error().text());
+  if (const auto& waiting = vocabulary.value()->unapproved_plugins; !waiting.empty())
+    return make_error("vocabulary " + sketch.vocabulary,
+                      "needs plugin '" + waiting.front().plugin + "' (" + waiting.front().path +
+                          "), which is not bundled with doodle and not approved: a plugin is a program; "
+                          "pass --allow-plugins if you trust it");
   scene.vocabulary = vocabulary.value();
 
   CharacterSketch character = sketch.character;
@@ -38,8 +43,8 @@ Result<LoadedScene> load_scene(const SketchFile& sketch) {
   return scene;
 }
 
-Result<AnimatedScene> animate_scene(const SketchFile& sketch) {
-  auto scene = load_scene(sketch);
+Result<AnimatedScene> animate_scene(const SketchFile& sketch, const PluginPolicy& policy) {
+  auto scene = load_scene(sketch, policy);
   if (!scene) return scene.error();
   AnimatedScene animated;
   animated.scene = std::move(scene.value());

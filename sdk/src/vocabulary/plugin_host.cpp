@@ -119,18 +119,24 @@ PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std
   return result;
 }
 
-PluginLoadResult load_plugin(const std::string& name, const std::vector<std::string>& taken) {
+Result<std::string> find_plugin_module(const std::string& name) {
+  std::string searched;
   for (const auto& dir : plugin_search_path()) {
     fs::path candidate = fs::path(dir) / (name + ".so");
     std::error_code error;
-    if (fs::exists(candidate, error)) return load_plugin_file(candidate.string(), taken);
+    if (fs::is_regular_file(candidate, error)) return candidate.string();
+    searched += (searched.empty() ? "" : ":") + dir;
   }
-  PluginLoadResult result;
-  std::string searched;
-  for (const auto& dir : plugin_search_path()) searched += (searched.empty() ? "" : ":") + dir;
-  result.errors.push_back(make_error(name + ".so", "plugin not found on the plugin path (" +
-                                                       (searched.empty() ? std::string("empty") : searched) + ")"));
-  return result;
+  return make_error(name + ".so", "plugin not found on the plugin path (" +
+                                      (searched.empty() ? std::string("empty") : searched) + ")");
+}
+
+bool is_bundled_plugin(const std::string& module_path) {
+  std::error_code error;
+  fs::path folder = fs::weakly_canonical(fs::path(module_path), error).parent_path();
+  for (const auto& dir : bundled_plugin_dirs())
+    if (folder == fs::path(dir)) return true;
+  return false;
 }
 
 }  // namespace doodle

@@ -15,10 +15,13 @@ struct PluginLoadResult {
   std::string path;  // the module that was loaded, empty when none
 };
 
-// Finds <name>.so on the plugin search path and loads it. Motions whose names are in `taken`
-// are refused as duplicates.
-PluginLoadResult load_plugin(const std::string& name, const std::vector<std::string>& taken);
-// Loads a module by path (used by tests for deliberately broken plugins).
+// Finds <name>.so on the plugin search path: the module's path, or an error that says where it
+// was looked for. `name` must be a valid name (is_valid_name).
+Result<std::string> find_plugin_module(const std::string& name);
+// Whether a module lies in one of the bundled plugin folders (our own code).
+bool is_bundled_plugin(const std::string& module_path);
+// Loads a module found by find_plugin_module. Motions whose names are in `taken` are refused as
+// duplicates.
 PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken);
 
 }  // namespace doodle

@@ -1,5 +1,7 @@
-// Where vocabularies and plugins are found: environment first, then relative to the running
-// executable (installed layout and build tree), then the source tree the build came from.
+// Where vocabularies and plugins are found: the environment, then the user's data folder, then
+// the bundled ones beside the running executable (installed layout and build tree) or in the
+// source tree the build came from. Never the working directory: starting doodle in a folder must
+// not change which code it runs.
 #include <doodle/vocabulary.hpp>
 
 #include <algorithm>
@@ -21,43 +23,68 @@ std::vector<std::string> split_path_list(const char* value) {
   std::stringstream stream(value);
   std::string item;
   while (std::getline(stream, item, ':'))
-    if (!item.empty()) out.push_back(item);
+    if (!item.empty() && fs::path(item).is_absolute()) out.push_back(item);  // a relative entry would be the cwd's
   return out;
 }
 
 fs::path executable_dir() {
   std::error_code error;
   fs::path exe = fs::read_symlink("/proc/self/exe", error);
-  return error ? fs::current_path() : exe.parent_path();
+  return error ? fs::path() : exe.parent_path();
+}
+
+// $XDG_DATA_HOME/doodle/<what>, default ~/.local/share/doodle/<what>; empty without a home.
+fs::path user_data_dir(const char* what) {
+  const char* xdg = std::getenv("XDG_DATA_HOME");
+  if (xdg && fs::path(xdg).is_absolute()) return fs::path(xdg) / "doodle" / what;
+  const char* home = std::getenv("HOME");
+  if (home && fs::path(home).is_absolute()) return fs::path(home) / ".local/share/doodle" / what;
+  return {};
 }
 
 void add_if_directory(std::vector<std::string>& out, const fs::path& path) {
   std::error_code error;
-  if (!fs::is_directory(path, error)) return;
+  if (path.empty() || !path.is_absolute() || !fs::is_directory(path, error)) return;
   std::string text = fs::weakly_canonical(path, error).string();
   if (std::find(out.begin(), out.end(), text) == out.end()) out.push_back(text);
 }
 
+// The environment's folders, then the user's, then the bundled ones, each once.
+std::vector<std::string> search_path(const char* variable, const char* user_folder,
+                                     const std::vector<std::string>& bundled) {
+  std::vector<std::string> out;
+  for (const auto& item : split_path_list(std::getenv(variable))) add_if_directory(out, item);
+  add_if_directory(out, user_data_dir(user_folder));
+  for (const auto& dir : bundled) add_if_directory(out, dir);
+  return out;
+}
+
 }  // namespace
 
-std::vector<std::string> vocabulary_search_path() {
+std::vector<std::string> bundled_vocabulary_dirs() {
   std::vector<std::string> out;
-  for (const auto& item : split_path_list(std::getenv("DOODLE_VOCABULARY_PATH"))) add_if_directory(out, item);
   fs::path bin = executable_dir();
-  add_if_directory(out, bin / "../share/doodle/vocabularies");
+  if (!bin.empty()) add_if_directory(out, bin / "../share/doodle/vocabularies");
   add_if_directory(out, fs::path(DOODLE_SOURCE_DIR) / "vocabularies");
   return out;
 }
 
-std::vector<std::string> plugin_search_path() {
+std::vector<std::string> bundled_plugin_dirs() {
   std::vector<std::string> out;
-  for (const auto& item : split_path_list(std::getenv("DOODLE_PLUGIN_PATH"))) add_if_directory(out, item);
   fs::path bin = executable_dir();
-  add_if_directory(out, bin / "../lib/doodle/plugins");
+  if (!bin.empty()) add_if_directory(out, bin / "../lib/doodle/plugins");
 #ifdef DOODLE_BINARY_DIR
   add_if_directory(out, fs::path(DOODLE_BINARY_DIR) / "lib/doodle/plugins");
 #endif
   return out;
+}
+
+std::vector<std::string> vocabulary_search_path() {
+  return search_path("DOODLE_VOCABULARY_PATH", "vocabularies", bundled_vocabulary_dirs());
+}
+
+std::vector<std::string> plugin_search_path() {
+  return search_path("DOODLE_PLUGIN_PATH", "plugins", bundled_plugin_dirs());
 }
 
 std::vector<std::string> list_vocabularies() {
@@ -65,8 +92,8 @@ std::vector<std::string> list_vocabularies() {
   for (const auto& dir : vocabulary_search_path()) {
     std::error_code error;
     for (const auto& entry : fs::directory_iterator(dir, error)) {
-      if (!fs::exists(entry.path() / "vocabulary.json")) continue;
       std::string name = entry.path().filename().string();
+      if (!is_valid_name(name) || !fs::exists(entry.path() / "vocabulary.json", error)) continue;
       if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
     }
   }

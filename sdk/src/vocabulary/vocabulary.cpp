@@ -1,5 +1,6 @@
 // Loads a vocabulary directory: vocabulary.json (plugins, thresholds, preset, programs folder),
 // the plugins it names and its keyframe programs. What fails is listed, the rest still loads.
+#include <doodle/json_text.hpp>
 #include <doodle/thresholds.hpp>
 #include <doodle/vocabulary.hpp>
 
@@ -16,27 +17,88 @@ namespace {
 
 using nlohmann::json;
 
+constexpr double kMinPresetLegLength = 0.05, kMaxPresetLegLength = 10.0;  // metres
+
 Result<json> read_json_file(const fs::path& path) {
+  std::error_code error;
+  if (!fs::is_regular_file(path, error)) return make_error(path.string(), "cannot open file (not a regular file)");
   std::ifstream in(path, std::ios::binary);
   if (!in) return make_error(path.string(), "cannot open file");
   std::stringstream text;
   text << in.rdbuf();
-  try {
-    return json::parse(text.str());
-  } catch (const json::parse_error& error) {
-    return make_error(path.string(), std::string("invalid JSON: ") + error.what());
-  }
+  auto parsed = parse_json_text(text.str());
+  if (!parsed) return make_error(path.string(), parsed.error().text());
+  return parsed;
 }
 
-fs::path resolve_vocabulary_dir(const std::string& name_or_path) {
+// The folder of the vocabulary `name` on the search path; empty when there is none. Only names
+// are looked up (never a path, never the working directory).
+fs::path resolve_vocabulary_dir(const std::string& name) {
+  if (!is_valid_name(name)) return {};
   std::error_code error;
-  if (name_or_path.find('/') != std::string::npos || fs::exists(fs::path(name_or_path) / "vocabulary.json", error))
-    return fs::path(name_or_path);
   for (const auto& dir : vocabulary_search_path()) {
-    fs::path candidate = fs::path(dir) / name_or_path;
-    if (fs::exists(candidate / "vocabulary.json", error)) return candidate;
+    fs::path candidate = fs::path(dir) / name;
+    if (fs::is_regular_file(candidate / "vocabulary.json", error)) return candidate;
   }
   return {};
+}
+
+bool in_bundled_folder(const fs::path& dir) {
+  std::error_code error;
+  fs::path parent = fs::weakly_canonical(dir, error).parent_path();
+  for (const auto& bundled : bundled_vocabulary_dirs())
+    if (parent == fs::path(bundled)) return true;
+  return false;
+}
+
+// A file or folder that vocabulary.json names inside its own folder: one plain name, no way out.
+bool is_plain_file_name(const std::string& name) {
+  return !name.empty() && name.size() <= 128 && name != "." && name != ".." &&
+         name.find('/') == std::string::npos && name.find('\0') == std::string::npos;
+}
+
+// "../<name>/programs": the programs of a sibling vocabulary in the same search folder (the
+// example vocabulary shares the human's), which keeps the folder inside what is searched.
+bool is_sibling_programs(const std::string& value) {
+  const std::string prefix = "../", suffix = "/programs";
+  if (value.size() <= prefix.size() + suffix.size() || value.rfind(prefix, 0) != 0 ||
+      value.compare(value.size() - suffix.size(), suffix.size(), suffix) != 0)
+    return false;
+  return is_valid_name(value.substr(prefix.size(), value.size() - prefix.size() - suffix.size()));
+}
+
+// Loads the plugin `name` for the vocabulary if policy allows: bundled modules always, others
+// only once approved. What is waiting for approval is listed, and said as an error too.
+void load_named_plugin(Vocabulary& vocabulary, const std::string& name, const std::string& file,
+                       const PluginPolicy& policy, std::vector<std::string>& taken) {
+  if (!is_valid_name(name)) {
+    vocabulary.errors.push_back(make_error(file, "plugins: \"" + name +
+                                                     "\" is not a plugin name (letters, digits, '_' and '-'): "
+                                                     "plugins are named and found on the plugin path, never given by path"));
+    return;
+  }
+  auto module = find_plugin_module(name);
+  if (!module) {
+    vocabulary.errors.push_back(module.error());
+    return;
+  }
+  bool approved = is_bundled_plugin(*module) || policy.allow_all ||
+                  std::find(policy.approved.begin(), policy.approved.end(), *module) != policy.approved.end() ||
+                  (policy.use_stored_approvals && plugin_is_approved(*module));
+  if (!approved) {
+    vocabulary.unapproved_plugins.push_back({name, *module});
+    vocabulary.errors.push_back(make_error(*module, "plugin '" + name +
+                                                        "' is not bundled with doodle and not approved: a plugin is a "
+                                                        "program; approve it in the editor, or pass --allow-plugins"));
+    return;
+  }
+  PluginLoadResult loaded = load_plugin_file(*module, taken);
+  for (auto& e : loaded.errors) vocabulary.errors.push_back(std::move(e));
+  if (!loaded.path.empty()) vocabulary.plugin_paths.push_back(loaded.path);
+  for (auto& motion : loaded.motions) {
+    taken.push_back(motion->name);
+    vocabulary.motions.push_back(std::move(motion));
+  }
 }
 
 void load_thresholds(Vocabulary& vocabulary, const json& thresholds, const std::string& file) {
@@ -111,6 +173,11 @@ void load_gesture_examples(Vocabulary& vocabulary, const fs::path& file, bool na
       vocabulary.errors.push_back(make_error(file.string(), where + ": needs \"motion\": a motion name"));
       continue;
     }
+    if (!is_valid_name(item["motion"].get<std::string>())) {
+      vocabulary.errors.push_back(make_error(file.string(), where + ".motion: " + item["motion"].dump() +
+                                                                " is not a motion name (letters, digits, '_' and '-')"));
+      continue;
+    }
     auto strokes = parse_motion_strokes(item.value("strokes", json()), where + ".strokes");
     if (!strokes) {
       vocabulary.errors.push_back(make_error(file.string(), strokes.error().text()));
@@ -134,15 +201,8 @@ void add_builtin_motions(Vocabulary& vocabulary) {
   vocabulary.motions.push_back(std::move(stand));
 }
 
-}  // namespace
 
-Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_path) {
-  fs::path dir = resolve_vocabulary_dir(name_or_path);
-  if (dir.empty()) {
-    std::string names;
-    for (const auto& n : list_vocabularies()) names += (names.empty() ? "" : ", ") + n;
-    return make_error(name_or_path, "no such vocabulary (found: " + (names.empty() ? std::string("none") : names) + ")");
-  }
+Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, const PluginPolicy& policy) {
   fs::path file = dir / "vocabulary.json";
   auto root = read_json_file(file);
   if (!root) return root.error();
@@ -150,15 +210,35 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_p
   auto vocabulary = std::make_shared<Vocabulary>();
   std::error_code error;
   vocabulary->path = fs::weakly_canonical(dir, error).string();
-  vocabulary->name = root->value("name", dir.filename().string());
-  vocabulary->character_preset = root->value("character", std::string("human"));
-  std::string kind = root->value("kind", vocabulary->character_preset);
+  vocabulary->bundled = in_bundled_folder(dir);
+  // A string field of vocabulary.json, or the fallback with an error when it is something else.
+  auto text_field = [&](const char* key, std::string fallback) {
+    if (!root->contains(key)) return fallback;
+    if ((*root)[key].is_string()) return (*root)[key].get<std::string>();
+    vocabulary->errors.push_back(make_error(file.string(), std::string(key) + ": must be a string"));
+    return fallback;
+  };
+  vocabulary->name = text_field("name", dir.filename().string());
+  vocabulary->character_preset = text_field("character", "human");
+  if (!is_valid_name(vocabulary->character_preset)) {
+    vocabulary->errors.push_back(make_error(file.string(), "character: not a preset name"));
+    vocabulary->character_preset = "human";
+  }
+  std::string kind = text_field("kind", vocabulary->character_preset);
   if (kind == "mechbot") vocabulary->kind = CharacterKind::mechbot;
   else if (kind == "human") vocabulary->kind = CharacterKind::human;
   else vocabulary->errors.push_back(make_error(file.string(), "kind: '" + kind + "' is not human or mechbot"));
   if (root->contains("thresholds")) load_thresholds(*vocabulary, (*root)["thresholds"], file.string());
-  if (root->contains("preset_leg_length") && (*root)["preset_leg_length"].is_number())
-    vocabulary->preset_leg_length = (*root)["preset_leg_length"].get<double>();
+  if (root->contains("preset_leg_length")) {
+    // A leg length far outside a character's scales every jump line to nothing or to the sky.
+    const json& leg = (*root)["preset_leg_length"];
+    if (leg.is_number() && leg.get<double>() >= kMinPresetLegLength && leg.get<double>() <= kMaxPresetLegLength)
+      vocabulary->preset_leg_length = leg.get<double>();
+    else
+      vocabulary->errors.push_back(make_error(file.string(), "preset_leg_length: " + leg.dump() + " is not a number in " +
+                                                                 std::to_string(kMinPresetLegLength) + " .. " +
+                                                                 std::to_string(kMaxPresetLegLength) + " m; 0.84 is kept"));
+  }
   if (root->contains("feet_apart_after") && (*root)["feet_apart_after"].is_array())
     for (const auto& name : (*root)["feet_apart_after"])
       if (name.is_string()) vocabulary->feet_apart_after.push_back(name.get<std::string>());
@@ -174,22 +254,36 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name_or_p
     }
     std::string name = plugin.get<std::string>();
     vocabulary->plugin_names.push_back(name);
-    PluginLoadResult loaded = name.find('/') != std::string::npos
-                                  ? load_plugin_file((dir / name).string(), taken)
-                                  : load_plugin(name, taken);
-    for (auto& e : loaded.errors) vocabulary->errors.push_back(std::move(e));
-    if (!loaded.path.empty()) vocabulary->plugin_paths.push_back(loaded.path);
-    for (auto& motion : loaded.motions) {
-      taken.push_back(motion->name);
-      vocabulary->motions.push_back(std::move(motion));
-    }
+    load_named_plugin(*vocabulary, name, file.string(), policy, taken);
   }
-  load_programs(*vocabulary, dir / root->value("programs", std::string("programs")));
+  std::string programs = text_field("programs", "programs");
+  if (is_plain_file_name(programs) || is_sibling_programs(programs)) load_programs(*vocabulary, dir / programs);
+  else vocabulary->errors.push_back(make_error(file.string(), "programs: \"" + programs + "\" is not a folder name in the vocabulary's folder (or ../NAME/programs)"));
   bool gestures_named = root->contains("gestures") && (*root)["gestures"].is_string();
-  load_gesture_examples(*vocabulary, dir / (gestures_named ? (*root)["gestures"].get<std::string>() : "gestures.json"),
-                        gestures_named);
+  std::string gestures = gestures_named ? (*root)["gestures"].get<std::string>() : "gestures.json";
+  if (is_plain_file_name(gestures)) load_gesture_examples(*vocabulary, dir / gestures, gestures_named);
+  else vocabulary->errors.push_back(make_error(file.string(), "gestures: \"" + gestures + "\" is not a file name in the vocabulary's folder"));
   vocabulary->threshold_values = threshold_values(*vocabulary);
   return vocabulary;
+}
+
+}  // namespace
+
+Result<std::shared_ptr<Vocabulary>> load_vocabulary(const std::string& name, const PluginPolicy& policy) {
+  if (!is_valid_name(name))
+    return make_error(name, "not a vocabulary name (letters, digits, '_' and '-'); vocabularies are found by name on "
+                            "the search path, never by path");
+  fs::path dir = resolve_vocabulary_dir(name);
+  if (dir.empty()) {
+    std::string names;
+    for (const auto& n : list_vocabularies()) names += (names.empty() ? "" : ", ") + n;
+    return make_error(name, "no such vocabulary (found: " + (names.empty() ? std::string("none") : names) + ")");
+  }
+  return load_vocabulary_at(dir, policy);
+}
+
+Result<std::shared_ptr<Vocabulary>> load_vocabulary_directory(const std::string& dir, const PluginPolicy& policy) {
+  return load_vocabulary_at(fs::path(dir), policy);
 }
 
 Result<CharacterSketch> load_preset_character(const Vocabulary& vocabulary, const std::string& preset) {

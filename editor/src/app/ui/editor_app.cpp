@@ -15,6 +15,12 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <fcntl.h>
+#include <functional>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -176,6 +182,40 @@ void save_or_ask(App& app) {
   else remember_recent(app.ui, app.ui.document.path());
 }
 
+// Runs argv[0] with the arguments as they are (posix_spawn, no shell), its stdout and stderr read
+// line by line; returns its exit status, or -1 when it could not start or did not exit normally.
+int run_reading_lines(const std::vector<std::string>& argv, const std::function<void(const std::string&)>& on_line) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return -1;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  std::vector<char*> c_argv;
+  for (const auto& arg : argv) c_argv.push_back(const_cast<char*>(arg.c_str()));
+  c_argv.push_back(nullptr);
+  pid_t pid = -1;
+  int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, c_argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (spawned != 0) {
+    ::close(fds[0]);
+    return -1;
+  }
+  if (FILE* stream = ::fdopen(fds[0], "r")) {
+    char buffer[512];
+    while (std::fgets(buffer, sizeof buffer, stream)) on_line(buffer);
+    std::fclose(stream);
+  } else {
+    ::close(fds[0]);
+  }
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
 void start_export(App& app) {
   EditorUi& ui = app.ui;
   fs::path temporary = fs::temp_directory_path() / ("doodle-export-" + std::to_string(::getpid()) + "-" +
@@ -187,32 +227,27 @@ void start_export(App& app) {
   }
   std::error_code error;
   std::string exe = fs::read_symlink("/proc/self/exe", error).string();
-  std::string progress = ui.export_command == "render" ? " --progress-lines" : "";
-  std::string command = "'" + exe + "' " + ui.export_command + " '" + temporary.string() + "' -o '" + ui.export_path +
-                        "'" + progress + " 2>&1";
+  // An argument vector, never a shell line: no file name can become a command.
+  std::vector<std::string> argv{exe, ui.export_command, temporary.string(), "-o", ui.export_path};
+  if (ui.export_command == "render") argv.push_back("--progress-lines");
   ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
   {
     std::lock_guard lock(ui.export_mutex);
     if (ui.exports_running++ == 0) ui.export_started = glfwGetTime();
     ui.export_fraction = -1;
   }
-  app.export_threads.emplace_back([&ui, command, temporary, out = ui.export_path] {
+  app.export_threads.emplace_back([&ui, argv, temporary, out = ui.export_path] {
     std::string output;
-    int status = -1;
-    if (FILE* pipe = ::popen(command.c_str(), "r")) {
-      char buffer[512];
-      while (std::fgets(buffer, sizeof buffer, pipe)) {
-        int done = 0, total = 0;
-        if (std::sscanf(buffer, "progress %d/%d", &done, &total) == 2 && total > 0) {
-          std::lock_guard lock(ui.export_mutex);
-          ui.export_fraction = double(done) / total;
-          glfwPostEmptyEvent();  // redraw the bar
-          continue;
-        }
-        output += buffer;
+    int status = run_reading_lines(argv, [&](const std::string& line) {
+      int done = 0, total = 0;
+      if (std::sscanf(line.c_str(), "progress %d/%d", &done, &total) == 2 && total > 0) {
+        std::lock_guard lock(ui.export_mutex);
+        ui.export_fraction = double(done) / total;
+        glfwPostEmptyEvent();  // redraw the bar
+        return;
       }
-      status = ::pclose(pipe);
-    }
+      output += line;
+    });
     std::error_code ignored;
     fs::remove(temporary, ignored);
     std::lock_guard lock(ui.export_mutex);
@@ -255,6 +290,41 @@ void draw_prompts(App& app) {
       document.log.info("discarded the autosaved session");
       ui.recovery.reset();
       ImGui::CloseCurrentPopup();
+    }
+    ImGui::EndPopup();
+  }
+
+  // A vocabulary from the user's folders names a plugin that did not come with doodle: a plugin
+  // is a program, so nothing runs until the user says so (and the answer is remembered).
+  std::vector<PluginRequest> waiting;
+  if (const auto& vocabulary = document.scene().vocabulary)
+    for (const auto& request : vocabulary->unapproved_plugins)
+      if (std::find(ui.plugins_asked.begin(), ui.plugins_asked.end(), request.path) == ui.plugins_asked.end())
+        waiting.push_back(request);
+  if (!waiting.empty() && !ImGui::IsPopupOpen("Load a plugin?")) ImGui::OpenPopup("Load a plugin?");
+  ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  if (ImGui::BeginPopupModal("Load a plugin?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::Text("The vocabulary '%s' wants to load plugins that did not come with doodle:",
+                document.scene().vocabulary ? document.scene().vocabulary->name.c_str() : "");
+    for (const auto& request : waiting) ImGui::BulletText("%s  (%s)", request.plugin.c_str(), request.path.c_str());
+    ImGui::TextWrapped("A plugin is a program that runs with your rights. Load it only if you trust where it came from.");
+    auto answered = [&] {
+      for (const auto& request : waiting) ui.plugins_asked.push_back(request.path);
+      ImGui::CloseCurrentPopup();
+    };
+    if (ImGui::Button("Trust and load", ImVec2(150, 0))) {
+      for (const auto& request : waiting)
+        if (auto approved = approve_plugin(request.path); !approved)
+          document.log.error("plugin approval: " + approved.error().text());
+        else
+          document.log.info("approved plugin " + request.plugin + " (" + request.path + ")");
+      answered();
+      document.reload_vocabularies();
+    }
+    ImGui::SameLine();
+    if (ImGui::Button("Don't load", ImVec2(150, 0)) || app.popup_escape) {
+      for (const auto& request : waiting) document.log.info("plugin " + request.plugin + " not loaded");
+      answered();
     }
     ImGui::EndPopup();
   }

@@ -70,6 +70,9 @@ struct EditorUi {
   std::string pending_path;
   bool request_open_dialog = false, request_save_dialog = false, request_confirm = false;
   bool request_export_dialog = false, request_recovery = false;
+  // Plugin modules the user was asked about this session (answered "not now" or approved): a
+  // vocabulary that needs an unapproved plugin asks once, never on every frame.
+  std::vector<std::string> plugins_asked;
   FileBrowser browser;                     // the Open and Save-as prompts
   std::string confirm_replace;             // Save as: the existing file waiting for "Replace"
   std::vector<std::string> recent_files;   // most recent first

@@ -1,0 +1,16 @@
+// Writing files so that no reader ever sees half of one: the one atomic writer of the SDK.
+#pragma once
+#include <doodle/diagnostics.hpp>
+
+#include <string>
+#include <string_view>
+
+namespace doodle {
+
+// Writes `bytes` to a temporary with a unique name in the target's folder, fsyncs it, renames it
+// over `path` and fsyncs the folder. On any failure (full disk, read-only folder, a directory in
+// the way) the temporary is removed, an earlier file at `path` is untouched, and the error says
+// what failed.
+Result<bool> write_file_atomically(const std::string& path, std::string_view bytes);
+
+}  // namespace doodle

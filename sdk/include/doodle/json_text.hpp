@@ -1,0 +1,16 @@
+// Reading JSON text as every reader of doodle's files needs it: errors with a line and column,
+// nesting bounded before parsing, and a key given twice in one object refused with its place
+// (nlohmann would keep the last one silently).
+#pragma once
+#include <doodle/diagnostics.hpp>
+
+#include <nlohmann/json.hpp>
+#include <string_view>
+
+namespace doodle {
+
+// The parsed document, or what is wrong and where ("invalid JSON at line 3, column 7 (...)",
+// "character.preset: key given twice"). The Diagnostic has no file: callers prefix it.
+Result<nlohmann::json> parse_json_text(std::string_view text, int max_depth = 64);
+
+}  // namespace doodle

@@ -1,0 +1,59 @@
+// The atomic writer: mkstemp beside the target (two processes never share a temporary), write
+// everything, fsync, rename, fsync the folder so that the rename itself survives a power cut.
+#include <doodle/files.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <vector>
+
+namespace doodle {
+
+Result<bool> write_file_atomically(const std::string& path, std::string_view bytes) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  if (fs::is_directory(path, error)) return make_error(path, "cannot write: it is a directory");
+  // A device, FIFO or socket is not a file to replace (rename would remove /dev/full itself).
+  if (fs::exists(path, error) && !fs::is_regular_file(path, error))
+    return make_error(path, "cannot write: it is not a regular file");
+  fs::path folder = fs::path(path).parent_path();
+  if (folder.empty()) folder = ".";
+  std::string pattern = (folder / ("." + fs::path(path).filename().string() + ".tmp-XXXXXX")).string();
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  int fd = ::mkstemp(name.data());
+  if (fd < 0) return make_error(path, std::string("cannot write: ") + std::strerror(errno));
+  ::fchmod(fd, 0644);
+  auto fail = [&](const char* what, int code) -> Result<bool> {
+    ::unlink(name.data());
+    return make_error(path, std::string("cannot write (") + what + "): " + std::strerror(code));
+  };
+  size_t done = 0;
+  while (done < bytes.size()) {
+    ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      int code = n < 0 ? errno : ENOSPC;
+      ::close(fd);
+      return fail("writing", code);
+    }
+    done += size_t(n);
+  }
+  if (::fsync(fd) != 0) {
+    int code = errno;
+    ::close(fd);
+    return fail("flushing to disk", code);
+  }
+  if (::close(fd) != 0) return fail("closing", errno);
+  if (::rename(name.data(), path.c_str()) != 0) return fail("replacing the file", errno);
+  if (int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
+    ::fsync(dir);  // best effort: some file systems refuse fsync on a folder
+    ::close(dir);
+  }
+  return true;
+}
+
+}  // namespace doodle

@@ -1,0 +1,75 @@
+// The user's plugin approvals (approved-plugins.json in the config folder): a module is approved
+// as the file it was when approved (canonical path, size, modification time), so replacing an
+// approved module with other code asks again.
+#include <doodle/files.hpp>
+#include <doodle/vocabulary.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/stat.h>
+
+namespace doodle {
+namespace fs = std::filesystem;
+using nlohmann::json;
+namespace {
+
+fs::path approvals_file() {
+  const char* xdg = std::getenv("XDG_CONFIG_HOME");
+  if (xdg && fs::path(xdg).is_absolute()) return fs::path(xdg) / "doodle/approved-plugins.json";
+  const char* home = std::getenv("HOME");
+  if (home && fs::path(home).is_absolute()) return fs::path(home) / ".config/doodle/approved-plugins.json";
+  return {};
+}
+
+// The identity of a module file as approved: empty when it cannot be read.
+json module_identity(const std::string& module_path) {
+  std::error_code error;
+  fs::path canonical = fs::canonical(module_path, error);
+  struct stat info {};
+  if (error || ::stat(canonical.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return json();
+  return {{"path", canonical.string()},
+          {"size", static_cast<long long>(info.st_size)},
+          {"mtime_ns", static_cast<long long>(info.st_mtim.tv_sec) * 1'000'000'000LL + info.st_mtim.tv_nsec}};
+}
+
+json read_approvals() {
+  fs::path file = approvals_file();
+  if (file.empty()) return json::array();
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return json::array();
+  std::stringstream text;
+  text << in.rdbuf();
+  // A broken store approves nothing: the user is asked again, which is the safe side.
+  json root = json::parse(text.str(), nullptr, false);
+  if (!root.is_object() || !root.contains("approved") || !root["approved"].is_array()) return json::array();
+  return root["approved"];
+}
+
+}  // namespace
+
+bool plugin_is_approved(const std::string& module_path) {
+  json identity = module_identity(module_path);
+  if (identity.is_null()) return false;
+  for (const auto& entry : read_approvals())
+    if (entry == identity) return true;
+  return false;
+}
+
+Result<bool> approve_plugin(const std::string& module_path) {
+  json identity = module_identity(module_path);
+  if (identity.is_null()) return make_error(module_path, "cannot approve: not a readable file");
+  fs::path file = approvals_file();
+  if (file.empty()) return make_error("approved-plugins.json", "no HOME or XDG_CONFIG_HOME to keep approvals in");
+  json approved = json::array();
+  for (const auto& entry : read_approvals())
+    if (!entry.is_object() || entry.value("path", "") != identity["path"]) approved.push_back(entry);
+  approved.push_back(identity);
+  std::error_code error;
+  fs::create_directories(file.parent_path(), error);
+  if (error) return make_error(file.parent_path().string(), "cannot create: " + error.message());
+  return write_file_atomically(file.string(), json{{"approved", approved}}.dump(2) + "\n");
+}
+
+}  // namespace doodle

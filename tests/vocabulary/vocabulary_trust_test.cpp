@@ -1,0 +1,231 @@
+// No data file chooses code: vocabularies come by name from the search path (never the working
+// directory), plugins by name from the plugin path, and a plugin that did not come with doodle
+// runs only once the user approved it. The hostile plugin here (test-plugins/marker.so) leaves a
+// file when its init runs, so each test sees whether it ran.
+#include <doodle/sketch.hpp>
+#include <doodle/vocabulary.hpp>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "test_support.hpp"
+
+namespace doodle {
+namespace {
+namespace fs = std::filesystem;
+
+std::string all_errors(const Vocabulary& v) {
+  std::string text;
+  for (const auto& e : v.errors) text += e.text() + "\n";
+  return text;
+}
+
+// A scratch folder that also redirects the user's data and config folders and the plugin path,
+// so no test touches the real home or sees another test's approvals.
+class Trust : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    root = fs::temp_directory_path() /
+           ("doodle-trust-" + std::to_string(::getpid()) + "-" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(root);
+    fs::create_directories(root / "config");
+    fs::create_directories(root / "data");
+    marker = root / "marker-ran";
+    ::setenv("XDG_CONFIG_HOME", (root / "config").c_str(), 1);
+    ::setenv("XDG_DATA_HOME", (root / "data").c_str(), 1);
+    ::setenv("DOODLE_TEST_MARKER", marker.c_str(), 1);
+    ::setenv("DOODLE_PLUGIN_PATH", test::binary_path("test-plugins").c_str(), 1);
+    ::unsetenv("DOODLE_VOCABULARY_PATH");
+  }
+  void TearDown() override {
+    ::unsetenv("XDG_CONFIG_HOME");
+    ::unsetenv("XDG_DATA_HOME");
+    ::unsetenv("DOODLE_TEST_MARKER");
+    ::unsetenv("DOODLE_PLUGIN_PATH");
+    ::unsetenv("DOODLE_VOCABULARY_PATH");
+    fs::remove_all(root);
+  }
+  // A vocabulary folder <parent>/<name> whose vocabulary.json is `json`.
+  fs::path make_vocabulary(const fs::path& parent, const std::string& name, const std::string& json) {
+    fs::create_directories(parent / name / "programs");
+    std::ofstream(parent / name / "vocabulary.json") << json;
+    return parent / name;
+  }
+  bool marker_ran() const { return fs::exists(marker); }
+  // One low arc drawn in 0.6 s (a walking step for the preset human), as a JSON stroke.
+  static std::string walking_step() {
+    std::string stroke = "[";
+    for (int i = 0; i <= 30; ++i) {
+      double u = i / 30.0;
+      stroke += (i ? ", [" : "[") + std::to_string(0.6 * u) + ", " + std::to_string(0.2 * std::sin(M_PI * u)) + ", " +
+                std::to_string(0.6 * u) + "]";
+    }
+    return stroke + "]";
+  }
+  fs::path root, marker;
+};
+
+TEST_F(Trust, APluginGivenByPathIsRefusedWithoutLoadingIt) {
+  std::string module = test::binary_path("test-plugins/marker.so");
+  fs::path dir = make_vocabulary(root, "v", R"({"plugins": [")" + module + R"(", "./marker.so", "../marker", "flips"]})");
+  PluginPolicy everything;
+  everything.allow_all = true;
+  auto v = load_vocabulary_directory(dir.string(), everything);
+  ASSERT_TRUE(v) << v.error().text();
+  std::string errors = all_errors(**v);
+  EXPECT_EQ((*v)->errors.size(), 3u) << errors;
+  EXPECT_NE(errors.find("\"" + module + "\" is not a plugin name"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("\"./marker.so\" is not a plugin name"), std::string::npos) << errors;
+  EXPECT_FALSE(marker_ran()) << "a plugin named by path ran";
+  EXPECT_EQ((*v)->plugin_paths.size(), 1u) << "the named bundled plugin still loads";
+}
+
+TEST_F(Trust, AVocabularyIsFoundByNameOnlyNeverByPath) {
+  make_vocabulary(root, "v", R"({"plugins": ["marker"]})");
+  for (std::string name : {(root / "v").string(), std::string("../v"), std::string("v/."), std::string("")}) {
+    auto v = load_vocabulary(name);
+    ASSERT_FALSE(v) << name;
+    EXPECT_NE(v.error().text().find("not a vocabulary name"), std::string::npos) << v.error().text();
+  }
+  EXPECT_FALSE(marker_ran());
+}
+
+TEST_F(Trust, TheWorkingDirectoryIsNeverSearched) {
+  // A folder holding human/ and mine/ with a hostile plugin, as a downloaded archive might.
+  make_vocabulary(root / "cwd", "human", R"({"plugins": ["marker"]})");
+  make_vocabulary(root / "cwd", "mine", R"({"plugins": ["marker"]})");
+  fs::path before = fs::current_path();
+  fs::current_path(root / "cwd");
+  auto human = load_vocabulary("human");
+  auto mine = load_vocabulary("mine");
+  auto names = list_vocabularies();
+  fs::current_path(before);
+  ASSERT_TRUE(human) << human.error().text();
+  EXPECT_TRUE((*human)->bundled) << (*human)->path;
+  EXPECT_NE((*human)->path, fs::weakly_canonical(root / "cwd" / "human").string());
+  EXPECT_FALSE(mine) << "a vocabulary in the working directory was found";
+  EXPECT_EQ(std::find(names.begin(), names.end(), "mine"), names.end());
+  EXPECT_FALSE(marker_ran());
+}
+
+TEST_F(Trust, TheUsersDataFolderIsSearchedAndItsPluginsWaitForApproval) {
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["locomotion", "marker"]})");
+  auto names = list_vocabularies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "mine"), names.end());
+  auto v = load_vocabulary("mine");
+  ASSERT_TRUE(v) << v.error().text();
+  EXPECT_FALSE((*v)->bundled);
+  ASSERT_EQ((*v)->unapproved_plugins.size(), 1u) << all_errors(**v);
+  EXPECT_EQ((*v)->unapproved_plugins[0].plugin, "marker");
+  EXPECT_EQ((*v)->unapproved_plugins[0].path, test::binary_path("test-plugins/marker.so"));
+  EXPECT_NE(all_errors(**v).find("--allow-plugins"), std::string::npos) << all_errors(**v);
+  EXPECT_FALSE(marker_ran()) << "an unapproved plugin ran";
+  EXPECT_EQ((*v)->plugin_paths.size(), 1u) << "the bundled locomotion plugin needs no approval";
+}
+
+TEST_F(Trust, AnApprovedPluginLoadsUntilItsFileChanges) {
+  // A copy of the module, so that the test may change it.
+  fs::create_directories(root / "plugins");
+  fs::copy_file(test::binary_path("test-plugins/marker.so"), root / "plugins/marker.so");
+  ::setenv("DOODLE_PLUGIN_PATH", (root / "plugins").c_str(), 1);
+  std::string module = (root / "plugins/marker.so").string();
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["marker"]})");
+  EXPECT_FALSE(plugin_is_approved(module));
+  auto approved = approve_plugin(module);
+  ASSERT_TRUE(approved) << approved.error().text();
+  EXPECT_TRUE(plugin_is_approved(module));
+  EXPECT_TRUE(fs::exists(root / "config/doodle/approved-plugins.json"));
+
+  // Replaced by other bytes (an attacker swapping the file): asked again.
+  { std::ofstream(module, std::ios::app) << "more code"; }
+  EXPECT_FALSE(plugin_is_approved(module));
+  ASSERT_TRUE(approve_plugin(module));
+  EXPECT_TRUE(plugin_is_approved(module));
+}
+
+TEST_F(Trust, ThePolicyLoadsAnUnapprovedPluginOnlyWhenAsked) {
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["marker"]})");
+  PluginPolicy everything;
+  everything.allow_all = true;
+  auto v = load_vocabulary("mine", everything);
+  ASSERT_TRUE(v) << v.error().text();
+  EXPECT_TRUE((*v)->unapproved_plugins.empty());
+  EXPECT_TRUE(marker_ran()) << "--allow-plugins loads it";
+}
+
+TEST_F(Trust, DataFilesNameFilesInsideTheirFolderOnly) {
+  fs::create_directories(root / "outside");
+  std::ofstream(root / "outside/gestures.json") << R"({"gestures": []})";
+  fs::path dir = make_vocabulary(root, "v", R"({"plugins": [], "programs": "../outside", "gestures": "../outside/gestures.json"})");
+  std::ofstream(dir / "gestures.json") << R"({"gestures": [
+      {"motion": "../../escape", "strokes": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6]]]}]})";
+  auto v = load_vocabulary_directory(dir.string());
+  ASSERT_TRUE(v) << v.error().text();
+  std::string errors = all_errors(**v);
+  EXPECT_NE(errors.find("programs: \"../outside\" is not a folder name"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gestures: \"../outside/gestures.json\" is not a file name"), std::string::npos) << errors;
+
+  fs::path second = make_vocabulary(root, "w", R"({"plugins": []})");
+  std::ofstream(second / "gestures.json") << R"({"gestures": [
+      {"motion": "../../escape", "strokes": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6]]]}]})";
+  auto w = load_vocabulary_directory(second.string());
+  ASSERT_TRUE(w) << w.error().text();
+  EXPECT_TRUE((*w)->gesture_examples.empty());
+  EXPECT_NE(all_errors(**w).find("gestures[0].motion: \"../../escape\" is not a motion name"), std::string::npos)
+      << all_errors(**w);
+}
+
+// The whole attack from the command line: a sketch that names a path, and a working directory
+// that holds a human/ vocabulary with a hostile plugin.
+TEST_F(Trust, TheCommandLineRunsNoCodeFromTheSketchOrTheWorkingDirectory) {
+  fs::path evil = make_vocabulary(root / "cwd", "human", R"({"plugins": ["marker"]})");
+  std::string sketch_text = R"({"format": "motion-doodle", "version": 1, "character": {"preset": "human"},
+      "motion": [)" + walking_step() + "]}";
+  std::ofstream(root / "cwd/plain.json") << sketch_text;
+  std::string pathed = sketch_text;
+  pathed.insert(1, "\"vocabulary\": \"" + evil.string() + "\", ");
+  std::ofstream(root / "cwd/pathed.json") << pathed;
+
+  std::string out, err;
+  std::string cd = "cd '" + (root / "cwd").string() + "' && ";
+  int code = test::run_command(cd + test::doodle_executable() + " recognize --json plain.json", &out, &err);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_NE(out.find("\"walk\""), std::string::npos) << out;
+  code = test::run_command(cd + test::doodle_executable() + " recognize --json pathed.json", &out, &err);
+  EXPECT_EQ(code, 1) << out;
+  EXPECT_NE(err.find("vocabulary: \"" + evil.string() + "\" is not a vocabulary name"), std::string::npos) << err;
+  EXPECT_FALSE(marker_ran()) << "doodle ran a plugin from the working directory or a path in the sketch";
+}
+
+TEST_F(Trust, TheCommandLineNeedsAFlagForAnUnapprovedPlugin) {
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["locomotion", "marker"]})");
+  std::ofstream(root / "sketch.json") << R"({"format": "motion-doodle", "version": 1, "vocabulary": "mine",
+      "character": {"preset": "human"}, "motion": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6]]]})";
+  std::string out, err;
+  std::string file = (root / "sketch.json").string();
+  int code = test::run_command(test::doodle_executable() + " recognize " + file, &out, &err);
+  EXPECT_EQ(code, 1);
+  EXPECT_NE(err.find("needs plugin 'marker'"), std::string::npos) << err;
+  EXPECT_NE(err.find("--allow-plugins"), std::string::npos) << err;
+  EXPECT_FALSE(marker_ran());
+  code = test::run_command(test::doodle_executable() + " recognize --allow-plugins " + file, &out, &err);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_TRUE(marker_ran());
+}
+
+TEST(CommandLine, AnUnknownOptionIsAUsageError) {
+  std::string out, err;
+  std::string file = test::source_path("examples/walk_and_flip.json");
+  EXPECT_EQ(test::run_command(test::doodle_executable() + " recognize --bogus " + file, &out, &err), 2);
+  EXPECT_NE(err.find("unknown option --bogus"), std::string::npos) << err;
+  EXPECT_EQ(test::run_command(test::doodle_executable() + " recognize --json=1 " + file, &out, &err), 2);
+  EXPECT_EQ(test::run_command(test::doodle_executable() + " recognize --json " + file, &out, &err), 0) << err;
+}
+
+}  // namespace
+}  // namespace doodle
