@@ -15,12 +15,6 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
-#include <cerrno>
-#include <fcntl.h>
-#include <functional>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -31,6 +25,7 @@
 #include <thread>
 #include <time.h>
 
+#include "app/model/export_job.hpp"
 #include "app/ui/editor_app.hpp"
 #include "app/ui/editor_ui.hpp"
 
@@ -182,78 +177,26 @@ void save_or_ask(App& app) {
   else remember_recent(app.ui, app.ui.document.path());
 }
 
-// Runs argv[0] with the arguments as they are (posix_spawn, no shell), its stdout and stderr read
-// line by line; returns its exit status, or -1 when it could not start or did not exit normally.
-int run_reading_lines(const std::vector<std::string>& argv, const std::function<void(const std::string&)>& on_line) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return -1;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> c_argv;
-  for (const auto& arg : argv) c_argv.push_back(const_cast<char*>(arg.c_str()));
-  c_argv.push_back(nullptr);
-  pid_t pid = -1;
-  int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, c_argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (spawned != 0) {
-    ::close(fds[0]);
-    return -1;
-  }
-  if (FILE* stream = ::fdopen(fds[0], "r")) {
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, stream)) on_line(buffer);
-    std::fclose(stream);
-  } else {
-    ::close(fds[0]);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 void start_export(App& app) {
   EditorUi& ui = app.ui;
-  fs::path temporary = fs::temp_directory_path() / ("doodle-export-" + std::to_string(::getpid()) + "-" +
-                                                    std::to_string(ui.document.revision()) + ".json");
-  auto saved = save_sketch_file(temporary.string(), to_file(ui.document.content()));
-  if (!saved) {
-    ui.document.log.error("export: " + saved.error().text());
-    return;
-  }
   std::error_code error;
-  std::string exe = fs::read_symlink("/proc/self/exe", error).string();
-  // An argument vector, never a shell line: no file name can become a command.
-  std::vector<std::string> argv{exe, ui.export_command, temporary.string(), "-o", ui.export_path};
-  if (ui.export_command == "render") argv.push_back("--progress-lines");
+  ExportRequest request{fs::read_symlink("/proc/self/exe", error).string(), ui.export_command, ui.export_path};
   ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
   {
     std::lock_guard lock(ui.export_mutex);
     if (ui.exports_running++ == 0) ui.export_started = glfwGetTime();
     ui.export_fraction = -1;
   }
-  app.export_threads.emplace_back([&ui, argv, temporary, out = ui.export_path] {
-    std::string output;
-    int status = run_reading_lines(argv, [&](const std::string& line) {
-      int done = 0, total = 0;
-      if (std::sscanf(line.c_str(), "progress %d/%d", &done, &total) == 2 && total > 0) {
-        std::lock_guard lock(ui.export_mutex);
-        ui.export_fraction = double(done) / total;
-        glfwPostEmptyEvent();  // redraw the bar
-        return;
-      }
-      output += line;
+  app.export_threads.emplace_back([&ui, request, sketch = to_file(ui.document.content())] {
+    ExportOutcome outcome = run_export(request, sketch, [&ui](double fraction) {
+      std::lock_guard lock(ui.export_mutex);
+      ui.export_fraction = fraction;
+      glfwPostEmptyEvent();  // redraw the bar
     });
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
     std::lock_guard lock(ui.export_mutex);
     --ui.exports_running;
-    bool ok = status == 0;
-    ui.export_results.push_back({ok, ok ? "exported " + out : "export to " + out + " failed: " + output});
+    ui.export_results.push_back({outcome.ok, outcome.ok ? "exported " + request.out_path
+                                                        : "export to " + request.out_path + " failed: " + outcome.output});
     glfwPostEmptyEvent();  // wake the idle loop: the log shows the result without waiting for input
   });
 }
