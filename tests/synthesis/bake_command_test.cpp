@@ -82,5 +82,20 @@ TEST(BakeCommand, ReportsBadInputAndUsage) {
   EXPECT_EQ(run_command(doodle_executable() + " bake", &out, &err), 2);
 }
 
+// A stray point days after the rest once asked for 600 million frames (std::bad_alloc, no file
+// named) in bake and export and hung render: a located error now, from every output command.
+TEST(BakeCommand, ADoodleSpanningDaysIsALocatedErrorNotAnAllocation) {
+  require_doodle();
+  std::string file = (std::filesystem::temp_directory_path() / ("doodle-late-" + std::to_string(::getpid()) + ".json")).string();
+  std::ofstream(file) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+      "motion":[[[0,0,0],[0.15,0.1,0.15],[0.3,0.15,0.3],[0.45,0.1,0.45],[0.6,0,0.6]],[[0.6,0,9.9e6]]]})";
+  for (std::string command : {"bake --json", "export -o /tmp/doodle-late.bvh", "render --size 64x64 -o /tmp/doodle-late-frames"}) {
+    std::string out, err;
+    EXPECT_EQ(run_command(doodle_executable() + " " + command + " " + file, &out, &err), 1) << command << ": " << err;
+    EXPECT_NE(err.find(file + ": motion: the doodle spans"), std::string::npos) << command << ": " << err;
+  }
+  std::filesystem::remove(file);
+}
+
 }  // namespace
 }  // namespace doodle::test

@@ -22,6 +22,7 @@ int run(const Args& args) {
   if (!animated) return code;
   const Animation& animation = animated->animation;
   std::vector<BakedFrame> frames = bake(animation, *fps);
+  if (auto finite = check_frames_finite(frames); !finite) return report_error(args, *path, finite.error().text());
   if (args.has("--json")) {
     std::cout << bake_to_json(animation, frames, *fps).dump() << "\n";
     return kExitOk;

@@ -1,6 +1,7 @@
 // `doodle render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]`:
 // the animation rendered headless (EGL, no display) into an .mp4 or .gif through ffmpeg's stdin,
 // or into a folder of PNG frames written by worker threads.
+#include <doodle/files.hpp>
 #include <doodle/pipeline.hpp>
 #include <doodle/render.hpp>
 #include <stb/stb_image_write.h>
@@ -38,6 +39,43 @@ namespace {
 
 // ---- Frame sinks: where rendered RGBA frames go ------------------------------------------------
 
+// Runs argv (posix_spawn, no shell) and collects its stdout; its exit status, -1 when it did not run.
+int run_capturing(const std::vector<std::string>& argv, std::string& out) {
+  int fds[2];
+  if (::pipe2(fds, O_CLOEXEC) != 0) return -1;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
+  std::vector<char*> c_argv;
+  for (const auto& arg : argv) c_argv.push_back(const_cast<char*>(arg.c_str()));
+  c_argv.push_back(nullptr);
+  pid_t pid = -1;
+  int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, c_argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (spawned != 0) {
+    ::close(fds[0]);
+    return -1;
+  }
+  char buffer[4096];
+  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;) {
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) break;
+    out.append(buffer, size_t(n));
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+  }
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// Set by SIGINT/SIGTERM/SIGHUP: the frame loop stops and the sink removes what it wrote.
+volatile std::sig_atomic_t g_interrupted = 0;
+extern "C" void on_interrupt(int) { g_interrupted = 1; }
+
 class FrameSink {
  public:
   virtual ~FrameSink() = default;
@@ -55,7 +93,8 @@ class FfmpegSink : public FrameSink {
                                                    RenderOutput kind, int width, int height, double fps) {
     std::unique_ptr<FfmpegSink> sink(new FfmpegSink());
     sink->out_ = out;
-    sink->partial_ = out + ".partial";
+    sink->partial_ = out + ".partial-" + std::to_string(::getpid());
+    sink->ffprobe_ = find_on_path("ffprobe");
     char log_name[] = "/tmp/doodle-ffmpeg-XXXXXX";
     int log_fd = mkstemp(log_name);
     if (log_fd < 0) return make_error(out, "cannot create a temporary file for ffmpeg's messages");
@@ -110,6 +149,7 @@ class FfmpegSink : public FrameSink {
   ~FfmpegSink() override { abandon(); }
 
   std::string write(std::vector<uint8_t>& rgba) override {
+    ++frames_written_;
     const uint8_t* data = rgba.data();
     size_t left = rgba.size();
     while (left > 0) {
@@ -135,6 +175,12 @@ class FfmpegSink : public FrameSink {
       std::string why = "ffmpeg failed" + ffmpeg_says();
       abandon();
       return why;
+    }
+    // ffmpeg's exit status is not enough (a full disk during +faststart's second pass still
+    // exits 0): the file must reach the disk and hold every frame before it replaces OUT.
+    if (std::string problem = check_partial(); !problem.empty()) {
+      abandon();
+      return problem;
     }
     std::error_code error;
     std::filesystem::rename(partial_, out_, error);
@@ -179,7 +225,29 @@ class FfmpegSink : public FrameSink {
       if (!line.empty()) last = line;
     return last.empty() ? "" : ": " + last;
   }
-  std::string out_, partial_, log_path_;
+  // "" when the partial video is on disk with every frame, else what is wrong.
+  std::string check_partial() const {
+    int fd = ::open(partial_.c_str(), O_RDONLY);
+    if (fd < 0) return "ffmpeg wrote no video";
+    bool synced = ::fsync(fd) == 0;
+    struct stat info {};
+    bool sized = ::fstat(fd, &info) == 0 && info.st_size > 0;
+    ::close(fd);
+    if (!synced || !sized) return "the video did not reach the disk (disk full?)";
+    if (ffprobe_.empty()) return "";  // ffmpeg without ffprobe: the exit status and the size must do
+    std::string packets;
+    int status = run_capturing({ffprobe_, "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
+                                "stream=nb_read_packets", "-of", "csv=p=0", partial_},
+                               packets);
+    long counted = std::strtol(packets.c_str(), nullptr, 10);
+    if (status != 0 || counted != long(frames_written_))
+      return "the video is incomplete (" + std::to_string(counted) + " of " + std::to_string(frames_written_) +
+             " frames readable; disk full?)";
+    return "";
+  }
+
+  std::string out_, partial_, log_path_, ffprobe_;
+  size_t frames_written_ = 0;
   pid_t pid_ = -1;
   int pipe_ = -1;
   int last_status_ = 0;
@@ -191,17 +259,26 @@ class PngFolderSink : public FrameSink {
   static Result<std::unique_ptr<PngFolderSink>> start(const std::string& folder, int width, int height) {
     namespace fs = std::filesystem;
     std::error_code error;
-    fs::create_directories(folder, error);
-    if (!fs::is_directory(folder, error)) return make_error(folder, "cannot create the frames folder");
-    // Frames of an earlier, longer render would otherwise look like part of this one.
-    static const std::regex frame_name(R"(frame_\d{4,}\.png)");
-    for (const auto& entry : fs::directory_iterator(folder, error))
-      if (std::regex_match(entry.path().filename().string(), frame_name)) fs::remove(entry.path(), error);
+    if (fs::exists(folder, error) && !fs::is_directory(folder, error))
+      return make_error(folder, "is a file, not a folder for PNG frames");
+    fs::path target = fs::path(folder).lexically_normal();
+    if (target.filename().empty()) target = target.parent_path();
+    fs::path parent = target.parent_path().empty() ? fs::path(".") : target.parent_path();
+    fs::create_directories(parent, error);
+    // The frames are written into a staging folder beside the target and moved in only once all
+    // are written: a failure leaves an earlier render's frames as they were.
+    std::string pattern = (parent / ("." + target.filename().string() + ".partial-XXXXXX")).string();
+    std::vector<char> staging(pattern.begin(), pattern.end());
+    staging.push_back('\0');
+    if (!::mkdtemp(staging.data()))
+      return make_error(folder, std::string("cannot create a staging folder beside it: ") + std::strerror(errno));
+    ::chmod(staging.data(), 0755);  // it may become the frames folder itself
     // Flat-coloured drawings compress better unfiltered, and skipping stb's per-row filter search
     // makes each frame nearly twice as fast to encode.
     stbi_write_force_png_filter = 0;
     std::unique_ptr<PngFolderSink> sink(new PngFolderSink());
-    sink->folder_ = folder;
+    sink->folder_ = target.string();
+    sink->staging_ = staging.data();
     sink->width_ = width;
     sink->height_ = height;
     unsigned workers = std::clamp(std::thread::hardware_concurrency(), 1u, 8u);
@@ -228,10 +305,15 @@ class PngFolderSink : public FrameSink {
 
   std::string finish() override {
     stop();
+    if (failure_.empty()) failure_ = move_into_place();
+    remove_staging();
     return failure_;
   }
 
-  void abandon() override { stop(); }
+  void abandon() override {
+    stop();
+    remove_staging();
+  }
 
  private:
   struct Job {
@@ -253,10 +335,21 @@ class PngFolderSink : public FrameSink {
       space_.notify_one();
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", job.index);
-      std::string path = (std::filesystem::path(folder_) / name).string();
-      bool ok = stbi_write_png(path.c_str(), width_, height_, 4, job.rgba.data(), width_ * 4) != 0;
+      std::string path = (std::filesystem::path(staging_) / name).string();
+      // Encoded in memory and written by the atomic writer, which sees a full disk (stb's own
+      // file writer does not check its writes).
+      std::string png;
+      auto append = [](void* context, void* data, int size) {
+        static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+      };
+      std::string problem;
+      if (!stbi_write_png_to_func(append, &png, width_, height_, 4, job.rgba.data(), width_ * 4)) {
+        problem = "cannot encode " + std::string(name);
+      } else if (auto written = write_file_atomically(path, png); !written) {
+        problem = written.error().text();
+      }
       std::lock_guard lock(mutex_);
-      if (!ok && failure_.empty()) failure_ = "cannot write " + path;
+      if (!problem.empty() && failure_.empty()) failure_ = problem;
       spare_.push_back(std::move(job.rgba));
       space_.notify_all();
     }
@@ -272,7 +365,34 @@ class PngFolderSink : public FrameSink {
     workers_.clear();
   }
 
-  std::string folder_;
+  // Every frame is written: the earlier render's frame_*.png go, these come in. A new folder is
+  // the staging folder renamed.
+  std::string move_into_place() {
+    namespace fs = std::filesystem;
+    std::error_code error;
+    if (!fs::exists(folder_, error)) {
+      fs::rename(staging_, folder_, error);
+      if (error) return "cannot move the frames into " + folder_ + ": " + error.message();
+      staging_.clear();
+      return "";
+    }
+    static const std::regex frame_name(R"(frame_\d{4,}\.png)");
+    for (const auto& entry : fs::directory_iterator(folder_, error))
+      if (std::regex_match(entry.path().filename().string(), frame_name)) fs::remove(entry.path(), error);
+    for (const auto& entry : fs::directory_iterator(staging_, error)) {
+      fs::rename(entry.path(), fs::path(folder_) / entry.path().filename(), error);
+      if (error) return "cannot move the frames into " + folder_ + ": " + error.message();
+    }
+    return "";
+  }
+
+  void remove_staging() {
+    std::error_code error;
+    if (!staging_.empty()) std::filesystem::remove_all(staging_, error);
+    staging_.clear();
+  }
+
+  std::string folder_, staging_;
   int width_ = 0, height_ = 0;
   std::vector<std::thread> workers_;
   std::mutex mutex_;
@@ -427,8 +547,12 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
     sink = std::move(video.value());
   }
 
-  // A dead ffmpeg must show up as a failed write, not kill us.
+  // A dead ffmpeg must show up as a failed write, not kill us; an interrupt stops the loop so
+  // that no partial output or ffmpeg log is left behind.
   auto previous_sigpipe = std::signal(SIGPIPE, SIG_IGN);
+  auto previous_sigint = std::signal(SIGINT, on_interrupt);
+  auto previous_sigterm = std::signal(SIGTERM, on_interrupt);
+  auto previous_sighup = std::signal(SIGHUP, on_interrupt);
   ProgressBar progress(settings.progress, frames.count(), settings.progress_lines);
   DrawList list;
   std::vector<uint8_t> rgba;
@@ -439,12 +563,15 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
     (*context)->bind_framebuffer();
     (*renderer)->draw(list, frames.camera(i), gl_view);
     (*context)->read_rgba(rgba);
-    failure = sink->write(rgba);
+    failure = g_interrupted ? "interrupted" : sink->write(rgba);
     progress.update(i + 1);
   }
-  if (failure.empty()) failure = sink->finish();
-  else sink->abandon();
+  if (failure.empty()) failure = g_interrupted ? "interrupted" : sink->finish();
+  if (!failure.empty()) sink->abandon();
   std::signal(SIGPIPE, previous_sigpipe);
+  std::signal(SIGINT, previous_sigint);
+  std::signal(SIGTERM, previous_sigterm);
+  std::signal(SIGHUP, previous_sighup);
   if (!failure.empty()) {
     progress.abort();
     return report_error(args, out_path, failure);

@@ -20,6 +20,10 @@ enum class Timing {
   live,    // motions start when they were committed while drawing; the character waits when the queue runs dry
 };
 
+// The longest animation doodle makes (an hour): every output is sampled at up to 1000 fps, so a
+// doodle with a stray point days later must be an error, not a billion frames.
+constexpr double kMaxAnimationSeconds = 3600;
+
 struct SynthesisOptions {
   Timing timing = Timing::replay;
   std::vector<double> commit_times;  // live: per motion, the sketch time it was committed
@@ -63,6 +67,9 @@ struct BakedFrame {
   Vec2 com{0, 0};  // centre of mass (center_of_mass of the pose), what a jump's height is drawn for
 };
 std::vector<BakedFrame> bake(const Animation& animation, double fps);
+// An error naming the first frame (its time and motion) with a joint that is not a finite number
+// within 1e7 m: what a plugin or program gone wrong gives must never be written as a result.
+Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames);
 
 // The joints `bake --json` reports, in order: hip, neck, head_top, right/left knee, ankle, toe,
 // right/left wrist (humans), then the rest.

@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <string>
 
 namespace doodle {
 
@@ -25,6 +27,16 @@ Result<std::string> export_animation(const Animation& animation, ExportFormat fo
                                      const ExportOptions& options) {
   if (!(fps > 0)) return make_error("fps", "must be positive");
   const ExportClip clip = sample_clip(animation, fps);
+  // Non-finite numbers would make a .glb the validator refuses and a .bvh with "-nan".
+  for (size_t i = 0; i < clip.poses.size(); ++i) {
+    const Pose& pose = clip.poses[i];
+    bool ok = std::isfinite(pose.hip.x) && std::isfinite(pose.hip.y) && std::abs(pose.hip.x) <= 1e7 &&
+              std::abs(pose.hip.y) <= 1e7;
+    for (double angle : pose.world_angles) ok = ok && std::isfinite(angle);
+    if (!ok)
+      return make_error("animation", "a non-finite or far-off pose at t = " + std::to_string(clip.times[i]) +
+                                         " s: a plugin or keyframe program gave an impossible value");
+  }
   const Skeleton& skeleton = animation.skeleton();
   if (format == ExportFormat::bvh) return build_bvh(skeleton, clip, options);
   auto model = build_gltf_model(skeleton, clip, options);

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace doodle {
 
@@ -92,6 +93,22 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps) {
     frame.com = center_of_mass(animation.skeleton(), scratch);
   }
   return frames;
+}
+
+Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames) {
+  constexpr double kFarthest = 1e7;  // metres; the sketch reader allows 1e6
+  auto fine = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= kFarthest && std::abs(p.y) <= kFarthest; };
+  for (const BakedFrame& frame : frames) {
+    bool ok = fine(frame.com);
+    for (const Vec2& joint : frame.joints) ok = ok && fine(joint);
+    if (!ok) {
+      std::ostringstream message;
+      message << "the animation has a non-finite or far-off joint at t = " << frame.t << " (motion " << frame.motion
+              << "): a plugin or keyframe program gave an impossible value";
+      return make_error("animation", message.str());
+    }
+  }
+  return true;
 }
 
 std::vector<JointId> baked_joint_ids(const Skeleton& skeleton) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <sstream>
 
 namespace doodle {
 namespace synthesis {
@@ -234,6 +235,14 @@ void fit_flights(Data& data) {
 Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> motions, const nlohmann::json& programs,
                              const SynthesisOptions& options) {
   using namespace synthesis;
+  double first = std::isnan(options.start_time) ? (motions.empty() ? 0.0 : motions.front().t0) : options.start_time;
+  double last = std::max(options.end_time, motions.empty() ? first : motions.back().t1);
+  if (last - first > kMaxAnimationSeconds) {
+    std::ostringstream message;
+    message << "the doodle spans " << last - first << " s (from t = " << first << " to " << last
+            << "), more than the " << kMaxAnimationSeconds << " s doodle animates: is a point far later than the rest?";
+    return make_error("motion", message.str());
+  }
   auto rig = build_rig(skeleton);
   if (!rig) return rig.error();
   if (!programs.is_object()) return make_error("programs", "not an object");
