@@ -10,6 +10,7 @@ Screenshots land in OUT_DIR. Skips (exit 0, "SKIP") when Xvfb, xdotool or import
 
 usage: tests/editor_e2e/editor_e2e.py [BUILD_DIR] [OUT_DIR]
 """
+import glob
 import json
 import math
 import os
@@ -429,10 +430,11 @@ def main():
         time.sleep(3.5)
         editor.send_signal(signal.SIGKILL)
         editor.wait()
-        autosave = os.path.join(home, ".local/share/doodle/autosave.json")
-        check(os.path.exists(autosave), "an autosave survives kill -9")
-        if os.path.exists(autosave):
-            check(len(read_json(autosave).get("motion", [])) == 3, "the autosave has the unsaved third stroke")
+        autosave_dir = os.path.join(home, ".local/share/doodle/autosave")
+        autosaves = sorted(glob.glob(os.path.join(autosave_dir, "session-*.json")))
+        check(len(autosaves) == 1, f"an autosave of this editor's own survives kill -9 ({autosaves})")
+        if autosaves:
+            check(len(read_json(autosaves[0]).get("motion", [])) == 3, "the autosave has the unsaved third stroke")
         editor, window = open_editor(sketch, stats_path + ".2", "editor2.log")
         check(window is not None and editor.poll() is None, "the editor starts again after the crash")
         if window is None:
@@ -464,7 +466,8 @@ def main():
         except subprocess.TimeoutExpired:
             pass
         check(editor.poll() == 0, "Ctrl+Q quits cleanly with nothing unsaved")
-        check(not os.path.exists(autosave), "a clean exit removes the autosave")
+        left = glob.glob(os.path.join(autosave_dir, "session-*"))
+        check(not left, f"a clean exit removes the autosave and its lock ({left})")
 
         if os.path.exists(stats_path):
             stats = read_json(stats_path)

@@ -81,5 +81,19 @@ TEST(InputReplay, ABrokenLogNamesTheLine) {
   EXPECT_FALSE(parse_input_log("not json"));
 }
 
+// What the sketch reader refuses, the replay refuses too: the editor must never save a file that
+// `recognize` rejects (x = 1.2e6 did), nor hang on 1e300.
+TEST(InputReplay, ValuesTheSketchReaderRefusesAreRefusedWithTheLine) {
+  auto far = parse_input_log("{\"e\": \"down\", \"t\": 1, \"x\": 1.2e6, \"y\": 0}\n");
+  ASSERT_FALSE(far);
+  EXPECT_EQ(far.error().text().rfind("line 1: x is out of range", 0), 0u) << far.error().text();
+  auto late = parse_input_log("{\"e\": \"down\", \"t\": 1, \"x\": 0, \"y\": 0}\n{\"e\": \"up\", \"t\": 1e300}\n");
+  ASSERT_FALSE(late);
+  EXPECT_EQ(late.error().text().rfind("line 2: t is out of range", 0), 0u) << late.error().text();
+  auto backwards = parse_input_log("{\"e\": \"down\", \"t\": 2, \"x\": 0, \"y\": 0}\n{\"e\": \"up\", \"t\": 1}\n");
+  ASSERT_FALSE(backwards);
+  EXPECT_EQ(backwards.error().text(), "line 2: t goes backwards");
+}
+
 }  // namespace
 }  // namespace doodle::editor

@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "test_support.hpp"
@@ -184,7 +185,14 @@ TEST(SketchFile, FileErrorsNameTheFile) {
   EXPECT_EQ(missing.error().text(), "/nonexistent/sketch.json: cannot open file");
   auto directory = read_sketch_file("/tmp");
   ASSERT_FALSE(directory);
-  EXPECT_EQ(directory.error().where, "/tmp");
+  EXPECT_EQ(directory.error().text(), "/tmp: is a folder, not a sketch file");
+  // A FIFO would block the reader forever.
+  std::string fifo = (std::filesystem::temp_directory_path() / ("doodle-fifo-" + std::to_string(::getpid()))).string();
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  auto pipe = read_sketch_file(fifo);
+  std::filesystem::remove(fifo);
+  ASSERT_FALSE(pipe);
+  EXPECT_NE(pipe.error().text().find("not a regular file"), std::string::npos) << pipe.error().text();
 }
 
 TEST(SketchFile, SaveIsAtomicAndReadsBack) {

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <unistd.h>
@@ -176,6 +177,12 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
 }
 
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {
+  // A directory reads as a huge size and a FIFO blocks forever: only regular files are sketches.
+  std::error_code error;
+  auto status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::is_directory(status)) return make_error(path, "is a folder, not a sketch file");
+  if (!error && !std::filesystem::is_regular_file(status))
+    return make_error(path, "is not a regular file (a pipe or a device?)");
   std::ifstream in(path, std::ios::binary);
   if (!in) return make_error(path, "cannot open file");
   in.seekg(0, std::ios::end);

@@ -1,10 +1,15 @@
 // Autosave on a worker thread, and finding the autosave a crashed session left behind.
 #include "app/model/autosave.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <fcntl.h>
 #include <fstream>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include "app/model/document.hpp"
 
@@ -20,16 +25,31 @@ SessionFiles default_session_files() {
   return files;
 }
 
-std::optional<Recovery> find_recovery(const SessionFiles& files) {
-  std::error_code error;
-  if (!fs::exists(files.autosave(), error)) return std::nullopt;
-  auto autosaved = fs::last_write_time(files.autosave(), error);
-  if (error) return std::nullopt;
-  if (fs::exists(files.clean_exit_marker(), error)) {
-    auto clean = fs::last_write_time(files.clean_exit_marker(), error);
-    if (!error && clean >= autosaved) return std::nullopt;
+std::unique_ptr<FileLock> FileLock::try_lock(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0600);
+  if (fd < 0) return nullptr;
+  if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
+    ::close(fd);
+    return nullptr;
   }
-  auto sketch = read_sketch_file(files.autosave());
+  return std::unique_ptr<FileLock>(new FileLock(fd));
+}
+
+FileLock::~FileLock() { ::close(fd_); }
+
+namespace {
+
+std::string lock_path_of(const fs::path& autosave) {
+  fs::path lock = autosave;
+  return lock.replace_extension(".lock").string();
+}
+
+// Reads one orphaned autosave into a Recovery (the editor's own keys taken out of the file).
+std::optional<Recovery> read_recovery(const fs::path& file) {
+  std::error_code error;
+  auto autosaved = fs::last_write_time(file, error);
+  if (error) return std::nullopt;
+  auto sketch = read_sketch_file(file.string());
   if (!sketch) return std::nullopt;
   Recovery recovery;
   nlohmann::json& extra = sketch->extra_top;
@@ -42,16 +62,56 @@ std::optional<Recovery> find_recovery(const SessionFiles& files) {
   }
   recovery.age_seconds = std::chrono::duration<double>(fs::file_time_type::clock::now() - autosaved).count();
   recovery.content = from_file(std::move(sketch.value()));
+  recovery.autosave_path = file.string();
   return recovery;
 }
 
-void discard_recovery(const SessionFiles& files) {
+}  // namespace
+
+std::optional<Recovery> find_recovery(const SessionFiles& files, std::vector<std::string>* set_aside) {
   std::error_code error;
-  fs::remove(files.autosave(), error);
+  std::vector<std::pair<fs::file_time_type, fs::path>> autosaves;
+  for (const auto& entry : fs::directory_iterator(files.autosave_directory(), error))
+    if (entry.path().extension() == ".json" && entry.is_regular_file(error))
+      autosaves.emplace_back(entry.last_write_time(error), entry.path());
+  std::sort(autosaves.begin(), autosaves.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [time, file] : autosaves) {
+    std::shared_ptr<FileLock> lock = FileLock::try_lock(lock_path_of(file));
+    if (!lock) continue;  // its editor is running: that work is not lost
+    if (auto recovery = read_recovery(file)) {
+      recovery->lock = std::move(lock);
+      return recovery;
+    }
+    // Unreadable: kept aside for the user, never offered (or deleted).
+    fs::path bad = file;
+    bad += ".bad";
+    fs::rename(file, bad, error);
+    fs::remove(lock_path_of(file), error);
+    if (set_aside) set_aside->push_back(bad.string());
+  }
+  return std::nullopt;
 }
 
-Autosaver::Autosaver(SessionFiles files, double interval)
-    : interval_seconds(interval), files_(std::move(files)), worker_([this] { run(); }) {}
+void discard_recovery(const Recovery& recovery) {
+  std::error_code error;
+  fs::remove(recovery.autosave_path, error);
+  fs::remove(lock_path_of(recovery.autosave_path), error);
+}
+
+Autosaver::Autosaver(SessionFiles files, double interval) : interval_seconds(interval), files_(std::move(files)) {
+  // This editor's own autosave, named so that no other process (nor this one later) shares it.
+  static std::atomic<unsigned> sessions{0};
+  std::string stem = files_.autosave_directory() + "/session-" + std::to_string(::getpid()) + "-" +
+                     std::to_string(std::chrono::steady_clock::now().time_since_epoch().count() % 1000000007) + "-" +
+                     std::to_string(sessions++);
+  autosave_path_ = stem + ".json";
+  lock_path_ = stem + ".lock";
+  std::error_code error;
+  fs::create_directories(files_.autosave_directory(), error);
+  lock_ = FileLock::try_lock(lock_path_);
+  if (!lock_) last_error_ = "cannot lock " + lock_path_ + ": autosaves may be offered to a second editor";
+  worker_ = std::thread([this] { run(); });
+}
 
 Autosaver::~Autosaver() {
   {
@@ -104,16 +164,18 @@ void Autosaver::run() {
     std::string problem;
     std::error_code error;
     if (file) {
-      fs::create_directories(files_.directory, error);
-      auto saved = save_sketch_file(files_.autosave(), *file);
+      fs::create_directories(files_.autosave_directory(), error);
+      auto saved = save_sketch_file(autosave_path_, *file);
       if (!saved) problem = saved.error().text();
     } else if (remove) {
-      fs::remove(files_.autosave(), error);
+      fs::remove(autosave_path_, error);
     }
     lock.lock();
     busy_ = false;
-    if (file) ++writes_;
-    if (!problem.empty()) last_error_ = problem;
+    if (file) {
+      ++writes_;
+      last_error_ = problem;
+    }
     done_.notify_all();
   }
 }
@@ -126,9 +188,9 @@ void Autosaver::flush() {
 void Autosaver::clean_exit() {
   flush();
   std::error_code error;
-  fs::remove(files_.autosave(), error);
-  fs::create_directories(files_.directory, error);
-  std::ofstream(files_.clean_exit_marker(), std::ios::trunc) << "clean exit\n";
+  fs::remove(autosave_path_, error);
+  fs::remove(lock_path_, error);
+  lock_.reset();
   have_autosave_ = false;
 }
 

@@ -1,13 +1,17 @@
 // Autosave and crash recovery. Every few seconds an unsaved document is written (atomically, on
-// a worker thread so that a frame never waits for the disk) to <data>/autosave.json, where
-// <data> is $XDG_DATA_HOME/doodle or ~/.local/share/doodle. A clean exit removes it and touches
-// <data>/clean-exit; on start, an autosave newer than that marker is offered for recovery.
+// a worker thread so that a frame never waits for the disk) to an autosave of this editor's own,
+// <data>/autosave/session-<pid>-<n>.json (<data> is $XDG_DATA_HOME/doodle or
+// ~/.local/share/doodle), beside a lock file the editor holds (flock) while it runs. A clean exit
+// removes both. On start, an autosave whose lock nobody holds is a crashed session's and is
+// offered for recovery; a second editor never offers (or deletes) a running one's autosave.
 #pragma once
 #include <condition_variable>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "app/model/content.hpp"
 
@@ -17,22 +21,38 @@ class Document;
 
 struct SessionFiles {
   std::string directory;
-  std::string autosave() const { return directory + "/autosave.json"; }
-  std::string clean_exit_marker() const { return directory + "/clean-exit"; }
+  std::string autosave_directory() const { return directory + "/autosave"; }
   std::string recent_files() const { return directory + "/recent.json"; }  // File > Open Recent
 };
 SessionFiles default_session_files();  // from $XDG_DATA_HOME or $HOME
+
+// An exclusive flock on a file, held until destroyed (or the process ends, however it ends).
+class FileLock {
+ public:
+  // The lock, or nullptr when another process (or another FileLock) holds it or it cannot be made.
+  static std::unique_ptr<FileLock> try_lock(const std::string& path);
+  ~FileLock();
+  FileLock(const FileLock&) = delete;
+  FileLock& operator=(const FileLock&) = delete;
+
+ private:
+  explicit FileLock(int fd) : fd_(fd) {}
+  int fd_;
+};
 
 struct Recovery {
   DocumentContent content;
   std::string original_path;  // the file the session was editing ("" if untitled)
   double age_seconds = 0;     // how long ago it was written
+  std::string autosave_path;  // the crashed session's autosave
+  std::shared_ptr<FileLock> lock;  // held while offered, so no other editor offers it too
 };
 
-// The autosave of a session that did not exit cleanly, if any.
-std::optional<Recovery> find_recovery(const SessionFiles& files);
-// The user declined (or took) the recovery: remove the autosave so it is not offered again.
-void discard_recovery(const SessionFiles& files);
+// The newest autosave of a session that is not running any more, if any. Autosaves that cannot
+// be read are renamed to <name>.bad (kept, never offered again) and listed in set_aside.
+std::optional<Recovery> find_recovery(const SessionFiles& files, std::vector<std::string>* set_aside = nullptr);
+// The user declined (or took) the recovery: remove that autosave so it is not offered again.
+void discard_recovery(const Recovery& recovery);
 
 class Autosaver {
  public:
@@ -47,14 +67,17 @@ class Autosaver {
   void flush();       // waits until everything handed over is on disk
   void clean_exit();  // removes the autosave and touches the clean-exit marker
   uint64_t writes() const;
-  std::string last_error() const;
+  std::string last_error() const;  // the last write error, "" after a write that succeeded
   const SessionFiles& files() const { return files_; }
+  const std::string& autosave_path() const { return autosave_path_; }
   double interval_seconds;
 
  private:
   void run();
 
   SessionFiles files_;
+  std::string autosave_path_, lock_path_;
+  std::unique_ptr<FileLock> lock_;
   uint64_t submitted_revision_ = 0;
   bool have_autosave_ = false;
   double last_submit_ = -1e300;

@@ -58,13 +58,23 @@ Result<std::vector<InputEvent>> parse_input_log(std::string_view text) {
     for (InputEvent::Kind kind : kKinds)
       if (name == to_string(kind)) event.kind = kind, known = true;
     if (!known) return make_error(where, "unknown event '" + name + "'");
+    // The sketch reader's own limits: the editor must never draw (and save) what it would refuse.
+    const SketchLimits limits;
     if (!value.contains("t") || !value["t"].is_number() || !std::isfinite(value["t"].get<double>()))
       return make_error(where, "needs \"t\": a time in seconds");
     event.wall = value["t"].get<double>();
+    if (std::abs(event.wall) > limits.max_abs_time)
+      return make_error(where, "t is out of range (|t| <= " + std::to_string(limits.max_abs_time) + " s)");
+    if (!events.empty() && event.wall < events.back().wall)
+      return make_error(where, "t goes backwards");
     if (has_position(event.kind)) {
-      for (const char* axis : {"x", "y"})
+      for (const char* axis : {"x", "y"}) {
         if (!value.contains(axis) || !value[axis].is_number() || !std::isfinite(value[axis].get<double>()))
           return make_error(where, std::string("needs \"") + axis + "\": a position in metres");
+        if (std::abs(value[axis].get<double>()) > limits.max_abs_coordinate)
+          return make_error(where, std::string(axis) + " is out of range (|" + axis +
+                                       "| <= " + std::to_string(limits.max_abs_coordinate) + " m)");
+      }
       event.world = {value["x"].get<double>(), value["y"].get<double>()};
     }
     events.push_back(event);

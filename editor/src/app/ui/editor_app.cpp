@@ -223,13 +223,17 @@ void draw_prompts(App& app) {
                   ui.recovery->content.sketch.character.strokes.size());
     }
     if (ImGui::Button("Restore", ImVec2(120, 0)) || app.popup_enter) {
-      if (ui.recovery) document.restore(ui.recovery->content, ui.recovery->original_path);
+      // The work now lives in this editor, whose own autosave takes it over at the next frame.
+      if (ui.recovery) {
+        document.restore(ui.recovery->content, ui.recovery->original_path);
+        discard_recovery(*ui.recovery);
+      }
       ui.recovery.reset();
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
     if (ImGui::Button("Discard", ImVec2(120, 0))) {
-      discard_recovery(ui.autosaver->files());
+      if (ui.recovery) discard_recovery(*ui.recovery);
       document.log.info("discarded the autosaved session");
       ui.recovery.reset();
       ImGui::CloseCurrentPopup();
@@ -530,6 +534,12 @@ void draw_toolbar(App& app, const Rect& area) {
   ImGui::SameLine();
   const std::string& vocabulary = document.content().sketch.vocabulary;
   ImGui::TextDisabled("| %s%s", vocabulary.c_str(), document.dirty() ? "  (unsaved)" : "");
+  // Unsaved work that cannot be autosaved must be said where the user looks, not only in the log.
+  if (std::string problem = ui.autosaver->last_error(); !problem.empty() && document.dirty()) {
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "| autosave failed");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nSave the document (Ctrl+S) to keep your work.", problem.c_str());
+  }
   int exporting = 0;
   double fraction = -1;
   {
@@ -763,7 +773,10 @@ int run_editor(const EditorOptions& options) {
       document.log.error(options.replay_input + ": " + events.error().text());
     }
   }
-  ui.recovery = find_recovery(ui.autosaver->files());
+  std::vector<std::string> set_aside;
+  ui.recovery = find_recovery(ui.autosaver->files(), &set_aside);
+  for (const auto& bad : set_aside)
+    document.log.error("an autosave could not be read; it is kept as " + bad + " and not offered");
   if (ui.recovery) ui.request_recovery = true;
 
   DrawList scene;

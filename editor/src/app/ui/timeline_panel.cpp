@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "app/ui/editor_ui.hpp"
@@ -58,7 +59,17 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   auto t_of = [&](float x) { return std::clamp(double(x - origin.x) / width * span, 0.0, duration); };
 
   draw->AddRectFilled(origin, ImVec2(origin.x + width, origin.y + height), IM_COL32(250, 248, 242, 255), 3);
-  for (double t = 0; t <= span + 1e-9; t += span > 8 ? 1.0 : 0.5) {
+  // Ticks a readable distance apart, however long the doodle (a fixed step hung the editor on a
+  // doodle of days: millions of labels a frame).
+  const double max_ticks = std::max(1.0, double(width) / 45.0);
+  double tick = 3600.0;
+  for (double step : {0.5, 1.0, 2.0, 5.0, 10.0, 30.0, 60.0, 120.0, 300.0, 600.0, 1800.0, 3600.0}) {
+    if (span / step <= max_ticks) {
+      tick = step;
+      break;
+    }
+  }
+  for (double t = 0; t <= span + 1e-9 && span / tick <= 2000; t += tick) {
     float x = x_of(t);
     draw->AddLine(ImVec2(x, origin.y), ImVec2(x, origin.y + 6), IM_COL32(120, 120, 130, 255));
     char label[16];
@@ -70,10 +81,14 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   for (size_t i = 0; i < motions.size(); ++i) {
     const Motion& m = motions[i];
     float x0 = x_of(m.t0 - start_time), x1 = std::max(x_of(m.t1 - start_time), x0 + 3);
+    if (!std::isfinite(x0) || !std::isfinite(x1)) continue;
     ImVec2 a(x0, origin.y + ruler_h), b(x1 - 1, origin.y + ruler_h + block_h);
     bool selected = int(i) == document.selected_motion();
-    draw->AddRectFilled(a, b, motion_color(m.type, selected ? 1.0f : 0.55f), 4);
-    if (selected) draw->AddRect(a, b, IM_COL32(30, 30, 30, 255), 4, 0, 2);
+    // Narrow blocks (hundreds of steps) are drawn square: ImGui 1.86 divides by zero rounding
+    // corners of a block a few pixels wide.
+    float rounding = b.x - a.x >= 12 ? 4.0f : 0.0f;
+    draw->AddRectFilled(a, b, motion_color(m.type, selected ? 1.0f : 0.55f), rounding);
+    if (selected) draw->AddRect(a, b, IM_COL32(30, 30, 30, 255), rounding, 0, 2);
     char label[64];
     std::snprintf(label, sizeof label, "%s %.2fs", m.type.c_str(), m.duration());
     draw->PushClipRect(a, b, true);
