@@ -10,6 +10,36 @@ namespace doodle_rules {
 inline double threshold(const doodle_thresholds* t, const char* name, double fallback) {
   return t && t->get ? t->get(t->context, name, fallback) : fallback;
 }
+// A scribble is not a gesture: loops are smooth curls and a flat top or a dip has a corner or two
+// at most, while a zigzag, a tangle, hatching or a star turns sharply at many corners and back and
+// forth many times. Sets out->refusal when the structure is beyond the gesture's.
+inline bool has_curl_structure(const doodle_gesture* g, const doodle_thresholds* t, const char* max_corners_name,
+                               double max_corners_fallback, doodle_identification* out) {
+  if (g->sharp_corners > threshold(t, max_corners_name, max_corners_fallback)) {
+    if (out) out->refusal = "it turns sharply at more corners than that has";
+    return false;
+  }
+  if (g->turning_runs > threshold(t, "curl_max_turning_runs", 5)) {
+    if (out) out->refusal = "it turns back and forth more often than that does";
+    return false;
+  }
+  return true;
+}
+// Takes off and lands where a word can end (within low_dip_fraction * h_walk of the ground), not
+// in mid-air: a gesture begins where the one before it landed.
+inline bool is_grounded(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  double highest = threshold(t, "low_dip_fraction", 0.5) * threshold(t, "h_walk", 0.40);
+  if (g->start_y <= highest && g->end_y <= highest) return true;
+  if (out) out->refusal = g->start_y > highest ? "it starts in mid-air, not on the ground" : "it ends in mid-air, not on the ground";
+  return false;
+}
+inline bool has_arc_structure(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return has_curl_structure(g, t, "arc_max_sharp_corners", 1, out);
+}
+inline bool has_figure_structure(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return has_curl_structure(g, t, "figure_max_sharp_corners", 3, out) && is_grounded(g, t, out);
+}
+
 // Over the jump line, or too long to be a step: a jump of some kind (paper 4.2).
 inline bool is_airborne(const doodle_gesture* g, const doodle_thresholds* t) {
   return g->height > threshold(t, "h_walk", 0.40) || g->length > threshold(t, "d_maxstep", 1.0);
@@ -27,10 +57,10 @@ constexpr const char* kArcExpression = "[aegh]+[bfgh]+";
 // the word's geometry (doodle_gesture::loops, dips), not by its tokens, because a loop drawn
 // above the path ("l") gives "ab" while one hanging below gives "abab".
 constexpr const char* kCurlExpression = "[aegh]+([bfgh]+[aegh]+)*[bfgh]+";
-inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t) {
+inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out = nullptr) {
   bool curved = false;
   for (const char* c = g->word; c && *c; ++c) curved |= (*c == 'a' || *c == 'b');
-  return curved && g->loops == 0 && g->height > threshold(t, "step_min_height", 0.03);
+  return curved && g->loops == 0 && g->height > threshold(t, "step_min_height", 0.03) && has_arc_structure(g, t, out);
 }
 
 // An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a kept

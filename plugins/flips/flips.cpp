@@ -5,20 +5,22 @@
 namespace {
 using namespace doodle_rules;
 
-bool flip_arc(const doodle_gesture* g, const doodle_thresholds* t) { return is_airborne(g, t) && g->loops >= 1; }
+bool flip_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_airborne(g, t) && g->loops >= 1 && has_arc_structure(g, t, out) && is_grounded(g, t, out);
+}
 
 int front_flip(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!flip_arc(g, t) || g->clockwise_loops != g->loops) return 0;
+  if (!flip_arc(g, t, out) || g->clockwise_loops != g->loops) return 0;
   out->rotations = g->loops;
   return 1;
 }
 int back_flip(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!flip_arc(g, t) || g->clockwise_loops != 0) return 0;
+  if (!flip_arc(g, t, out) || g->clockwise_loops != 0) return 0;
   out->rotations = g->loops;
   return 1;
 }
 int flip_twist(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!flip_arc(g, t) || g->clockwise_loops == 0 || g->clockwise_loops == g->loops) return 0;
+  if (!flip_arc(g, t, out) || g->clockwise_loops == 0 || g->clockwise_loops == g->loops) return 0;
   out->rotations = 1;
   out->twists = 1;
   return 1;

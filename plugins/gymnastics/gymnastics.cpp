@@ -6,12 +6,12 @@ namespace {
 using namespace doodle_rules;
 
 int butterfly(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_airborne(g, t) || !g->flat_top || g->loops != 0 || g->dips != 0) return 0;
+  if (!is_airborne(g, t) || !g->flat_top || g->loops != 0 || g->dips != 0 || !has_figure_structure(g, t, out)) return 0;
   out->twists = 1;
   return 1;
 }
 int front_handspring(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_airborne(g, t) || g->loops != 0 || g->dips < 1) return 0;
+  if (!is_airborne(g, t) || g->loops != 0 || g->dips < 1 || !has_figure_structure(g, t, out)) return 0;
   out->rotations = 1;
   return 1;
 }

@@ -5,11 +5,11 @@
 namespace {
 using namespace doodle_rules;
 
-int jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_arc(g, t) && is_airborne(g, t) && g->feet_together;
+int jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_airborne(g, t) && g->feet_together;
 }
-int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_arc(g, t) && is_airborne(g, t) && !g->feet_together;
+int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_airborne(g, t) && !g->feet_together;
 }
 int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_airborne(g, t) && !is_in_place(g, t) && g->loops == 0 && is_inverted_v(g);

@@ -5,20 +5,20 @@
 namespace {
 using namespace doodle_rules;
 
-int walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_arc(g, t) && is_low_step(g, t) && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
+int walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
 }
-int tiptoe(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_arc(g, t) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
+int tiptoe(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
 }
-int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_arc(g, t) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
+int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
 }
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g);
 }
 int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_low_step(g, t) || g->loops < 1) return 0;
+  if (!is_low_step(g, t) || g->loops < 1 || !has_figure_structure(g, t, out)) return 0;
   out->rotations = 0;
   return 1;
 }

@@ -42,6 +42,12 @@ typedef struct doodle_gesture {
   /* Added within ABI 1 (read them only from a host at least as new as this header): */
   double clockwise_measure;  /* clockwise_loops before rounding (from the total turning): its
                                 distance from the nearest half says how clear the loops' sense was */
+  /* The path's structure (scribbles are told from gestures by it), on the path resampled evenly: */
+  int sharp_corners;         /* places where it turns by sharp_turn_deg or more within sharp_turn_reach */
+  int turning_runs;          /* stretches turning one way by turning_run_deg or more before turning the
+                                other way: an arc 1, a front flip 1, a back flip or an "m" 3, a zigzag
+                                one per corner */
+  double turning;            /* total turning, either way, in turns (an arc about 0.5, a loop 1 more) */
 } doodle_gesture;
 
 /* Thresholds of the vocabulary by name ("h_walk", "d_maxstep", "tiptoe_alpha", ...), already
@@ -57,6 +63,9 @@ typedef struct doodle_identification {
   int rotations;     /* flips */
   int twists;        /* twisting moves */
   int in_place;      /* 1 for motions that travel nowhere (stand, stomp_in_place): no direction */
+  /* Added within ABI 1: */
+  const char* refusal; /* when refusing: why, in a few words of static storage ("its loops turn
+                          sharply"); shown in an unknown's reason. The host sets it to NULL. */
 } doodle_identification;
 
 /* Returns 1 when the gesture is this motion (filling `out`), 0 when it is not. */

@@ -12,6 +12,17 @@
 
 namespace doodle {
 
+std::map<std::string, double> structure_threshold_values(const StructureThresholds& structure) {
+  return {{"structure_spacing", structure.structure_spacing},
+          {"sharp_turn_deg", structure.sharp_turn_deg},
+          {"sharp_turn_reach", structure.sharp_turn_reach},
+          {"sharp_turn_one_side_deg", structure.sharp_turn_one_side_deg},
+          {"turning_run_deg", structure.turning_run_deg},
+          {"arc_max_sharp_corners", structure.arc_max_sharp_corners},
+          {"figure_max_sharp_corners", structure.figure_max_sharp_corners},
+          {"curl_max_turning_runs", structure.curl_max_turning_runs}};
+}
+
 const char* to_string(Direction direction) {
   switch (direction) {
     case Direction::forward: return "forward";
@@ -37,7 +48,9 @@ ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThreshold
   Vocabulary scaled;
   scaled.thresholds = thresholds;
   scaled.character_thresholds = vocabulary.character_thresholds;
-  return ThresholdView{threshold_values(scaled)};
+  ThresholdView view{threshold_values(scaled)};
+  view.values.merge(structure_threshold_values(StructureThresholds{}));
+  return view;
 }
 
 std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& th) {
@@ -45,8 +58,9 @@ std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& 
   out.precision(3);
   out << "height " << g.height << (g.height > th.h_walk ? " > " : " <= ") << "h_walk " << th.h_walk
       << ", length " << g.length << (g.length > th.d_maxstep ? " > " : " <= ") << "d_maxstep " << th.d_maxstep
-      << ", alpha " << g.alpha << ", loops " << g.loops << " (" << g.clockwise_loops << " clockwise)"
-      << ", dips " << g.dips << ", corners " << g.corners
+      << ", alpha " << g.alpha << ", from y " << g.start_y << " to " << g.end_y << ", loops " << g.loops << " (" << g.clockwise_loops << " clockwise)"
+      << ", dips " << g.dips << ", corners " << g.corners << ", sharp corners " << g.sharp_corners
+      << ", turning runs " << g.turning_runs << " (" << g.turning << " turns)"
       << (g.feet_together ? ", feet together" : ", feet apart");
   return out.str();
 }
@@ -56,7 +70,7 @@ const RegisteredMotion* first_accepting(const std::vector<const RegisteredMotion
                                         const doodle_gesture& gesture, const doodle_thresholds& thresholds,
                                         doodle_identification* out) {
   for (const RegisteredMotion* candidate : candidates) {
-    *out = doodle_identification{gesture.height, gesture.loops, 0, 0};
+    *out = doodle_identification{gesture.height, gesture.loops, 0, 0, nullptr};
     if (candidate->identify(candidate->user, &gesture, &thresholds, out)) return candidate;
   }
   return nullptr;
@@ -70,10 +84,11 @@ struct Probe {
   const char* measure;
   const char* threshold;
   double value, limit, scale;
-  enum Field { height, length, alpha, clockwise } field;
+  enum Field { height, length, alpha, clockwise, sharp_corners, turning_runs } field;
 };
 
-std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThresholds& th) {
+std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThresholds& th,
+                                   const StructureThresholds& structure) {
   double alpha_scale = std::max(1e-6, 0.5 * (th.stomp_alpha - th.tiptoe_alpha));
   std::vector<Probe> probes = {
       {"height", "h_walk", g.height, th.h_walk, 0.5 * th.h_walk, Probe::height},
@@ -90,6 +105,13 @@ std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThr
     double limit = g.clockwise_measure >= nearest ? nearest + 0.5 : nearest - 0.5;
     probes.push_back({"loop sense", "the turning's half-way", g.clockwise_measure, limit, 0.5, Probe::clockwise});
   }
+  // The structure: counts, so the limit lies half-way between the most allowed and one more; a
+  // count one past it (or short of it) is clear.
+  for (auto [name, most] : {std::pair{"arc_max_sharp_corners", structure.arc_max_sharp_corners},
+                            std::pair{"figure_max_sharp_corners", structure.figure_max_sharp_corners}})
+    probes.push_back({"sharp corners", name, double(g.sharp_corners), most + 0.5, 1, Probe::sharp_corners});
+  probes.push_back({"turning runs", "curl_max_turning_runs", double(g.turning_runs), structure.curl_max_turning_runs + 0.5,
+                    2, Probe::turning_runs});
   return probes;
 }
 
@@ -104,6 +126,8 @@ doodle_gesture crossed(doodle_gesture g, const Probe& probe) {
       g.clockwise_measure = beyond;
       g.clockwise_loops = int(std::clamp(std::round(beyond), 0.0, double(g.loops)));
       break;
+    case Probe::sharp_corners: g.sharp_corners = int(std::max(0.0, std::round(beyond))); break;
+    case Probe::turning_runs: g.turning_runs = int(std::max(0.0, std::round(beyond))); break;
   }
   return g;
 }
@@ -162,7 +186,7 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
   std::string runner_up;
   std::string deciding;  // "height 0.38 <= h_walk 0.4 (else jump)", per deciding threshold that came close
   std::string closest_far;
-  const std::vector<Probe> probes = deciding_probes(gesture, thresholds);
+  const std::vector<Probe> probes = deciding_probes(gesture, thresholds, StructureThresholds{});
   for (const Probe& probe : probes) {
     doodle_gesture other = crossed(gesture, probe);
     doodle_identification ignored{};
@@ -195,13 +219,32 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     }
     std::string features = format_reason(gesture, thresholds);
     if (motion.type == "unknown") {
+      // What was expected: the runner-up, else the first motion that said why it refused.
+      const RegisteredMotion* nearest = nullptr;
+      const char* refusal = nullptr;
+      for (const RegisteredMotion* candidate : candidates) {
+        doodle_identification asked{gesture.height, gesture.loops, 0, 0, nullptr};
+        candidate->identify(candidate->user, &gesture, &thresholds_c, &asked);
+        bool pick = runner_up.empty() ? (!nearest || (!refusal && asked.refusal)) : candidate->name == runner_up;
+        if (pick) nearest = candidate, refusal = asked.refusal;
+      }
       std::string expected;
-      for (const RegisteredMotion* candidate : candidates)
-        if (candidate->name == runner_up || (runner_up.empty() && expected.empty()))
-          expected = candidate->summary.empty() ? candidate->name : candidate->summary + " (" + candidate->name + ")";
+      if (nearest) {
+        expected = (nearest->summary.empty() ? nearest->name : nearest->summary + " (" + nearest->name + ")");
+        if (refusal) expected += ", but " + std::string(refusal);
+      }
+      if (candidates.empty()) {
+        // No expression matched: say what a gesture's tokens do that these do not.
+        const double ground = thresholds.ground_tolerance;
+        expected = gesture.end_y > ground     ? "a gesture that comes back down to the ground (it ends at y " +
+                                                    format_number(gesture.end_y) + ")"
+                   : gesture.start_y > ground ? "a gesture that takes off from the ground (it starts at y " +
+                                                    format_number(gesture.start_y) + ")"
+                                              : "a rise and a fall, a stroke along the ground, or an up-and-down in place";
+      }
       trace->reason = (candidates.empty() ? "tokens " + word.symbols + " match no motion's expression"
-                                          : "fits none of " + std::to_string(candidates.size()) + " motions; expected " + expected) +
-                      "; " + features;
+                                          : "fits none of " + std::to_string(candidates.size()) + " motions") +
+                      ": expected " + expected + "; found " + features;
     } else {
       trace->reason = deciding.empty() ? features : deciding + "; " + features;
     }

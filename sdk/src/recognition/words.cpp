@@ -105,6 +105,33 @@ void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t
   if (glm::length(points[last].position() - last_visited) > spacing * 0.25) visit(points[last].position());
 }
 
+// The path walked with dividers: points `spacing` apart in straight line, each on the path, so
+// that a pen resting with jitter (a tangle of tiny steps within a millimetre or two) adds nothing,
+// while evenly spaced points still follow every turn larger than the spacing.
+std::vector<Vec2> divider_path(std::span<const TimedPoint> points, size_t first, size_t last, double spacing) {
+  std::vector<Vec2> path;
+  if (first > last) return path;
+  Vec2 at = points[first].position();
+  path.push_back(at);
+  const double r2 = spacing * spacing;
+  for (size_t i = first + 1; i <= last; ++i) {
+    Vec2 p = points[i].position();
+    // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
+    // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
+    Vec2 a = points[i - 1].position();
+    while (glm::dot(p - at, p - at) >= r2) {
+      Vec2 d = p - a, f = a - at;
+      double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
+      double disc = qb * qb - 4 * qa * qc;
+      double u = qa > 0 && disc >= 0 ? (-qb + std::sqrt(disc)) / (2 * qa) : 1.0;
+      at = a + d * std::clamp(u, 0.0, 1.0);
+      path.push_back(at);
+      a = at;
+    }
+  }
+  return path;
+}
+
 // The apex of points[first..last]: the highest point, moved within the stretch around it that
 // stays within `band` of its height. A low arc drawn with a mouse tops out in a plateau of equal
 // pixel rows, and its first point would put the apex early. Where in the stretch: an arc whose
@@ -165,6 +192,65 @@ double wrap_angle(double a) {
   return a;
 }
 
+// The structure of the path (walked with dividers): a sharp corner is a stretch where the chords
+// sharp_turn_reach before and after a point differ by sharp_turn_deg or more, with the path on its
+// sides nearly straight (a tight loop turns as sharply, but all the way round). The tangent is the
+// chord twice that long, so that tremor and pixel steps do not turn it; a run is a stretch where
+// it keeps turning one way, counted once it has turned turning_run_deg (a hysteresis: wobbles
+// smaller than that do not end it).
+void measure_structure(const std::vector<Vec2>& path, const StructureThresholds& structure, doodle_gesture& g) {
+  const size_t k = std::max<size_t>(1, size_t(std::lround(structure.sharp_turn_reach / structure.structure_spacing)));
+  if (path.size() < 2 * k + 1) return;
+  const double cos_sharp = std::cos(structure.sharp_turn_deg * kPi / 180), hysteresis = structure.turning_run_deg * kPi / 180;
+  // At each point, the cosine of the turn between the chords before and after it.
+  const double cos_half = std::cos(structure.sharp_turn_deg * kPi / 360);
+  std::vector<double> cosine(path.size(), 1.0);
+  for (size_t i = k; i + k < path.size(); ++i) {
+    Vec2 in = path[i] - path[i - k], out = path[i + k] - path[i];
+    double norms = std::sqrt(glm::dot(in, in) * glm::dot(out, out));
+    cosine[i] = norms > 0 ? glm::dot(in, out) / norms : 1.0;
+  }
+  // A corner has sides that run nearly straight (turning less than half as much) up to it: a loop
+  // so tight that it turns as much within the reach keeps turning on both sides. A turn of
+  // sharp_turn_one_side_deg or more needs one straight side only (a U-turn of hatching has a short
+  // side before the next corner).
+  const double cos_one_side = std::cos(structure.sharp_turn_one_side_deg * kPi / 180);
+  auto straight_sides = [&](size_t i) {
+    bool before = i < 2 * k || cosine[i - k] >= cos_half, after = i + 2 * k >= path.size() || cosine[i + k] >= cos_half;
+    return cosine[i] <= cos_one_side ? before || after : before && after;
+  };
+  bool in_corner = false;
+  for (size_t i = k; i + k < path.size(); ++i) {
+    bool corner = cosine[i] <= cos_sharp && straight_sides(i);
+    if (corner && !in_corner) ++g.sharp_corners;
+    in_corner = corner;
+  }
+  // The tangent's angle, unwrapped, relative to the first chord; its extremes with hysteresis.
+  double tangent = 0, extreme = 0, low = 0, high = 0, turning = 0;
+  int direction = 0;  // of the current run: +1 counter-clockwise, -1 clockwise, 0 none yet
+  Vec2 before = path[2 * k] - path[0];
+  for (size_t i = 1; i + 2 * k < path.size(); ++i) {
+    Vec2 chord = path[i + 2 * k] - path[i];
+    double step = std::atan2(before.x * chord.y - before.y * chord.x, glm::dot(before, chord));
+    before = chord;
+    tangent += step;
+    turning += std::abs(step);
+    if (direction == 0) {
+      low = std::min(low, tangent);
+      high = std::max(high, tangent);
+      if (tangent - low >= hysteresis) direction = 1, extreme = tangent, g.turning_runs = 1;
+      else if (high - tangent >= hysteresis) direction = -1, extreme = tangent, g.turning_runs = 1;
+    } else if (direction * (tangent - extreme) > 0) {
+      extreme = tangent;
+    } else if (direction * (extreme - tangent) >= hysteresis) {
+      direction = -direction;
+      extreme = tangent;
+      ++g.turning_runs;
+    }
+  }
+  g.turning = turning / (2 * kPi);
+}
+
 }  // namespace
 
 bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
@@ -194,7 +280,8 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
 }
 
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
-                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
+                            const StructureThresholds& structure) {
   doodle_gesture g{};
   const Token& first = tokens[word.first_token];
   const Token& last = tokens[word.last_token];
@@ -268,6 +355,7 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   }
   g.dips = std::max(0, minima - g.loops);
 
+  measure_structure(divider_path(points, p0, p1, structure.structure_spacing), structure, g);
   // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {
