@@ -54,6 +54,20 @@ void BM_TokenizeBatch(benchmark::State& state) {
 }
 BENCHMARK(BM_TokenizeBatch)->Arg(10'000)->Arg(100'000)->Arg(1'000'000)->Unit(benchmark::kMillisecond);
 
+// A hostile but valid doodle: a zigzag whose points all share t = 0 (every sample in every speed
+// window). Must grow linearly: 10k and 100k points.
+void BM_TokenizeFrozenTime(benchmark::State& state) {
+  std::vector<TimedPoint> zigzag;
+  for (int64_t i = 0; i < state.range(0); ++i) zigzag.push_back({0.5 * double(i % 2), 0.5 * double(i % 2), 0.0});
+  const std::vector<size_t> starts{0};
+  for (auto _ : state) {
+    auto result = tokenize(zigzag, starts);
+    benchmark::DoNotOptimize(result.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations()) * state.range(0));
+}
+BENCHMARK(BM_TokenizeFrozenTime)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
+
 // Point by point, reading the final tokens after each point as an editor would.
 void BM_TokenizeStreaming(benchmark::State& state) {
   const MotionPoints& m = doodle_of(size_t(state.range(0)));

@@ -466,6 +466,18 @@ TEST(TokenizerStreaming, HostileInputNeverCrashes) {
   EXPECT_TRUE(s.points().empty());
 }
 
+// A zigzag whose points all share one time puts every sample in every speed window: step 3's
+// window maximum was a scan, so 10,000 such points took minutes (the suite's timeout fails it).
+// Its speed is in bench/tokenizer_bench.cpp (BM_TokenizeFrozenTime).
+TEST(TokenizerStreaming, AZigzagAtOneInstantTokenizesWhole) {
+  std::vector<TimedPoint> zigzag;
+  for (int i = 0; i < 20000; ++i) zigzag.push_back({0.5 * (i % 2), 0.5 * (i % 2), 0.0});
+  auto tokens = tokenize(zigzag, std::vector<size_t>{0});
+  ASSERT_FALSE(tokens.empty());
+  EXPECT_EQ(tokens.front().first, 0u);
+  EXPECT_EQ(tokens.back().last, zigzag.size() - 1);
+}
+
 struct Tally { int right = 0, total = 0; double rate() const { return total ? double(right) / total : 1; } };
 
 // Corpus accuracy: the token word of every generated gesture against the word it should give.

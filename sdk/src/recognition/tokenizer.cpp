@@ -16,8 +16,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <deque>
 #include <limits>
 #include <optional>
+#include <set>
 
 namespace doodle {
 namespace {
@@ -117,9 +119,10 @@ struct StreamingTokenizer::State {
   // The samples within speed_max_window of the corner being decided: [max_window_lo, max_window_hi).
   size_t max_window_lo = 0, max_window_hi = 0;
   size_t released_at = 0;  // samples.size() when the window was last trimmed
-  // The largest speed in each block of kSpeedBlock samples (so far): a bound on any window.
-  static constexpr size_t kSpeedBlock = 32;
-  std::vector<double> block_max_speed;
+  // The window's samples whose speed no later sample in it exceeds, in order (a monotone queue):
+  // the front is the window's fastest. A scan of the window made a doodle whose points share one
+  // time (every sample in every window) quadratic.
+  std::deque<size_t> fastest;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
   std::vector<Side> before_sides, after_sides;  // scratch
 
@@ -141,7 +144,10 @@ struct StreamingTokenizer::State {
   double run_low = 0, run_high = 0, run_min_x = 0, run_max_x = 0;
 
   // segments
-  std::vector<Event> events;  // decided, not yet consumed, sorted
+  // Decided, not yet consumed, in order. An ordered set, not a sorted vector: one stage can lag
+  // behind the others by the whole doodle (no speed is known while time stands still), and
+  // inserting its events among the others' one by one was quadratic.
+  std::multiset<Event> events;
   size_t segment_start = 0;
   Break segment_start_kind = Break::end;  // what split there (end: a stroke's start)
   std::optional<Segment> pending;
@@ -259,8 +265,6 @@ struct StreamingTokenizer::State {
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
       double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, window_end) - arclen_at(s, t0, window_begin)) / (t1 - t0) : 0.0;
       speed.push_back(v);
-      if (speed_done / kSpeedBlock >= block_max_speed.size()) block_max_speed.push_back(v);
-      else block_max_speed.back() = std::max(block_max_speed.back(), v);
       ++speed_done;
     }
   }
@@ -278,12 +282,14 @@ struct StreamingTokenizer::State {
     double t = samples[k].t;
     while (samples[max_window_lo].t < t - th.speed_max_window) ++max_window_lo;
     max_window_hi = std::max(max_window_hi, max_window_lo);
-    while (max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window) ++max_window_hi;
-    double bound = 0;
-    for (size_t b = max_window_lo / kSpeedBlock; b * kSpeedBlock < max_window_hi; ++b) bound = std::max(bound, block_max_speed[b]);
-    if (!(speed[k] <= th.corner_speed_fraction * bound)) return false;
-    double best = 0;
-    for (size_t j = max_window_lo; j < max_window_hi; ++j) best = std::max(best, speed[j]);
+    for (; max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window; ++max_window_hi) {
+      double v = speed[max_window_hi];
+      if (std::isnan(v)) continue;  // as std::max would skip it
+      while (!fastest.empty() && speed[fastest.back()] <= v) fastest.pop_back();
+      fastest.push_back(max_window_hi);
+    }
+    while (!fastest.empty() && fastest.front() < max_window_lo) fastest.pop_front();
+    double best = fastest.empty() ? 0.0 : std::max(0.0, speed[fastest.front()]);
     return speed[k] <= th.corner_speed_fraction * best;
   }
 
@@ -429,9 +435,8 @@ struct StreamingTokenizer::State {
       // the run's flatness): its two ends are the splits. They are all still unconsumed, as
       // the horizon stays at the run's start while it is open.
       size_t a = samples[run_start].orig, b = samples[run_last].orig;
-      events.erase(std::remove_if(events.begin(), events.end(),
-                                  [&](const Event& e) { return e.kind == Break::vertical && e.index > a && e.index <= b; }),
-                   events.end());
+      for (auto it = events.lower_bound(Event{a + 1, Break::vertical, 0, 0}); it != events.end() && it->index <= b;)
+        it = it->kind == Break::vertical ? events.erase(it) : std::next(it);
       // No split at the stroke's end: the pen-up or end event is there. Else split where the pen
       // lifts off: the last sample near the floor of the run's final stretch (the run itself
       // ends up to ground_flatness into the rise).
@@ -521,8 +526,7 @@ struct StreamingTokenizer::State {
 
   // ---- segmentation -----------------------------------------------------------------------
   void add_event(const Event& e) {
-    events.push_back(e);
-    for (size_t i = events.size() - 1; i > 0 && events[i] < events[i - 1]; --i) std::swap(events[i], events[i - 1]);
+    events.insert(e);  // after any equal one, as the insertion sort it replaces did
   }
 
   // Events at input indices below this are all known.
@@ -575,9 +579,9 @@ struct StreamingTokenizer::State {
   void pump() {
     pump_stages();
     size_t h = horizon();
-    size_t used = 0;
-    while (used < events.size() && events[used].index < h) consume(events[used++]);
-    if (used) events.erase(events.begin(), events.begin() + static_cast<std::ptrdiff_t>(used));
+    auto decided = events.begin();
+    for (; decided != events.end() && decided->index < h; ++decided) consume(*decided);
+    events.erase(events.begin(), decided);
     flush_decided_pending(h);
   }
 
