@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <limits>
 #include <sstream>
+#include <string_view>
 
 namespace doodle {
 
@@ -35,12 +36,20 @@ const char* to_string(Direction direction) {
 namespace {
 
 // Threshold look-up for plugins, by name, over the scaled thresholds of this recognition.
+// Plugins name thresholds with string literals, so the names' addresses repeat: they are
+// remembered, and a look-up is a short scan of pointers rather than a string search.
 struct ThresholdView {
-  std::map<std::string, double> values;
+  std::map<std::string, double, std::less<>> values;
+  mutable std::vector<std::pair<const char*, const double*>> seen;  // name address -> value (null: none)
   static double get(const void* context, const char* name, double fallback) {
-    const auto& values = static_cast<const ThresholdView*>(context)->values;
-    auto it = name ? values.find(name) : values.end();
-    return it == values.end() ? fallback : it->second;
+    if (!name) return fallback;
+    const auto* view = static_cast<const ThresholdView*>(context);
+    for (const auto& [address, value] : view->seen)
+      if (address == name) return value ? *value : fallback;
+    auto it = view->values.find(std::string_view(name));
+    const double* value = it == view->values.end() ? nullptr : &it->second;
+    view->seen.emplace_back(name, value);
+    return value ? *value : fallback;
   }
 };
 
@@ -48,8 +57,9 @@ ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThreshold
   Vocabulary scaled;
   scaled.thresholds = thresholds;
   scaled.character_thresholds = vocabulary.character_thresholds;
-  ThresholdView view{threshold_values(scaled)};
-  view.values.merge(structure_threshold_values(StructureThresholds{}));
+  ThresholdView view;
+  for (auto& [name, value] : threshold_values(scaled)) view.values.emplace(name, value);
+  for (auto& [name, value] : structure_threshold_values(StructureThresholds{})) view.values.emplace(name, value);
   return view;
 }
 
@@ -181,32 +191,34 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     motion.direction = Direction::none;
   }
 
-  // Confidence and runner-up: the deciding threshold with the smallest margin.
-  const Probe* closest = nullptr;
-  std::string runner_up;
-  std::string deciding;  // "height 0.38 <= h_walk 0.4 (else jump)", per deciding threshold that came close
-  std::string closest_far;
+  // Confidence and runner-up: the deciding threshold with the smallest margin. The reason's words
+  // are written only for the trace, once the deciding thresholds are known.
+  struct Decided {
+    const Probe* probe;
+    const char* type;
+    double margin;
+  };
+  std::vector<Decided> decided;
+  const Decided* closest = nullptr;
   const std::vector<Probe> probes = deciding_probes(gesture, thresholds, StructureThresholds{});
+  decided.reserve(probes.size());
   for (const Probe& probe : probes) {
     doodle_gesture other = crossed(gesture, probe);
     doodle_identification ignored{};
     const RegisteredMotion* reading = first_accepting(candidates, other, thresholds_c, &ignored);
-    std::string type = reading ? reading->name : "unknown";
-    if (type == motion.type) continue;
-    double margin = std::abs(probe.value - probe.limit) / probe.scale;
-    // The reason names the thresholds that came close (and the closest, however far).
-    std::string comparison = std::string(probe.measure) + " " + format_number(probe.value) +
-                             (probe.value > probe.limit ? " > " : " <= ") + probe.threshold + " " +
-                             format_number(probe.limit) + " (else " + type + ")";
-    if (margin < 1) deciding += (deciding.empty() ? "" : ", ") + comparison;
-    if (!closest || margin < std::abs(closest->value - closest->limit) / closest->scale) {
-      closest = &probe;
-      runner_up = type;
-      motion.confidence = std::clamp(margin, 0.0, 1.0);
-      if (margin >= 1) closest_far = comparison;
-    }
+    const char* type = reading ? reading->name.c_str() : "unknown";
+    if (motion.type == type) continue;
+    decided.push_back({&probe, type, std::abs(probe.value - probe.limit) / probe.scale});
   }
-  if (closest && std::abs(closest->value - closest->limit) / closest->scale >= 1) deciding = closest_far;
+  for (const Decided& d : decided)
+    if (!closest || d.margin < closest->margin) closest = &d;
+  if (closest) motion.confidence = std::clamp(closest->margin, 0.0, 1.0);
+  // Where every margin is clear, the runner-up is the nearest other motion rather than unknown.
+  if (closest && closest->margin >= 1 && std::string_view(closest->type) == "unknown")
+    for (const Decided& d : decided)
+      if (std::string_view(d.type) != "unknown" && (std::string_view(closest->type) == "unknown" || d.margin < closest->margin))
+        closest = &d;
+  std::string runner_up = closest ? closest->type : "";
   motion.runner_up = runner_up;
   if (trace) {
     trace->word = word.symbols;
@@ -218,6 +230,17 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
       if (candidate == chosen) break;
     }
     std::string features = format_reason(gesture, thresholds);
+    // The comparisons that came close (or the closest, however far), with what they would give.
+    std::string deciding;
+    for (const Decided& d : decided) {
+      if (d.margin >= 1 && &d != closest) continue;
+      if (d.margin >= 1 && closest->margin < 1) continue;
+      const Probe& probe = *d.probe;
+      if (!deciding.empty()) deciding += ", ";
+      deciding += std::string(probe.measure) + " " + format_number(probe.value) +
+                  (probe.value > probe.limit ? " > " : " <= ") + probe.threshold + " " + format_number(probe.limit) +
+                  " (else " + d.type + ")";
+    }
     if (motion.type == "unknown") {
       // What was expected: the runner-up, else the first motion that said why it refused.
       const RegisteredMotion* nearest = nullptr;
@@ -251,7 +274,7 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     trace->chosen = motion.type;
     trace->confidence = motion.confidence;
     trace->runner_up = runner_up;
-    trace->deciding = closest ? closest->threshold : "";
+    trace->deciding = closest ? closest->probe->threshold : "";
     trace->features = gesture;
     trace->previous_storage = gesture.previous ? gesture.previous : "";
     trace->features.word = nullptr;
