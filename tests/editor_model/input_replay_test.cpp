@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -93,6 +95,36 @@ TEST(InputReplay, ValuesTheSketchReaderRefusesAreRefusedWithTheLine) {
   auto backwards = parse_input_log("{\"e\": \"down\", \"t\": 2, \"x\": 0, \"y\": 0}\n{\"e\": \"up\", \"t\": 1}\n");
   ASSERT_FALSE(backwards);
   EXPECT_EQ(backwards.error().text(), "line 2: t goes backwards");
+}
+
+// Mutated replay logs for a bounded time: parsing returns events or a line-numbered error, and
+// whatever parses replays into a document that saves a file the sketch reader accepts.
+TEST(InputReplayFuzz, MutatedLogsNeverCrashAndNeverSaveWhatTheReaderRefuses) {
+  auto rng = test::seeded_rng(20261218);
+  std::string log;
+  for (int i = 0; i <= 40; ++i) {
+    double u = i / 40.0;
+    std::string e = i == 0 ? "down" : i == 40 ? "up" : "move";
+    log += "{\"e\": \"" + e + "\", \"t\": " + std::to_string(1 + 0.5 * u) + ", \"x\": " + std::to_string(0.6 * u) +
+           ", \"y\": " + std::to_string(0.2 * std::sin(kPi * u)) + "}\n";
+  }
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(test::fuzz_seconds(3));
+  size_t runs = 0, replayed = 0;
+  while (std::chrono::steady_clock::now() < deadline && runs < 5000) {
+    auto events = parse_input_log(test::mutate(log, rng));
+    ++runs;
+    if (!events) {
+      ASSERT_EQ(events.error().where.rfind("line ", 0), 0u) << events.error().text();
+      continue;
+    }
+    Document document;
+    replay_input(document, *events);
+    auto again = parse_sketch(write_sketch(to_file(document.content())));
+    ASSERT_TRUE(again) << again.error().text();
+    ++replayed;
+  }
+  EXPECT_GT(runs, 100u);
+  std::printf("fuzz: %zu mutated logs, %zu replayed\n", runs, replayed);
 }
 
 }  // namespace

@@ -220,22 +220,10 @@ TEST(SketchFileFuzz, RandomMutationsNeverCrash) {
   auto rng = test::seeded_rng(20261213);
   const std::string seeds[] = {kValid,
                                R"({"format":"motion-doodle","version":1,"character":{"strokes":[[[0,0],[1,1]],[[2,2,0.5]]]},"motion":[[[0,0,0]]]})"};
-  const char* fragments[] = {"[", "]", "{", "}", ",", ":", "\"", "1e999", "-0", "null", "true", "NaN",
-                             "[[[", "9999999999999999999999", "\\u0000", "\"t\""};
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(test::fuzz_seconds(3));
   size_t runs = 0, accepted = 0;
   while (std::chrono::steady_clock::now() < deadline && runs < 200000) {
-    std::string text = seeds[rng() % 2];
-    int mutations = 1 + int(rng() % 4);
-    for (int m = 0; m < mutations && !text.empty(); ++m) {
-      size_t at = rng() % text.size();
-      switch (rng() % 4) {
-        case 0: text[at] = char(rng() % 256); break;
-        case 1: text.resize(at); break;
-        case 2: text.insert(at, fragments[rng() % std::size(fragments)]); break;
-        case 3: text.erase(at, 1 + rng() % 8); break;
-      }
-    }
+    std::string text = test::mutate(seeds[rng() % 2], rng);
     auto result = parse_sketch(text);
     if (result) {
       ++accepted;

@@ -50,6 +50,28 @@ std::mt19937_64 seeded_rng(uint64_t default_seed) {
   return std::mt19937_64(default_seed);
 }
 
+std::string mutate(std::string text, std::mt19937_64& rng) {
+  static const char* fragments[] = {"[", "]", "{", "}", ",", ":", "\"", "1e999", "-0", "null", "true", "NaN",
+                                    "[[[", "9999999999999999999999", "\\u0000", "\"t\"", "\"../x\"", "\"/tmp\""};
+  int mutations = 1 + int(rng() % 4);
+  for (int m = 0; m < mutations && !text.empty(); ++m) {
+    size_t at = rng() % text.size();
+    switch (rng() % 4) {
+      case 0: text[at] = char(rng() % 256); break;
+      case 1: text.resize(at); break;
+      case 2: text.insert(at, fragments[rng() % std::size(fragments)]); break;
+      case 3: text.erase(at, 1 + rng() % 8); break;
+    }
+  }
+  return text;
+}
+
+double fuzz_seconds(double default_seconds) {
+  const char* value = std::getenv("DOODLE_FUZZ_SECONDS");
+  double seconds = value ? std::strtod(value, nullptr) : 0;
+  return seconds > 0 ? seconds : default_seconds;
+}
+
 bool tools_required() {
   const char* value = std::getenv("DOODLE_REQUIRE_TOOLS");
   return value && *value && std::string(value) != "0";

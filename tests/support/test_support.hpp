@@ -19,6 +19,12 @@ int run_command(const std::string& command, std::string* stdout_text, std::strin
 // A reproducible generator: seed from DOODLE_TEST_SEED when set, else the given default.
 std::mt19937_64 seeded_rng(uint64_t default_seed);
 
+// One to four random mutations of a text (a byte changed, a cut, a JSON fragment inserted, a few
+// bytes erased): the fuzz tests' input. How long they run: fuzz_seconds(default), which
+// DOODLE_FUZZ_SECONDS overrides (longer on request).
+std::string mutate(std::string text, std::mt19937_64& rng);
+double fuzz_seconds(double default_seconds);
+
 // True when DOODLE_REQUIRE_TOOLS is set (scripts/test.sh sets it after installing everything):
 // a missing tool (ffmpeg, headless OpenGL, gltf-validator, three.js) is then a failure, not a skip.
 bool tools_required();
