@@ -2,6 +2,7 @@
 #include "doodle_generator.hpp"
 #include "test_support.hpp"
 
+#include <doodle/recognizer.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/tokenizer.hpp>
 
@@ -476,6 +477,19 @@ TEST(TokenizerStreaming, AZigzagAtOneInstantTokenizesWhole) {
   ASSERT_FALSE(tokens.empty());
   EXPECT_EQ(tokens.front().first, 0u);
   EXPECT_EQ(tokens.back().last, zigzag.size() - 1);
+}
+
+// Two points a thousand kilometres apart, drawn in a second: the word's measures visit the path at
+// a bounded number of points per edge (they took 27 s and 4.7 GB before), and it is a slide.
+TEST(RecognitionBounds, AnEdgeOfAThousandKilometresIsMeasuredLikeAnyOther) {
+  const auto& vocabulary = test::human_vocabulary();
+  ASSERT_TRUE(vocabulary) << vocabulary.error().text();
+  MotionPoints motion;
+  motion.points = {{-1e6, 0, 0}, {1e6, 0.1, 1}, {-1e6, 0, 2}, {1e6, 0.1, 3}};
+  motion.stroke_starts = {0};
+  Recognition recognition = recognize(motion, **vocabulary, (*vocabulary)->thresholds);
+  ASSERT_FALSE(recognition.motions.empty());
+  EXPECT_EQ(recognition.motions.back().type, "slide");
 }
 
 struct Tally { int right = 0, total = 0; double rate() const { return total ? double(right) / total : 1; } };

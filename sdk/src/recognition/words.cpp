@@ -84,6 +84,10 @@ bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last,
 // its last point unless one fell within a quarter spacing of it), so that turning and tangents do
 // not depend on the input rate. Positions are interpolated within each input edge: no square
 // root per visited point, and nothing stored.
+// An absurd edge (two points a kilometre apart) gets at most this many visits, as the tokenizer
+// gives it at most max_samples_per_edge samples: a word's cost stays linear in its points.
+constexpr double kMaxVisitsPerEdge = 10000;
+
 template <class Visit>
 void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t last, double spacing, Visit&& visit) {
   if (first > last) return;
@@ -94,11 +98,12 @@ void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t
     Vec2 p = points[i].position();
     double length = glm::length(p - previous);
     if (length > 0) {
-      for (; next_at <= length; next_at += spacing) {
+      const double step = std::max(spacing, length / kMaxVisitsPerEdge);
+      for (; next_at <= length; next_at += step) {
         last_visited = previous + (p - previous) * (next_at / length);
         visit(last_visited);
       }
-      next_at -= length;
+      next_at = step > spacing ? spacing : next_at - length;
     }
     previous = p;
   }
@@ -119,6 +124,11 @@ std::vector<Vec2> divider_path(std::span<const TimedPoint> points, size_t first,
     // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
     // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
     Vec2 a = points[i - 1].position();
+    if (double edge = glm::length(p - a); edge > spacing * kMaxVisitsPerEdge) {
+      for (double k = 1; k <= kMaxVisitsPerEdge; ++k) path.push_back(a + (p - a) * (k / kMaxVisitsPerEdge));
+      at = p;
+      continue;
+    }
     while (glm::dot(p - at, p - at) >= r2) {
       Vec2 d = p - a, f = a - at;
       double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
