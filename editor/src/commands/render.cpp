@@ -3,6 +3,7 @@
 // or into a folder of PNG frames written by worker threads.
 #include <doodle/files.hpp>
 #include <doodle/pipeline.hpp>
+#include <doodle/process.hpp>
 #include <doodle/render.hpp>
 #include <stb/stb_image_write.h>
 
@@ -38,39 +39,6 @@ namespace doodle::cli {
 namespace {
 
 // ---- Frame sinks: where rendered RGBA frames go ------------------------------------------------
-
-// Runs argv (posix_spawn, no shell) and collects its stdout; its exit status, -1 when it did not run.
-int run_capturing(const std::vector<std::string>& argv, std::string& out) {
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return -1;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
-  std::vector<char*> c_argv;
-  for (const auto& arg : argv) c_argv.push_back(const_cast<char*>(arg.c_str()));
-  c_argv.push_back(nullptr);
-  pid_t pid = -1;
-  int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, c_argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (spawned != 0) {
-    ::close(fds[0]);
-    return -1;
-  }
-  char buffer[4096];
-  for (ssize_t n; (n = ::read(fds[0], buffer, sizeof buffer)) != 0;) {
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) break;
-    out.append(buffer, size_t(n));
-  }
-  ::close(fds[0]);
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 // Set by SIGINT/SIGTERM/SIGHUP: the frame loop stops and the sink removes what it wrote.
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -236,9 +204,9 @@ class FfmpegSink : public FrameSink {
     if (!synced || !sized) return "the video did not reach the disk (disk full?)";
     if (ffprobe_.empty()) return "";  // ffmpeg without ffprobe: the exit status and the size must do
     std::string packets;
-    int status = run_capturing({ffprobe_, "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
-                                "stream=nb_read_packets", "-of", "csv=p=0", partial_},
-                               packets);
+    int status = run_program({ffprobe_, "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
+                              "stream=nb_read_packets", "-of", "csv=p=0", partial_},
+                             false, [&](const std::string& line) { packets += line; });
     long counted = std::strtol(packets.c_str(), nullptr, 10);
     if (status != 0 || counted != long(frames_written_))
       return "the video is incomplete (" + std::to_string(counted) + " of " + std::to_string(frames_written_) +

@@ -1,51 +1,13 @@
-// The export child process: posix_spawn with pipes, never popen or a shell line.
+// The export child process: run_program (an argument vector), never popen or a shell line.
 #include "app/model/export_job.hpp"
 
-#include <cerrno>
+#include <doodle/process.hpp>
+
 #include <cstdio>
 #include <cstdlib>
-#include <fcntl.h>
 #include <filesystem>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char** environ;
 
 namespace doodle::editor {
-
-int run_reading_lines(const std::vector<std::string>& argv, const std::function<void(const std::string&)>& on_line) {
-  if (argv.empty()) return -1;
-  int fds[2];
-  if (::pipe2(fds, O_CLOEXEC) != 0) return -1;
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
-  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
-  std::vector<char*> c_argv;
-  for (const auto& arg : argv) c_argv.push_back(const_cast<char*>(arg.c_str()));
-  c_argv.push_back(nullptr);
-  pid_t pid = -1;
-  int spawned = posix_spawn(&pid, argv[0].c_str(), &actions, nullptr, c_argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  ::close(fds[1]);
-  if (spawned != 0) {
-    ::close(fds[0]);
-    return -1;
-  }
-  if (FILE* stream = ::fdopen(fds[0], "r")) {
-    char buffer[512];
-    while (std::fgets(buffer, sizeof buffer, stream)) on_line(buffer);
-    std::fclose(stream);
-  } else {
-    ::close(fds[0]);
-  }
-  int status = 0;
-  while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
-  }
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
 
 ExportOutcome run_export(const ExportRequest& request, const SketchFile& sketch,
                          const std::function<void(double)>& on_progress) {
@@ -66,7 +28,7 @@ ExportOutcome run_export(const ExportRequest& request, const SketchFile& sketch,
     std::vector<std::string> argv{request.doodle_executable, request.command, temporary.string(), "-o",
                                   request.out_path};
     if (request.command == "render") argv.push_back("--progress-lines");
-    int status = run_reading_lines(argv, [&](const std::string& line) {
+    int status = run_program(argv, true, [&](const std::string& line) {
       int done = 0, total = 0;
       if (std::sscanf(line.c_str(), "progress %d/%d", &done, &total) == 2 && total > 0) {
         if (on_progress) on_progress(double(done) / total);

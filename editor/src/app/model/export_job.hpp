@@ -6,7 +6,6 @@
 
 #include <functional>
 #include <string>
-#include <vector>
 
 namespace doodle::editor {
 
@@ -20,10 +19,6 @@ struct ExportOutcome {
   bool ok = false;
   std::string output;  // what the child said (its error line when it failed)
 };
-
-// Runs argv[0] with argv as it is (posix_spawn, no shell), stdout and stderr read line by line;
-// its exit status, or -1 when it could not start or did not exit normally.
-int run_reading_lines(const std::vector<std::string>& argv, const std::function<void(const std::string&)>& on_line);
 
 // Writes `sketch` to a temporary of its own, runs the export on it and removes it again.
 // on_progress gets the fraction done (render only); it runs on the calling thread.
