@@ -131,12 +131,12 @@ Result<std::string> find_plugin_module(const std::string& name) {
                                       (searched.empty() ? std::string("empty") : searched) + ")");
 }
 
-bool is_bundled_plugin(const std::string& module_path) {
+bool lies_directly_in(const std::string& path, const std::vector<std::string>& folders) {
   std::error_code error;
-  fs::path folder = fs::weakly_canonical(fs::path(module_path), error).parent_path();
-  for (const auto& dir : bundled_plugin_dirs())
-    if (folder == fs::path(dir)) return true;
-  return false;
+  fs::path parent = fs::weakly_canonical(fs::path(path), error).parent_path();
+  return std::any_of(folders.begin(), folders.end(), [&](const std::string& folder) { return parent == fs::path(folder); });
 }
+
+bool is_bundled_plugin(const std::string& module_path) { return lies_directly_in(module_path, bundled_plugin_dirs()); }
 
 }  // namespace doodle

@@ -18,6 +18,9 @@ struct PluginLoadResult {
 // Finds <name>.so on the plugin search path: the module's path, or an error that says where it
 // was looked for. `name` must be a valid name (is_valid_name).
 Result<std::string> find_plugin_module(const std::string& name);
+// Whether `path` (made canonical) lies directly in one of `folders` (canonical, as the search
+// paths give them): how a bundled vocabulary or plugin is told from a user's.
+bool lies_directly_in(const std::string& path, const std::vector<std::string>& folders);
 // Whether a module lies in one of the bundled plugin folders (our own code).
 bool is_bundled_plugin(const std::string& module_path);
 // Loads a module found by find_plugin_module. Motions whose names are in `taken` are refused as

@@ -43,14 +43,6 @@ fs::path resolve_vocabulary_dir(const std::string& name) {
   return {};
 }
 
-bool in_bundled_folder(const fs::path& dir) {
-  std::error_code error;
-  fs::path parent = fs::weakly_canonical(dir, error).parent_path();
-  for (const auto& bundled : bundled_vocabulary_dirs())
-    if (parent == fs::path(bundled)) return true;
-  return false;
-}
-
 // A file or folder that vocabulary.json names inside its own folder: one plain name, no way out.
 bool is_plain_file_name(const std::string& name) {
   return !name.empty() && name.size() <= 128 && name != "." && name != ".." &&
@@ -210,7 +202,7 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
   auto vocabulary = std::make_shared<Vocabulary>();
   std::error_code error;
   vocabulary->path = fs::weakly_canonical(dir, error).string();
-  vocabulary->bundled = in_bundled_folder(dir);
+  vocabulary->bundled = lies_directly_in(dir.string(), bundled_vocabulary_dirs());
   // A string field of vocabulary.json, or the fallback with an error when it is something else.
   auto text_field = [&](const char* key, std::string fallback) {
     if (!root->contains(key)) return fallback;
