@@ -1,4 +1,4 @@
-# The one executable, build/bin/doodle: the command line of CONTRACT.md and the editor.
+# The one executable, build/bin/doodle: the command line of docs/contract.md and the editor.
 # Each subcommand lives in its own file under src/commands and registers itself.
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/commands/*.cpp)
 file(GLOB cli_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/cli/*.cpp)

@@ -41,7 +41,7 @@ endforeach()
 add_executable(doodle_generate tools/generate.cpp)
 target_link_libraries(doodle_generate PRIVATE doodle_test_support doodle::sdk)
 
-# The outside-view corpora (tests/outside): doodles and characters drawn from CONTRACT.md alone,
+# The outside-view corpora (tests/outside): doodles and characters drawn from docs/contract.md alone,
 # with wide variation, held to accuracy floors. Their full reports: run the scripts with --help.
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND AND TARGET doodle)

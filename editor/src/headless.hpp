@@ -26,8 +26,8 @@ Result<RenderOutput> render_output_kind(const std::string& out_path);
 std::string find_on_path(const std::string& name);
 
 // Renders the sketch file's animation to out_path (.mp4, .gif or a folder of frame_0000.png ...).
-// Errors are reported as CONTRACT.md says (one line on stderr; `args` carries --json); returns the
-// exit status. Defined in commands/render.cpp beside the command.
+// Errors are reported per docs/contract.md, "Exit status and errors" (one line on stderr; `args`
+// carries --json); returns the exit status. Defined in commands/render.cpp beside the command.
 int render_sketch_file(const Args& args, const std::string& sketch_path, const std::string& out_path,
                        const RenderSettings& settings);
 

@@ -24,7 +24,7 @@ struct CorpusFigures {
   std::vector<std::string> problems;          // descriptions of what went wrong
 };
 
-// CONTRACT's joints: these are held to the 5 % bound; the free ends are only reported.
+// The joints of docs/contract.md: these are held to the 5 % bound; the free ends are only reported.
 bool is_contract_joint(const std::string& name) {
   return name == "neck" || name == "shoulder" || name == "elbow" || name == "hip" || name == "knee" || name == "ankle";
 }

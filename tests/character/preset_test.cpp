@@ -1,5 +1,5 @@
 // The preset characters (vocabularies/<name>/character.json) go through the same inference as a
-// sketch and give CONTRACT's sizes: the human 0.90 m at the hip, 0.84 m of leg, 1.75 m tall.
+// sketch and give docs/contract.md's sizes: the human 0.90 m at the hip, 0.84 m of leg, 1.75 m tall.
 #include <doodle/character.hpp>
 
 #include <gtest/gtest.h>

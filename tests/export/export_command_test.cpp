@@ -1,4 +1,4 @@
-// `doodle export` end to end on the bundled example: usage and input errors per CONTRACT, then
+// `doodle export` end to end on the bundled example: usage and input errors per docs/contract.md, then
 // .glb/.gltf/.bvh files whose joints match `bake` at the same fps (read back here, checked by
 // Khronos' validator and played in three.js when installed). The tests that need the whole
 // pipeline skip, saying why, while the example cannot be animated yet.

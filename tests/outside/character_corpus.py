@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Independent corpus of sketched characters for `doodle character --json`.
 
-Written from CONTRACT.md and the Motion Doodles paper (section 3, character sketching) only,
+Written from docs/contract.md and the Motion Doodles paper (section 3, character sketching) only,
 without reading the project's own generator or inference code.  It draws stick-figure side
 views facing +x the way people do with a mouse: seven link strokes for a human (five for a
 mechbot) as lines, thin ovals/loops or scribbly boxes, a head that is usually a circle, random

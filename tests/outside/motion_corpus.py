@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Outside-view corpus for `doodle recognize`.
 
-An independent generator of motion doodles written only from shared/CONTRACT.md and
+An independent generator of motion doodles written only from docs/contract.md and
 docs/vocabulary.md (it does not share code or parameters with tests/support/doodle_generator.cpp).
 It draws doodles the way a person would: arcs of many sizes, apex positions and shapes, pen
 speeds following a bell-shaped profile and the 2/3 power law (slower in curls and corners),

@@ -122,7 +122,7 @@ TEST(RecognitionAccuracy, ComposedDoodles) {
   EXPECT_GE(tally.accuracy(), 0.80);
 }
 
-// The core gestures of CONTRACT.md alone, where a user's expectations are firmest.
+// The core gestures of docs/contract.md alone, where a user's expectations are firmest.
 TEST(RecognitionAccuracy, CoreGesturesOfTheContract) {
   ASSERT_TRUE(human());
   using K = test::GestureKind;

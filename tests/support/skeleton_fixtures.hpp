@@ -18,7 +18,7 @@ struct BodyProportions {
   double shoulder_fraction = 0.90;   // along the torso from the hip
 };
 
-// A human (arms) or mech-bot (no arms, knees bending backwards) in CONTRACT's conventions: bones
+// A human (arms) or mech-bot (no arms, knees bending backwards) in docs/contract.md's conventions: bones
 // waist, upper_back, neck, head_top, right arm, right leg, then the left duplicates.
 Skeleton make_skeleton(CharacterKind kind, const BodyProportions& proportions);
 

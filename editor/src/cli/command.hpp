@@ -7,7 +7,7 @@
 
 namespace doodle::cli {
 
-// Exit codes of CONTRACT.md.
+// Exit codes of docs/contract.md, "Exit status and errors".
 constexpr int kExitOk = 0;
 constexpr int kExitBadInput = 1;
 constexpr int kExitUsage = 2;
@@ -42,7 +42,7 @@ struct CommandRegistrar {
   explicit CommandRegistrar(Command command);
 };
 
-// Reports an input error per CONTRACT.md: one line on stderr, and with --json an error object on
+// Reports an input error per docs/contract.md: one line on stderr, and with --json an error object on
 // stdout. Returns kExitBadInput.
 int report_error(const Args& args, const std::string& file, const std::string& message);
 // A usage error: message and the command's usage on stderr; returns kExitUsage.

@@ -1,5 +1,5 @@
 // Helpers shared by the subcommands that read one sketch file: argument checks and loading
-// with errors reported per CONTRACT.md.
+// with errors reported per docs/contract.md, "Exit status and errors".
 #pragma once
 #include <doodle/pipeline.hpp>
 

@@ -1,5 +1,5 @@
 // `doodle bake --json FILE [--fps N]`: the animation's world-space joint positions frame by frame
-// (replay timing), CONTRACT.md's schema; without --json a short summary per motion.
+// (replay timing), the schema of docs/contract.md; without --json a short summary per motion.
 #include <iomanip>
 #include <iostream>
 

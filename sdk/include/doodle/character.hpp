@@ -193,7 +193,7 @@ std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleto
 // A bound stroke (link outline or annotation) in world space for a pose: how it is drawn then.
 Polyline stroke_in_pose(const Skeleton& skeleton, const Pose& pose, const BoundStroke& stroke);
 
-// The `doodle character --json` object of CONTRACT.md: "kind", "links" [{stroke, label}],
+// The `doodle character --json` object of docs/contract.md: "kind", "links" [{stroke, label}],
 // "joints" (neck, shoulder, elbow, hip, knee, ankle of the sketched side, sketch coordinates; a
 // mech-bot has no shoulder or elbow), "annotations" [{stroke, link}]; then "bones" (name, parent,
 // length, attach_fraction, link), "hip_height", "leg_length", "height".

@@ -1,4 +1,4 @@
-// Export (CONTRACT.md "Exported files"): an animation as a skinned glTF 2.0 scene (.glb/.gltf) or
+// Export (docs/contract.md "Exported files"): an animation as a skinned glTF 2.0 scene (.glb/.gltf) or
 // a BVH motion file. Pure stages: sample the clip, build the rig, build the model, serialize bytes.
 #pragma once
 #include <doodle/character.hpp>
@@ -16,7 +16,7 @@ namespace doodle {
 
 using Vec3 = glm::dvec3;
 
-// Choices of the exporters. Defaults give CONTRACT's conventions.
+// Choices of the exporters. Defaults give the conventions of docs/contract.md.
 struct ExportOptions {
   // z of the far (left) limbs: they sit behind the near ones for a viewer looking down -z.
   double far_limb_depth = -0.05;

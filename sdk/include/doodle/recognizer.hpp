@@ -110,7 +110,7 @@ class StreamingRecognizer {
   std::shared_ptr<State> state_;
 };
 
-// CONTRACT.md's `doodle recognize --json` object.
+// The `doodle recognize --json` object of docs/contract.md.
 nlohmann::json recognition_to_json(const Recognition& recognition, const std::string& vocabulary_name);
 
 }  // namespace doodle

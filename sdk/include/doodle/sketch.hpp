@@ -1,4 +1,4 @@
-// The sketch file (CONTRACT format "motion-doodle", version 1): the character (a preset or its
+// The sketch file (docs/contract.md, format "motion-doodle" version 1): the character (a preset or its
 // strokes) and the motion doodle. The reader validates everything and reports the place of errors.
 #pragma once
 #include <doodle/diagnostics.hpp>

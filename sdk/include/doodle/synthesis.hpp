@@ -59,7 +59,7 @@ class Animation {
 Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> motions,
                              const nlohmann::json& programs, const SynthesisOptions& options = {});
 
-// Frames at t = 0, 1/fps, ... up to the duration (CONTRACT.md `bake`).
+// Frames at t = 0, 1/fps, ... up to the duration (docs/contract.md, "bake --json").
 struct BakedFrame {
   double t = 0;
   int motion = -1;

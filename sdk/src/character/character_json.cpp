@@ -1,4 +1,4 @@
-// The skeleton as the `doodle character --json` object of CONTRACT.md, so that the CLI, the
+// The skeleton as the `doodle character --json` object of docs/contract.md, so that the CLI, the
 // editor and tests print one and the same form.
 #include <doodle/character.hpp>
 
@@ -15,7 +15,7 @@ nlohmann::json skeleton_to_json(const Skeleton& skeleton) {
     links.push_back({{"stroke", i}, {"label", to_string(skeleton.link_labels[i])}});
   out["links"] = links;
 
-  // CONTRACT names the joints of the sketched side without the "right_" the skeleton uses.
+  // docs/contract.md names the joints of the sketched side without the "right_" the skeleton uses.
   const std::pair<const char*, JointId> contract_joints[] = {
       {"neck", JointId::neck},         {"shoulder", JointId::right_shoulder}, {"elbow", JointId::right_elbow},
       {"hip", JointId::hip},           {"knee", JointId::right_knee},         {"ankle", JointId::right_ankle}};

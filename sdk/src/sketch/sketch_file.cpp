@@ -1,4 +1,4 @@
-// Reader and writer of sketch files (CONTRACT.md "Sketch file", version 1). The reader checks
+// Reader and writer of sketch files (docs/contract.md "Sketch files", version 1). The reader checks
 // every value and names its JSON place; hostile input is bounded before it is parsed.
 #include <doodle/files.hpp>
 #include <doodle/json_text.hpp>

@@ -1,5 +1,5 @@
 // Animation: sampling a compiled animation (allocation-free once the pose is sized) and baking
-// it into frames of world-space joint positions (CONTRACT.md `bake`).
+// it into frames of world-space joint positions (docs/contract.md, "bake --json").
 #include "synthesis/timeline.hpp"
 
 #include <doodle/synthesis.hpp>

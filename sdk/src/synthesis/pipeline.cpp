@@ -52,7 +52,7 @@ Result<AnimatedScene> animate_scene(const SketchFile& sketch, const PluginPolicy
   SynthesisOptions options;
   options.timing = Timing::replay;
   if (!animated.scene.motion.points.empty()) {
-    // CONTRACT: t = 0 is the first motion point, even when the first motion starts later.
+    // docs/contract.md: t = 0 is the first motion point, even when the first motion starts later.
     options.start_time = animated.scene.motion.points.front().t;
     options.end_time = animated.scene.motion.points.back().t;
   }

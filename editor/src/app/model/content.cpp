@@ -109,7 +109,7 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
     for (const auto& stroke : sketch.motion)
       if (!stroke.empty()) last = stroke.back().t;
     TimedStroke stroke = c->stroke;
-    // Times never go backwards (CONTRACT): a stroke that starts before the last point is shifted.
+    // Times never go backwards (docs/contract.md): a stroke that starts before the last point is shifted.
     if (stroke.front().t < last) {
       double shift = last - stroke.front().t;
       for (auto& p : stroke) p.t += shift;

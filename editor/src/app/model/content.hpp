@@ -19,7 +19,7 @@ struct DocumentContent {
 
 // A new document: the human vocabulary, the preset human, no motion yet.
 DocumentContent default_content();
-// To and from the sketch file form (CONTRACT format); from_file keeps unknown keys.
+// To and from the sketch file form (docs/contract.md, "Sketch files"); from_file keeps unknown keys.
 SketchFile to_file(const DocumentContent& content);
 DocumentContent from_file(SketchFile sketch);
 

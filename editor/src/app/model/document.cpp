@@ -377,7 +377,7 @@ bool Document::current_pose(Pose& pose) const {
     animation->sample_into(playback.time, pose);
     return true;
   }
-  // Nothing recognized yet: the character stands at the doodle's first point (CONTRACT).
+  // Nothing recognized yet: the character stands at the doodle's first point (docs/contract.md).
   pose = reference_pose(*skeleton);
   double x0 = 0;
   if (live && !live_.points().empty()) x0 = live_.points().front().x;

@@ -14,7 +14,7 @@
 namespace doodle::editor {
 
 struct DrawingSettings {
-  // Pen-up time between two strokes counts as a pause (CONTRACT), but a long think between
+  // Pen-up time between two strokes counts as a pause (docs/contract.md), but a long think between
   // strokes should not become a long stand: the gap is capped at this many seconds.
   double max_pen_up_seconds = 1.0;
   double pen_up_seconds_after_open = 0.3;  // gap before the first stroke drawn on an opened file

@@ -1,5 +1,5 @@
 // State the panels share that is not part of the document: camera, overlays, layout rectangles,
-// pending prompts, performance figures. One struct, no globals (STYLE.md, Dear ImGui section).
+// pending prompts, performance figures. One struct, no globals (docs/style.md, "The editor").
 #pragma once
 #include <doodle/render.hpp>
 
