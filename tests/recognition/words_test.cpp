@@ -224,6 +224,38 @@ TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   EXPECT_TRUE(word_ends_after(loop_tokens, 3, 0, looped, th));
 }
 
+// A loop drawn larger than its jump reaches forward past the landing: the pen is back on the
+// ground behind the loop's farthest point, but it has crossed its own way in, so the flip's word
+// ends there and the step after it is a word of its own.
+TEST(WordEnds, AtTheLandingOfALoopThatReachesPastIt) {
+  RecognitionThresholds th;
+  const Vec2 centre{0.6, 0.8};
+  const double theta0 = std::atan2(-0.2, -0.3), turn = 2 * kPi + 0.3;
+  auto points = sample([&](double s) {
+    if (s < 0.15) return Vec2{0.3, 0.6} * (s / 0.15);  // up towards the loop
+    if (s < 0.7) {  // once round, counter-clockwise, widening so that it crosses the way in
+      double u = (s - 0.15) / 0.55, theta = theta0 + turn * u, r = 0.36 + 0.05 * u;
+      return centre + r * Vec2{std::cos(theta), std::sin(theta)};
+    }
+    double end_theta = theta0 + turn, end_r = 0.41;
+    Vec2 loop_end = centre + end_r * Vec2{std::cos(end_theta), std::sin(end_theta)};
+    if (s < 0.8) return glm::mix(loop_end, Vec2{0.35, 0.0}, (s - 0.7) / 0.1);  // down to the ground
+    return arc((s - 0.8) / 0.2, 0.6, 0.2) + Vec2{0.35, 0.0};  // a walking step
+  }, 800, 3.0);
+  auto tokens = curved_tokens(points);
+  size_t landing = tokens.size();
+  for (size_t i = 0; i < tokens.size(); ++i)
+    if (tokens[i].end.y < th.ground_tolerance && std::abs(tokens[i].end.x - 0.35) < 0.02) landing = i;
+  ASSERT_LT(landing, tokens.size());
+  ASSERT_GT(landing + 1, 1u);
+  EXPECT_TRUE(word_ends_after(tokens, landing, 0, points, th)) << "the flip lands before the step";
+  Word flip{0, landing, "", 0};
+  EXPECT_EQ(measure_word(flip, tokens, points, th).loops, 1);
+  // Where the loop has not crossed its way in yet (its bottom), the word goes on.
+  for (size_t i = 0; i < landing; ++i)
+    if (tokens[i].end.y < tokens[i].start.y) EXPECT_FALSE(word_ends_after(tokens, i, 0, points, th)) << i;
+}
+
 // A flat stroke on the ground ends the word (a shuffle), but the rising half of an arc so low
 // and long that it tokenized straight ('h') does not: the word goes on to its falling half.
 TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {

@@ -26,6 +26,7 @@ int travel_direction(std::span<const TimedPoint> points, size_t first, size_t la
 struct LoopScan {
   int loops = 0;
   bool inside = false;
+  size_t loop_start = 0;  // where the last loop's backward run began (its farthest point)
 };
 LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
                     double min_backtrack, double heading_back) {
@@ -59,6 +60,7 @@ LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t las
         counted = true;
         ++scan.loops;
         scan.inside = true;
+        scan.loop_start = run_max_at;
       }
     }
     if (u >= furthest) {
@@ -67,6 +69,24 @@ LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t las
     }
   }
   return scan;
+}
+
+// Whether the path after points[from] crosses the path before it: a loop drawn so large that
+// it reaches forward past the landing is closed where the pen crosses its own way in. The cost
+// is the product of the two parts' lengths, so a part too long for that is judged not closed.
+constexpr double kMaxCrossingTests = 4e6;
+bool crosses_back(std::span<const TimedPoint> points, size_t first, size_t from, size_t last) {
+  if (from <= first + 1 || last <= from + 1 || double(from - first) * double(last - from) > kMaxCrossingTests) return false;
+  auto cross = [](Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; };
+  for (size_t j = from + 1; j < last; ++j) {
+    Vec2 c = points[j].position(), d = points[j + 1].position();
+    for (size_t i = first; i + 1 < from; ++i) {  // not the segment that ends where the loop begins
+      Vec2 a = points[i].position(), b = points[i + 1].position();
+      double d1 = cross(b - a, c - a), d2 = cross(b - a, d - a), d3 = cross(d - c, a - c), d4 = cross(d - c, b - c);
+      if (((d1 > 0 && d2 < 0) || (d1 < 0 && d2 > 0)) && ((d3 > 0 && d4 < 0) || (d3 < 0 && d4 > 0))) return true;
+    }
+  }
+  return false;
 }
 
 // True when the pen, at the end of the span, is travelling against the word's direction over
@@ -289,10 +309,12 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   if (!falling) return false;
   size_t first_point = tokens[word_first].first;
   int direction = travel_direction(points, first_point, token.last);
-  // The bottom of a loop is not the end of the word, however low it is drawn.
-  if (scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back)
-          .inside)
-    return false;
+  // The bottom of a loop is not the end of the word, however low it is drawn; a loop is left
+  // when the pen passes its farthest point again, or on the ground once it has crossed its own
+  // way in (a loop drawn larger than the jump, reaching forward past the landing).
+  LoopScan loops =
+      scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
+  if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
   if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   if (on_ground) return true;
   double apex = -INFINITY;
