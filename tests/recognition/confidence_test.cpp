@@ -90,7 +90,9 @@ TEST_F(Confidence, EveryMotionInTheJsonCarriesReasonConfidenceAndRunnerUp) {
       EXPECT_LE(confidence, 1.0);
       ASSERT_TRUE(motion.contains("runner_up")) << motion.dump();
       EXPECT_TRUE(motion["runner_up"].is_null() || motion["runner_up"].is_string()) << motion.dump();
-      if (motion["runner_up"].is_string()) EXPECT_NE(motion["runner_up"], motion["type"]) << motion.dump();
+      if (motion["runner_up"].is_string()) {
+        EXPECT_NE(motion["runner_up"], motion["type"]) << motion.dump();
+      }
       unsure += confidence < 1.0;
     }
   }

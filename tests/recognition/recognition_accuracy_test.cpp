@@ -176,5 +176,61 @@ TEST(RecognitionDelay, StreamingMatchesBatchAndCommitsPromptly) {
   EXPECT_GE(delays.front(), 0.0) << "nothing is committed before its gesture ends";
 }
 
+// The live reading: an arc is read when the pen reaches the ground, before its last token is
+// final, and the final motion keeps that time as its commit time; streaming and batch agree on
+// every motion and every commit time.
+TEST(LiveReading, AnArcIsReadWhenThePenReachesTheGround) {
+  ASSERT_TRUE(human());
+  auto rng = test::seeded_rng(29);
+  int arcs = 0, read_early = 0, shown_before_final = 0;
+  for (int round = 0; round < 12; ++round) {
+    test::DoodleOptions options;
+    options.profile = round % 2 ? test::InputProfile::mouse : test::InputProfile::tablet;
+    auto doodle = test::generate_doodle(rng, options);
+    Recognition batch = recognize_doodle(doodle);
+    StreamingRecognizer streaming(human(), human()->thresholds);
+    MotionPoints points = flatten_motion(doodle.motion);
+    // When each live reading first appeared, by its start time and type.
+    std::vector<std::pair<Motion, double>> seen;
+    size_t version = streaming.live_version();
+    for (size_t i = 0; i < points.points.size(); ++i) {
+      streaming.add_point(points.points[i], i > 0 && points.is_stroke_start(i));
+      if (streaming.live_version() == version) continue;
+      version = streaming.live_version();
+      auto live = streaming.provisional_motions();
+      for (const Motion& m : live) {
+        bool known = std::any_of(seen.begin(), seen.end(), [&](const auto& s) {
+          return s.first.type == m.type && std::abs(s.first.t0 - m.t0) < 0.05;
+        });
+        if (!known) seen.push_back({m, points.points[i].t});
+      }
+    }
+    streaming.finish();
+    const Recognition& result = streaming.result();
+    ASSERT_EQ(result.motions.size(), batch.motions.size());
+    for (size_t i = 0; i < batch.motions.size(); ++i) {
+      EXPECT_EQ(result.motions[i].type, batch.motions[i].type);
+      EXPECT_DOUBLE_EQ(result.commit_times[i], batch.commit_times[i]);
+      EXPECT_GE(batch.commit_times[i] + 1e-9, batch.motions[i].type == "stand" ? batch.motions[i].t0 : batch.motions[i].t1);
+    }
+    for (size_t i = 0; i + 1 < batch.motions.size(); ++i) {
+      const Motion& m = batch.motions[i];
+      if (m.type == "stand" || m.type == "unknown" || m.type == "shuffle" || m.type == "slide") continue;
+      ++arcs;
+      if (batch.commit_times[i] - m.t1 <= 0.1) ++read_early;
+      for (const auto& [reading, at] : seen)
+        if (reading.type == m.type && std::abs(reading.t0 - m.t0) < 0.05 && at <= batch.commit_times[i] + 1e-9) {
+          ++shown_before_final;
+          break;
+        }
+    }
+  }
+  std::printf("live reading: %d of %d arcs committed within 0.1 s of their end, %d shown live first\n", read_early,
+              arcs, shown_before_final);
+  ASSERT_GT(arcs, 40);
+  EXPECT_GE(read_early, arcs * 8 / 10);
+  EXPECT_GE(shown_before_final, read_early);
+}
+
 }  // namespace
 }  // namespace doodle

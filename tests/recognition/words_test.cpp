@@ -253,7 +253,9 @@ TEST(WordEnds, AtTheLandingOfALoopThatReachesPastIt) {
   EXPECT_EQ(measure_word(flip, tokens, points, th).loops, 1);
   // Where the loop has not crossed its way in yet (its bottom), the word goes on.
   for (size_t i = 0; i < landing; ++i)
-    if (tokens[i].end.y < tokens[i].start.y) EXPECT_FALSE(word_ends_after(tokens, i, 0, points, th)) << i;
+    if (tokens[i].end.y < tokens[i].start.y) {
+      EXPECT_FALSE(word_ends_after(tokens, i, 0, points, th)) << i;
+    }
 }
 
 // A flat stroke on the ground ends the word (a shuffle), but the rising half of an arc so low

@@ -104,6 +104,13 @@ class StreamingRecognizer {
   void finish();
   const Recognition& result() const;  // committed motions so far
   size_t committed_count() const;
+  // The live reading of the words after the last committed one, in order, and since when each
+  // has read so: what a live view plays before the words are final. A final word that reads the
+  // same is committed from that time, so the view never has to jump.
+  std::vector<Motion> provisional_motions() const;
+  std::vector<double> provisional_times() const;
+  // Changes whenever the committed motions or the live reading change.
+  size_t live_version() const;
 
  private:
   struct State;

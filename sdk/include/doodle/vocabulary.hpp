@@ -42,6 +42,11 @@ struct RecognitionThresholds {
                                     // for another reason (the top of an inverted V), when both
   double nearly_straight_bow = 0.05; // sides bow less than this (|area| / chord^2)
   double min_gesture_length = 0.08; // a lone token shorter than this that fits nothing is a tick, not a gesture
+  // Live reading (recognizer.cpp, read_provisionally): when the pen comes down to the ground the
+  // open word is read from the tokens so far, at up to this many points of each visit to it ...
+  double provisional_attempts = 3;
+  double provisional_end_tolerance = 0.35; // ... and it stands when the final word ends within this (s)
+  double provisional_max_points = 4096;    // a tail longer than this is not read early (bounds the work)
   double step_min_height = 0.03;    // arcs lower than this are not steps (noise on a shuffle)
   double flat_top_fraction = 0.4;   // an airborne arc staying within 5 % of its apex for this
                                     // fraction of its length has a flat top (butterfly)

@@ -152,7 +152,8 @@ std::string format_number(double value) {
 // identify_word with the plugins' threshold view already built (a recognizer builds it once:
 // building it per word was a tenth of the whole recognition time).
 Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
-                          const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace) {
+                          const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace,
+                          bool with_confidence = true) {
   doodle_thresholds thresholds_c{&view, &ThresholdView::get};
   doodle_gesture gesture = gesture_in;
   std::string word_storage = word.symbols;
@@ -190,6 +191,7 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     motion.program = "unknown";
     motion.direction = Direction::none;
   }
+  if (!with_confidence) return motion;  // a provisional reading: which motion, nothing more
 
   // Confidence and runner-up: the deciding threshold with the smallest margin. The reason's words
   // are written only for the trace, once the deciding thresholds are known.
@@ -310,6 +312,20 @@ struct StreamingRecognizer::State {
   bool judged_ends = false;
 
   ThresholdView view;  // what plugins read thresholds from, built once
+
+  // The live reading of the open word, taken when the pen comes down to the ground (where a
+  // gesture ends) from the final tokens and the provisional tail: the tokenizer's look-ahead
+  // keeps a word's last token open for a few tenths of a second after the pen got there. When
+  // the word is final and still reads the same, it counts as committed from then (the editor
+  // has been playing it since): committed_at is the time since which the reading held.
+  struct Reading {
+    Motion motion;    // t0 and t1 are where the live reading put the word
+    double shown_at;  // since when it has read so
+  };
+  std::vector<Reading> readings;  // the words after the last committed one, in order
+  size_t live_version = 0;        // bumped when the committed motions or the readings change
+  bool pen_on_ground = true;
+  int provisional_attempts = 0;  // left for this visit to the ground
   // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
   // pixels of several millimetres, and a held pen jitters by one.
   double input_quantum = std::numeric_limits<double>::infinity();
@@ -326,7 +342,7 @@ struct StreamingRecognizer::State {
   // pause_radius of the token's end, or lifted) without the slow end of the stroke before it and
   // the slow start of the next one. A point is held when the pen moves less than hold_radius
   // within hold_window after it (at the start) or before it (at the end); a lift is all rest.
-  double held_after(const Token& token, double rest) const {
+  double held_after(const Token& token, double rest, double* held_from = nullptr) const {
     const auto& points = tokenizer.points();
     // The rest's points: from the token's end to the last point within `rest` (or the lift).
     auto past = std::upper_bound(points.begin() + static_cast<std::ptrdiff_t>(token.last), points.end(),
@@ -353,7 +369,11 @@ struct StreamingRecognizer::State {
         break;
       }
     }
-    if (first == end) return lifted ? points[end].t - points[end - 1].t : 0.0;
+    if (first == end) {
+      if (held_from) *held_from = points[end - 1].t;
+      return lifted ? points[end].t - points[end - 1].t : 0.0;
+    }
+    if (held_from) *held_from = points[first].t;
     double until;
     if (end == points.size()) until = now();
     else if (lifted) until = points[end].t;
@@ -401,7 +421,7 @@ struct StreamingRecognizer::State {
     return std::max(token.pause_after, now() - token.t1);
   }
 
-  void commit(Motion motion, WordTrace trace) {
+  void commit(Motion motion, WordTrace trace, double committed_at) {
     previous = motion.type;
     // The paper: a jump arc is a standing jump when the feet are together, a leap after a step.
     const auto& apart = vocabulary->feet_apart_after;
@@ -409,7 +429,22 @@ struct StreamingRecognizer::State {
       feet_together = std::find(apart.begin(), apart.end(), motion.type) == apart.end();
     result.motions.push_back(std::move(motion));
     result.traces.push_back(std::move(trace));
-    result.commit_times.push_back(now());
+    result.commit_times.push_back(committed_at);
+    ++live_version;
+  }
+
+  // When the live reading of the same word (starting within provisional_end_tolerance of it)
+  // already showed this motion, ending within that tolerance too: since when; else now.
+  double commit_time_of(const Motion& motion) {
+    double at = now();
+    for (const Reading& r : readings)
+      if (std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance && r.motion.type == motion.type &&
+          r.motion.direction == motion.direction &&
+          std::abs(r.motion.t1 - motion.t1) <= thresholds.provisional_end_tolerance)
+        at = std::min(at, std::max(r.shown_at, motion.t1));
+    // Readings of this word and of anything before it are spent.
+    std::erase_if(readings, [&](const Reading& r) { return r.motion.t0 <= motion.t1 - thresholds.provisional_end_tolerance; });
+    return at;
   }
 
   void commit_word(size_t last, double pause_after) {
@@ -429,10 +464,13 @@ struct StreamingRecognizer::State {
     // slip), not a gesture: it is left out rather than reported as unknown.
     if (motion.type == "unknown" && word.first_token == last && tokens[last].arc_length < thresholds.min_gesture_length)
       return;
-    commit(std::move(motion), std::move(trace));
+    double at = commit_time_of(motion);
+    commit(std::move(motion), std::move(trace), at);
   }
 
-  void commit_stand(double t0, double t1, Vec2 position, double held) {
+  // A stand is known once the pen has been held for stand_pause (and the word before it is):
+  // that is its commit time, however long the rest then goes on.
+  void commit_stand(double t0, double t1, Vec2 position, double held, double held_from) {
     Motion stand;
     stand.type = "stand";
     stand.plugin = "builtin";
@@ -455,13 +493,14 @@ struct StreamingRecognizer::State {
     trace.deciding = "stand_pause";
     size_t count = tokenizer.final_tokens().size();
     stand.first_token = stand.last_token = count ? count - 1 : 0;
-    commit(std::move(stand), std::move(trace));
+    double known = std::max(held_from + thresholds.stand_pause, result.commit_times.empty() ? 0.0 : result.commit_times.back());
+    commit(std::move(stand), std::move(trace), std::min(known, now()));
   }
 
   // Every token of first..last lies within ground_tolerance of the ground and is flat: it rises
   // less than step_min_height above its lower end (a very low step is not a ground stroke).
-  bool along_ground(size_t first, size_t last) const {
-    const auto& tokens = tokenizer.final_tokens();
+  bool along_ground(size_t first, size_t last) const { return along_ground_in(tokenizer.final_tokens(), first, last); }
+  bool along_ground_in(const std::vector<Token>& tokens, size_t first, size_t last) const {
     for (size_t k = first; k <= last; ++k) {
       const Token& t = tokens[k];
       if (t.max_y > thresholds.ground_tolerance || t.max_y - std::min(t.start.y, t.end.y) >= thresholds.step_min_height)
@@ -514,12 +553,114 @@ struct StreamingRecognizer::State {
     if (finished && resting) close_rest();
   }
 
+  // Reads the open word from the final tokens and the tail tokenized as if the sketch ended now;
+  // true when the word ends within them (and the reading is kept, the earliest of the same).
+  bool read_provisionally() {
+    const auto& final_tokens = tokenizer.final_tokens();
+    const auto& points = tokenizer.points();
+    size_t start = word_open ? word_first : next_token;
+    // The tail: the points after the last final token, in a tokenizer of their own.
+    size_t tail_from = final_tokens.empty() ? 0 : final_tokens.back().last;
+    if (!final_tokens.empty() && final_tokens.back().pen_up_after) {
+      auto next = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), tail_from);
+      if (next == stroke_starts.end()) return false;
+      tail_from = *next;
+    }
+    if (points.size() < tail_from + 2 || double(points.size() - tail_from) > thresholds.provisional_max_points) return false;
+    StreamingTokenizer tail(thresholds.tokenizer);
+    tail.defer_decisions();
+    tail.reserve(points.size() - tail_from);
+    auto next_start = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), tail_from);
+    for (size_t i = tail_from; i < points.size(); ++i) {
+      bool pen_down = next_start != stroke_starts.end() && *next_start == i;
+      if (pen_down) ++next_start;
+      tail.add_point(points[i], pen_down);
+    }
+    tail.finish();
+    std::vector<Token> word_tokens(final_tokens.begin() + static_cast<std::ptrdiff_t>(std::min(start, final_tokens.size())),
+                                   final_tokens.end());
+    for (Token t : tail.final_tokens()) {
+      t.first += tail_from;
+      t.last += tail_from;
+      t.apex += tail_from;
+      word_tokens.push_back(t);
+    }
+    if (word_tokens.empty()) return false;
+    // Where each word ends, as advance() decides, on these tokens (the last one is the pen now);
+    // each is identified as commit_word() would, the feet following from the one before.
+    bool together = feet_together;
+    std::string before = previous;
+    bool any = false;
+    size_t first = 0;
+    for (size_t i = 0; i < word_tokens.size(); ++i) {
+      if (!word_ends_after(word_tokens, i, first, points, thresholds)) continue;
+      if (along_ground_in(word_tokens, first, i) && (i + 1 == word_tokens.size() || along_ground_in(word_tokens, i + 1, i + 1)))
+        continue;  // a stroke along the ground goes on while the next one does
+      // A word read before keeps its reading (only its end moves on): the one the pen is ending
+      // now is the news, and identifying is most of a reading's cost.
+      bool newest = i + 1 == word_tokens.size();
+      double t0 = points[word_tokens[first].first].t;
+      auto known = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) {
+        return std::abs(r.motion.t0 - t0) <= thresholds.provisional_end_tolerance;
+      });
+      if (!newest && known != readings.end()) {
+        const auto& apart = vocabulary->feet_apart_after;
+        together = std::find(apart.begin(), apart.end(), known->motion.type) == apart.end();
+        before = known->motion.type;
+        first = i + 1;
+        continue;
+      }
+      Word word;
+      word.first_token = first;
+      word.last_token = i;
+      for (size_t k = first; k <= i; ++k) word.symbols.push_back(word_tokens[k].symbol);
+      doodle_gesture gesture = measure_word(word, word_tokens, points, thresholds);
+      gesture.feet_together = together ? 1 : 0;
+      gesture.previous = before.c_str();
+      Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, false);
+      first = i + 1;
+      if (motion.type == "unknown") continue;
+      const auto& apart = vocabulary->feet_apart_after;
+      together = std::find(apart.begin(), apart.end(), motion.type) == apart.end();
+      before = motion.type;
+      any = true;
+      auto same = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) {
+        return std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance && r.motion.type == motion.type &&
+               r.motion.direction == motion.direction;
+      });
+      if (same != readings.end()) {
+        same->motion.t1 = motion.t1;  // the same reading, ending where the pen is now
+        continue;
+      }
+      std::erase_if(readings, [&](const Reading& r) { return std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance; });
+      readings.push_back({std::move(motion), now()});
+      std::sort(readings.begin(), readings.end(), [](const Reading& a, const Reading& b) { return a.motion.t0 < b.motion.t0; });
+      ++live_version;
+    }
+    return any;
+  }
+
+  // After each point: a provisional reading at the first few points of each visit to the ground.
+  void after_point() {
+    if (finished || tokenizer.points().empty()) return;
+    // Words end where the pen comes down to the ground: read at the first points after that.
+    // (Strokes along the ground end where the pen leaves it or rests; reading there too cost a
+    // third of the recognition time and gained little: the next gesture commits them soon.)
+    bool on_ground = tokenizer.points().back().y <= thresholds.ground_tolerance;
+    if (on_ground && !pen_on_ground) provisional_attempts = int(thresholds.provisional_attempts);
+    pen_on_ground = on_ground;
+    if (provisional_attempts <= 0) return;
+    --provisional_attempts;
+    if (read_provisionally()) provisional_attempts = 0;
+  }
+
   // The pen moved on (or the sketch ended): a long enough rest after the last word is a stand.
   void close_rest() {
     const Token& token = tokenizer.final_tokens()[rest_token];
     double rest = rest_after(token, nullptr);
-    double held = held_after(token, rest);
-    if (held >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end, held);
+    double held_from = token.t1;
+    double held = held_after(token, rest, &held_from);
+    if (held >= thresholds.stand_pause) commit_stand(token.t1, token.t1 + rest, token.end, held, held_from);
     resting = false;
   }
 };
@@ -541,6 +682,7 @@ void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
   if (pen_down || points.empty()) s.stroke_starts.push_back(points.size());
   s.tokenizer.add_point(point, pen_down);
   s.advance();
+  s.after_point();
 }
 
 void StreamingRecognizer::finish() {
@@ -553,6 +695,20 @@ void StreamingRecognizer::finish() {
 }
 
 const Recognition& StreamingRecognizer::result() const { return state_->result; }
+
+std::vector<Motion> StreamingRecognizer::provisional_motions() const {
+  std::vector<Motion> out;
+  for (const auto& reading : state_->readings) out.push_back(reading.motion);
+  return out;
+}
+
+std::vector<double> StreamingRecognizer::provisional_times() const {
+  std::vector<double> out;
+  for (const auto& reading : state_->readings) out.push_back(reading.shown_at);
+  return out;
+}
+
+size_t StreamingRecognizer::live_version() const { return state_->live_version; }
 size_t StreamingRecognizer::committed_count() const { return state_->result.motions.size(); }
 
 Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,

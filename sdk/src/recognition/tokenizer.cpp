@@ -91,6 +91,7 @@ struct Shape {
 struct StreamingTokenizer::State {
   TokenizerThresholds th;
   size_t corner_span = 1;  // samples searched each way for triangle sides
+  bool deferred = false;   // decide nothing until finish()
   double cos_max_angle = 0; // cos(alpha_max)
 
   // Input, with prefix sums so that any segment's length and area cost O(1).
@@ -217,7 +218,7 @@ struct StreamingTokenizer::State {
       }
       if (step > th.resample_spacing) next_sample_at = std::max(next_sample_at, s0 + edge + 1e-12);
     }
-    pump();
+    if (!deferred) pump();
   }
 
   // The stroke ends: its last point becomes a sample, and a pen-up (or end) event closes it.
@@ -807,6 +808,8 @@ void StreamingTokenizer::reserve(size_t count) {
   s.cross.reserve(count);
   // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
 }
+
+void StreamingTokenizer::defer_decisions() { state_->deferred = true; }
 
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
   if (state_->finished) return;  // the sketch is over

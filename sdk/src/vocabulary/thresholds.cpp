@@ -50,6 +50,9 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("corner_reach", &R::corner_reach, "the turn at a junction is measured over this much path (m)", 0.005, 0.2);
     recognition("nearly_straight_bow", &R::nearly_straight_bow, "sides bowing less than this meet at a corner", 0.0, 0.3);
     recognition("min_gesture_length", &R::min_gesture_length, "a lone token shorter than this fitting nothing is ignored (m)", 0.0, 0.5);
+    recognition("provisional_attempts", &R::provisional_attempts, "points of each touch-down at which the open word is read live", 0.0, 100.0);
+    recognition("provisional_end_tolerance", &R::provisional_end_tolerance, "a live reading stands when the final word ends within this (s)", 0.0, 1.0);
+    recognition("provisional_max_points", &R::provisional_max_points, "a live reading looks at no longer tail than this (points)", 0.0, 100000.0);
     recognition("step_min_height", &R::step_min_height, "arcs lower than this are not steps (m)", 0.0, 0.3);
     recognition("flat_top_fraction", &R::flat_top_fraction, "near-apex stretch this * length makes a flat top", 0.1, 1.0);
     recognition("flat_top_slope_deg", &R::flat_top_slope_deg, "a top heading within this of horizontal is level (deg)", 0.5, 30);

@@ -59,7 +59,7 @@ void LiveDrawing::add(Vec2 world, double wall) {
   stroke_.push_back({world.x, world.y, t});
   if (recognizer_) {
     push(stroke_.back(), false);
-    if (recognizer_->committed_count() != synthesized_motions_) resynthesize();
+    if (recognizer_->live_version() != synthesized_version_) resynthesize();
   }
 }
 
@@ -86,13 +86,18 @@ void LiveDrawing::resynthesize() {
   tokens_stale_ = true;
   if (!recognizer_ || !skeleton_ || !vocabulary_) return;
   const Recognition& recognition = recognizer_->result();
-  synthesized_motions_ = recognition.motions.size();
+  synthesized_version_ = recognizer_->live_version();
   auto start = std::chrono::steady_clock::now();
+  // The committed motions, then the live reading of the words not final yet: the character
+  // starts a gesture when the pen reaches its end, not when the tokenizer is sure of it.
+  std::vector<Motion> motions = recognition.motions;
   SynthesisOptions options;
   options.timing = Timing::live;
   options.commit_times = recognition.commit_times;
+  for (const Motion& m : recognizer_->provisional_motions()) motions.push_back(m);
+  for (double t : recognizer_->provisional_times()) options.commit_times.push_back(t);
   options.end_time = sketch_now();
-  auto animation = synthesize(*skeleton_, recognition.motions, vocabulary_->programs, options);
+  auto animation = synthesize(*skeleton_, motions, vocabulary_->programs, options);
   if (animation) animation_ = std::move(animation.value());
   ++synthesis_count_;
   last_synthesis_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -119,7 +124,7 @@ void LiveDrawing::cancel() {
   tokenizer_.reset();
   vocabulary_.reset();
   skeleton_.reset();
-  synthesized_motions_ = 0;
+  synthesized_version_ = SIZE_MAX;
   animation_.reset();
 }
 

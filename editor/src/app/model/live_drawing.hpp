@@ -5,6 +5,7 @@
 #include <doodle/recognizer.hpp>
 #include <doodle/synthesis.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -69,7 +70,7 @@ class LiveDrawing {
   std::unique_ptr<StreamingTokenizer> tokenizer_;
   std::shared_ptr<const Vocabulary> vocabulary_;
   std::optional<Skeleton> skeleton_;
-  size_t synthesized_motions_ = 0;
+  size_t synthesized_version_ = SIZE_MAX;  // the recognizer's live_version last synthesized
   std::optional<Animation> animation_;
   int synthesis_count_ = 0;
   double last_synthesis_ms_ = 0;
