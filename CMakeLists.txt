@@ -27,6 +27,13 @@ set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 set(DOODLE_PLUGIN_OUTPUT_DIR ${CMAKE_BINARY_DIR}/lib/doodle/plugins)
 
+# The installed layout (`cmake --install build --prefix P`), relative to P: P/bin/doodle finds its
+# plugins and data from where it is (sdk/src/vocabulary/search_path.cpp), so P can be anywhere and
+# moved. The build tree mirrors it for bin/ and lib/doodle/plugins.
+set(DOODLE_INSTALL_DATA_DIR share/doodle)         # vocabularies/, examples/
+set(DOODLE_INSTALL_PLUGIN_DIR lib/doodle/plugins)  # the bundled motion plugins
+set(DOODLE_INSTALL_CMAKE_DIR lib/cmake/doodle)     # find_package(doodle): doodle::plugin
+
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
@@ -40,6 +47,9 @@ pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 add_subdirectory(sdk)
 add_subdirectory(plugins)
 add_subdirectory(editor)
+install(DIRECTORY vocabularies/ DESTINATION ${DOODLE_INSTALL_DATA_DIR}/vocabularies)
+install(DIRECTORY examples/ DESTINATION ${DOODLE_INSTALL_DATA_DIR}/examples)
+
 if(DOODLE_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)

@@ -31,6 +31,30 @@ target_link_libraries(doodle_sdk INTERFACE doodle::sketch doodle::character dood
                       doodle::vocabulary doodle::synthesis doodle::render doodle::export)
 add_library(doodle::sdk ALIAS doodle_sdk)
 
-# The vocabulary stage finds data in the source tree and plugins in the build tree as a fallback.
+# The vocabulary stage finds its data and plugins in the installed layout beside the executable,
+# or (run from a build) in the source tree and the build tree.
 target_compile_definitions(doodle_vocabulary PRIVATE DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+                           DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}"
+                           DOODLE_INSTALL_DATA_DIR="${DOODLE_INSTALL_DATA_DIR}"
+                           DOODLE_INSTALL_PLUGIN_DIR="${DOODLE_INSTALL_PLUGIN_DIR}")
+
+# The plugin ABI: the plain-C header <doodle/plugin.h>, nothing to link. Plugins in this tree use
+# it as doodle::plugin, and an installed doodle exports the same target for plugins of their own
+# (find_package(doodle); docs/plugins.md).
+add_library(doodle_plugin_abi INTERFACE)
+target_include_directories(doodle_plugin_abi INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+                                                       $<INSTALL_INTERFACE:include>)
+set_target_properties(doodle_plugin_abi PROPERTIES EXPORT_NAME plugin)
+add_library(doodle::plugin ALIAS doodle_plugin_abi)
+
+install(DIRECTORY include/doodle DESTINATION include)
+install(TARGETS doodle_plugin_abi EXPORT doodleTargets)
+install(EXPORT doodleTargets NAMESPACE doodle:: DESTINATION ${DOODLE_INSTALL_CMAKE_DIR})
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/doodleConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/doodleConfig.cmake
+                              INSTALL_DESTINATION ${DOODLE_INSTALL_CMAKE_DIR})
+# Header-only: any architecture may use it. The ABI's own version is checked when a plugin loads.
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/doodleConfigVersion.cmake
+                                 VERSION ${PROJECT_VERSION} COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/doodleConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/doodleConfigVersion.cmake
+        DESTINATION ${DOODLE_INSTALL_CMAKE_DIR})

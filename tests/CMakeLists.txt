@@ -23,13 +23,17 @@ endfunction()
 foreach(stage sketch character recognition vocabulary synthesis render export cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
+# tests/vocabulary/install_test installs this build and builds a plugin project against it with
+# the same cmake, generator and compiler; it needs everything installed built first.
+target_compile_definitions(vocabulary_tests PRIVATE DOODLE_CMAKE_COMMAND="${CMAKE_COMMAND}"
+  DOODLE_CMAKE_GENERATOR="${CMAKE_GENERATOR}" DOODLE_CXX_COMPILER="${CMAKE_CXX_COMPILER}")
 target_compile_definitions(doodle_test_support PRIVATE
   DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # Deliberately broken plugins for the plugin host tests, built into build/test-plugins/.
 foreach(broken wrong_abi missing_symbol bad_motions refuses marker)
   add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${broken}.cpp)
-  target_include_directories(test_plugin_${broken} PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
+  target_link_libraries(test_plugin_${broken} PRIVATE doodle::plugin)
   set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins)
   if(TARGET vocabulary_tests)

@@ -2,34 +2,23 @@
 // where the result went.
 #include "headless.hpp"
 
+#include <doodle/vocabulary.hpp>
+
 #include <filesystem>
 #include <iostream>
 #include <system_error>
-#include <unistd.h>
 
 namespace doodle::cli {
 
 namespace {
 
-std::filesystem::path executable_dir() {
-  std::error_code error;
-  auto self = std::filesystem::read_symlink("/proc/self/exe", error);
-  return error ? std::filesystem::path(".") : self.parent_path();
-}
-
+// The bundled example: installed beside the executable, or in the source tree of a build.
 std::string find_example(const std::string& name) {
-  std::vector<std::filesystem::path> candidates = {
-      executable_dir() / ".." / "share" / "doodle" / "examples" / name,
-#ifdef DOODLE_SOURCE_DIR
-      std::filesystem::path(DOODLE_SOURCE_DIR) / "examples" / name,
-#endif
-      std::filesystem::path("examples") / name,
-  };
-  for (const auto& candidate : candidates) {
-    std::error_code error;
-    if (std::filesystem::is_regular_file(candidate, error)) return candidate.lexically_normal().string();
-  }
-  return "";
+  std::string examples = bundled_data_dir("examples");
+  if (examples.empty()) return "";
+  std::filesystem::path candidate = std::filesystem::path(examples) / name;
+  std::error_code error;
+  return std::filesystem::is_regular_file(candidate, error) ? candidate.string() : "";
 }
 
 }  // namespace

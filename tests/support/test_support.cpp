@@ -1,6 +1,8 @@
 // Implementation of the shared test helpers.
 #include "test_support.hpp"
 
+#include <doodle/process.hpp>
+
 #include <array>
 #include <cstdio>
 #include <cstdlib>
@@ -43,6 +45,13 @@ int run_command(const std::string& command, std::string* stdout_text, std::strin
   }
   std::remove(err_name);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+int run_argv(const std::vector<std::string>& argv, std::string* output, bool with_stderr) {
+  std::string text;
+  int status = run_program(argv, with_stderr, [&](const std::string& line) { text += line; });
+  if (output) *output = std::move(text);
+  return status;
 }
 
 std::mt19937_64 seeded_rng(uint64_t default_seed) {

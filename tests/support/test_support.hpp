@@ -6,6 +6,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 namespace doodle::test {
 
@@ -15,6 +16,9 @@ std::string doodle_executable();                       // <build>/bin/doodle
 
 // Runs a shell command; returns its exit status and fills stdout_text (stderr is kept apart).
 int run_command(const std::string& command, std::string* stdout_text, std::string* stderr_text = nullptr);
+// Runs argv[0] (a path) with argv as it is through doodle::run_program, no shell: returns its
+// exit status and fills `output` with its stdout, and with with_stderr its stderr interleaved.
+int run_argv(const std::vector<std::string>& argv, std::string* output, bool with_stderr = false);
 
 // A reproducible generator: seed from DOODLE_TEST_SEED when set, else the given default.
 std::mt19937_64 seeded_rng(uint64_t default_seed);

@@ -90,13 +90,18 @@ struct Vocabulary {
 // Where vocabularies and plugins are searched, first match wins; never the working directory:
 // $DOODLE_VOCABULARY_PATH (colon-separated), the user's vocabularies
 // ($XDG_DATA_HOME/doodle/vocabularies, default ~/.local/share/doodle/vocabularies), then the bundled
-// ones (beside the executable: ../share/doodle/vocabularies, or the source tree it was built from).
-// Plugins: $DOODLE_PLUGIN_PATH, $XDG_DATA_HOME/doodle/plugins, then the bundled ../lib/doodle/plugins.
+// ones. Plugins: $DOODLE_PLUGIN_PATH, $XDG_DATA_HOME/doodle/plugins, then the bundled ones.
 std::vector<std::string> vocabulary_search_path();
 std::vector<std::string> plugin_search_path();
-// The folders the build installed, whose contents are ours and trusted.
+// The folders that came with doodle, whose contents are ours and trusted. An installed doodle
+// (P/bin/doodle with P/share/doodle beside it) has only its own: P/share/doodle/vocabularies and
+// P/lib/doodle/plugins. Run from a build tree: the source tree's vocabularies/ and the build's
+// lib/doodle/plugins.
 std::vector<std::string> bundled_vocabulary_dirs();
 std::vector<std::string> bundled_plugin_dirs();
+// A bundled data folder by name ("vocabularies", "examples"): P/share/doodle/NAME when installed,
+// else the source tree's NAME/; "" when it is not there.
+std::string bundled_data_dir(const std::string& name);
 
 // Names of the vocabularies found on the search path.
 std::vector<std::string> list_vocabularies();

@@ -1,6 +1,6 @@
 // Where vocabularies and plugins are found: the environment, then the user's data folder, then
-// the bundled ones beside the running executable (installed layout and build tree) or in the
-// source tree the build came from. Never the working directory: starting doodle in a folder must
+// the bundled ones: an installed doodle's own folders beside its executable, or else the build and
+// source trees it was built from. Never the working directory: starting doodle in a folder must
 // not change which code it runs.
 #include <doodle/vocabulary.hpp>
 
@@ -11,6 +11,13 @@
 
 #ifndef DOODLE_SOURCE_DIR
 #define DOODLE_SOURCE_DIR "."
+#endif
+// The installed layout below the prefix (the top-level CMakeLists.txt sets both from one place).
+#ifndef DOODLE_INSTALL_DATA_DIR
+#define DOODLE_INSTALL_DATA_DIR "share/doodle"
+#endif
+#ifndef DOODLE_INSTALL_PLUGIN_DIR
+#define DOODLE_INSTALL_PLUGIN_DIR "lib/doodle/plugins"
 #endif
 
 namespace doodle {
@@ -42,6 +49,17 @@ fs::path user_data_dir(const char* what) {
   return {};
 }
 
+// The prefix P when this executable runs installed (P/bin/doodle beside P/share/doodle), else
+// empty. An installed doodle uses only its own folders, so that it works once the trees it was
+// built from are gone and never trusts a build tree that someone may still be changing.
+fs::path installed_prefix() {
+  fs::path bin = executable_dir();
+  if (bin.empty()) return {};
+  std::error_code error;
+  fs::path prefix = bin.parent_path();
+  return fs::is_directory(prefix / DOODLE_INSTALL_DATA_DIR / "vocabularies", error) ? prefix : fs::path();
+}
+
 void add_if_directory(std::vector<std::string>& out, const fs::path& path) {
   std::error_code error;
   if (path.empty() || !path.is_absolute() || !fs::is_directory(path, error)) return;
@@ -61,18 +79,28 @@ std::vector<std::string> search_path(const char* variable, const char* user_fold
 
 }  // namespace
 
+std::string bundled_data_dir(const std::string& name) {
+  fs::path prefix = installed_prefix();
+  fs::path dir = prefix.empty() ? fs::path(DOODLE_SOURCE_DIR) / name : prefix / DOODLE_INSTALL_DATA_DIR / name;
+  std::vector<std::string> found;
+  add_if_directory(found, dir);
+  return found.empty() ? "" : found.front();
+}
+
 std::vector<std::string> bundled_vocabulary_dirs() {
-  std::vector<std::string> out;
-  fs::path bin = executable_dir();
-  if (!bin.empty()) add_if_directory(out, bin / "../share/doodle/vocabularies");
-  add_if_directory(out, fs::path(DOODLE_SOURCE_DIR) / "vocabularies");
-  return out;
+  std::string dir = bundled_data_dir("vocabularies");
+  return dir.empty() ? std::vector<std::string>{} : std::vector<std::string>{dir};
 }
 
 std::vector<std::string> bundled_plugin_dirs() {
   std::vector<std::string> out;
-  fs::path bin = executable_dir();
-  if (!bin.empty()) add_if_directory(out, bin / "../lib/doodle/plugins");
+  if (fs::path prefix = installed_prefix(); !prefix.empty()) {
+    add_if_directory(out, prefix / DOODLE_INSTALL_PLUGIN_DIR);
+    return out;
+  }
+  // The build tree: beside the executable (build/bin/../lib/doodle/plugins), and the build this
+  // SDK was compiled in, for executables elsewhere (tests, tools).
+  if (fs::path bin = executable_dir(); !bin.empty()) add_if_directory(out, bin / "../lib/doodle/plugins");
 #ifdef DOODLE_BINARY_DIR
   add_if_directory(out, fs::path(DOODLE_BINARY_DIR) / "lib/doodle/plugins");
 #endif

@@ -56,9 +56,8 @@ FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_presse
     if (ImGui::Selectable("Home")) enter_folder = home;
   }
   if (ImGui::Selectable("Working folder")) enter_folder = fs::current_path().string();
-  std::error_code error;
-  fs::path examples = fs::path(DOODLE_SOURCE_DIR) / "examples";
-  if (fs::is_directory(examples, error) && ImGui::Selectable("Examples")) enter_folder = examples.string();
+  std::string examples = bundled_data_dir("examples");  // installed, or the source tree's
+  if (!examples.empty() && ImGui::Selectable("Examples")) enter_folder = examples;
   if (!ui.recent_files.empty()) {
     ImGui::Spacing();
     ImGui::TextDisabled("Recent");
