@@ -23,6 +23,8 @@ endfunction()
 foreach(stage sketch character recognition vocabulary synthesis render export cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
+# The render tests read the PNGs `doodle render` writes (stb_image).
+target_link_libraries(render_tests PRIVATE stb)
 # tests/vocabulary/install_test installs this build and builds a plugin project against it with
 # the same cmake, generator and compiler; it needs everything installed built first.
 target_compile_definitions(vocabulary_tests PRIVATE DOODLE_CMAKE_COMMAND="${CMAKE_COMMAND}"

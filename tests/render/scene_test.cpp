@@ -288,6 +288,72 @@ TEST(Scene, RebuildingIntoTheSameListReusesItsStorage) {
   EXPECT_EQ(list.points.size(), count);
 }
 
+// Onion skin: each ghost is the whole character in its own pose, behind the doodle and the solid
+// character, and the older a ghost the nearer its ink is to the paper.
+TEST(Scene, OnionGhostsStandBehindAndFadeWithAge) {
+  Skeleton skeleton = stick_human();
+  std::vector<Pose> ghosts = {standing_pose(skeleton, {0, 0.9}), standing_pose(skeleton, {1, 0.9}),
+                              standing_pose(skeleton, {2, 0.9})};
+  Pose now = standing_pose(skeleton, {3, 0.9});
+  auto doodle = arc_doodle(0, 3, 0.3, 0, 1);
+  SceneInput input;
+  input.skeleton = &skeleton;
+  input.pose = &now;
+  input.doodle = doodle;
+  input.ghosts = ghosts;
+  SceneStyle style;
+  DrawList list = build_scene(input, style);
+
+  auto near_paths = list.paths_with(DrawRole::ghost);
+  ASSERT_EQ(near_paths.size(), 3u * 8u) << "7 link strokes and the annotation per ghost";
+  EXPECT_EQ(list.paths_with(DrawRole::ghost_far).size(), 3u * 5u);
+  auto distance_to_paper = [&](Rgba c) {
+    return std::abs(c.r - style.paper.r) + std::abs(c.g - style.paper.g) + std::abs(c.b - style.paper.b);
+  };
+  double previous = -1;
+  for (int g = 0; g < 3; ++g) {
+    Bounds where;
+    double darkness = -1;
+    for (const DrawPath* path : near_paths) {
+      if (path->source != g) continue;
+      for (Vec2 p : list.path_points(*path)) where.add(p);
+      darkness = distance_to_paper(path->color);
+    }
+    EXPECT_NEAR(where.center().x, ghosts[size_t(g)].hip.x, 0.2) << "ghost " << g;
+    EXPECT_GT(darkness, previous) << "ghost " << g << " is no darker than the older one";
+    EXPECT_LT(darkness, distance_to_paper(style.ink)) << "ghost " << g << " is as dark as the character";
+    previous = darkness;
+  }
+  // Drawn before (under) the doodle and the solid character.
+  size_t last_ghost = 0, first_doodle = list.paths.size(), first_character = list.paths.size();
+  for (size_t i = 0; i < list.paths.size(); ++i) {
+    DrawRole role = list.paths[i].role;
+    if (role == DrawRole::ghost || role == DrawRole::ghost_far) last_ghost = i;
+    if (role == DrawRole::doodle || role == DrawRole::doodle_played) first_doodle = std::min(first_doodle, i);
+    if (role == DrawRole::character) first_character = std::min(first_character, i);
+  }
+  EXPECT_LT(last_ghost, first_doodle);
+  EXPECT_LT(last_ghost, first_character);
+}
+
+TEST(Scene, OnionGhostsAreEvenlySpacedOverTheAnimationAndStopBeforeItsEnd) {
+  std::vector<double> sampled;
+  std::vector<Pose> ghosts;
+  auto sample = [&](double t, Pose& pose) {
+    sampled.push_back(t);
+    pose.hip = {t, 0.9};
+  };
+  sample_onion_ghosts(sample, 2.0, 4, ghosts);
+  ASSERT_EQ(ghosts.size(), 4u);
+  std::vector<double> expected = {0.0, 0.5, 1.0, 1.5};
+  EXPECT_EQ(sampled, expected);
+  EXPECT_DOUBLE_EQ(ghosts[3].hip.x, 1.5);
+  sample_onion_ghosts(sample, std::nan(""), 2, ghosts);  // a broken duration: every ghost at the start
+  EXPECT_DOUBLE_EQ(ghosts[1].hip.x, 0.0);
+  sample_onion_ghosts(nullptr, 2.0, 3, ghosts);
+  EXPECT_TRUE(ghosts.empty());
+}
+
 TEST(Camera, FitKeepsTheBoundsInsideTheMargins) {
   Bounds bounds;
   bounds.add({-1, 0});

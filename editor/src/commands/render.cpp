@@ -1,6 +1,7 @@
 // `doodle render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]`:
 // the animation rendered headless (EGL, no display) into an .mp4 or .gif through ffmpeg's stdin,
-// or into a folder of PNG frames written by worker threads.
+// or into a folder of PNG frames written by worker threads; with `--onion N -o OUT.png`, one
+// still of the whole motion with N ghost poses of the character along it.
 #include <doodle/files.hpp>
 #include <doodle/pipeline.hpp>
 #include <doodle/process.hpp>
@@ -20,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <mutex>
+#include <optional>
 #include <regex>
 #include <spawn.h>
 #include <sstream>
@@ -39,6 +41,20 @@ namespace doodle::cli {
 namespace {
 
 // ---- Frame sinks: where rendered RGBA frames go ------------------------------------------------
+
+// A frame (top row first, RGBA) as PNG bytes in memory, for the atomic writer (stb's own file
+// writer does not check its writes, so it would not see a full disk). False when stb fails.
+bool encode_png(const std::vector<uint8_t>& rgba, int width, int height, std::string& png) {
+  // Flat-coloured drawings compress better unfiltered, and skipping stb's per-row filter search
+  // makes each frame nearly twice as fast to encode. Set once, before any worker thread encodes.
+  static const bool unfiltered = (stbi_write_force_png_filter = 0, true);
+  (void)unfiltered;
+  png.clear();
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
+  };
+  return stbi_write_png_to_func(append, &png, width, height, 4, rgba.data(), width * 4) != 0;
+}
 
 // Set by SIGINT/SIGTERM/SIGHUP: the frame loop stops and the sink removes what it wrote.
 volatile std::sig_atomic_t g_interrupted = 0;
@@ -241,9 +257,6 @@ class PngFolderSink : public FrameSink {
     if (!::mkdtemp(staging.data()))
       return make_error(folder, std::string("cannot create a staging folder beside it: ") + std::strerror(errno));
     ::chmod(staging.data(), 0755);  // it may become the frames folder itself
-    // Flat-coloured drawings compress better unfiltered, and skipping stb's per-row filter search
-    // makes each frame nearly twice as fast to encode.
-    stbi_write_force_png_filter = 0;
     std::unique_ptr<PngFolderSink> sink(new PngFolderSink());
     sink->folder_ = target.string();
     sink->staging_ = staging.data();
@@ -304,14 +317,9 @@ class PngFolderSink : public FrameSink {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", job.index);
       std::string path = (std::filesystem::path(staging_) / name).string();
-      // Encoded in memory and written by the atomic writer, which sees a full disk (stb's own
-      // file writer does not check its writes).
       std::string png;
-      auto append = [](void* context, void* data, int size) {
-        static_cast<std::string*>(context)->append(static_cast<const char*>(data), size_t(size));
-      };
       std::string problem;
-      if (!stbi_write_png_to_func(append, &png, width_, height_, 4, job.rgba.data(), width_ * 4)) {
+      if (!encode_png(job.rgba, width_, height_, png)) {
         problem = "cannot encode " + std::string(name);
       } else if (auto written = write_file_atomically(path, png); !written) {
         problem = written.error().text();
@@ -406,6 +414,99 @@ class ProgressBar {
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now(), last_{};
 };
 
+// What every render shares: the sketch animated, an offscreen GL context of the asked size with
+// its renderer, and the frames' scene with the camera planned. On the heap, since the frames
+// borrow the scene.
+struct RenderJob {
+  std::optional<AnimatedScene> animated;
+  std::unique_ptr<OffscreenContext> context;
+  std::unique_ptr<GlRenderer> renderer;
+  std::optional<FrameSequence> frames;
+};
+
+// Loads and animates the sketch and sets up the GL side; on failure reports it (exit code in
+// exit_code) and returns null.
+std::unique_ptr<RenderJob> start_render(const Args& args, const std::string& sketch_path, const std::string& out_path,
+                                        const RenderSettings& settings, CameraMode camera, int& exit_code) {
+  auto sketch = read_sketch_or_report(args, sketch_path, exit_code);
+  if (!sketch) return nullptr;
+  auto job = std::make_unique<RenderJob>();
+  job->animated = animate_scene_or_report(args, sketch_path, *sketch, exit_code);
+  if (!job->animated) return nullptr;
+  const AnimatedScene& scene = *job->animated;
+
+  auto context = OffscreenContext::create(settings.width, settings.height);
+  if (!context) {
+    exit_code = report_error(args, out_path, context.error().text());
+    return nullptr;
+  }
+  job->context = std::move(context.value());
+  auto renderer = GlRenderer::create();
+  if (!renderer) {
+    exit_code = report_error(args, out_path, renderer.error().text());
+    return nullptr;
+  }
+  job->renderer = std::move(renderer.value());
+
+  AnimatedSceneView view;
+  view.skeleton = &scene.scene.skeleton;
+  view.duration = scene.animation.duration();
+  view.start_time = scene.animation.start_time();
+  view.sample_pose = [&scene](double t, Pose& pose) { scene.animation.sample_into(t, pose); };
+  view.doodle = scene.scene.motion.points;
+  view.stroke_starts = scene.scene.motion.stroke_starts;
+  view.tokens = scene.recognition.tokens;
+  view.motions = scene.recognition.motions;
+  view.jump_line_height = scene.scene.thresholds.h_walk;
+  FrameSettings frame_settings;
+  frame_settings.width = settings.width;
+  frame_settings.height = settings.height;
+  frame_settings.fps = settings.fps;
+  frame_settings.camera = camera;
+  frame_settings.show_skeleton = settings.show_skeleton;
+  job->frames.emplace(view, frame_settings);
+  return job;
+}
+
+// `--onion N -o OUT.png`: one still, seen by a camera that holds every pose, written whole or not
+// at all (an earlier OUT.png stays as it was when anything fails).
+int render_onion_still(const Args& args, const std::string& sketch_path, const std::string& out_path,
+                       const RenderSettings& settings) {
+  std::string extension = std::filesystem::path(out_path).extension().string();
+  for (auto& c : extension) c = char(std::tolower(static_cast<unsigned char>(c)));
+  if (extension != ".png")
+    return report_usage("render", "--onion draws one still: -o must name a .png file, not '" + out_path + "'");
+  int exit_code = kExitOk;
+  auto job = start_render(args, sketch_path, out_path, settings, CameraMode::fit, exit_code);
+  if (!job) return exit_code;
+  DrawList list;
+  job->frames->build_onion(settings.onion_ghosts, list);
+  job->context->bind_framebuffer();
+  job->renderer->draw(list, job->frames->camera(job->frames->count() - 1),
+                      job->context->full_view(job->frames->settings().pixel_ratio()));
+  std::vector<uint8_t> rgba;
+  job->context->read_rgba(rgba);
+  std::string png;
+  if (!encode_png(rgba, settings.width, settings.height, png)) return report_error(args, out_path, "cannot encode the PNG");
+  if (auto written = write_file_atomically(out_path, png); !written) return report_error(args, "", written.error().text());
+  return kExitOk;
+}
+
+// --onion N: whole numbers from 1 to kMaxOnionGhosts; more ghosts stop reading as poses and
+// become a smear (and a typo of 1000 would spend minutes on it).
+constexpr int kMaxOnionGhosts = 64;
+std::optional<int> onion_option(const Args& args, int& exit_code) {
+  std::string text = args.get("--onion");
+  char* end = nullptr;
+  long value = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || value < 1 || value > kMaxOnionGhosts) {
+    exit_code = report_usage("render", "--onion must be a whole number of ghost poses from 1 to " +
+                                           std::to_string(kMaxOnionGhosts) + ", not '" + text + "'");
+    return std::nullopt;
+  }
+  return int(value);
+}
+
 int run(const Args& args) {
   int exit_code = kExitOk;
   auto file = single_file_argument("render", args, exit_code);
@@ -425,12 +526,19 @@ int run(const Args& args) {
   }
   settings.show_skeleton = args.has("--skeleton");
   settings.progress_lines = args.has("--progress-lines");
+  if (args.has("--onion")) {
+    auto ghosts = onion_option(args, exit_code);
+    if (!ghosts) return exit_code;
+    if (settings.camera == CameraMode::follow)
+      return report_usage("render", "--onion draws one still of the whole motion: it cannot --camera follow");
+    settings.onion_ghosts = *ghosts;
+  }
   return render_sketch_file(args, *file, args.get("-o"), settings);
 }
 
-DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines]",
-                       "renders the animation headless: .mp4, .gif or a folder of PNG frames",
-                       {"-o", "--fps", "--size", "--camera"}, &run, {"--skeleton", "--progress-lines"}});
+DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines] [--onion N]",
+                       "renders the animation headless: .mp4, .gif or a folder of PNG frames; with --onion N, OUT.png is one still with N ghost poses",
+                       {"-o", "--fps", "--size", "--camera", "--onion"}, &run, {"--skeleton", "--progress-lines"}});
 
 }  // namespace
 
@@ -442,6 +550,9 @@ Result<RenderOutput> render_output_kind(const std::string& out_path) {
   if (extension == ".gif") return RenderOutput::gif;
   if (extension.empty() || out_path.back() == '/' || std::filesystem::is_directory(out_path, error))
     return RenderOutput::png_folder;
+  if (extension == ".png")  // a still, not an animation
+    return make_error(out_path, "an animation cannot go into one .png: name an .mp4, a .gif or a folder for PNG "
+                                "frames, or add --onion N for one still with N ghost poses");
   return make_error(out_path, "cannot render to '" + extension + "' files: name an .mp4, a .gif or a folder for PNG frames");
 }
 
@@ -461,6 +572,7 @@ std::string find_on_path(const std::string& name) {
 
 int render_sketch_file(const Args& args, const std::string& sketch_path, const std::string& out_path,
                        const RenderSettings& settings) {
+  if (settings.onion_ghosts > 0) return render_onion_still(args, sketch_path, out_path, settings);
   auto kind = render_output_kind(out_path);
   if (!kind) return report_usage("render", kind.error().text());
   if (*kind == RenderOutput::mp4 && (settings.width % 2 || settings.height % 2))
@@ -475,34 +587,12 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
   }
 
   int exit_code = kExitOk;
-  auto sketch = read_sketch_or_report(args, sketch_path, exit_code);
-  if (!sketch) return exit_code;
-  auto animated = animate_scene_or_report(args, sketch_path, *sketch, exit_code);
-  if (!animated) return exit_code;
-  const AnimatedScene& scene = *animated;
-
-  auto context = OffscreenContext::create(settings.width, settings.height);
-  if (!context) return report_error(args, out_path, context.error().text());
-  auto renderer = GlRenderer::create();
-  if (!renderer) return report_error(args, out_path, renderer.error().text());
-
-  AnimatedSceneView view;
-  view.skeleton = &scene.scene.skeleton;
-  view.duration = scene.animation.duration();
-  view.start_time = scene.animation.start_time();
-  view.sample_pose = [&scene](double t, Pose& pose) { scene.animation.sample_into(t, pose); };
-  view.doodle = scene.scene.motion.points;
-  view.stroke_starts = scene.scene.motion.stroke_starts;
-  view.tokens = scene.recognition.tokens;
-  view.motions = scene.recognition.motions;
-  view.jump_line_height = scene.scene.thresholds.h_walk;
-  FrameSettings frame_settings;
-  frame_settings.width = settings.width;
-  frame_settings.height = settings.height;
-  frame_settings.fps = settings.fps;
-  frame_settings.camera = settings.camera;
-  frame_settings.show_skeleton = settings.show_skeleton;
-  FrameSequence frames(view, frame_settings);
+  auto job = start_render(args, sketch_path, out_path, settings, settings.camera, exit_code);
+  if (!job) return exit_code;
+  FrameSequence& frames = *job->frames;
+  const FrameSettings& frame_settings = frames.settings();
+  OffscreenContext& context = *job->context;
+  GlRenderer& renderer = *job->renderer;
 
   std::unique_ptr<FrameSink> sink;
   if (*kind == RenderOutput::png_folder) {
@@ -525,12 +615,12 @@ int render_sketch_file(const Args& args, const std::string& sketch_path, const s
   DrawList list;
   std::vector<uint8_t> rgba;
   std::string failure;
-  const View gl_view = (*context)->full_view(frame_settings.pixel_ratio());
+  const View gl_view = context.full_view(frame_settings.pixel_ratio());
   for (int i = 0; i < frames.count() && failure.empty(); ++i) {
     frames.build(i, list);
-    (*context)->bind_framebuffer();
-    (*renderer)->draw(list, frames.camera(i), gl_view);
-    (*context)->read_rgba(rgba);
+    context.bind_framebuffer();
+    renderer.draw(list, frames.camera(i), gl_view);
+    context.read_rgba(rgba);
     failure = g_interrupted ? "interrupted" : sink->write(rgba);
     progress.update(i + 1);
   }

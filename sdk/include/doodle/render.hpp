@@ -36,6 +36,7 @@ enum class DrawRole : uint8_t {
   doodle, doodle_played, playhead, motion_marker,
   character_far, character, annotation_far, annotation,
   skeleton_bone, skeleton_joint,
+  ghost_far, ghost,  // onion skin: earlier poses of the character (source: the ghost's index)
 };
 const char* to_string(DrawRole role);
 
@@ -123,6 +124,13 @@ struct SceneStyle {
   float jump_dash = 14.0f, jump_gap = 9.0f;
   float skeleton_width = 2.0f, skeleton_joint_size = 7.0f;
   float playhead_size = 14.0f;
+  // Onion-skin ghosts: a cool grey apart from the ink, mixed towards the paper by an amount that
+  // runs from ghost_fade_oldest (the first ghost) to ghost_fade_newest (the last); far limbs and
+  // annotations fade ghost_far_fade of the rest of the way. Opaque colours, not translucency, so
+  // that where a ghost's strokes cross they do not darken.
+  Rgba ghost_ink = rgb_hex(0x56648a);
+  float ghost_fade_oldest = 0.82f, ghost_fade_newest = 0.42f, ghost_far_fade = 0.45f;
+  float ghost_width = 2.6f;
   Rgba token_color(char symbol) const;
 };
 
@@ -145,6 +153,9 @@ struct SceneInput {
   bool show_skeleton = false;
   bool show_far_limbs = true;          // the duplicated left limbs, drawn lighter behind
   bool show_motion_markers = true;
+  // Onion skin: earlier poses of the character, oldest first (see sample_onion_ghosts), drawn
+  // behind the doodle and the character in ink that fades the older a ghost is.
+  std::span<const Pose> ghosts;
   // The world region the ground and jump line must cover (usually the camera's view); empty:
   // the doodle and character with a generous margin.
   Bounds visible;
@@ -157,6 +168,12 @@ DrawList build_scene(const SceneInput& input, const SceneStyle& style = {});
 // What the camera should keep in view: the doodle, the character in the given poses (its strokes),
 // the ground at y = 0 and the jump line.
 Bounds scene_bounds(const SceneInput& input, std::span<const Pose> poses = {});
+
+// Onion skin: `count` ghost poses at animation times evenly spaced over [0, until), the first at 0
+// and none at `until` itself (where the solid pose stands), sampled into `ghosts` oldest first.
+// Its storage is reused, so that an editor frame that draws them allocates nothing once warm.
+void sample_onion_ghosts(const std::function<void(double t, Pose& pose)>& sample_pose, double until, int count,
+                         std::vector<Pose>& ghosts);
 
 // ---------------------------------------------------------------------------------------------
 // [SECTION] Camera: world (metres, y up) to pixels
@@ -255,6 +272,10 @@ class FrameSequence {
   bool follows() const { return follows_; }
   // Clears `out` and fills it with the frame's scene (the frame index is clamped).
   void build(int frame, DrawList& out);
+  // Clears `out` and fills it with one still of the whole animation: `ghosts` onion-skin poses
+  // (sample_onion_ghosts over the duration) behind the last pose, solid, and the whole doodle
+  // played. Seen by the last frame's camera: with CameraMode::fit that one holds every pose.
+  void build_onion(int ghosts, DrawList& out);
   const FrameSettings& settings() const { return settings_; }
 
  private:

@@ -34,6 +34,8 @@ const char* to_string(DrawRole role) {
     case DrawRole::annotation: return "annotation";
     case DrawRole::skeleton_bone: return "skeleton_bone";
     case DrawRole::skeleton_joint: return "skeleton_joint";
+    case DrawRole::ghost_far: return "ghost_far";
+    case DrawRole::ghost: return "ghost";
   }
   return "?";
 }

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace doodle {
 
@@ -97,6 +98,20 @@ void FrameSequence::build(int frame, DrawList& out) {
   double t = time(frame);
   if (scene_.skeleton && scene_.sample_pose) scene_.sample_pose(t, pose_);
   build_scene(input_at(t, pose_, cameras_[size_t(frame)]), settings_.style, out);
+}
+
+void FrameSequence::build_onion(int ghosts, DrawList& out) {
+  const int last = count() - 1;
+  const double t = std::isfinite(scene_.duration) ? std::max(0.0, scene_.duration) : 0.0;  // the very end
+  std::vector<Pose> ghost_poses;
+  if (scene_.skeleton && scene_.sample_pose) {
+    sample_onion_ghosts(scene_.sample_pose, t, ghosts, ghost_poses);
+    scene_.sample_pose(t, pose_);
+  }
+  SceneInput input = input_at(t, pose_, cameras_[size_t(last)]);
+  input.ghosts = ghost_poses;
+  input.played_until = std::numeric_limits<double>::infinity();  // the whole doodle, and no playhead dot
+  build_scene(input, settings_.style, out);
 }
 
 }  // namespace doodle

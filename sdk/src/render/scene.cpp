@@ -199,33 +199,71 @@ void add_motion_markers(const SceneInput& input, const SceneStyle& style, DrawLi
   }
 }
 
-void add_character(const SceneInput& input, const SceneStyle& style, DrawList& out) {
-  const Skeleton& skeleton = *input.skeleton;
-  Pose pose = pose_or_reference(skeleton, input.pose);
-  std::vector<BoneFrame> frames = bone_frames(skeleton, pose);
+// How one figure of the character is inked: the solid character, or an onion-skin ghost.
+struct FigureInk {
+  Rgba link, link_far, annotation, annotation_far;
+  float link_width = 1, annotation_width = 1;
+  DrawRole link_role = DrawRole::character, link_far_role = DrawRole::character_far;
+  DrawRole annotation_role = DrawRole::annotation, annotation_far_role = DrawRole::annotation_far;
+  int source = -1;  // every path's source; -1: its stroke index
+};
+
+// The character's strokes in a pose: the far (left) limbs first, behind, then the near ones.
+void add_figure(const Skeleton& skeleton, std::span<const BoneFrame> frames, bool show_far_limbs, const FigureInk& ink,
+                DrawList& out) {
   std::vector<Vec2> world;
-  auto add_stroke = [&](const BoundStroke& stroke, int bone, Rgba color, float width, DrawRole role) {
+  auto add_stroke = [&](const BoundStroke& stroke, int bone, bool far) {
     world.clear();
     for (Vec2 local : stroke.local_points) world.push_back(frames[size_t(bone)].to_world(local));
-    out.add_path(world, color, width, role, stroke.stroke);
+    Rgba color = stroke.is_link ? (far ? ink.link_far : ink.link) : (far ? ink.annotation_far : ink.annotation);
+    DrawRole role = stroke.is_link ? (far ? ink.link_far_role : ink.link_role)
+                                   : (far ? ink.annotation_far_role : ink.annotation_role);
+    out.add_path(world, color, stroke.is_link ? ink.link_width : ink.annotation_width, role,
+                 ink.source >= 0 ? ink.source : stroke.stroke);
   };
-  if (input.show_far_limbs) {
+  if (show_far_limbs) {
     for (const auto& stroke : skeleton.strokes) {
       if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) continue;
       JointId twin = left_twin(skeleton.bones[size_t(stroke.bone)].end);
       int far_bone = twin == JointId::count ? -1 : skeleton.bone_of(twin);
-      if (far_bone < 0) continue;
-      add_stroke(stroke, far_bone, stroke.is_link ? style.ink_far : mix(style.annotation_ink, style.paper, 0.55f),
-                 stroke.is_link ? style.character_width : style.annotation_width,
-                 stroke.is_link ? DrawRole::character_far : DrawRole::annotation_far);
+      if (far_bone >= 0) add_stroke(stroke, far_bone, true);
     }
   }
-  for (const auto& stroke : skeleton.strokes) {
-    if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) continue;
-    add_stroke(stroke, stroke.bone, stroke.is_link ? style.ink : style.annotation_ink,
-               stroke.is_link ? style.character_width : style.annotation_width,
-               stroke.is_link ? DrawRole::character : DrawRole::annotation);
+  for (const auto& stroke : skeleton.strokes)
+    if (stroke.bone >= 0 && size_t(stroke.bone) < skeleton.bones.size()) add_stroke(stroke, stroke.bone, false);
+}
+
+// Onion-skin ghosts, oldest first, each a little less faded than the one before, so that the
+// eye reads the motion's direction from faint to strong.
+void add_ghosts(const SceneInput& input, const SceneStyle& style, DrawList& out) {
+  const size_t n = input.ghosts.size();
+  for (size_t i = 0; i < n; ++i) {
+    float age = n > 1 ? float(i) / float(n - 1) : 1.0f;  // 0: the oldest, 1: the newest
+    FigureInk ink;
+    ink.link = ink.annotation =
+        mix(style.ghost_ink, style.paper, style.ghost_fade_oldest + (style.ghost_fade_newest - style.ghost_fade_oldest) * age);
+    ink.link_far = ink.annotation_far = mix(ink.link, style.paper, style.ghost_far_fade);
+    ink.link_width = style.ghost_width;
+    ink.annotation_width = style.ghost_width * 0.8f;
+    ink.link_role = ink.annotation_role = DrawRole::ghost;
+    ink.link_far_role = ink.annotation_far_role = DrawRole::ghost_far;
+    ink.source = int(i);
+    add_figure(*input.skeleton, bone_frames(*input.skeleton, input.ghosts[i]), input.show_far_limbs, ink, out);
   }
+}
+
+void add_character(const SceneInput& input, const SceneStyle& style, DrawList& out) {
+  const Skeleton& skeleton = *input.skeleton;
+  Pose pose = pose_or_reference(skeleton, input.pose);
+  std::vector<BoneFrame> frames = bone_frames(skeleton, pose);
+  FigureInk ink;
+  ink.link = style.ink;
+  ink.link_far = style.ink_far;
+  ink.annotation = style.annotation_ink;
+  ink.annotation_far = mix(style.annotation_ink, style.paper, 0.55f);
+  ink.link_width = style.character_width;
+  ink.annotation_width = style.annotation_width;
+  add_figure(skeleton, frames, input.show_far_limbs, ink, out);
   if (input.show_skeleton) {
     for (size_t b = 0; b < frames.size(); ++b) {
       Vec2 bone[2] = {frames[b].start, frames[b].end};
@@ -281,6 +319,7 @@ void build_scene(const SceneInput& input, const SceneStyle& style, DrawList& out
   out.background = style.paper;
   add_ground_and_jump_line(input, style, out);
   if (input.show_motion_markers) add_motion_markers(input, style, out);
+  if (input.skeleton) add_ghosts(input, style, out);
   DoodleBuilder doodle(input, style, out);
   doodle.build();
   if (input.skeleton) add_character(input, style, out);
@@ -291,6 +330,13 @@ DrawList build_scene(const SceneInput& input, const SceneStyle& style) {
   DrawList list;
   build_scene(input, style, list);
   return list;
+}
+
+void sample_onion_ghosts(const std::function<void(double t, Pose& pose)>& sample_pose, double until, int count,
+                         std::vector<Pose>& ghosts) {
+  ghosts.resize(sample_pose ? size_t(std::max(count, 0)) : 0);
+  const double span = std::isfinite(until) ? std::max(until, 0.0) : 0.0;
+  for (size_t i = 0; i < ghosts.size(); ++i) sample_pose(span * double(i) / double(ghosts.size()), ghosts[i]);
 }
 
 Bounds scene_bounds(const SceneInput& input, std::span<const Pose> poses) {
