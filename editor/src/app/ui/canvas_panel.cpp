@@ -67,6 +67,7 @@ std::pair<size_t, size_t> motion_points(const Motion& motion, std::span<const To
 }
 
 Pose g_pose;  // reused so that an animating frame does not allocate
+std::vector<Pose> g_ghosts;
 std::vector<Vec2> g_scratch;
 
 void add_points_path(DrawList& out, std::span<const TimedPoint> points, size_t first, size_t end, Rgba color,
@@ -107,6 +108,13 @@ void build_canvas_scene(EditorUi& ui, DrawList& out) {
     input.motions = shown.motions;
     const Animation* animation = document.current_animation();
     double duration = document.current_duration();
+    // Onion skin: the ghosts `doodle render --onion` draws, spread over the whole animation, with
+    // the current pose solid among them.
+    if (ui.show_onion_skin && input.skeleton && animation) {
+      sample_onion_ghosts([animation](double t, Pose& pose) { animation->sample_into(t, pose); }, animation->duration(),
+                          ui.onion_ghosts, g_ghosts);
+      input.ghosts = g_ghosts;
+    }
     bool playing = document.playback.playing || shown.live;
     if (document.drawing() || !animation ||
         (!playing && (document.playback.time <= 0 || document.playback.time >= duration - 1e-9)))

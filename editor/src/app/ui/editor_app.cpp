@@ -458,6 +458,7 @@ void draw_menu_bar(App& app) {
     ImGui::MenuItem("Token letters", nullptr, &ui.show_token_letters);
     ImGui::MenuItem("Gesture names", nullptr, &ui.show_gesture_names);
     ImGui::MenuItem("Skeleton", nullptr, &ui.show_skeleton);
+    ImGui::MenuItem("Onion skin", "O", &ui.show_onion_skin);
     ImGui::MenuItem("Follow the character", nullptr, &ui.follow_character);
     if (ImGui::MenuItem("Zoom in", "+")) zoom_canvas(ui, 1.25);
     if (ImGui::MenuItem("Zoom out", "-")) zoom_canvas(ui, 1 / 1.25);
@@ -593,6 +594,7 @@ void handle_shortcuts(App& app) {
       case GLFW_KEY_C: document.set_mode(EditMode::character); break;
       case GLFW_KEY_M: document.set_mode(EditMode::motion); break;
       case GLFW_KEY_G: ui.show_gesture_sheet = !ui.show_gesture_sheet; break;
+      case GLFW_KEY_O: ui.show_onion_skin = !ui.show_onion_skin; break;
       case GLFW_KEY_HOME: place_camera(ui); break;
       case GLFW_KEY_LEFT_BRACKET: document.playback.slower(); break;
       case GLFW_KEY_RIGHT_BRACKET: document.playback.faster(); break;

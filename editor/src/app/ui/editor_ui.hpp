@@ -55,6 +55,8 @@ struct EditorUi {
   bool show_token_letters = true;
   bool show_gesture_names = true;
   bool show_skeleton = false;
+  bool show_onion_skin = false;  // ghost poses along the motion, as `doodle render --onion` draws them
+  int onion_ghosts = 8;
   bool follow_character = false;
   bool show_axes = true, show_boxes = false, show_joints = true, show_character_skeleton = true;
   std::vector<PointerEvent> events;  // filled by the GLFW callbacks, drained by the canvas
