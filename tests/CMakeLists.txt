@@ -26,16 +26,25 @@ endforeach()
 target_compile_definitions(doodle_test_support PRIVATE
   DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
-# Deliberately broken plugins for the plugin host tests, built into build/test-plugins/.
-foreach(broken wrong_abi missing_symbol bad_motions refuses marker)
-  add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${broken}.cpp)
+# Deliberately broken (and deliberately old or odd) plugins for the plugin host tests, built into
+# build/test-plugins/. The editor's tests load one too (a plugin's messages in the log panel).
+foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
+               abi_one.cpp old_style.cpp lifecycle.c)
+  get_filename_component(broken ${source} NAME_WE)
+  add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${source})
   target_include_directories(test_plugin_${broken} PRIVATE ${PROJECT_SOURCE_DIR}/sdk/include)
   set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins)
-  if(TARGET vocabulary_tests)
-    add_dependencies(vocabulary_tests test_plugin_${broken})
-  endif()
+  foreach(tests vocabulary_tests editor_model_tests)
+    if(TARGET ${tests})
+      add_dependencies(${tests} test_plugin_${broken})
+    endif()
+  endforeach()
 endforeach()
+# The plugin host's tests also load modules directly, as a host of another minor would.
+if(TARGET vocabulary_tests)
+  target_include_directories(vocabulary_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+endif()
 
 # A tool to write generated doodles as sketch files (for looking at what the tests draw).
 add_executable(doodle_generate tools/generate.cpp)

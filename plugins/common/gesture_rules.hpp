@@ -106,7 +106,7 @@ inline doodle_motion_desc motion(const char* name, const char* expression, int h
 // Registers a table of motions; refuses the plugin if the host refuses any of them.
 template <std::size_t N>
 int register_all(const doodle_host* host, const doodle_motion_desc (&motions)[N]) {
-  if (!host || host->abi_version != DOODLE_PLUGIN_ABI_VERSION) return 1;
+  if (!host || host->abi_version != DOODLE_PLUGIN_ABI_MAJOR) return 1;
   for (const auto& m : motions)
     if (host->register_motion(host->host_data, &m) != 0) return 1;
   return 0;
@@ -114,10 +114,9 @@ int register_all(const doodle_host* host, const doodle_motion_desc (&motions)[N]
 
 }  // namespace doodle_rules
 
-// The exported entry point of a bundled plugin.
-#define DOODLE_BUNDLED_PLUGIN(NAME, DESCRIPTION, INIT)                                     \
+// The exported entry point of a bundled plugin (they keep no state: no deinit).
+#define DOODLE_BUNDLED_PLUGIN(NAME, DESCRIPTION, INIT)                                            \
   extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {   \
-    static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_VERSION, NAME, "1.0",      \
-                                              DESCRIPTION, INIT};                          \
-    return &entry;                                                                         \
+    static const doodle_plugin_descriptor entry = DOODLE_PLUGIN_DESCRIPTOR(NAME, "1.0", DESCRIPTION, INIT, nullptr); \
+    return &entry;                                                                                \
   }

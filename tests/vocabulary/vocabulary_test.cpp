@@ -103,7 +103,9 @@ TEST(PluginHost, RefusesAPluginOfAnotherAbiVersion) {
   ASSERT_TRUE(v);
   ASSERT_EQ(v->errors.size(), 1u) << all_errors(*v);
   EXPECT_EQ(v->errors[0].where, test_plugin("wrong_abi"));
-  EXPECT_NE(v->errors[0].message.find("ABI version 2"), std::string::npos) << v->errors[0].message;
+  std::string versions = "built for plugin ABI " + std::to_string(DOODLE_PLUGIN_ABI_MAJOR + 1) + ", this doodle's is " +
+                         std::to_string(DOODLE_PLUGIN_ABI_MAJOR) + "." + std::to_string(DOODLE_PLUGIN_ABI_MINOR);
+  EXPECT_NE(v->errors[0].message.find(versions), std::string::npos) << v->errors[0].message;
   EXPECT_TRUE(has_motion(*v, "walk")) << "the good plugin still loads";
 }
 

@@ -26,6 +26,8 @@ struct RegisteredMotion {
   doodle_identify_fn identify = nullptr;
   void* user = nullptr;
   TokenRegex regex;
+  // The plugin stays initialised (no deinit) while a motion that calls into it exists.
+  std::shared_ptr<const LoadedPlugin> loaded_plugin;
 };
 
 // Why a word became what it became: shown by the editor's inspector and `recognize --json`.

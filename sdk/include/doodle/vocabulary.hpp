@@ -16,6 +16,9 @@
 namespace doodle {
 
 struct RegisteredMotion;  // defined in recognizer.hpp
+// A plugin whose init succeeded (sdk/src/vocabulary/plugin_host.cpp). Held by the vocabulary that
+// loaded it, its copies and its motions; the last of them to go calls the plugin's deinit.
+struct LoadedPlugin;
 
 // The thresholds of recognition for one vocabulary; names match vocabulary.json "thresholds".
 struct RecognitionThresholds {
@@ -61,6 +64,17 @@ struct GestureExample {
   std::vector<TimedStroke> strokes;
 };
 
+// A message a plugin logged while it loaded (doodle_host::log or the "doodle.log" extension).
+struct PluginMessage {
+  enum class Severity { info, warning, error };
+  std::string plugin;  // the plugin's name
+  std::string module;  // its shared module
+  Severity severity = Severity::info;
+  std::string text;    // one line
+  // "plugin NAME: text", with "warning: " or "error: " before the text when it is one.
+  std::string line() const;
+};
+
 // A plugin that was found but not loaded because nobody approved it yet.
 struct PluginRequest {
   std::string plugin;  // its name in vocabulary.json
@@ -78,6 +92,8 @@ struct Vocabulary {
   std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
   std::vector<std::string> plugin_names;
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded
+  std::vector<std::shared_ptr<LoadedPlugin>> loaded_plugins;  // one per plugin whose init succeeded
+  std::vector<PluginMessage> plugin_messages;      // what the plugins logged while loading, in order
   std::vector<PluginRequest> unapproved_plugins;        // found, waiting for the user's approval
   nlohmann::json programs = nlohmann::json::object();  // staged keyframe programs by name
   std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order

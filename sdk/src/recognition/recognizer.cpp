@@ -75,12 +75,17 @@ std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& 
   return out.str();
 }
 
+// What the host hands a plugin to fill: pre-filled from the gesture, with its struct_size.
+doodle_identification prefilled_identification(const doodle_gesture& gesture) {
+  return doodle_identification{sizeof(doodle_identification), gesture.height, gesture.loops, 0, 0, nullptr};
+}
+
 // The first of `candidates` (in the order asked) that accepts the gesture, or null.
 const RegisteredMotion* first_accepting(const std::vector<const RegisteredMotion*>& candidates,
                                         const doodle_gesture& gesture, const doodle_thresholds& thresholds,
                                         doodle_identification* out) {
   for (const RegisteredMotion* candidate : candidates) {
-    *out = doodle_identification{gesture.height, gesture.loops, 0, 0, nullptr};
+    *out = prefilled_identification(gesture);
     if (candidate->identify(candidate->user, &gesture, &thresholds, out)) return candidate;
   }
   return nullptr;
@@ -153,8 +158,10 @@ std::string format_number(double value) {
 // building it per word was a tenth of the whole recognition time).
 Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
                           const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace) {
-  doodle_thresholds thresholds_c{&view, &ThresholdView::get};
+  doodle_thresholds thresholds_c{sizeof(doodle_thresholds), &view, &ThresholdView::get};
   doodle_gesture gesture = gesture_in;
+  // Set here, where every gesture is handed to the plugins, whoever measured it.
+  gesture.struct_size = sizeof(doodle_gesture);
   std::string word_storage = word.symbols;
   gesture.word = word_storage.c_str();
 
@@ -246,7 +253,7 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
       const RegisteredMotion* nearest = nullptr;
       const char* refusal = nullptr;
       for (const RegisteredMotion* candidate : candidates) {
-        doodle_identification asked{gesture.height, gesture.loops, 0, 0, nullptr};
+        doodle_identification asked = prefilled_identification(gesture);
         candidate->identify(candidate->user, &gesture, &thresholds_c, &asked);
         bool pick = runner_up.empty() ? (!nearest || (!refusal && asked.refusal)) : candidate->name == runner_up;
         if (pick) nearest = candidate, refusal = asked.refusal;

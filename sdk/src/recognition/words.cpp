@@ -327,6 +327,7 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
                             std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
                             const StructureThresholds& structure) {
   doodle_gesture g{};
+  g.struct_size = sizeof(doodle_gesture);
   const Token& first = tokens[word.first_token];
   const Token& last = tokens[word.last_token];
   size_t p0 = first.first, p1 = last.last;

@@ -1,26 +1,52 @@
 // dlopen-based plugin host: the ABI version is checked before anything else is touched; every
-// registration is validated (name, expression, callback, duplicates) before it is accepted.
+// registration is validated (name, expression, callback, duplicates) before it is accepted; what
+// a plugin logs is kept for the vocabulary, and its deinit runs once nothing can call it any more.
 #include "vocabulary/plugin_host.hpp"
 
 #include <dlfcn.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 
 namespace doodle {
 namespace fs = std::filesystem;
+
 namespace {
 
+// A plugin is trusted code, but an honest one that logs in a loop must not fill the memory of a
+// vocabulary that is kept for the whole session: a bound on what is kept of its messages.
+constexpr size_t kMaxPluginMessages = 64;
+constexpr size_t kMaxPluginMessageLength = 1000;
+
+// What one plugin's init registers, while it runs.
 struct Registration {
-  std::string plugin_name;
   std::string path;
   const std::vector<std::string>* taken;
-  std::vector<std::shared_ptr<const RegisteredMotion>> motions;
+  std::vector<std::shared_ptr<RegisteredMotion>> motions;
   std::vector<Diagnostic> errors;
+  std::vector<PluginMessage> messages;
 };
+
+}  // namespace
+
+// Owns the doodle_host handed to the plugin (its address is what the plugin may keep until deinit
+// returns) and calls deinit once, when the last vocabulary, copy or motion holding it lets go.
+struct LoadedPlugin {
+  std::string name, path;
+  const doodle_plugin_descriptor* entry = nullptr;
+  doodle_host host{};
+  std::mutex mutex;                    // log may be called from any thread
+  Registration* loading = nullptr;     // while init runs: where registrations and messages go
+  bool initialized = false;            // init returned 0: deinit is owed
+  ~LoadedPlugin();
+};
+
+namespace {
 
 bool valid_name(const char* name) {
   if (!name || !*name) return false;
@@ -30,15 +56,52 @@ bool valid_name(const char* name) {
   return std::strlen(name) < 64;
 }
 
+LoadedPlugin& plugin_of(void* host_data) { return *static_cast<LoadedPlugin*>(host_data); }
+
+// One line of bounded length: the CLI prints each message on one line.
+std::string one_line(const char* text) {
+  if (!text) return "(null message)";
+  std::string line(text, strnlen(text, kMaxPluginMessageLength + 1));
+  if (line.size() > kMaxPluginMessageLength) line = line.substr(0, kMaxPluginMessageLength) + "...";
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  return line;
+}
+
+// Kept for the vocabulary while the plugin loads; afterwards (from identify or deinit) the
+// vocabulary is in use and cannot take it, so it goes to stderr, where the CLI prints the others.
+void add_message(LoadedPlugin& plugin, PluginMessage::Severity severity, const char* text) {
+  PluginMessage message{plugin.name, plugin.path, severity, one_line(text)};
+  std::lock_guard lock(plugin.mutex);
+  if (!plugin.loading) {
+    std::fprintf(stderr, "doodle: %s\n", message.line().c_str());
+    return;
+  }
+  auto& kept = plugin.loading->messages;
+  if (kept.size() < kMaxPluginMessages) kept.push_back(std::move(message));
+  else if (kept.size() == kMaxPluginMessages)
+    kept.push_back({plugin.name, plugin.path, PluginMessage::Severity::warning,
+                    "more than " + std::to_string(kMaxPluginMessages) + " messages; the rest are dropped"});
+}
+
 int register_motion(void* host_data, const doodle_motion_desc* desc) {
-  auto& reg = *static_cast<Registration*>(host_data);
+  LoadedPlugin& plugin = plugin_of(host_data);
+  std::lock_guard lock(plugin.mutex);
+  if (!plugin.loading) {
+    std::fprintf(stderr, "doodle: %s: register_motion after init returned: refused\n", plugin.path.c_str());
+    return 1;
+  }
+  Registration& reg = *plugin.loading;
   auto refuse = [&](const std::string& why) {
     reg.errors.push_back(make_error(reg.path, why));
     return 1;
   };
   if (!desc) return refuse("registered a null motion");
-  if (desc->struct_size < sizeof(doodle_motion_desc))
-    return refuse("motion description too small (built against an older header?)");
+  // Every field up to summary is there in every plugin of this major; later ones are read only
+  // where the plugin's struct_size covers them.
+  if (!DOODLE_HAS_FIELD(desc, doodle_motion_desc, summary))
+    return refuse("motion description too small (struct_size " + std::to_string(desc->struct_size) +
+                  ", at least " + std::to_string(sizeof(doodle_motion_desc)) + ")");
   if (!valid_name(desc->name))
     return refuse(std::string("motion name '") + (desc->name ? desc->name : "(null)") +
                   "' is not a lower_case identifier");
@@ -54,7 +117,7 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   if (!regex) return refuse("motion '" + name + "': " + regex.error().text());
   auto motion = std::make_shared<RegisteredMotion>();
   motion->name = name;
-  motion->plugin = reg.plugin_name;
+  motion->plugin = plugin.name;
   motion->expression = desc->expression;
   motion->program = desc->program && *desc->program ? desc->program : name;
   motion->summary = desc->summary ? desc->summary : "";
@@ -68,14 +131,56 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
 }
 
 void log_message(void* host_data, const char* message) {
-  auto& reg = *static_cast<Registration*>(host_data);
-  (void)reg;
-  (void)message;  // plugins' informational logs are not errors; the editor's log panel shows them later
+  add_message(plugin_of(host_data), PluginMessage::Severity::info, message);
+}
+
+void log_with_severity(const doodle_host* host, uint32_t severity, const char* message) {
+  if (!host) return;
+  // A severity from a newer header than this host's is shown as the plainest.
+  add_message(plugin_of(host->host_data),
+              severity == DOODLE_LOG_ERROR     ? PluginMessage::Severity::error
+              : severity == DOODLE_LOG_WARNING ? PluginMessage::Severity::warning
+                                               : PluginMessage::Severity::info,
+              message);
+}
+
+const void* get_extension(const doodle_host* host, const char* id) {
+  static const doodle_host_log log_extension{sizeof(doodle_host_log), &log_with_severity};
+  if (!host || !id) return nullptr;
+  if (std::strcmp(id, DOODLE_EXTENSION_LOG) == 0) return &log_extension;
+  return nullptr;
+}
+
+std::string abi_text(uint32_t major, uint32_t minor) { return std::to_string(major) + "." + std::to_string(minor); }
+
+// Refuses a plugin of another major or a newer minor. The minor of another major is never read:
+// a descriptor of major 1 ends before it.
+std::optional<Diagnostic> incompatible_abi(const std::string& path, const doodle_plugin_descriptor& entry,
+                                           PluginAbi host) {
+  std::string ours = "this doodle's is " + abi_text(host.major, host.minor);
+  if (entry.abi_version != host.major)
+    return make_error(path, "built for plugin ABI " + std::to_string(entry.abi_version) + ", " + ours +
+                                ": a plugin loads only in a host of its major (rebuild it against this "
+                                "doodle's doodle/plugin.h)");
+  if (!doodle_plugin_abi_is_compatible(host.major, host.minor, entry.abi_version, entry.abi_minor))
+    return make_error(path, "built for plugin ABI " + abi_text(entry.abi_version, entry.abi_minor) + ", " + ours +
+                                ": it needs a newer doodle (a plugin loads in a host of its major with "
+                                "the same minor or a newer one)");
+  return std::nullopt;
 }
 
 }  // namespace
 
-PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken) {
+LoadedPlugin::~LoadedPlugin() {
+  if (initialized && entry->deinit) entry->deinit(&host);
+}
+
+std::string PluginMessage::line() const {
+  const char* label = severity == Severity::error ? "error: " : severity == Severity::warning ? "warning: " : "";
+  return "plugin " + plugin + ": " + label + text;
+}
+
+PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
   PluginLoadResult result;
   // Modules stay loaded for the life of the process: their callbacks are referenced by motions.
   void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
@@ -94,27 +199,42 @@ PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std
     result.errors.push_back(make_error(path, DOODLE_PLUGIN_ENTRY_SYMBOL "() returned null"));
     return result;
   }
-  if (entry->abi_version != DOODLE_PLUGIN_ABI_VERSION) {
-    result.errors.push_back(make_error(path, "plugin ABI version " + std::to_string(entry->abi_version) +
-                                                 ", this doodle needs " + std::to_string(DOODLE_PLUGIN_ABI_VERSION)));
+  if (auto refused = incompatible_abi(path, *entry, host_abi)) {
+    result.errors.push_back(std::move(*refused));
     return result;
   }
   if (!entry->init) {
     result.errors.push_back(make_error(path, "plugin has no init function"));
     return result;
   }
+  auto plugin = std::make_shared<LoadedPlugin>();
+  plugin->name = entry->name && *entry->name ? entry->name : fs::path(path).stem().string();
+  plugin->path = path;
+  plugin->entry = entry;
+  plugin->host = doodle_host{sizeof(doodle_host), host_abi.major, host_abi.minor, plugin.get(),
+                             &register_motion, &log_message, &get_extension};
   Registration reg;
-  reg.plugin_name = entry->name && *entry->name ? entry->name : fs::path(path).stem().string();
   reg.path = path;
   reg.taken = &taken;
-  doodle_host host{DOODLE_PLUGIN_ABI_VERSION, &reg, &register_motion, &log_message};
-  if (int status = entry->init(&host); status != 0) {
+  plugin->loading = &reg;
+  int status = entry->init(&plugin->host);
+  {
+    std::lock_guard lock(plugin->mutex);
+    plugin->loading = nullptr;
+  }
+  result.messages = std::move(reg.messages);
+  if (status != 0) {
     reg.errors.push_back(make_error(path, "plugin init refused to load (status " + std::to_string(status) + ")"));
     result.errors = std::move(reg.errors);
     return result;
   }
-  result.motions = std::move(reg.motions);
+  plugin->initialized = true;
+  for (auto& motion : reg.motions) {
+    motion->loaded_plugin = plugin;
+    result.motions.push_back(std::move(motion));
+  }
   result.errors = std::move(reg.errors);
+  result.plugin = std::move(plugin);
   result.path = path;
   return result;
 }

@@ -86,6 +86,8 @@ void load_named_plugin(Vocabulary& vocabulary, const std::string& name, const st
   }
   PluginLoadResult loaded = load_plugin_file(*module, taken);
   for (auto& e : loaded.errors) vocabulary.errors.push_back(std::move(e));
+  for (auto& m : loaded.messages) vocabulary.plugin_messages.push_back(std::move(m));
+  if (loaded.plugin) vocabulary.loaded_plugins.push_back(std::move(loaded.plugin));
   if (!loaded.path.empty()) vocabulary.plugin_paths.push_back(loaded.path);
   for (auto& motion : loaded.motions) {
     taken.push_back(motion->name);

@@ -22,6 +22,6 @@ static int init(const doodle_host* host) {
   return 0;
 }
 extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {
-  static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_VERSION, "bad_motions", "1", "", init};
+  static const doodle_plugin_descriptor entry = DOODLE_PLUGIN_DESCRIPTOR("bad_motions", "1", "", init, nullptr);
   return &entry;
 }

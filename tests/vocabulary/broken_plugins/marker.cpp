@@ -18,6 +18,6 @@ static int init(const doodle_host* host) {
   return 0;
 }
 extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {
-  static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_VERSION, "marker", "1", "", init};
+  static const doodle_plugin_descriptor entry = DOODLE_PLUGIN_DESCRIPTOR("marker", "1", "", init, nullptr);
   return &entry;
 }

@@ -11,6 +11,6 @@ static int init(const doodle_host* host) {
   return 7;
 }
 extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {
-  static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_VERSION, "refuses", "1", "", init};
+  static const doodle_plugin_descriptor entry = DOODLE_PLUGIN_DESCRIPTOR("refuses", "1", "", init, nullptr);
   return &entry;
 }
