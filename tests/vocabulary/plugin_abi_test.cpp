@@ -240,5 +240,17 @@ TEST_F(PluginAbiTest, TheHostSetsStructSizeOnWhatItHandsOut) {
   EXPECT_EQ(seen.identification, sizeof(doodle_identification));
 }
 
+TEST_F(PluginAbiTest, TheCommandLinePrintsWhatAPluginLogsOnStderr) {
+  std::ofstream(root / "vocabularies/v/vocabulary.json") << R"({"plugins": ["lifecycle"]})";
+  std::string out, err;
+  std::string command = "DOODLE_VOCABULARY_PATH='" + (root / "vocabularies").string() + "' " +
+                        test::doodle_executable() + " vocab show v --allow-plugins";
+  EXPECT_EQ(test::run_command(command, &out, &err), 0) << err;
+  EXPECT_NE(err.find("doodle: plugin lifecycle: hello from init\n"), std::string::npos) << err;
+  EXPECT_NE(err.find("doodle: plugin lifecycle: warning: a warning from init\n"), std::string::npos) << err;
+  EXPECT_NE(err.find("doodle: plugin lifecycle: goodbye from deinit\n"), std::string::npos) << err;
+  EXPECT_EQ(marks(), "init\ndeinit\n") << "the command line unloads its vocabulary too";
+}
+
 }  // namespace
 }  // namespace doodle

@@ -45,7 +45,13 @@ PluginPolicy plugin_policy(const Args& args) {
   return policy;
 }
 
+void print_plugin_messages(const Vocabulary& vocabulary) {
+  for (const auto& message : vocabulary.plugin_messages) std::cerr << "doodle: " << message.line() << "\n";
+}
+
 void warn_vocabulary_problems(const Vocabulary& vocabulary) {
+  // A plugin's messages first: they were logged before, and often explain, its refusal.
+  print_plugin_messages(vocabulary);
   for (const auto& problem : vocabulary.errors) std::cerr << "doodle: warning: " << problem.text() << "\n";
 }
 

@@ -18,8 +18,11 @@ std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::str
 // The plugin policy the command line asks for (--allow-plugins).
 PluginPolicy plugin_policy(const Args& args);
 // Says on stderr what of the vocabulary failed to load (a missing or broken plugin leaves its
-// gestures unknown: the user must hear which plugin it was).
+// gestures unknown: the user must hear which plugin it was), after what its plugins logged.
 void warn_vocabulary_problems(const Vocabulary& vocabulary);
+// What the vocabulary's plugins logged while loading, on stderr: "doodle: plugin NAME: message".
+// (What they log later, the plugin host prints there itself.)
+void print_plugin_messages(const Vocabulary& vocabulary);
 
 // load_scene / animate_scene with the command line's plugin policy; failures are reported (exit
 // code in exit_code), what of the vocabulary failed to load is warned about on stderr.

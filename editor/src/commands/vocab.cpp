@@ -69,6 +69,7 @@ int show(const Args& args) {
   auto vocabulary = load_vocabulary(args.positional[1], plugin_policy(args));
   if (!vocabulary) return report_error(args, "", vocabulary.error().text());
   const Vocabulary& v = **vocabulary;
+  print_plugin_messages(v);
   if (args.has("--json")) {
     std::cout << vocabulary_json(v).dump(2) << "\n";
   } else {
@@ -94,6 +95,7 @@ int sheet(const Args& args) {
   auto vocabulary = load_vocabulary(args.positional[1], plugin_policy(args));
   if (!vocabulary) return report_error(args, "", vocabulary.error().text());
   const Vocabulary& v = **vocabulary;
+  print_plugin_messages(v);
   if (v.gesture_examples.empty()) return report_error(args, v.path, "this vocabulary has no gestures.json examples");
   namespace fs = std::filesystem;
   fs::path dir = args.get("-o");
