@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -403,6 +404,36 @@ TEST(Document, NewDocumentForgetsEverything) {
   EXPECT_FALSE(document.dirty());
   EXPECT_FALSE(document.can_undo());
   EXPECT_TRUE(document.path().empty());
+}
+
+TEST(Document, WhatAVocabularysPluginsLogReachesTheLogPanel) {
+  // A user's vocabulary whose plugin (tests/vocabulary/broken_plugins/lifecycle.c) logs as it
+  // loads, approved as the editor would after "Trust and load".
+  fs::path dir = temp_dir("plugin_log");
+  fs::create_directories(dir / "vocabularies/logs/programs");
+  std::ofstream(dir / "vocabularies/logs/vocabulary.json") << R"({"plugins": ["lifecycle"]})";
+  ::setenv("DOODLE_VOCABULARY_PATH", (dir / "vocabularies").c_str(), 1);
+  ::setenv("DOODLE_PLUGIN_PATH", test::binary_path("test-plugins").c_str(), 1);
+  ::setenv("XDG_CONFIG_HOME", (dir / "config").c_str(), 1);
+  ASSERT_TRUE(approve_plugin(test::binary_path("test-plugins/lifecycle.so")));
+  {
+    Document document;
+    document.apply(edit::SetVocabulary{"logs", "human"});
+    auto logged = [&](LogLevel level, const std::string& text) {
+      return std::any_of(document.log.entries().begin(), document.log.entries().end(),
+                         [&](const LogEntry& e) { return e.level == level && e.text == text; });
+    };
+    EXPECT_TRUE(logged(LogLevel::info, "plugin lifecycle: hello from init"));
+    EXPECT_TRUE(logged(LogLevel::warning, "plugin lifecycle: warning: a warning from init"));
+    document.apply(edit::SetThreshold{"h_walk", 0.3});
+    size_t hellos = std::count_if(document.log.entries().begin(), document.log.entries().end(),
+                                  [](const LogEntry& e) { return e.text == "plugin lifecycle: hello from init"; });
+    EXPECT_EQ(hellos, 1u) << "logged once, when the vocabulary was read, not at each recompute";
+  }
+  ::unsetenv("DOODLE_VOCABULARY_PATH");
+  ::unsetenv("DOODLE_PLUGIN_PATH");
+  ::unsetenv("XDG_CONFIG_HOME");
+  fs::remove_all(dir);
 }
 
 TEST(VocabularyThresholds, SavedIntoACopyOfTheVocabulary) {

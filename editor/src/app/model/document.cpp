@@ -15,6 +15,7 @@ Document::Document() : content_(default_content()) { recompute(Stage::vocabulary
 
 void Document::recompute(Stage from) {
   editor::recompute(scene_, content_, library_, from);
+  log_plugin_messages();
   if (selected_motion_ >= int(scene_.recognition.motions.size())) selected_motion_ = -1;
   double duration = current_duration();
   if (playback.time > duration) playback.time = duration;
@@ -186,6 +187,15 @@ void Document::restore(DocumentContent content, const std::string& original_path
   set_content(std::move(content), next_id_++, Stage::vocabulary);
   mode_ = scene_.character.skeleton ? EditMode::motion : EditMode::character;
   log.info("restored the last session" + (original_path.empty() ? std::string() : " of " + original_path));
+}
+
+void Document::log_plugin_messages() {
+  for (const auto& vocabulary : library_.take_newly_loaded())
+    for (const PluginMessage& message : vocabulary->plugin_messages)
+      log.add(message.severity == PluginMessage::Severity::error     ? LogLevel::error
+              : message.severity == PluginMessage::Severity::warning ? LogLevel::warning
+                                                                      : LogLevel::info,
+              message.line());
 }
 
 void Document::reload_vocabularies() {

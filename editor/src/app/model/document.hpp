@@ -109,6 +109,8 @@ class Document {
     std::string merge_key;
   };
   void recompute(Stage from);
+  // What the plugins of vocabularies loaded since the last call logged, into `log`.
+  void log_plugin_messages();
   void set_content(DocumentContent content, uint64_t id, Stage from);
   void finish_live_playback();
   bool step_history(std::vector<Snapshot>& from, std::vector<Snapshot>& to);

@@ -5,6 +5,7 @@
 #include <doodle/thresholds.hpp>
 
 #include <chrono>
+#include <utility>
 
 namespace doodle::editor {
 
@@ -24,7 +25,12 @@ Result<std::shared_ptr<const Vocabulary>> VocabularyLibrary::get(const std::stri
   }
   std::shared_ptr<const Vocabulary> vocabulary = loaded.value();
   loaded_[name_or_path] = vocabulary;
+  newly_loaded_.push_back(vocabulary);
   return vocabulary;
+}
+
+std::vector<std::shared_ptr<const Vocabulary>> VocabularyLibrary::take_newly_loaded() {
+  return std::exchange(newly_loaded_, {});
 }
 
 void VocabularyLibrary::reload() {

@@ -20,9 +20,13 @@ class VocabularyLibrary {
   Result<std::shared_ptr<const Vocabulary>> get(const std::string& name_or_path);
   void reload();
   std::vector<std::string> available();  // list_vocabularies(), cached until reload()
+  // The vocabularies read from disk since the last call, once each: what their plugins logged
+  // goes to the log panel once, not at every recompute.
+  std::vector<std::shared_ptr<const Vocabulary>> take_newly_loaded();
 
  private:
   std::map<std::string, std::shared_ptr<const Vocabulary>> loaded_;
+  std::vector<std::shared_ptr<const Vocabulary>> newly_loaded_;
   std::map<std::string, Diagnostic> failed_;
   std::optional<std::vector<std::string>> names_;
 };

@@ -1,5 +1,5 @@
 // The vocabulary panel: the vocabularies found on the search path (switch between them), the
-// current one's plugins and motions, what failed to load and why, and reload.
+// current one's plugins and motions, what failed to load and why, what the plugins logged, and reload.
 #include <imgui.h>
 
 #include <algorithm>
@@ -37,6 +37,13 @@ void draw_vocabulary_panel(EditorUi& ui) {
   if (vocabulary.errors.empty()) ImGui::TextDisabled("none");
   for (const auto& error : vocabulary.errors)
     ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", error.text().c_str());
+
+  section_heading("plugin messages");
+  if (vocabulary.plugin_messages.empty()) ImGui::TextDisabled("none");
+  for (const auto& message : vocabulary.plugin_messages) {
+    if (message.severity == PluginMessage::Severity::info) ImGui::TextWrapped("%s", message.line().c_str());
+    else ImGui::TextColored(ImVec4(0.75f, 0.45f, 0.0f, 1), "%s", message.line().c_str());
+  }
 
   section_heading("motions");
   ImGui::Text("%zu motions registered", vocabulary.motions.size());
