@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Corpus B of motion doodles for `doodle recognize --json` (issue 11 item 6).
 
-Written from /work/shared/CONTRACT.md ("The core gestures", the sketch file format) and
+Written from docs/contract.md ("The core gestures", the sketch file format) and
 docs/vocabulary.md (the gesture sheet) only; it shares no code, shape family or parameter with
 tests/outside/motion_corpus.py or tests/support/doodle_generator.cpp.  Standard library only.
 

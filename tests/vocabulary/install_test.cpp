@@ -1,4 +1,4 @@
-// The installed layout (CONTRACT.md): `cmake --install` into a scratch prefix, then the installed
+// The installed layout (docs/contract.md): `cmake --install` into a scratch prefix, then the installed
 // doodle run from another folder uses only what was installed, and a plugin project of one's own
 // builds against the installed CMake package (find_package(doodle), doodle::plugin) and loads.
 #include <gtest/gtest.h>
