@@ -216,6 +216,15 @@ TEST_F(Trust, TheCommandLineNeedsAFlagForAnUnapprovedPlugin) {
   code = test::run_command(test::doodle_executable() + " recognize --allow-plugins " + file, &out, &err);
   EXPECT_EQ(code, 0) << err;
   EXPECT_TRUE(marker_ran());
+  // Every command that loads the vocabulary takes the flag, export included (which needs the
+  // vocabulary's programs: the human's).
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["locomotion", "marker"], "programs": "programs"})");
+  fs::copy(test::source_path("vocabularies/human/programs"), root / "data/doodle/vocabularies/mine/programs",
+           fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  std::string bvh = (root / "out.bvh").string();
+  code = test::run_command(test::doodle_executable() + " export --allow-plugins " + file + " -o " + bvh, &out, &err);
+  EXPECT_EQ(code, 0) << err;
+  EXPECT_TRUE(std::filesystem::exists(bvh));
 }
 
 TEST(CommandLine, AnUnknownOptionIsAUsageError) {

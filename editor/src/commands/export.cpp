@@ -2,15 +2,9 @@
 // buffer embedded) or BVH, sampled at N frames per second (default 60, the same as `bake`, so
 // that an export and a bake with the same --fps have their frames at the same times).
 #include <doodle/export.hpp>
+#include <doodle/files.hpp>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstdlib>
-#include <cstring>
-#include <fcntl.h>
 #include <string>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "cli/scene_loading.hpp"
 
@@ -19,37 +13,8 @@ namespace {
 
 constexpr double kDefaultFps = 60;
 
-// Writes bytes to a temporary beside path, then renames it over path: readers see the old file
-// or the whole new one, never a part. "" or what went wrong.
-std::string write_atomically(const std::string& path, const std::string& bytes) {
-  std::string temporary = path + ".tmp-XXXXXX";
-  int fd = mkstemp(temporary.data());
-  if (fd < 0) return std::string("cannot create a file beside it: ") + std::strerror(errno);
-  // mkstemp makes the file private; an export is an ordinary file like any other the user writes.
-  const mode_t mask = umask(0);
-  umask(mask);
-  fchmod(fd, 0666 & ~mask);
-  const char* data = bytes.data();
-  size_t left = bytes.size();
-  std::string problem;
-  while (left > 0 && problem.empty()) {
-    ssize_t n = ::write(fd, data, left);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) problem = std::string("cannot write: ") + std::strerror(errno);
-    else data += n, left -= size_t(n);
-  }
-  if (problem.empty() && fsync(fd) != 0) problem = std::string("cannot write: ") + std::strerror(errno);
-  if (close(fd) != 0 && problem.empty()) problem = std::string("cannot write: ") + std::strerror(errno);
-  if (problem.empty() && std::rename(temporary.c_str(), path.c_str()) != 0)
-    problem = std::string("cannot move the file into place: ") + std::strerror(errno);
-  if (!problem.empty()) std::remove(temporary.c_str());
-  return problem;
-}
-
 int run(const Args& args) {
-  int code = kExitOk;
-  for (const auto& [name, value] : args.options)
-    if (name != "-o" && name != "--fps") return report_usage("export", "unknown option " + name);
+  int code = kExitOk;  // options were checked against the command's list (and the common switches)
   auto path = single_file_argument("export", args, code);
   if (!path) return code;
   const std::string out = args.get("-o");
@@ -67,8 +32,8 @@ int run(const Args& args) {
   if (!scene) return code;
   auto bytes = export_animation(scene->animation, *format, *fps);
   if (!bytes) return report_error(args, *path, bytes.error().text());
-  if (std::string problem = write_atomically(out, bytes.value()); !problem.empty())
-    return report_error(args, out, problem);
+  if (auto written = write_file_atomically(out, bytes.value()); !written)
+    return report_error(args, out, written.error().text());
   return kExitOk;
 }
 

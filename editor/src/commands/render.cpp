@@ -6,6 +6,7 @@
 #include <doodle/pipeline.hpp>
 #include <doodle/process.hpp>
 #include <doodle/render.hpp>
+#include <doodle/synthesis.hpp>
 #include <stb/stb_image_write.h>
 
 #include <algorithm>
@@ -434,6 +435,12 @@ std::unique_ptr<RenderJob> start_render(const Args& args, const std::string& ske
   job->animated = animate_scene_or_report(args, sketch_path, *sketch, exit_code);
   if (!job->animated) return nullptr;
   const AnimatedScene& scene = *job->animated;
+  // A pose with impossible numbers (a broken plugin's program) is refused before anything is
+  // drawn, as bake and export refuse it: a render of garbage is not a render.
+  if (auto finite = check_frames_finite(bake(scene.animation, settings.fps)); !finite) {
+    exit_code = report_error(args, sketch_path, finite.error().text());
+    return nullptr;
+  }
 
   auto context = OffscreenContext::create(settings.width, settings.height);
   if (!context) {
