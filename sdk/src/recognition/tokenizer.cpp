@@ -353,19 +353,6 @@ struct StreamingTokenizer::State {
 
   static constexpr double kUnknown = -1;
 
-  // Whether every triangle side of sample k is known, so that its sharpness is final: its
-  // stroke has ended, corner_span samples follow it, or one that follows lies beyond d_max
-  // (the side search stops at the first such sample).
-  bool sides_known(size_t k) const {
-    if (stroke_sample_end(samples[k].stroke) != kNever || k + corner_span < samples.size()) return true;
-    const double dmax2 = th.corner_max_distance * th.corner_max_distance;
-    for (size_t m = k + 1; m < samples.size(); ++m) {
-      double dx = samples[m].x - samples[k].x, dy = samples[m].y - samples[k].y;
-      if (dx * dx + dy * dy > dmax2) return true;
-    }
-    return false;
-  }
-
   double sharpness_of(size_t k) {
     if (sharpness[k] == kUnknown) sharpness[k] = corner_sharpness(k);
     return sharpness[k];
@@ -383,35 +370,13 @@ struct StreamingTokenizer::State {
       // Every sample compared with k (up to corner_span after it) must have its triangle sides.
       size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
       size_t sides_need = need == stroke_sample_end(s) ? need : std::min(k + 2 * corner_span + 1, stroke_sample_end(s));
-      const bool complete = sides_need <= samples.size() && speed_known_until(samples[k].t + th.speed_max_window);
-      bool slow;
-      double sharp;
-      Vec2 p{samples[k].x, samples[k].y};
-      size_t lo = k > corner_span ? k - corner_span : 0;
-      if (complete) {
-        slow = slow_at(k);
-        sharp = slow ? sharpness_of(k) : 0;
-      } else {
-        // Decide now what the whole look-ahead would decide, where what is known already shows
-        // it (the recognition delay is mostly this look-ahead): a sample with no admissible
-        // triangle is never a corner, and one slow against the fastest speed known so far stays
-        // slow (the window's maximum only grows). A sharp sample that may still turn out fast,
-        // or whose neighbours' sides are not known yet, waits.
-        if (speed_done <= k || !sides_known(k)) break;
-        sharp = sharpness_of(k);
-        if (sharp > 0) {
-          slow = slow_at(k);
-          if (!slow || need > samples.size()) break;
-          bool known = true;
-          for (size_t j = lo; j < need && known; ++j) {
-            double dx = samples[j].x - p.x, dy = samples[j].y - p.y;
-            known = samples[j].stroke != s || dx * dx + dy * dy >= dmax2 || sharpness[j] != kUnknown || sides_known(j);
-          }
-          if (!known) break;
-        }
-      }
+      if (sides_need > samples.size() || !speed_known_until(samples[k].t + th.speed_max_window)) break;
+      bool slow = slow_at(k);
+      double sharp = slow ? sharpness_of(k) : 0;
       if (sharp > 0) {
         bool best = true;
+        Vec2 p{samples[k].x, samples[k].y};
+        size_t lo = k > corner_span ? k - corner_span : 0;
         for (size_t j = lo; j < need && best; ++j) {
           if (j == k || samples[j].stroke != s) continue;
           double dx = samples[j].x - p.x, dy = samples[j].y - p.y;
