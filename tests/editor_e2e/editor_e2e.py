@@ -482,6 +482,9 @@ def main():
                   f"{latency['median']:.1f} p95 {latency['p95']:.1f} worst {latency['worst']:.1f}; idle CPU {idle_cpu:.1f}%; "
                   f"recognition {stats['recompute_ms']['recognition']:.2f} ms + synthesis "
                   f"{stats['recompute_ms']['synthesis']:.2f} ms for {stats['motion_points']} points")
+            starts = stats.get("live_start_ms", {})
+            print(f"live: a gesture's end -> the character playing it, sketch ms median {starts.get('median', 0):.0f} "
+                  f"p90 {starts.get('p90', 0):.0f} worst {starts.get('worst', 0):.0f} ({starts.get('count', 0)} gestures)")
     finally:
         if editor and editor.poll() is None:
             editor.kill()

@@ -256,6 +256,11 @@ TEST(Document, DrawingFeedsTheStreamingRecognizerWhileThePenIsDown) {
     committed_while_drawing = document.live().recognition().motions.size();
   }
   EXPECT_GE(committed_while_drawing, 2u) << "motions commit before the pen is lifted";
+  // Each step plays as soon as the pen reaches its end (the live reading), not when the
+  // tokenizer is sure of it a few tenths of a second later.
+  ASSERT_GE(document.live().start_delays().size(), 3u);
+  for (size_t i = 0; i + 1 < document.live().start_delays().size(); ++i)
+    EXPECT_LE(document.live().start_delays()[i], 0.1) << "step " << i;
   ASSERT_TRUE(document.live().animation()) << "the live animation exists while drawing";
   EXPECT_GT(document.live().synthesis_count(), 1);
   Pose pose;

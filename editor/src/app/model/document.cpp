@@ -301,6 +301,8 @@ void Document::pen_up(double wall) {
   DrawTarget target = live_.target();
   TimedStroke stroke = live_.end();
   last_stroke_end_wall_ = wall;
+  if (target == DrawTarget::motion)
+    live_start_delays_.insert(live_start_delays_.end(), live_.start_delays().begin(), live_.start_delays().end());
   if (stroke.size() < 2) {  // a click, not a stroke
     live_.cancel();
     return;

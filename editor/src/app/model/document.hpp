@@ -77,6 +77,8 @@ class Document {
   bool drawing() const { return live_.active(); }
   // The live animation of the last motion stroke keeps playing after pen-up until it ends.
   bool playing_live() const { return live_playback_; }
+  // Every motion stroke's live start delays (LiveDrawing::start_delays), for the editor's stats.
+  const std::vector<double>& live_start_delays() const { return live_start_delays_; }
   DrawingSettings drawing_settings;
   // Every pen event and mode switch since the document was made (see input_log.hpp), so that a
   // session can be written out and replayed. Bounded: the oldest events go first.
@@ -125,6 +127,7 @@ class Document {
   EditMode mode_ = EditMode::motion;
   LiveDrawing live_;
   bool live_playback_ = false;
+  std::vector<double> live_start_delays_;
   double last_stroke_end_wall_ = -1;
   int selected_motion_ = -1;
   std::vector<InputEvent> input_events_;

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace doodle::editor {
 
@@ -97,6 +98,16 @@ void LiveDrawing::resynthesize() {
   for (const Motion& m : recognizer_->provisional_motions()) motions.push_back(m);
   for (double t : recognizer_->provisional_times()) options.commit_times.push_back(t);
   options.end_time = sketch_now();
+  // Only gestures of this stroke count (the doodle before it was replayed in one go at begin).
+  for (const Motion& m : motions) {
+    if (m.type == "stand" || m.t1 < sketch_origin_) continue;
+    bool played = std::any_of(played_.begin(), played_.end(), [&](const auto& p) {
+      return p.first == m.type && std::abs(p.second - m.t0) < 0.05;
+    });
+    if (played) continue;
+    played_.push_back({m.type, m.t0});
+    start_delays_.push_back(std::max(0.0, sketch_now() - m.t1));
+  }
   auto animation = synthesize(*skeleton_, motions, vocabulary_->programs, options);
   if (animation) animation_ = std::move(animation.value());
   ++synthesis_count_;
@@ -125,6 +136,8 @@ void LiveDrawing::cancel() {
   vocabulary_.reset();
   skeleton_.reset();
   synthesized_version_ = SIZE_MAX;
+  played_.clear();
+  start_delays_.clear();
   animation_.reset();
 }
 

@@ -8,6 +8,8 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "app/model/scene_state.hpp"
@@ -51,6 +53,9 @@ class LiveDrawing {
   const Recognition& recognition() const;                       // committed so far
   const std::optional<Animation>& animation() const { return animation_; }  // live timing
   int synthesis_count() const { return synthesis_count_; }
+  // Per gesture of this stroke (stands left out): sketch seconds from its end to the first live
+  // animation that played it; 0 when it was playing by then. The figure the issue asks for.
+  const std::vector<double>& start_delays() const { return start_delays_; }
   double last_synthesis_ms() const { return last_synthesis_ms_; }
 
  private:
@@ -71,6 +76,8 @@ class LiveDrawing {
   std::shared_ptr<const Vocabulary> vocabulary_;
   std::optional<Skeleton> skeleton_;
   size_t synthesized_version_ = SIZE_MAX;  // the recognizer's live_version last synthesized
+  std::vector<std::pair<std::string, double>> played_;  // type and start of each gesture played so far
+  std::vector<double> start_delays_;
   std::optional<Animation> animation_;
   int synthesis_count_ = 0;
   double last_synthesis_ms_ = 0;

@@ -677,6 +677,11 @@ void write_stats(App& app) {
                         {"recompute_ms", {{"recognition", app.ui.document.scene().recognition_ms},
                                           {"synthesis", app.ui.document.scene().synthesis_ms}}},
                         {"motion_points", app.ui.document.scene().motion.points.size()}};
+  // Sketch milliseconds from each gesture's end to the live animation playing it.
+  std::vector<float> starts;
+  for (double d : app.ui.document.live_start_delays()) starts.push_back(float(1000 * d));
+  out["live_start_ms"] = {{"count", starts.size()}, {"median", percentile(starts, 0.5)},
+                          {"p90", percentile(starts, 0.9)}, {"worst", percentile(starts, 1.0)}};
   std::string temporary = app.stats_path + ".tmp";
   { std::ofstream(temporary) << out.dump(2) << "\n"; }
   std::error_code error;
