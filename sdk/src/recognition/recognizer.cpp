@@ -333,6 +333,12 @@ struct StreamingRecognizer::State {
   size_t live_version = 0;        // bumped when the committed motions or the readings change
   bool pen_on_ground = true;
   int provisional_attempts = 0;  // left for this visit to the ground
+  int points_on_ground = 0;      // of this visit, before its bottom
+  double lowest_on_ground = 0;
+  // The bottom of a visit: below this fraction of ground_tolerance, rising again by the
+  // tokenizer's vertical_hysteresis, or this many points after entering the band.
+  static constexpr double kBottomFraction = 0.4;
+  static constexpr int kMostPointsBeforeTheBottom = 6;
   // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
   // pixels of several millimetres, and a held pen jitters by one.
   double input_quantum = std::numeric_limits<double>::infinity();
@@ -429,6 +435,10 @@ struct StreamingRecognizer::State {
   }
 
   void commit(Motion motion, WordTrace trace, double committed_at) {
+    // Readings of this word and of anything before it are spent: those starting before its
+    // middle (the next word's reading starts about where this one ends).
+    const double middle = 0.5 * (motion.t0 + motion.t1);
+    if (std::erase_if(readings, [&](const Reading& r) { return r.motion.t0 < middle; })) ++live_version;
     previous = motion.type;
     // The paper: a jump arc is a standing jump when the feet are together, a leap after a step.
     const auto& apart = vocabulary->feet_apart_after;
@@ -449,8 +459,6 @@ struct StreamingRecognizer::State {
           r.motion.direction == motion.direction &&
           std::abs(r.motion.t1 - motion.t1) <= thresholds.provisional_end_tolerance)
         at = std::min(at, std::max(r.shown_at, motion.t1));
-    // Readings of this word and of anything before it are spent.
-    std::erase_if(readings, [&](const Reading& r) { return r.motion.t0 <= motion.t1 - thresholds.provisional_end_tolerance; });
     return at;
   }
 
@@ -653,10 +661,22 @@ struct StreamingRecognizer::State {
     // Words end where the pen comes down to the ground: read at the first points after that.
     // (Strokes along the ground end where the pen leaves it or rests; reading there too cost a
     // third of the recognition time and gained little: the next gesture commits them soon.)
-    bool on_ground = tokenizer.points().back().y <= thresholds.ground_tolerance;
-    if (on_ground && !pen_on_ground) provisional_attempts = int(thresholds.provisional_attempts);
+    // The word is read once the pen is down at the bottom (low, or rising again), where the
+    // final word will end: read at the band's edge its end came early, and the apex ratio with it.
+    const double y = tokenizer.points().back().y;
+    bool on_ground = y <= thresholds.ground_tolerance;
+    if (on_ground && !pen_on_ground) {
+      provisional_attempts = int(thresholds.provisional_attempts);
+      points_on_ground = 0;
+      lowest_on_ground = y;
+    }
     pen_on_ground = on_ground;
     if (provisional_attempts <= 0) return;
+    lowest_on_ground = std::min(lowest_on_ground, y);
+    bool at_bottom = y <= kBottomFraction * thresholds.ground_tolerance ||
+                     y > lowest_on_ground + thresholds.tokenizer.vertical_hysteresis || !on_ground ||
+                     ++points_on_ground > kMostPointsBeforeTheBottom;
+    if (!at_bottom) return;
     --provisional_attempts;
     if (read_provisionally()) provisional_attempts = 0;
   }
