@@ -339,6 +339,8 @@ struct StreamingRecognizer::State {
   // tokenizer's vertical_hysteresis, or this many points after entering the band.
   static constexpr double kBottomFraction = 0.4;
   static constexpr int kMostPointsBeforeTheBottom = 6;
+  double ground_entered_at = 0;
+  static constexpr double kGroundStrokeSeconds = 0.2;  // a visit this long may be a shuffle
   // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
   // pixels of several millimetres, and a held pen jitters by one.
   double input_quantum = std::numeric_limits<double>::infinity();
@@ -663,12 +665,20 @@ struct StreamingRecognizer::State {
     // third of the recognition time and gained little: the next gesture commits them soon.)
     // The word is read once the pen is down at the bottom (low, or rising again), where the
     // final word will end: read at the band's edge its end came early, and the apex ratio with it.
+    // A stroke along the ground (a shuffle, a slide) ends where the pen leaves it: a visit long
+    // enough for one is read again as the pen lifts off (steps touch down only briefly, and
+    // reading at every lift-off would cost a third of the recognition time).
     const double y = tokenizer.points().back().y;
     bool on_ground = y <= thresholds.ground_tolerance;
     if (on_ground && !pen_on_ground) {
       provisional_attempts = int(thresholds.provisional_attempts);
       points_on_ground = 0;
       lowest_on_ground = y;
+      ground_entered_at = now();
+    }
+    if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds) {
+      provisional_attempts = int(thresholds.provisional_attempts);
+      lowest_on_ground = -INFINITY;  // read at once: the pen is off the ground
     }
     pen_on_ground = on_ground;
     if (provisional_attempts <= 0) return;
