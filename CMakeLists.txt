@@ -14,12 +14,16 @@ option(DOODLE_SANITIZE "Build everything with AddressSanitizer and UndefinedBeha
 option(DOODLE_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(DOODLE_EDITOR "Build the ImGui editor (needs GLFW and Dear ImGui)" ON)
 option(DOODLE_TESTS "Build the tests" ON)
+option(DOODLE_WERROR "Treat compiler warnings as errors (the test command and CI turn it on)" OFF)
 
 if(DOODLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
 add_compile_options(-Wall -Wextra)
+if(DOODLE_WERROR)
+  add_compile_options(-Werror)
+endif()
 
 # Everything lands in build/bin and build/lib so the executable finds plugins relative to itself.
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
