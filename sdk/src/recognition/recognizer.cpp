@@ -340,6 +340,8 @@ struct StreamingRecognizer::State {
   static constexpr double kBottomFraction = 0.4;
   static constexpr int kMostPointsBeforeTheBottom = 6;
   double ground_entered_at = 0;
+  double reading_credit = 0;  // tail points the live readings may still tokenize
+  static constexpr double kReadingCreditPerPoint = 8;
   static constexpr double kGroundStrokeSeconds = 0.2;  // a visit this long may be a shuffle
   // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
   // pixels of several millimetres, and a held pen jitters by one.
@@ -584,6 +586,12 @@ struct StreamingRecognizer::State {
       tail_from = *next;
     }
     if (points.size() < tail_from + 2 || double(points.size() - tail_from) > thresholds.provisional_max_points) return false;
+    // Readings cost their tail's length; they may spend at most kReadingCreditPerPoint per point
+    // drawn, so a pen that zigzags across the ground band at every point stays linear.
+    // (A reading also measures the open word, so its cost is counted from the word's start.)
+    size_t word_from = std::min(tail_from, start < final_tokens.size() ? final_tokens[start].first : tail_from);
+    if (reading_credit < double(points.size() - word_from)) return false;
+    reading_credit -= double(points.size() - word_from);
     StreamingTokenizer tail(thresholds.tokenizer);
     tail.defer_decisions();
     tail.reserve(points.size() - tail_from);
@@ -660,6 +668,7 @@ struct StreamingRecognizer::State {
   // After each point: a provisional reading at the first few points of each visit to the ground.
   void after_point() {
     if (finished || tokenizer.points().empty()) return;
+    reading_credit = std::min(reading_credit + kReadingCreditPerPoint, 4 * thresholds.provisional_max_points);
     // Words end where the pen comes down to the ground: read at the first points after that.
     // (Strokes along the ground end where the pen leaves it or rests; reading there too cost a
     // third of the recognition time and gained little: the next gesture commits them soon.)
