@@ -353,13 +353,38 @@ class PngFolderSink : public FrameSink {
       staging_.clear();
       return "";
     }
+    // An earlier render's frames are set aside (into a folder of their own beside the staging
+    // one) before the new ones move in, and put back if any move fails: the folder ends up with
+    // the old frames or the new ones, never a mix or a part. Other files in it are left alone.
     static const std::regex frame_name(R"(frame_\d{4,}\.png)");
+    std::string aside = staging_ + ".old";
+    fs::create_directory(aside, error);
+    if (error) return "cannot set the earlier frames aside: " + error.message();
+    std::vector<std::string> old_frames, new_frames;
     for (const auto& entry : fs::directory_iterator(folder_, error))
-      if (std::regex_match(entry.path().filename().string(), frame_name)) fs::remove(entry.path(), error);
-    for (const auto& entry : fs::directory_iterator(staging_, error)) {
-      fs::rename(entry.path(), fs::path(folder_) / entry.path().filename(), error);
-      if (error) return "cannot move the frames into " + folder_ + ": " + error.message();
+      if (std::regex_match(entry.path().filename().string(), frame_name)) old_frames.push_back(entry.path().filename());
+    for (const auto& entry : fs::directory_iterator(staging_, error)) new_frames.push_back(entry.path().filename());
+    auto put_back = [&](size_t set_aside, size_t moved_in) {
+      std::error_code ignored;
+      for (size_t i = 0; i < moved_in; ++i) fs::remove(fs::path(folder_) / new_frames[i], ignored);
+      for (size_t i = 0; i < set_aside; ++i) fs::rename(fs::path(aside) / old_frames[i], fs::path(folder_) / old_frames[i], ignored);
+      fs::remove_all(aside, ignored);
+    };
+    for (size_t i = 0; i < old_frames.size(); ++i) {
+      fs::rename(fs::path(folder_) / old_frames[i], fs::path(aside) / old_frames[i], error);
+      if (error) {
+        put_back(i, 0);
+        return "cannot set the earlier frames aside: " + error.message();
+      }
     }
+    for (size_t i = 0; i < new_frames.size(); ++i) {
+      fs::rename(fs::path(staging_) / new_frames[i], fs::path(folder_) / new_frames[i], error);
+      if (error) {
+        put_back(old_frames.size(), i);
+        return "cannot move the frames into " + folder_ + ": " + error.message();
+      }
+    }
+    fs::remove_all(aside, error);
     return "";
   }
 
