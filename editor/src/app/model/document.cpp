@@ -1,6 +1,8 @@
 // The document model: edits with undo/redo, files, drawing with live recognition, playback.
 #include "app/model/document.hpp"
 
+#include <doodle/files.hpp>
+
 #include <doodle/thresholds.hpp>
 
 #include <filesystem>
@@ -225,17 +227,8 @@ Result<bool> write_vocabulary_thresholds(const std::string& vocabulary_dir, cons
   nlohmann::json& thresholds = root["thresholds"];
   if (!thresholds.is_object()) thresholds = nlohmann::json::object();
   for (const auto& [name, value] : values) thresholds[name] = value;
-  fs::path temporary = file;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::trunc);
-    out << root.dump(2) << "\n";
-    out.flush();
-    if (!out) return make_error(temporary.string(), "cannot be written");
-  }
-  std::error_code error;
-  fs::rename(temporary, file, error);
-  if (error) return make_error(file.string(), "cannot be replaced: " + error.message());
+  // The one atomic writer: a unique temporary (two editors saving at once do not collide), fsynced.
+  if (auto written = write_file_atomically(file.string(), root.dump(2) + "\n"); !written) return written.error();
   return true;
 }
 

@@ -1,6 +1,8 @@
 // Folder listings, typed paths and recent files for the Open and Save-as dialogs.
 #include "app/model/file_browser.hpp"
 
+#include <doodle/files.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -191,18 +193,7 @@ bool write_recent_files(const std::string& list_file, const std::vector<std::str
   std::error_code error;
   fs::path file = list_file;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), error);
-  fs::path temporary = file;
-  temporary += ".tmp-" + std::to_string(::getpid());
-  {
-    std::ofstream out(temporary);
-    if (!out) return false;
-    out << nlohmann::json(recent).dump(2) << "\n";
-    if (!out) return false;
-  }
-  fs::rename(temporary, file, error);
-  if (!error) return true;
-  fs::remove(temporary, error);
-  return false;
+  return bool(write_file_atomically(file.string(), nlohmann::json(recent).dump(2) + "\n"));
 }
 
 }  // namespace doodle::editor

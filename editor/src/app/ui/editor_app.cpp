@@ -27,6 +27,8 @@
 
 #include "app/model/export_job.hpp"
 #include "app/ui/editor_app.hpp"
+
+#include <doodle/files.hpp>
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
@@ -682,10 +684,7 @@ void write_stats(App& app) {
   for (double d : app.ui.document.live_start_delays()) starts.push_back(float(1000 * d));
   out["live_start_ms"] = {{"count", starts.size()}, {"median", percentile(starts, 0.5)},
                           {"p90", percentile(starts, 0.9)}, {"worst", percentile(starts, 1.0)}};
-  std::string temporary = app.stats_path + ".tmp";
-  { std::ofstream(temporary) << out.dump(2) << "\n"; }
-  std::error_code error;
-  fs::rename(temporary, app.stats_path, error);
+  write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
 }
 
 }  // namespace
@@ -889,11 +888,8 @@ int run_editor(const EditorOptions& options) {
 
   write_stats(*app);
   if (!options.record_input.empty()) {
-    std::string temporary = options.record_input + ".tmp";
-    std::ofstream(temporary, std::ios::binary) << write_input_log(document.input_events());
-    std::error_code error;
-    fs::rename(temporary, options.record_input, error);
-    if (error) std::cerr << "doodle: error: " << options.record_input << ": " << error.message() << "\n";
+    if (auto written = write_file_atomically(options.record_input, write_input_log(document.input_events())); !written)
+      std::cerr << "doodle: error: " << written.error().text() << "\n";
   }
   for (auto& thread : app->export_threads) thread.join();
   ui.autosaver->clean_exit();
