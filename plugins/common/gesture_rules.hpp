@@ -63,14 +63,15 @@ inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_i
   return curved && g->loops == 0 && g->height > threshold(t, "step_min_height", 0.03) && has_arc_structure(g, t, out);
 }
 
-// An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a kept
-// corner where at least one of them came out straight (a hand rarely draws both perfectly
-// straight). A smooth arc has no corner at its top, so walks and jumps are not taken.
+// An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a
+// corner (a hand rarely draws both perfectly straight, and tremor or a coarse mouse can bow
+// both: the top's shape decides). A smooth arc has no corner at its top, so walks and jumps are
+// not taken.
 constexpr const char* kInvertedVExpression = "[aefg][befg]";
 inline bool is_inverted_v(const doodle_gesture* g) {
   int straight = 0;
   for (const char* c = g->word; c && *c; ++c) straight += (*c == 'e' || *c == 'f' || *c == 'g' || *c == 'h');
-  return straight == 2 || (g->corners >= 1 && straight >= 1);
+  return straight == 2 || g->corners >= 1;
 }
 
 // A stroke along the ground: horizontal straight tokens, or tokens that came out curved but stay

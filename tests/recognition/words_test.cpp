@@ -142,6 +142,35 @@ TEST(MeasureWord, LoopsAndTheirDirection) {
   }
 }
 
+// A jump arc drawn steep at both ends, leaning back a little as it leaves and lands (the pen
+// starts up and slightly backwards, comes down slightly backwards): its own turning is a little
+// over half a turn, so its end tangents differ by nearly +-180 degrees. The loop's sense must come
+// from the loop, not from which side of the half turn the ends' difference wraps to.
+TEST(MeasureWord, TheLoopSenseOfAnArcSteepAtBothEnds) {
+  RecognitionThresholds th;
+  const double lean = 5 * kPi / 180;
+  for (bool clockwise : {false, true}) {
+    for (int direction : {1, -1}) {
+      auto points = sample([&](double s) {
+        double theta = -lean + s * (kPi + 2 * lean);  // half an ellipse, a little past each end
+        Vec2 p{0.8 - 0.8 * std::cos(theta), 1.2 * std::sin(theta)};
+        if (s > 0.4 && s < 0.6) {
+          double phi = 2 * kPi * (s - 0.4) / 0.2, r = 0.2;
+          p += clockwise ? Vec2(r * std::sin(phi), r * (std::cos(phi) - 1)) : Vec2(r * std::sin(phi), -r * (std::cos(phi) - 1));
+        }
+        // Mirroring x turns the loop's sense; draw the mirror with the opposite sense.
+        return direction > 0 ? p : Vec2(-p.x, p.y);
+      }, 800, 1.5);
+      auto tokens = curved_tokens(points);
+      doodle_gesture g = measure_word(whole_word(tokens), tokens, points, th);
+      ASSERT_EQ(g.loops, 1) << clockwise << " " << direction;
+      bool seen_clockwise = direction > 0 ? clockwise : !clockwise;
+      EXPECT_EQ(g.clockwise_loops, seen_clockwise ? 1 : 0) << "clockwise " << clockwise << ", direction " << direction;
+      EXPECT_NEAR(g.clockwise_measure, seen_clockwise ? 1.0 : 0.0, 0.2) << "clockwise " << clockwise << ", direction " << direction;
+    }
+  }
+}
+
 TEST(MeasureWord, AShortOrTiltedFlatTopIsFlatAndARoundTopIsNot) {
   RecognitionThresholds th;
   // Rise (a quarter sine), a straight top of `flat` metres tilted by `tilt`, fall; 1.6 m long.
@@ -345,6 +374,47 @@ TEST_F(Identification, StraightGestures) {
   EXPECT_EQ(identify("gg", up_down), "tuck_jump");
   EXPECT_EQ(identify("h", arc_gesture(0.5, 0.0, 0.5)), "shuffle");
   EXPECT_EQ(identify("h", arc_gesture(1.5, 0.0, 0.5)), "slide");
+}
+
+// An inverted V whose sides both bow (a shaky hand, a coarse mouse), so that both tokens come out
+// curved: the top's shape, a sharp turn within a short stretch, makes it a corner and the word a
+// stiff walk. A rounded step of the same size (its apex in the middle or early) stays a walk or
+// a tiptoe.
+TEST_F(Identification, ABowedInvertedVIsAStiffWalkAndARoundStepIsNot) {
+  const RecognitionThresholds& th = vocabulary->thresholds;
+  auto bowed_side = [](Vec2 a, Vec2 b, double u, double bow) {
+    Vec2 d = b - a, normal = Vec2(-d.y, d.x) / glm::length(d);
+    return a + d * u + normal * (bow * glm::length(d) * 4 * u * (1 - u));
+  };
+  for (int direction : {1, -1}) {
+    auto vee = sample([&](double s) {
+      Vec2 bottom0{0, 0}, top{0.12, 0.2}, bottom1{0.25, 0};
+      // Both sides bulge outwards by 8 % of their length (|area| / chord^2 = 0.053, over
+      // nearly_straight_bow), with a tremor of 2 mm.
+      Vec2 p = s < 0.5 ? bowed_side(bottom0, top, s / 0.5, 0.08) : bowed_side(top, bottom1, (s - 0.5) / 0.5, 0.08);
+      p.y += 0.002 * std::sin(2 * kPi * 9 * s);
+      return direction > 0 ? p : Vec2(-p.x, p.y);
+    }, 300, 0.6);
+    auto tokens = curved_tokens(vee);
+    ASSERT_EQ(tokens.size(), 2u);
+    std::string word{tokens[0].symbol, tokens[1].symbol};
+    EXPECT_EQ(word, "ab");
+    doodle_gesture g = measure_word(whole_word(tokens), tokens, vee, th);
+    EXPECT_EQ(g.corners, 1) << "direction " << direction;
+    EXPECT_EQ(identify(word.c_str(), g), "stiff_walk") << "direction " << direction;
+    for (double apex : {0.5, 0.3}) {
+      auto round = sample([&](double s) {
+        Vec2 p = arc(s, 0.25, 0.2, apex);  // (no tremor: curved_tokens would cut it at every wobble)
+        return direction > 0 ? p : Vec2(-p.x, p.y);
+      }, 300, 0.6);
+      auto round_tokens = curved_tokens(round);
+      doodle_gesture r = measure_word(whole_word(round_tokens), round_tokens, round, th);
+      EXPECT_EQ(r.corners, 0) << "apex " << apex << ", direction " << direction;
+      std::string round_word;
+      for (auto& t : round_tokens) round_word += t.symbol;
+      EXPECT_EQ(identify(round_word.c_str(), r), apex == 0.5 ? "walk" : "tiptoe") << "apex " << apex << ", direction " << direction;
+    }
+  }
 }
 
 TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutAs) {

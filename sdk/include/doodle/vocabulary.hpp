@@ -40,10 +40,19 @@ struct RecognitionThresholds {
   double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop
   double loop_heading_back = 0.6;   // ... while heading back: backtrack >= this * the chord since
                                     // the pen was farthest (a retraced up-and-down stroke is not a loop)
+  double base_max_against_deg = 90; // the loops' sense: an arc's own turning (start to end tangent)
+                                    // seeming to turn against its travel by more than this is taken
+                                    // the travel's way round (a steep arc's ends are half a turn apart)
   double corner_turn_deg = 50;      // a junction where the pen turns this much (over corner_reach
   double corner_reach = 0.02;       // metres each side) is a corner, even if the tokenizer split there
                                     // for another reason (the top of an inverted V), when both
   double nearly_straight_bow = 0.05; // sides bow less than this (|area| / chord^2)
+  double corner_wide_turn_deg = 75; // a junction turning this much over corner_wide_reach each
+  double corner_wide_reach = 0.03;  // metres of path each side, and corner_concentration of the
+  double corner_concentration = 0.7; // turn between its sides' chords (at least 80 degrees for a V),
+                                    // is a corner however its sides bow (a shaky or pixelated
+                                    // inverted V): the tangent turns within a short stretch, where a
+                                    // rounded step's top turns a little all the way along
   double min_gesture_length = 0.08; // a lone token shorter than this that fits nothing is a tick, not a gesture
   // Live reading (recognizer.cpp, read_provisionally): when the pen comes down to the ground the
   // open word is read from the tokens so far, at up to this many points of each visit to it ...

@@ -216,6 +216,21 @@ bool nearly_straight(const Token& token, const RecognitionThresholds& thresholds
   return chord > 1e-6 && std::abs(token.signed_area) / (chord * chord) < thresholds.nearly_straight_bow;
 }
 
+// A corner judged by the top's shape, not the sides': the pen turns corner_wide_turn_deg within
+// corner_wide_reach either side of the junction, and that is most (corner_concentration) of the
+// turn between the two tokens' chords. Sides bowed by tremor or pixel steps still meet at a
+// corner; the rounded top of a step turns a little all the way along, so the stretch around it
+// holds only a part of its turn.
+bool concentrated_corner(std::span<const TimedPoint> points, size_t first, size_t last, const Token& a, const Token& b,
+                         const RecognitionThresholds& thresholds) {
+  Vec2 in = a.end - a.start, out = b.end - b.start;
+  // Sides shorter than the reach are wobbles of a stroke, not the sides of a V.
+  if (glm::length(in) < thresholds.corner_wide_reach || glm::length(out) < thresholds.corner_wide_reach) return false;
+  double sides = std::abs(std::atan2(in.x * out.y - in.y * out.x, glm::dot(in, out)));
+  double turn = turn_at(points, first, last, a.last, thresholds.corner_wide_reach);
+  return turn >= thresholds.corner_wide_turn_deg * kPi / 180 && turn >= thresholds.corner_concentration * sides;
+}
+
 // atan2 to within 2e-6 rad, several times faster than libm's: the structure pass takes one per
 // divider step of every word, and its turning sums need no more precision than that.
 double fast_atan2(double y, double x) {
@@ -353,11 +368,17 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;
     // A kept corner, or a sharp turn where the token split for another reason (the top of an
-    // inverted V splits on the change of vertical direction).
-    if (i < word.last_token &&
-        (t.corner_after || (nearly_straight(t, thresholds) && nearly_straight(tokens[i + 1], thresholds) &&
-                            turn_at(points, p0, p1, t.last, thresholds.corner_reach) >= thresholds.corner_turn_deg * kPi / 180)))
-      ++g.corners;
+    // inverted V splits on the change of vertical direction), where one side came out straight;
+    // between two curved sides, only a turn concentrated at the junction (the top's shape) is a
+    // corner: a tall arc's narrow top can turn as much within corner_reach, and the tokenizer
+    // can keep a corner there.
+    if (i < word.last_token) {
+      const Token& u = tokens[i + 1];
+      bool kept_or_sharp =
+          t.corner_after || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds) &&
+                             turn_at(points, p0, p1, t.last, thresholds.corner_reach) >= thresholds.corner_turn_deg * kPi / 180);
+      if (((!t.curved() || !u.curved()) && kept_or_sharp) || concentrated_corner(points, p0, p1, t, u, thresholds)) ++g.corners;
+    }
     if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
         std::min(t.start.y, t.end.y) > 0.5 * g.height)
       g.flat_top = 1;
@@ -416,6 +437,12 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
       Vec2 start_tangent = path[k] - path[0];
       Vec2 end_tangent = path.back() - path[path.size() - 1 - k];
       double base = wrap_angle(std::atan2(end_tangent.y, end_tangent.x) - std::atan2(start_tangent.y, start_tangent.x));
+      // The arc itself turns clockwise travelling +x (up, over, down) and counter-clockwise
+      // travelling -x. Drawn steep at both ends its turning is near half a turn, where the
+      // wrapped difference of the tangents can land on either side: a start leaning back by a
+      // degree would add a whole turn of the wrong sense and put the loops half-way. Beyond
+      // base_max_against_deg against the arc's sense, the base is the arc's own way round.
+      if (g.direction * base > thresholds.base_max_against_deg * kPi / 180) base -= g.direction * 2 * kPi;
       double loops_turning = (turning - base) / (2 * kPi);  // counter-clockwise minus clockwise
       g.clockwise_measure = (g.loops - loops_turning) / 2;
       g.clockwise_loops = int(std::clamp(std::round(g.clockwise_measure), 0.0, double(g.loops)));

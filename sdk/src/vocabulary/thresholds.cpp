@@ -46,9 +46,13 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("min_clearance", &R::min_clearance, "jumps lacking this clearance get a vertical offset (m)", 0.0, 1.0);
     recognition("loop_min_backtrack", &R::loop_min_backtrack, "a curl turning back in x this much is a loop (m)", 0.005, 0.5);
     recognition("loop_heading_back", &R::loop_heading_back, "a loop's backtrack is at least this * its chord", 0.0, 1.0);
+    recognition("base_max_against_deg", &R::base_max_against_deg, "an arc seeming to turn against its travel by more than this turns the travel's way (deg)", 0, 180);
     recognition("corner_turn_deg", &R::corner_turn_deg, "a junction turning this much is a corner (deg)", 10, 170);
     recognition("corner_reach", &R::corner_reach, "the turn at a junction is measured over this much path (m)", 0.005, 0.2);
     recognition("nearly_straight_bow", &R::nearly_straight_bow, "sides bowing less than this meet at a corner", 0.0, 0.3);
+    recognition("corner_wide_turn_deg", &R::corner_wide_turn_deg, "a junction turning this much over corner_wide_reach, most of its sides' turn, is a corner however they bow (deg)", 10, 170);
+    recognition("corner_wide_reach", &R::corner_wide_reach, "... measured over this much path each side (m)", 0.005, 0.3);
+    recognition("corner_concentration", &R::corner_concentration, "... when that turn is at least this * the turn between its sides' chords", 0.0, 1.0);
     recognition("min_gesture_length", &R::min_gesture_length, "a lone token shorter than this fitting nothing is ignored (m)", 0.0, 0.5);
     recognition("provisional_attempts", &R::provisional_attempts, "points of each touch-down at which the open word is read live", 0.0, 100.0);
     recognition("provisional_end_tolerance", &R::provisional_end_tolerance, "a live reading stands when the final word ends within this (s)", 0.0, 1.0);
