@@ -344,6 +344,34 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
 // A long doodle keeps only a window of its samples; what it releases is never needed again. Its
 // parts, drawn one after another with the pen lifted 0.6 s between them (longer than any
 // look-ahead), tokenize exactly as each part does alone followed by a pen lift.
+// Deciding everything at finish() (what the recognizer's live reading does with the open tail)
+// gives the same tokens as deciding each point as soon as it can be.
+TEST(TokenizerStreaming, DeferredDecisionsGiveTheSameTokens) {
+  auto rng = seeded_rng(123);
+  for (InputProfile profile : kInputProfiles) {
+    for (int rep = 0; rep < 3; ++rep) {
+      DoodleOptions options;
+      options.profile = profile;
+      options.gestures = 5;
+      MotionPoints m = flatten_motion(generate_doodle(rng, options).motion);
+      auto streamed = tokenize(m.points, m.stroke_starts);
+      StreamingTokenizer deferred;
+      deferred.defer_decisions();
+      for (size_t i = 0; i < m.points.size(); ++i) deferred.add_point(m.points[i], m.is_stroke_start(i) && i > 0);
+      EXPECT_TRUE(deferred.final_tokens().empty()) << "nothing is decided before finish()";
+      deferred.finish();
+      const auto& all = deferred.final_tokens();
+      ASSERT_EQ(all.size(), streamed.size());
+      for (size_t k = 0; k < all.size(); ++k) {
+        EXPECT_EQ(all[k].symbol, streamed[k].symbol) << k;
+        EXPECT_EQ(all[k].first, streamed[k].first) << k;
+        EXPECT_EQ(all[k].last, streamed[k].last) << k;
+        EXPECT_DOUBLE_EQ(all[k].pause_after, streamed[k].pause_after) << k;
+      }
+    }
+  }
+}
+
 TEST(TokenizerStreaming, ALongDoodleTokenizesAsItsPartsDoAlone) {
   auto rng = seeded_rng(7);
   std::vector<MotionPoints> parts;

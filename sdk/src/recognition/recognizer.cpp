@@ -444,24 +444,34 @@ struct StreamingRecognizer::State {
     const double middle = 0.5 * (motion.t0 + motion.t1);
     if (std::erase_if(readings, [&](const Reading& r) { return r.motion.t0 < middle; })) ++live_version;
     previous = motion.type;
-    // The paper: a jump arc is a standing jump when the feet are together, a leap after a step.
-    const auto& apart = vocabulary->feet_apart_after;
-    if (motion.type != "unknown")
-      feet_together = std::find(apart.begin(), apart.end(), motion.type) == apart.end();
+    if (motion.type != "unknown") feet_together = feet_together_after(motion.type);
     result.motions.push_back(std::move(motion));
     result.traces.push_back(std::move(trace));
     result.commit_times.push_back(committed_at);
     ++live_version;
   }
 
-  // When the live reading of the same word (starting within provisional_end_tolerance of it)
-  // already showed this motion, ending within that tolerance too: since when; else now.
+  // The paper: a jump arc is a standing jump when the feet are together, a leap after a step.
+  bool feet_together_after(const std::string& type) const {
+    const auto& apart = vocabulary->feet_apart_after;
+    return std::find(apart.begin(), apart.end(), type) == apart.end();
+  }
+
+  // A reading is of the word starting at t0 when it starts within provisional_end_tolerance of
+  // it, and reads as `motion` when it is also of the same type and direction.
+  bool of_word_at(const Reading& r, double t0) const {
+    return std::abs(r.motion.t0 - t0) <= thresholds.provisional_end_tolerance;
+  }
+  bool reads_as(const Reading& r, const Motion& motion) const {
+    return of_word_at(r, motion.t0) && r.motion.type == motion.type && r.motion.direction == motion.direction;
+  }
+
+  // When the live reading of the same word already showed this motion, ending within
+  // provisional_end_tolerance of it too: since when; else now.
   double commit_time_of(const Motion& motion) {
     double at = now();
     for (const Reading& r : readings)
-      if (std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance && r.motion.type == motion.type &&
-          r.motion.direction == motion.direction &&
-          std::abs(r.motion.t1 - motion.t1) <= thresholds.provisional_end_tolerance)
+      if (reads_as(r, motion) && std::abs(r.motion.t1 - motion.t1) <= thresholds.provisional_end_tolerance)
         at = std::min(at, std::max(r.shown_at, motion.t1));
     return at;
   }
@@ -625,12 +635,9 @@ struct StreamingRecognizer::State {
       // now is the news, and identifying is most of a reading's cost.
       bool newest = i + 1 == word_tokens.size();
       double t0 = points[word_tokens[first].first].t;
-      auto known = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) {
-        return std::abs(r.motion.t0 - t0) <= thresholds.provisional_end_tolerance;
-      });
+      auto known = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) { return of_word_at(r, t0); });
       if (!newest && known != readings.end()) {
-        const auto& apart = vocabulary->feet_apart_after;
-        together = std::find(apart.begin(), apart.end(), known->motion.type) == apart.end();
+        together = feet_together_after(known->motion.type);
         before = known->motion.type;
         first = i + 1;
         continue;
@@ -645,19 +652,15 @@ struct StreamingRecognizer::State {
       Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, false);
       first = i + 1;
       if (motion.type == "unknown") continue;
-      const auto& apart = vocabulary->feet_apart_after;
-      together = std::find(apart.begin(), apart.end(), motion.type) == apart.end();
+      together = feet_together_after(motion.type);
       before = motion.type;
       any = true;
-      auto same = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) {
-        return std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance && r.motion.type == motion.type &&
-               r.motion.direction == motion.direction;
-      });
+      auto same = std::find_if(readings.begin(), readings.end(), [&](const Reading& r) { return reads_as(r, motion); });
       if (same != readings.end()) {
         same->motion.t1 = motion.t1;  // the same reading, ending where the pen is now
         continue;
       }
-      std::erase_if(readings, [&](const Reading& r) { return std::abs(r.motion.t0 - motion.t0) <= thresholds.provisional_end_tolerance; });
+      std::erase_if(readings, [&](const Reading& r) { return of_word_at(r, motion.t0); });
       readings.push_back({std::move(motion), now()});
       std::sort(readings.begin(), readings.end(), [](const Reading& a, const Reading& b) { return a.motion.t0 < b.motion.t0; });
       ++live_version;
@@ -665,18 +668,17 @@ struct StreamingRecognizer::State {
     return any;
   }
 
-  // After each point: a provisional reading at the first few points of each visit to the ground.
+  // After each point: a live reading at the bottom of each visit to the ground, and as the pen
+  // leaves a long one.
   void after_point() {
     if (finished || tokenizer.points().empty()) return;
     reading_credit = std::min(reading_credit + kReadingCreditPerPoint, 4 * thresholds.provisional_max_points);
-    // Words end where the pen comes down to the ground: read at the first points after that.
-    // (Strokes along the ground end where the pen leaves it or rests; reading there too cost a
-    // third of the recognition time and gained little: the next gesture commits them soon.)
-    // The word is read once the pen is down at the bottom (low, or rising again), where the
-    // final word will end: read at the band's edge its end came early, and the apex ratio with it.
-    // A stroke along the ground (a shuffle, a slide) ends where the pen leaves it: a visit long
-    // enough for one is read again as the pen lifts off (steps touch down only briefly, and
-    // reading at every lift-off would cost a third of the recognition time).
+    // Words end where the pen comes down to the ground: the word is read once the pen is at the
+    // bottom of that visit (low, or rising again), where the final word will end; read at the
+    // band's edge its end came early, and the apex ratio with it. A stroke along the ground (a
+    // shuffle, a slide) ends where the pen leaves it: a visit long enough for one is read again
+    // as the pen lifts off (steps touch down only briefly, and reading at every lift-off would
+    // cost a third of the recognition time).
     const double y = tokenizer.points().back().y;
     bool on_ground = y <= thresholds.ground_tolerance;
     if (on_ground && !pen_on_ground) {
@@ -685,10 +687,8 @@ struct StreamingRecognizer::State {
       lowest_on_ground = y;
       ground_entered_at = now();
     }
-    if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds) {
-      provisional_attempts = int(thresholds.provisional_attempts);
-      lowest_on_ground = -INFINITY;  // read at once: the pen is off the ground
-    }
+    if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds)
+      provisional_attempts = int(thresholds.provisional_attempts);  // read at once: off the ground is past the bottom
     pen_on_ground = on_ground;
     if (provisional_attempts <= 0) return;
     lowest_on_ground = std::min(lowest_on_ground, y);
