@@ -62,10 +62,7 @@ int bands_with_figure(const Image& image, int bands) {
 class OnionStill : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir = fs::temp_directory_path() / ("doodle-onion-" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()) +
-                                       "-" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::create_directories(dir);
+    dir = test::scratch_folder("onion");
   }
   void TearDown() override {
     std::error_code error;

@@ -1,6 +1,7 @@
 // Implementation of the shared test helpers.
 #include "test_support.hpp"
 
+#include <gtest/gtest.h>
 #include <doodle/process.hpp>
 
 #include <array>
@@ -45,6 +46,15 @@ int run_command(const std::string& command, std::string* stdout_text, std::strin
   }
   std::remove(err_name);
   return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+std::filesystem::path scratch_folder(const std::string& what) {
+  namespace fs = std::filesystem;
+  fs::path folder = fs::temp_directory_path() / ("doodle-" + what + "-" + std::to_string(::getpid()) + "-" +
+                                                 ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  return folder;
 }
 
 int run_argv(const std::vector<std::string>& argv, std::string* output, bool with_stderr) {

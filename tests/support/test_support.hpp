@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <random>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,9 @@ namespace doodle::test {
 std::string source_path(const std::string& relative);  // <source>/relative
 std::string binary_path(const std::string& relative);  // <build>/relative
 std::string doodle_executable();                       // <build>/bin/doodle
+// An empty folder for the running test, outside the source and build trees:
+// <tmp>/doodle-<what>-<pid>-<test name> (removed first if an earlier run left it).
+std::filesystem::path scratch_folder(const std::string& what);
 
 // Runs a shell command; returns its exit status and fills stdout_text (stderr is kept apart).
 int run_command(const std::string& command, std::string* stdout_text, std::string* stderr_text = nullptr);

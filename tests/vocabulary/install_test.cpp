@@ -41,10 +41,7 @@ bool starts_with(const std::string& text, const std::string& prefix) { return te
 class Installed : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() /
-           ("doodle-install-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root);
+    root = test::scratch_folder("install");
     fs::create_directories(root / "elsewhere");
     ::setenv("XDG_CONFIG_HOME", (root / "config").c_str(), 1);
     ::setenv("XDG_DATA_HOME", (root / "data").c_str(), 1);

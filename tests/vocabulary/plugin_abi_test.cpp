@@ -45,9 +45,7 @@ bool has_motion(const std::vector<std::shared_ptr<const RegisteredMotion>>& moti
 class PluginAbiTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() / ("doodle-abi-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root);
+    root = test::scratch_folder("abi");
     fs::create_directories(root / "vocabularies/v/programs");
     marker = root / "marker";
     ::setenv("DOODLE_TEST_MARKER", marker.c_str(), 1);

@@ -29,10 +29,7 @@ std::string all_errors(const Vocabulary& v) {
 class Trust : public ::testing::Test {
  protected:
   void SetUp() override {
-    root = fs::temp_directory_path() /
-           ("doodle-trust-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(root);
+    root = test::scratch_folder("trust");
     fs::create_directories(root / "config");
     fs::create_directories(root / "data");
     marker = root / "marker-ran";
