@@ -341,55 +341,74 @@ TEST(TokenizerStreaming, SameAsBatchAndFinalTokensNeverChange) {
   }
 }
 
+// Appends `part` to `all` as a new stroke starting `gap` seconds and `step` metres after the end of
+// what is there; returns the part as appended (its points shifted, its indices its own).
+MotionPoints append_part(MotionPoints& all, MotionPoints part, double gap, double step) {
+  double t_shift = 0, x_shift = 0;
+  if (!all.points.empty() && !part.points.empty()) {
+    t_shift = all.points.back().t + gap - part.points.front().t;
+    x_shift = all.points.back().x + step - part.points.front().x;
+  }
+  for (auto& p : part.points) p = {p.x + x_shift, p.y, p.t + t_shift};
+  size_t offset = all.points.size();
+  for (size_t start : part.stroke_starts) all.stroke_starts.push_back(offset + start);
+  all.points.insert(all.points.end(), part.points.begin(), part.points.end());
+  return part;
+}
+
+// The provisional tail comes from a fork that copies only the samples the stages may still read:
+// at any point of a long doodle (far past the window the tokenizer keeps), the final tokens and
+// the tail are exactly the tokens of the doodle cut there.
+TEST(TokenizerStreaming, TheProvisionalTailIsTheDoodleCutThere) {
+  auto rng = seeded_rng(123);
+  MotionPoints all;
+  for (int part = 0; part < 8; ++part) {
+    DoodleOptions options;
+    options.profile = kInputProfiles[size_t(part) % std::size(kInputProfiles)];
+    options.gestures = 10;
+    append_part(all, flatten_motion(generate_doodle(rng, options).motion), 0.3, 0.4);
+  }
+  ASSERT_GT(all.points.size(), 8000u);  // the window is released in blocks of 4096 samples
+  StreamingTokenizer stream;
+  size_t next_start = 0, checked = 0;
+  for (size_t i = 0; i < all.points.size(); ++i) {
+    bool pen_down = next_start < all.stroke_starts.size() && all.stroke_starts[next_start] == i;
+    if (pen_down) ++next_start;
+    stream.add_point(all.points[i], pen_down && i > 0);
+    if (i % 211 != 0 || i < 2) continue;
+    std::vector<Token> seen = stream.final_tokens();
+    for (Token& t : stream.provisional_tokens()) seen.push_back(t);
+    std::span<const TimedPoint> cut(all.points.data(), i + 1);
+    std::vector<size_t> starts(all.stroke_starts.begin(), all.stroke_starts.begin() + static_cast<std::ptrdiff_t>(next_start));
+    auto expected = tokenize(cut, starts);
+    ASSERT_EQ(seen.size(), expected.size()) << "cut at point " << i;
+    for (size_t k = 0; k < seen.size(); ++k) {
+      ASSERT_EQ(seen[k].symbol, expected[k].symbol) << "cut at point " << i << ", token " << k;
+      ASSERT_EQ(seen[k].first, expected[k].first) << "cut at point " << i << ", token " << k;
+      ASSERT_EQ(seen[k].last, expected[k].last) << "cut at point " << i << ", token " << k;
+      ASSERT_DOUBLE_EQ(seen[k].pause_after, expected[k].pause_after) << "cut at point " << i << ", token " << k;
+    }
+    ++checked;
+  }
+  EXPECT_GT(checked, 30u);
+}
+
 // A long doodle keeps only a window of its samples; what it releases is never needed again. Its
 // parts, drawn one after another with the pen lifted 0.6 s between them (longer than any
 // look-ahead), tokenize exactly as each part does alone followed by a pen lift.
-// Deciding everything at finish() (what the recognizer's live reading does with the open tail)
-// gives the same tokens as deciding each point as soon as it can be.
-TEST(TokenizerStreaming, DeferredDecisionsGiveTheSameTokens) {
-  auto rng = seeded_rng(123);
-  for (InputProfile profile : kInputProfiles) {
-    for (int rep = 0; rep < 3; ++rep) {
-      DoodleOptions options;
-      options.profile = profile;
-      options.gestures = 5;
-      MotionPoints m = flatten_motion(generate_doodle(rng, options).motion);
-      auto streamed = tokenize(m.points, m.stroke_starts);
-      StreamingTokenizer deferred;
-      deferred.defer_decisions();
-      for (size_t i = 0; i < m.points.size(); ++i) deferred.add_point(m.points[i], m.is_stroke_start(i) && i > 0);
-      EXPECT_TRUE(deferred.final_tokens().empty()) << "nothing is decided before finish()";
-      deferred.finish();
-      const auto& all = deferred.final_tokens();
-      ASSERT_EQ(all.size(), streamed.size());
-      for (size_t k = 0; k < all.size(); ++k) {
-        EXPECT_EQ(all[k].symbol, streamed[k].symbol) << k;
-        EXPECT_EQ(all[k].first, streamed[k].first) << k;
-        EXPECT_EQ(all[k].last, streamed[k].last) << k;
-        EXPECT_DOUBLE_EQ(all[k].pause_after, streamed[k].pause_after) << k;
-      }
-    }
-  }
-}
-
 TEST(TokenizerStreaming, ALongDoodleTokenizesAsItsPartsDoAlone) {
   auto rng = seeded_rng(7);
   std::vector<MotionPoints> parts;
   MotionPoints all;
   std::vector<Token> expected;
-  double t_offset = 0, x_offset = 0;
   for (int part = 0; part < 24; ++part) {
     DoodleOptions options;
     options.profile = kInputProfiles[size_t(part) % std::size(kInputProfiles)];
     options.gestures = 12;
-    MotionPoints m = flatten_motion(generate_doodle(rng, options).motion);
-    ASSERT_FALSE(m.points.empty());
-    // Shifted along, starting a new stroke; the part alone tokenizes at the same coordinates.
-    double t_shift = t_offset - m.points.front().t, x_shift = x_offset - m.points.front().x;
-    for (auto& p : m.points) p = {p.x + x_shift, p.y, p.t + t_shift};
     size_t offset = all.points.size();
-    for (size_t start : m.stroke_starts) all.stroke_starts.push_back(offset + start);
-    all.points.insert(all.points.end(), m.points.begin(), m.points.end());
+    // Shifted along, starting a new stroke; the part alone tokenizes at the same coordinates.
+    MotionPoints m = append_part(all, flatten_motion(generate_doodle(rng, options).motion), 0.6, 0.5);
+    ASSERT_FALSE(m.points.empty());
     // Alone, the part also ends with the pen lifted: a dot follows it as the next part does.
     MotionPoints alone = m;
     alone.stroke_starts.push_back(alone.points.size());
@@ -400,8 +419,6 @@ TEST(TokenizerStreaming, ALongDoodleTokenizesAsItsPartsDoAlone) {
       t.last += offset;
       expected.push_back(t);
     }
-    t_offset = all.points.back().t + 0.6;
-    x_offset = all.points.back().x + 0.5;
   }
   ASSERT_GT(all.points.size(), 20000u);  // many times the window the tokenizer keeps
   auto whole = tokenize(all.points, all.stroke_starts);

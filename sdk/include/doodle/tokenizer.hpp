@@ -82,14 +82,11 @@ class StreamingTokenizer {
   void add_point(const TimedPoint& point, bool pen_down = false);
   // Room for this many points (batch callers know the count; saves regrowing the buffers).
   void reserve(size_t points);
-  // From now on points are decided only at finish(), all at once, with the same tokens: for a
-  // tokenizer read once at its end (the recognizer's live reading of the open tail), which
-  // then skips the work of deciding each point as early as it can be decided.
-  void defer_decisions();
   // The sketch is over: the tail becomes final.
   void finish();
   const std::vector<Token>& final_tokens() const;
-  // Tokens of the open tail, as they would be if the sketch ended now.
+  // Tokens of the open tail, as they would be if the sketch ended now. Costs about what the
+  // undecided tail costs to decide (the recognizer's live reading asks at every touch-down).
   std::vector<Token> provisional_tokens() const;
   // Sketch time up to which everything is final.
   double final_time() const;

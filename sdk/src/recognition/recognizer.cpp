@@ -588,7 +588,8 @@ struct StreamingRecognizer::State {
     const auto& final_tokens = tokenizer.final_tokens();
     const auto& points = tokenizer.points();
     size_t start = word_open ? word_first : next_token;
-    // The tail: the points after the last final token, in a tokenizer of their own.
+    // The tail: the points after the last final token, which the tokenizer decides as if the
+    // sketch ended now (at the cost of its undecided part).
     size_t tail_from = final_tokens.empty() ? 0 : final_tokens.back().last;
     if (!final_tokens.empty() && final_tokens.back().pen_up_after) {
       auto next = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), tail_from);
@@ -602,24 +603,9 @@ struct StreamingRecognizer::State {
     size_t word_from = std::min(tail_from, start < final_tokens.size() ? final_tokens[start].first : tail_from);
     if (reading_credit < double(points.size() - word_from)) return false;
     reading_credit -= double(points.size() - word_from);
-    StreamingTokenizer tail(thresholds.tokenizer);
-    tail.defer_decisions();
-    tail.reserve(points.size() - tail_from);
-    auto next_start = std::upper_bound(stroke_starts.begin(), stroke_starts.end(), tail_from);
-    for (size_t i = tail_from; i < points.size(); ++i) {
-      bool pen_down = next_start != stroke_starts.end() && *next_start == i;
-      if (pen_down) ++next_start;
-      tail.add_point(points[i], pen_down);
-    }
-    tail.finish();
     std::vector<Token> word_tokens(final_tokens.begin() + static_cast<std::ptrdiff_t>(std::min(start, final_tokens.size())),
                                    final_tokens.end());
-    for (Token t : tail.final_tokens()) {
-      t.first += tail_from;
-      t.last += tail_from;
-      t.apex += tail_from;
-      word_tokens.push_back(t);
-    }
+    for (Token& t : tokenizer.provisional_tokens()) word_tokens.push_back(std::move(t));
     if (word_tokens.empty()) return false;
     // Where each word ends, as advance() decides, on these tokens (the last one is the pen now);
     // each is identified as commit_word() would, the feet following from the one before.

@@ -44,6 +44,14 @@ struct Sample {
 template <class T>
 class SlidingVector {
  public:
+  SlidingVector() = default;
+  // A copy holds only the items that may still be read (from the last release_before on): a
+  // fork of the tokenizer copies the window, not the doodle.
+  SlidingVector(const SlidingVector& other)
+      : items_(other.items_.begin() + static_cast<std::ptrdiff_t>(other.live_from() - other.base_), other.items_.end()),
+        base_(other.live_from()),
+        floor_(other.floor_) {}
+  SlidingVector& operator=(const SlidingVector&) = delete;
   size_t size() const { return base_ + items_.size(); }
   bool empty() const { return size() == 0; }
   T& operator[](size_t i) { return items_[i - base_]; }
@@ -54,15 +62,27 @@ class SlidingVector {
   // Items before `i` will not be read again. They are dropped in bulk, once they outnumber the
   // live ones (amortized constant per item).
   void release_before(size_t i) {
-    size_t dead = std::min(i, size()) - std::min(i, base_);
+    floor_ = std::max(floor_, std::min(i, size()));
+    size_t dead = floor_ - base_;
     if (dead < 4096 || dead * 2 < items_.size()) return;
     items_.erase(items_.begin(), items_.begin() + static_cast<std::ptrdiff_t>(dead));
     base_ += dead;
   }
 
  private:
+  size_t live_from() const { return std::clamp(floor_, base_, size()); }
   std::vector<T> items_;
-  size_t base_ = 0;  // absolute index of items_[0]
+  size_t base_ = 0;   // absolute index of items_[0]
+  size_t floor_ = 0;  // items before it will not be read again
+};
+
+// A member that a copy of its owner does not take: it starts empty there.
+template <class T>
+struct NotCopied {
+  T value;
+  NotCopied() = default;
+  NotCopied(const NotCopied&) {}
+  NotCopied& operator=(const NotCopied&) = delete;
 };
 
 struct Event {
@@ -91,17 +111,26 @@ struct Shape {
 struct StreamingTokenizer::State {
   TokenizerThresholds th;
   size_t corner_span = 1;  // samples searched each way for triangle sides
-  bool deferred = false;   // decide nothing until finish()
   double cos_max_angle = 0; // cos(alpha_max)
 
-  // Input, with prefix sums so that any segment's length and area cost O(1).
-  std::vector<TimedPoint> points;
-  std::vector<uint32_t> point_stroke;
-  std::vector<double> arclen;  // along the stroke from its first point (small numbers: exact enough
-                               // in a doodle of any length)
-  std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
-  std::vector<size_t> stroke_first;        // first point of each stroke
-  std::vector<size_t> stroke_first_sample; // first sample of each stroke
+  // Input, with prefix sums so that any segment's length and area cost O(1). A copy of the
+  // state (a fork: provisional_tokens) shares it, and only reads it.
+  struct Input {
+    std::vector<TimedPoint> points;
+    std::vector<uint32_t> point_stroke;
+    std::vector<double> arclen;  // along the stroke from its first point (small numbers: exact
+                                 // enough in a doodle of any length)
+    std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
+    std::vector<size_t> stroke_first;         // first point of each stroke
+    std::vector<size_t> stroke_first_sample;  // first sample of each stroke
+  };
+  std::shared_ptr<Input> input = std::make_shared<Input>();
+  std::vector<TimedPoint>& points = input->points;
+  std::vector<uint32_t>& point_stroke = input->point_stroke;
+  std::vector<double>& arclen = input->arclen;
+  std::vector<double>& cross = input->cross;
+  std::vector<size_t>& stroke_first = input->stroke_first;
+  std::vector<size_t>& stroke_first_sample = input->stroke_first_sample;
   bool finished = false;
 
   // resample
@@ -119,7 +148,6 @@ struct StreamingTokenizer::State {
   size_t corners_done = 0;
   // The samples within speed_max_window of the corner being decided: [max_window_lo, max_window_hi).
   size_t max_window_lo = 0, max_window_hi = 0;
-  size_t released_at = 0;  // samples.size() when the window was last trimmed
   // The window's samples whose speed no later sample in it exceeds, in order (a monotone queue):
   // the front is the window's fastest. A scan of the window made a doodle whose points share one
   // time (every sample in every window) quadratic.
@@ -152,7 +180,7 @@ struct StreamingTokenizer::State {
   size_t segment_start = 0;
   Break segment_start_kind = Break::end;  // what split there (end: a stroke's start)
   std::optional<Segment> pending;
-  std::vector<Token> tokens;
+  NotCopied<std::vector<Token>> tokens;  // a fork makes only the tokens after them
 
   explicit State(const TokenizerThresholds& t) : th(t) {
     th.resample_spacing = std::max(th.resample_spacing, 1e-4);
@@ -218,7 +246,7 @@ struct StreamingTokenizer::State {
       }
       if (step > th.resample_spacing) next_sample_at = std::max(next_sample_at, s0 + edge + 1e-12);
     }
-    if (!deferred) pump();
+    pump();
   }
 
   // The stroke ends: its last point becomes a sample, and a pen-up (or end) event closes it.
@@ -566,8 +594,6 @@ struct StreamingTokenizer::State {
   // sides reaching as far again; the speed window's start; the vertical extreme; the open
   // ground run; each stage's cursor.
   void release_samples() {
-    if (samples.size() < released_at + 1024) return;  // now and then: the bound costs a little
-    released_at = samples.size();
     size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
     keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
     keep = std::min(keep, max_window_lo);
@@ -728,7 +754,7 @@ struct StreamingTokenizer::State {
     Segment s = *pending;
     pending.reset();
     if (tiny(s)) return;  // a dot or a wiggle with nothing to join
-    tokens.push_back(make_token(s));
+    tokens.value.push_back(make_token(s));
   }
 
   Token make_token(const Segment& s) const {
@@ -774,7 +800,6 @@ void StreamingTokenizer::reserve(size_t count) {
   // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
 }
 
-void StreamingTokenizer::defer_decisions() { state_->deferred = true; }
 
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
   if (state_->finished) return;  // the sketch is over
@@ -783,21 +808,23 @@ void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
 
 void StreamingTokenizer::finish() { state_->finish(); }
 
-const std::vector<Token>& StreamingTokenizer::final_tokens() const { return state_->tokens; }
+const std::vector<Token>& StreamingTokenizer::final_tokens() const { return state_->tokens.value; }
 
 std::vector<Token> StreamingTokenizer::provisional_tokens() const {
   if (state_->finished) return {};
-  State copy = *state_;  // the tail as if the sketch ended now; the real state is untouched
-  copy.finish();
-  return std::vector<Token>(copy.tokens.begin() + static_cast<std::ptrdiff_t>(state_->tokens.size()), copy.tokens.end());
+  // The tail as if the sketch ended now, from a fork that shares the input and copies only what
+  // the stages may still read (and no tokens): its cost is that of the undecided tail.
+  State fork = *state_;
+  fork.finish();
+  return std::move(fork.tokens.value);
 }
 
 double StreamingTokenizer::final_time() const {
   const State& s = *state_;
   if (s.points.empty()) return 0;
   if (s.finished) return s.points.back().t;
-  if (s.tokens.empty()) return s.points.front().t;
-  return s.points[s.tokens.back().last].t;
+  if (s.tokens.value.empty()) return s.points.front().t;
+  return s.points[s.tokens.value.back().last].t;
 }
 
 const std::vector<TimedPoint>& StreamingTokenizer::points() const { return state_->points; }
