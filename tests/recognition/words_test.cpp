@@ -26,19 +26,24 @@ std::vector<TimedPoint> sample(const std::function<Vec2(double)>& path, int n = 
 }
 
 // Tokens cut at the local extrema of y (rising 'a', falling 'b'), as the tokenizer would.
+// A curved token of points[a..b]: rising 'a' or falling 'b'.
+Token curved_token(const std::vector<TimedPoint>& points, size_t a, size_t b) {
+  Token t;
+  t.first = a;
+  t.last = b;
+  t.start = points[a].position();
+  t.end = points[b].position();
+  t.t0 = points[a].t;
+  t.t1 = points[b].t;
+  t.symbol = t.end.y >= t.start.y ? 'a' : 'b';
+  return t;
+}
+
 std::vector<Token> curved_tokens(const std::vector<TimedPoint>& points) {
   std::vector<Token> tokens;
   size_t start = 0;
   auto close = [&](size_t end) {
-    Token t;
-    t.first = start;
-    t.last = end;
-    t.start = points[start].position();
-    t.end = points[end].position();
-    t.t0 = points[start].t;
-    t.t1 = points[end].t;
-    t.symbol = t.end.y >= t.start.y ? 'a' : 'b';
-    tokens.push_back(t);
+    tokens.push_back(curved_token(points, start, end));
     start = end;
   };
   for (size_t i = 1; i + 1 < points.size(); ++i) {
@@ -414,6 +419,56 @@ TEST_F(Identification, ABowedInvertedVIsAStiffWalkAndARoundStepIsNot) {
       for (auto& t : round_tokens) round_word += t.symbol;
       EXPECT_EQ(identify(round_word.c_str(), r), apex == 0.5 ? "walk" : "tiptoe") << "apex " << apex << ", direction " << direction;
     }
+  }
+}
+
+// A shaky hand's inverted V: tremor bows both sides and moves the turn of the vertical direction,
+// where the tokens split, 4 cm down one side from the corner. The sharp corner at its top (found
+// by the structure pass) still makes it a stiff walk. Split the same way, a round step has no
+// corner, nor has a step whose foot turns sharply off a lead-in near the ground.
+TEST_F(Identification, AShakyInvertedVTurnsSharplyAtItsTopWhereverItsTokensSplit) {
+  const RecognitionThresholds& th = vocabulary->thresholds;
+  const int n = 300;
+  const size_t split = 171;  // s = 0.57: 4 cm past the top along the falling side
+  auto tremor = [](double s) { return 0.004 * std::sin(2 * kPi * 7 * s); };
+  auto two_tokens = [&](const std::vector<TimedPoint>& points) {
+    return std::vector<Token>{curved_token(points, 0, split), curved_token(points, split, points.size() - 1)};
+  };
+  for (int direction : {1, -1}) {
+    auto mirrored = [&](Vec2 p) { return direction > 0 ? p : Vec2(-p.x, p.y); };
+    auto vee = sample([&](double s) {
+      Vec2 bottom0{0, 0}, top{0.15, 0.25}, bottom1{0.3, 0};
+      double u = s < 0.5 ? s / 0.5 : (s - 0.5) / 0.5;
+      Vec2 a = s < 0.5 ? bottom0 : top, b = s < 0.5 ? top : bottom1, d = b - a;
+      Vec2 p = a + d * u + Vec2(-d.y, d.x) * (0.06 * 4 * u * (1 - u));  // bowed outwards
+      return mirrored(p + Vec2(0, tremor(s)));
+    }, n, 0.8);
+    auto tokens = two_tokens(vee);
+    doodle_gesture g = measure_word(whole_word(tokens), tokens, vee, th);
+    EXPECT_EQ(g.sharp_corners, 1) << "direction " << direction;
+    EXPECT_EQ(g.corners, 1) << "direction " << direction;
+    EXPECT_EQ(identify("ab", g), "stiff_walk") << "direction " << direction;
+
+    auto round = sample([&](double s) { return mirrored(arc(s, 0.3, 0.25) + Vec2(0, tremor(s))); }, n, 0.8);
+    auto round_tokens = two_tokens(round);
+    doodle_gesture r = measure_word(whole_word(round_tokens), round_tokens, round, th);
+    EXPECT_EQ(r.corners, 0) << "direction " << direction;
+    EXPECT_EQ(identify("ab", r), "walk") << "direction " << direction;
+
+    // A level lead-in 5 cm long, then straight up at 80 degrees (a sharp corner at the foot), then
+    // a round top and fall.
+    auto hooked = sample([&](double s) {
+      Vec2 foot{0, 0.001}, knee{0.02, 0.12};
+      if (s < 0.1) return mirrored(Vec2(-0.05, 0) + (foot - Vec2(-0.05, 0)) * (s / 0.1));
+      if (s < 0.3) return mirrored(foot + (knee - foot) * ((s - 0.1) / 0.2));
+      double u = (s - 0.3) / 0.7, v = 1 - u;  // a cubic Bezier over the top to the landing
+      Vec2 p1{0.05, 0.3}, p2{0.25, 0.3}, land{0.3, 0};
+      return mirrored(knee * (v * v * v) + p1 * (3 * v * v * u) + p2 * (3 * v * u * u) + land * (u * u * u));
+    }, n, 0.8);
+    auto hooked_tokens = curved_tokens(hooked);
+    doodle_gesture h = measure_word(whole_word(hooked_tokens), hooked_tokens, hooked, th);
+    EXPECT_GE(h.sharp_corners, 1) << "direction " << direction << ": the foot turns sharply";
+    EXPECT_EQ(h.corners, 0) << "direction " << direction << ": but far below the top";
   }
 }
 

@@ -53,6 +53,10 @@ struct RecognitionThresholds {
                                     // is a corner however its sides bow (a shaky or pixelated
                                     // inverted V): the tangent turns within a short stretch, where a
                                     // rounded step's top turns a little all the way along
+  double top_corner_depth = 0.1;    // a sharp corner of the structure pass (sharp_turn_deg within
+                                    // sharp_turn_reach, straight sides) no deeper than this * the
+                                    // height below the apex is a corner of the top (where a shaky
+                                    // V's tokens need not meet); tremor's kinks lie far lower
   double min_gesture_length = 0.08; // a lone token shorter than this that fits nothing is a tick, not a gesture
   // Live reading (recognizer.cpp, read_provisionally): when the pen comes down to the ground the
   // open word is read from the tokens so far, at up to this many points of each visit to it ...

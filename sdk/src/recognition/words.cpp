@@ -255,7 +255,10 @@ double wrap_angle(double a) {
 // chord twice that long, so that tremor and pixel steps do not turn it; a run is a stretch where
 // it keeps turning one way, counted once it has turned turning_run_deg (a hysteresis: wobbles
 // smaller than that do not end it).
-void measure_structure(const std::vector<Vec2>& path, const StructureThresholds& structure, doodle_gesture& g) {
+// `top_corner` is set to the lowest height at which a sharp corner's sharpest point lies (or -inf).
+void measure_structure(const std::vector<Vec2>& path, const StructureThresholds& structure, doodle_gesture& g,
+                       double& top_corner) {
+  top_corner = -INFINITY;
   const size_t k = std::max<size_t>(1, size_t(std::lround(structure.sharp_turn_reach / structure.structure_spacing)));
   if (path.size() < 2 * k + 1) return;
   const double cos_sharp = std::cos(structure.sharp_turn_deg * kPi / 180), hysteresis = structure.turning_run_deg * kPi / 180;
@@ -277,11 +280,18 @@ void measure_structure(const std::vector<Vec2>& path, const StructureThresholds&
     return cosine[i] <= cos_one_side ? before || after : before && after;
   };
   bool in_corner = false;
+  size_t sharpest = 0;
   for (size_t i = k; i + k < path.size(); ++i) {
     bool corner = cosine[i] <= cos_sharp && straight_sides(i);
-    if (corner && !in_corner) ++g.sharp_corners;
+    if (corner && !in_corner) {
+      ++g.sharp_corners;
+      sharpest = i;
+    }
+    if (corner && cosine[i] < cosine[sharpest]) sharpest = i;
+    if (!corner && in_corner) top_corner = std::max(top_corner, path[sharpest].y);
     in_corner = corner;
   }
+  if (in_corner) top_corner = std::max(top_corner, path[sharpest].y);
   // The tangent's angle, unwrapped, relative to the first chord; its extremes with hysteresis.
   double tangent = 0, extreme = 0, low = 0, high = 0, turning = 0;
   int direction = 0;  // of the current run: +1 counter-clockwise, -1 clockwise, 0 none yet
@@ -421,7 +431,12 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   }
   g.dips = std::max(0, minima - g.loops);
 
-  measure_structure(divider_path(points, p0, p1, structure.structure_spacing), structure, g);
+  double top_corner;
+  measure_structure(divider_path(points, p0, p1, structure.structure_spacing), structure, g, top_corner);
+  // A shaky hand's V turns sharply at its top, but tremor moves the vertical turn where its
+  // tokens split away from it (or bows both sides): a sharp corner at the top counts as the
+  // junction's, when no junction was counted.
+  if (g.corners == 0 && g.height > 0 && top_corner >= g.apex_y - thresholds.top_corner_depth * g.height) g.corners = 1;
   // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {

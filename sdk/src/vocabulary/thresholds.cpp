@@ -53,6 +53,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("corner_wide_turn_deg", &R::corner_wide_turn_deg, "a junction turning this much over corner_wide_reach, most of its sides' turn, is a corner however they bow (deg)", 10, 170);
     recognition("corner_wide_reach", &R::corner_wide_reach, "... measured over this much path each side (m)", 0.005, 0.3);
     recognition("corner_concentration", &R::corner_concentration, "... when that turn is at least this * the turn between its sides' chords", 0.0, 1.0);
+    recognition("top_corner_depth", &R::top_corner_depth, "a sharp corner this near the apex (* height below it) is a corner of the top", 0.0, 1.0);
     recognition("min_gesture_length", &R::min_gesture_length, "a lone token shorter than this fitting nothing is ignored (m)", 0.0, 0.5);
     recognition("provisional_attempts", &R::provisional_attempts, "points of each touch-down at which the open word is read live", 0.0, 100.0);
     recognition("provisional_end_tolerance", &R::provisional_end_tolerance, "a live reading stands when the final word ends within this (s)", 0.0, 1.0);
