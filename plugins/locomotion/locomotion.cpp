@@ -17,8 +17,14 @@ int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodl
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g);
 }
+// A loop needs room above the ground: one in a stroke lower than a step is a wobble of a shuffle
+// (a shaky hand, or a mouse's pixel rows turning back by a pixel).
 int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_low_step(g, t) || g->loops < 1 || !has_figure_structure(g, t, out)) return 0;
+  if (g->height <= threshold(t, "step_min_height", 0.03)) {
+    out->refusal = "its loop is lower than a step";
+    return 0;
+  }
   out->rotations = 0;
   return 1;
 }

@@ -365,6 +365,12 @@ TEST_F(Identification, FlipsByLoopDirection) {
   doodle_gesture low = arc_gesture(0.6, 0.3, 0.5);
   low.loops = 1;
   EXPECT_EQ(identify("abab", low), "moonwalk");
+  // A stroke along the ground that turns back on itself by a wobble (a shaky hand, a mouse's
+  // pixel rows) is still a shuffle: a loop needs room above the ground.
+  doodle_gesture wobble = arc_gesture(0.55, 0.016, 0.5);
+  wobble.loops = 1;
+  EXPECT_EQ(identify("hh", wobble), "shuffle");
+  EXPECT_EQ(identify("hahbb", wobble), "shuffle");
 }
 
 TEST_F(Identification, StraightGestures) {
