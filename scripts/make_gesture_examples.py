@@ -140,9 +140,9 @@ EXAMPLES = [
     ("front_flip", "a jump arc with a clockwise loop at its top", lambda: one_stroke(flip(True), 1.6)),
     ("back_flip", "a jump arc with a counter-clockwise loop at its top", lambda: one_stroke(flip(False), 1.6)),
     ("flip_twist", "a jump arc with a figure of eight at its top", lambda: one_stroke(flip(True, twist=True), 2.0)),
-    ("butterfly", "a jump arc with a flat top",
-     lambda: one_stroke(quarter(0, 0.7, 0.0, 1.0) + polyline((0.7, 1.0), (1.3, 1.0))[1:] +
-                        quarter(1.3, 2.0, 1.0, 0.0)[1:], 1.5)),
+    ("butterfly", "a jump arc with a flat top over half its length",
+     lambda: one_stroke(quarter(0, 0.45, 0.0, 1.0) + polyline((0.45, 1.0), (1.55, 1.0))[1:] +
+                        quarter(1.55, 2.0, 1.0, 0.0)[1:], 1.5)),
     ("front_handspring", "a jump arc with a dip at its top (an m)",
      lambda: one_stroke(arc(0, 0.8, 1.1, 0.5, y1=0.7) + arc(0.8, 1.6, 1.1, 0.5, y0=0.7)[1:], 1.4)),
     ("stand", "the pen held still for more than half a second", stand),

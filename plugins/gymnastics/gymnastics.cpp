@@ -18,7 +18,7 @@ int front_handspring(void*, const doodle_gesture* g, const doodle_thresholds* t,
 
 int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
-      motion("butterfly", kCurlExpression, 0, 10, butterfly, "a jump arc with a flat top"),
+      motion("butterfly", kCurlExpression, 0, 10, butterfly, "a jump arc with a flat top over much of its length"),
       motion("front_handspring", kCurlExpression, 1, 10, front_handspring, "a jump arc with a dip at its top (an m)"),
   };
   return register_all(host, motions);

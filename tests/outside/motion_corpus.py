@@ -227,7 +227,9 @@ def _make_gesture(kind, rng, direction):
         return [("loops", base, u0, u1, world, r, roundness, L)], info
     if kind == "butterfly":
         H = rng.uniform(0.6, 1.6)
-        r1, F, r2 = rng.uniform(0.3, 0.8), rng.uniform(0.3, 1.0), rng.uniform(0.3, 0.8)
+        # docs/vocabulary.md: the flat top covers at least 40 % of the length; drawn 45-60 %.
+        r1, r2 = rng.uniform(0.3, 0.8), rng.uniform(0.3, 0.8)
+        F = (r1 + r2) * rng.uniform(0.82, 1.5)
         tilt = rng.uniform(-0.05, 0.05) * F
         c = rng.uniform(0.0, 0.4)
         rise = [(r1 * v, H * (c * v + (1 - c) * math.sin(math.pi * v / 2))) for v in lin(0, 1, 80)]

@@ -176,7 +176,10 @@ TEST(MeasureWord, TheLoopSenseOfAnArcSteepAtBothEnds) {
   }
 }
 
-TEST(MeasureWord, AShortOrTiltedFlatTopIsFlatAndARoundTopIsNot) {
+// A butterfly's flat top covers at least flat_top_fraction of its length, levelled or tilted; a
+// round top is not flat, however broad (a half-ellipse 2 m wide stays near its top for 31 % of
+// its length), nor is a short flat between two round shoulders (a leap's top drawn level).
+TEST(MeasureWord, AFlatTopCoversMuchOfTheGestureAndABroadRoundTopIsNotFlat) {
   RecognitionThresholds th;
   // Rise (a quarter sine), a straight top of `flat` metres tilted by `tilt`, fall; 1.6 m long.
   auto butterfly = [](double flat, double tilt) {
@@ -189,16 +192,22 @@ TEST(MeasureWord, AShortOrTiltedFlatTopIsFlatAndARoundTopIsNot) {
       return {x, (h + tilt) * std::cos(kPi / 2 * u)};
     }, 400, 2.0);
   };
-  for (auto [flat, tilt] : {std::pair{0.3, 0.0}, std::pair{0.35, 0.03}, std::pair{0.8, -0.08}}) {
-    auto points = butterfly(flat, tilt);
+  auto flat_top = [&](const std::vector<TimedPoint>& points) {
     auto tokens = curved_tokens(points);
-    EXPECT_EQ(measure_word(whole_word(tokens), tokens, points, th).flat_top, 1) << flat << " m top, tilt " << tilt;
-  }
-  // A plain jump arc, even a long low one, is level only at its apex.
+    return measure_word(whole_word(tokens), tokens, points, th).flat_top;
+  };
+  for (auto [flat, tilt] : {std::pair{0.7, 0.0}, std::pair{0.75, 0.06}, std::pair{0.9, -0.1}})
+    EXPECT_EQ(flat_top(butterfly(flat, tilt)), 1) << flat << " m top, tilt " << tilt;
+  EXPECT_EQ(flat_top(butterfly(0.3, 0.0)), 0) << "a 0.3 m flat in 1.6 m";
+  // Plain jump arcs, even long low ones, and broad half-ellipses.
   for (double height : {1.0, 0.6}) {
-    auto points = sample([=](double s) -> Vec2 { return arc(s, 2.2, height); }, 400, 2.0);
-    auto tokens = curved_tokens(points);
-    EXPECT_EQ(measure_word(whole_word(tokens), tokens, points, th).flat_top, 0) << height << " m high";
+    EXPECT_EQ(flat_top(sample([=](double s) -> Vec2 { return arc(s, 2.2, height); }, 400, 2.0)), 0) << height << " m high";
+    auto ellipse = sample([=](double s) -> Vec2 { return {2.0 * s, height * std::sin(kPi * s)}; }, 400, 2.0);
+    EXPECT_EQ(flat_top(sample([=](double s) -> Vec2 {
+                double u = 2 * s - 1;
+                return {1.0 + u, height * std::sqrt(std::max(0.0, 1 - u * u))};
+              }, 400, 2.0)), 0) << "a half-ellipse " << height << " m high";
+    EXPECT_EQ(flat_top(ellipse), 0) << "a sine arch " << height << " m high";
   }
 }
 

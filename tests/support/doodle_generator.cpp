@@ -238,7 +238,9 @@ Shape make_shape(Rng& rng, GestureKind kind, bool backward, double y0, double y1
     case GestureKind::butterfly: {
       for (;;) {
         double height = uniform(rng, std::max(0.6, sc.h_walk + 0.2), 1.4);
-        double rise = uniform(rng, 0.25, 0.6), top = uniform(rng, 0.3, 0.8), fall = uniform(rng, 0.25, 0.6);
+        // The flat top covers 45-60 % of the length (docs/vocabulary.md: at least flat_top_fraction).
+        double rise = uniform(rng, 0.25, 0.6), fall = uniform(rng, 0.25, 0.6);
+        double top = (rise + fall) * uniform(rng, 0.82, 1.5);
         double chord_up = deg(std::atan2(height - y0, rise)), chord_down = deg(std::atan2(height - y1, fall));
         double leave = std::min(88.0, chord_up + uniform(rng, 12, 25)), arrive = chord_up - uniform(rng, 15, 30);
         double leave2 = chord_down - uniform(rng, 15, 30), land = std::min(88.0, chord_down + uniform(rng, 12, 25));

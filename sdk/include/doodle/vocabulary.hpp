@@ -64,10 +64,10 @@ struct RecognitionThresholds {
   double provisional_end_tolerance = 0.35; // ... and it stands when the final word ends within this (s)
   double provisional_max_points = 4096;    // a tail longer than this is not read early (bounds the work)
   double step_min_height = 0.03;    // arcs lower than this are not steps (noise on a shuffle)
-  double flat_top_fraction = 0.4;   // an airborne arc staying within 5 % of its apex for this
-                                    // fraction of its length has a flat top (butterfly)
-  double flat_top_slope_deg = 8;    // ... as has one heading within this of horizontal, above
-  double flat_top_level_fraction = 0.2;   // 80 % of its height, for this fraction of its length
+  double flat_top_fraction = 0.4;   // an airborne arc staying within flat_top_band of its height
+  double flat_top_band = 0.05;      // below its (levelled) top for this fraction of its length has
+                                    // a flat top (butterfly); a round top, however broad, stays
+                                    // there for under a third
   double low_dip_fraction = 0.5;  // a junction lower than this * the arc before it (and * h_walk) ends a word
   double in_place_max = 0.15;     // words travelling less than this are done in place
   double word_pause = 0.25;       // a pause this long on the ground ends a word (shuffles)

@@ -394,34 +394,34 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
       g.flat_top = 1;
   }
   // A flat top drawn smoothly has no 'h' token of its own: the longest stretch of x that the pen
-  // covers within 5 % of the apex (and over the jump line) also tells it.
+  // covers within flat_top_band of the height below the top (and over the jump line) also tells
+  // it, when it is flat_top_fraction of the length. The top is first levelled: a butterfly's may
+  // be tilted, so heights are taken from the line fitted (least squares) to the points above
+  // kTopHeight of the height, which a flat top dominates and which is level for a round top. A
+  // round top, however broad, stays within the band for under a third of its length (a
+  // half-ellipse 31 %, a parabola 22 %).
   if (!g.flat_top && g.length > 0 && g.height > thresholds.h_walk) {
+    constexpr double kTopHeight = 0.8;
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    for (size_t i = p0; i <= p1; ++i) {
+      if (points[i].y < kTopHeight * g.height) continue;
+      double x = points[i].x - g.apex_x, y = points[i].y;
+      n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    double spread = n * sxx - sx * sx;
+    double tilt = n >= 2 && spread > 1e-12 ? (n * sxy - sx * sy) / spread : 0.0;
+    auto levelled = [&](size_t i) { return points[i].y - tilt * (points[i].x - g.apex_x); };
+    double top = -INFINITY;
+    for (size_t i = p0; i <= p1; ++i) top = std::max(top, levelled(i));
     double run_start = 0, longest = 0;
     bool in_run = false;
     for (size_t i = p0; i <= p1; ++i) {
-      bool high = points[i].y >= 0.95 * g.height;
+      bool high = levelled(i) >= top - thresholds.flat_top_band * g.height;
       if (high && !in_run) run_start = points[i].x, in_run = true;
       if (!high) in_run = false;
       if (in_run) longest = std::max(longest, std::abs(points[i].x - run_start));
     }
     if (longest >= thresholds.flat_top_fraction * g.length) g.flat_top = 1;
-  }
-  // ... and so does a level stretch near the top: the pen heading within flat_top_slope_deg of
-  // horizontal for flat_top_level_fraction of the length (the top of an arc is level only for
-  // an instant; a drawn flat top can be short, or tilted out of the 5 % band).
-  if (!g.flat_top && g.length > 0 && g.height > thresholds.h_walk) {
-    double slope = std::tan(thresholds.flat_top_slope_deg * kPi / 180), run = 0, longest = 0;
-    std::optional<Vec2> before;
-    for_each_resampled(points, p0, p1, 0.01, [&](Vec2 here) {
-      if (before) {
-        Vec2 d = here - *before;
-        bool level = std::abs(d.y) <= slope * std::abs(d.x) && std::min(here.y, before->y) >= 0.8 * g.height;
-        run = level ? run + std::abs(d.x) : 0;
-        longest = std::max(longest, run);
-      }
-      before = here;
-    });
-    if (longest >= thresholds.flat_top_level_fraction * g.length) g.flat_top = 1;
   }
   int minima = 0;  // interior junctions where the pen stops falling and rises again
   for (size_t i = word.first_token; i < word.last_token; ++i) {

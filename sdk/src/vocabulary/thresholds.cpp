@@ -59,9 +59,8 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("provisional_end_tolerance", &R::provisional_end_tolerance, "a live reading stands when the final word ends within this (s)", 0.0, 1.0);
     recognition("provisional_max_points", &R::provisional_max_points, "a live reading looks at no longer tail than this (points)", 0.0, 100000.0);
     recognition("step_min_height", &R::step_min_height, "arcs lower than this are not steps (m)", 0.0, 0.3);
-    recognition("flat_top_fraction", &R::flat_top_fraction, "near-apex stretch this * length makes a flat top", 0.1, 1.0);
-    recognition("flat_top_slope_deg", &R::flat_top_slope_deg, "a top heading within this of horizontal is level (deg)", 0.5, 30);
-    recognition("flat_top_level_fraction", &R::flat_top_level_fraction, "a level top this * length long is flat", 0.02, 1.0);
+    recognition("flat_top_fraction", &R::flat_top_fraction, "a stretch near the (levelled) top this * length long makes a flat top", 0.1, 1.0);
+    recognition("flat_top_band", &R::flat_top_band, "... staying within this * height of its levelled top", 0.005, 0.3);
     recognition("low_dip_fraction", &R::low_dip_fraction, "a junction lower than this * the arc before it ends a word", 0.0, 0.95);
     recognition("in_place_max", &R::in_place_max, "gestures travelling less than this are in place (m)", 0.0, 0.5);
     recognition("word_pause", &R::word_pause, "a pause this long ends a word (s)", 0.05, 2.0);
