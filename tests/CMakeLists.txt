@@ -33,19 +33,30 @@ target_compile_definitions(doodle_test_support PRIVATE
   DOODLE_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_TEST_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
 # Deliberately broken (and deliberately old or odd) plugins for the plugin host tests, built into
-# build/test-plugins/. The editor's tests load one too (a plugin's messages in the log panel).
-foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
-               abi_one.cpp old_style.cpp lifecycle.c)
-  get_filename_component(broken ${source} NAME_WE)
-  add_library(test_plugin_${broken} MODULE vocabulary/broken_plugins/${source})
-  target_link_libraries(test_plugin_${broken} PRIVATE doodle::plugin)
-  set_target_properties(test_plugin_${broken} PROPERTIES PREFIX "" OUTPUT_NAME ${broken}
+# build/test-plugins/. The editor's tests load some too (a plugin's messages in the log panel, a
+# plugin crash that must cost no drawing).
+function(doodle_test_plugin name source)
+  add_library(test_plugin_${name} MODULE vocabulary/broken_plugins/${source})
+  target_link_libraries(test_plugin_${name} PRIVATE doodle::plugin)
+  set_target_properties(test_plugin_${name} PROPERTIES PREFIX "" OUTPUT_NAME ${name}
     LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/test-plugins)
   foreach(tests vocabulary_tests editor_model_tests)
     if(TARGET ${tests})
-      add_dependencies(${tests} test_plugin_${broken})
+      add_dependencies(${tests} test_plugin_${name})
     endif()
   endforeach()
+endfunction()
+foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
+               abi_one.cpp old_style.cpp lifecycle.c)
+  get_filename_component(broken ${source} NAME_WE)
+  doodle_test_plugin(${broken} ${source})
+endforeach()
+# Plugins that crash, hang or quit (one source, five behaviours): their trial run must refuse the
+# first four, and `fragile` passes it and crashes later. Test-only, never in a shipped vocabulary.
+foreach(hostile crash_init crash_identify hang_identify exit_init fragile)
+  string(TOUPPER ${hostile} way)
+  doodle_test_plugin(${hostile} hostile.cpp)
+  target_compile_definitions(test_plugin_${hostile} PRIVATE HOSTILE_${way} HOSTILE_NAME="${hostile}")
 endforeach()
 # The plugin host's tests also load modules directly, as a host of another minor would.
 if(TARGET vocabulary_tests)

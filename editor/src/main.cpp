@@ -1,5 +1,7 @@
 // Entry point of `doodle`: dispatches to the subcommand named by the first argument; with no
 // argument it opens the editor (or, with no display, says how to render headless).
+#include <doodle/plugin_calls.hpp>
+
 #include <iostream>
 #include <string>
 
@@ -68,6 +70,8 @@ bool parse_args(const Command& command, int argc, char** argv, Args& args, std::
 }  // namespace
 
 int main(int argc, char** argv) {
+  // A plugin that crashes after its trial run is named, with the call that was running.
+  doodle::install_crash_report();
   std::string name = argc > 1 ? argv[1] : "edit";
   if (name == "--help" || name == "-h" || name == "help") {
     print_help();

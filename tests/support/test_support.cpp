@@ -25,6 +25,25 @@ std::string source_path(const std::string& relative) { return std::string(DOODLE
 std::string binary_path(const std::string& relative) { return std::string(DOODLE_TEST_BINARY_DIR) + "/" + relative; }
 std::string doodle_executable() { return binary_path("bin/doodle"); }
 
+ScratchUser::ScratchUser(const std::string& what) : root(scratch_folder(what)) {
+  ::setenv("XDG_CONFIG_HOME", (root / "config").c_str(), 1);
+  ::setenv("XDG_DATA_HOME", (root / "data").c_str(), 1);
+  ::setenv("DOODLE_PLUGIN_PATH", binary_path("test-plugins").c_str(), 1);
+}
+
+ScratchUser::~ScratchUser() {
+  for (const char* name : {"XDG_CONFIG_HOME", "XDG_DATA_HOME", "DOODLE_PLUGIN_PATH"}) ::unsetenv(name);
+  std::error_code error;
+  std::filesystem::remove_all(root, error);
+}
+
+std::filesystem::path ScratchUser::add_vocabulary(const std::string& name, const std::string& json) const {
+  std::filesystem::path dir = root / "data/doodle/vocabularies" / name;
+  std::filesystem::create_directories(dir / "programs");
+  std::ofstream(dir / "vocabulary.json") << json;
+  return dir;
+}
+
 int run_command(const std::string& command, std::string* stdout_text, std::string* stderr_text) {
   char err_name[] = "/tmp/doodle-test-stderr-XXXXXX";
   int err_fd = mkstemp(err_name);

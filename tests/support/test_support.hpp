@@ -18,6 +18,21 @@ std::string doodle_executable();                       // <build>/bin/doodle
 // <tmp>/doodle-<what>-<pid>-<test name> (removed first if an earlier run left it).
 std::filesystem::path scratch_folder(const std::string& what);
 
+// A scratch folder standing in for the user's data and config folders (XDG_DATA_HOME,
+// XDG_CONFIG_HOME), with the test plugins (build/test-plugins) on DOODLE_PLUGIN_PATH, so that a
+// test touches no real home and sees no other test's approvals. Undone when it goes.
+class ScratchUser {
+ public:
+  explicit ScratchUser(const std::string& what);
+  ~ScratchUser();
+  ScratchUser(const ScratchUser&) = delete;
+  ScratchUser& operator=(const ScratchUser&) = delete;
+  // The user's vocabulary <data>/doodle/vocabularies/<name>: `json` as its vocabulary.json and an
+  // empty programs folder.
+  std::filesystem::path add_vocabulary(const std::string& name, const std::string& json) const;
+  const std::filesystem::path root;
+};
+
 // Runs a shell command; returns its exit status and fills stdout_text (stderr is kept apart).
 int run_command(const std::string& command, std::string* stdout_text, std::string* stderr_text = nullptr);
 // Runs argv[0] (a path) with argv as it is through doodle::run_program, no shell: returns its

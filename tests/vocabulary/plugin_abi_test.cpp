@@ -151,6 +151,10 @@ TEST_F(PluginAbiTest, ADescriptorWithOnlyTheOldVersionFieldStillLoads) {
 }
 
 TEST_F(PluginAbiTest, DeinitRunsOnceWhenTheLastCopyOfTheVocabularyAndOfItsMotionsIsGone) {
+  // A module's trial run (in a child, once a process) calls init and deinit too: let it happen
+  // first, so that what follows counts this process's own load only.
+  load(R"({"plugins": ["lifecycle"]})");
+  fs::remove(marker);
   auto v = load(R"({"plugins": ["lifecycle"]})");
   ASSERT_TRUE(v);
   ASSERT_TRUE(v->errors.empty()) << all_errors(v->errors);
@@ -247,7 +251,8 @@ TEST_F(PluginAbiTest, TheCommandLinePrintsWhatAPluginLogsOnStderr) {
   EXPECT_NE(err.find("doodle: plugin lifecycle: hello from init\n"), std::string::npos) << err;
   EXPECT_NE(err.find("doodle: plugin lifecycle: warning: a warning from init\n"), std::string::npos) << err;
   EXPECT_NE(err.find("doodle: plugin lifecycle: goodbye from deinit\n"), std::string::npos) << err;
-  EXPECT_EQ(marks(), "init\ndeinit\n") << "the command line unloads its vocabulary too";
+  EXPECT_EQ(marks(), "init\ndeinit\ninit\ndeinit\n") << "its trial run in a child, then the command's own load, "
+                                                        "which unloads its vocabulary too";
 }
 
 }  // namespace

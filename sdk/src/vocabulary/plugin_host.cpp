@@ -1,7 +1,10 @@
 // dlopen-based plugin host: the ABI version is checked before anything else is touched; every
 // registration is validated (name, expression, callback, duplicates) before it is accepted; what
 // a plugin logs is kept for the vocabulary, and its deinit runs once nothing can call it any more.
+// Every call into the plugin is marked (PluginCallScope), so a crash names the plugin and call.
 #include "vocabulary/plugin_host.hpp"
+
+#include <doodle/plugin_calls.hpp>
 
 #include <dlfcn.h>
 
@@ -32,7 +35,22 @@ struct Registration {
   std::vector<PluginMessage> messages;
 };
 
+// A registered motion's identify as the plugin gave it, called through guarded_identify so that
+// the call is marked while it runs.
+struct GuardedMotion {
+  doodle_identify_fn identify;
+  void* user;
+  std::string call_text;  // "in identify of motion 'y'"
+  PluginCall call;
+};
+
 }  // namespace
+
+// "plugin 'x' (/path/x.so)": how crash reports and trial refusals name a plugin, by the name the
+// vocabulary gives it (its file's stem) and its module.
+std::string plugin_label(const std::string& path) {
+  return "plugin '" + fs::path(path).stem().string() + "' (" + path + ")";
+}
 
 // Owns the doodle_host handed to the plugin (its address is what the plugin may keep until deinit
 // returns) and calls deinit once, when the last vocabulary, copy or motion holding it lets go.
@@ -43,6 +61,9 @@ struct LoadedPlugin {
   std::mutex mutex;                    // log may be called from any thread
   Registration* loading = nullptr;     // while init runs: where registrations and messages go
   bool initialized = false;            // init returned 0: deinit is owed
+  std::string label;                   // plugin_label(path), for the call marks
+  PluginCall init_call, deinit_call;
+  std::vector<std::unique_ptr<GuardedMotion>> guards;  // one per registered motion
   ~LoadedPlugin();
 };
 
@@ -57,6 +78,13 @@ bool valid_name(const char* name) {
 }
 
 LoadedPlugin& plugin_of(void* host_data) { return *static_cast<LoadedPlugin*>(host_data); }
+
+int guarded_identify(void* user, const doodle_gesture* gesture, const doodle_thresholds* thresholds,
+                     doodle_identification* out) {
+  const auto& guard = *static_cast<const GuardedMotion*>(user);
+  PluginCallScope running(guard.call);
+  return guard.identify(guard.user, gesture, thresholds, out);
+}
 
 // One line of bounded length: the CLI prints each message on one line.
 std::string one_line(const char* text) {
@@ -123,8 +151,10 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   motion->summary = desc->summary ? desc->summary : "";
   motion->has_backward = desc->has_backward != 0;
   motion->priority = desc->priority;
-  motion->identify = desc->identify;
-  motion->user = desc->user;
+  auto& guard = *plugin.guards.emplace_back(new GuardedMotion{desc->identify, desc->user, "in identify of motion '" + name + "'", {}});
+  guard.call = PluginCall{plugin.label.c_str(), guard.call_text.c_str()};
+  motion->identify = &guarded_identify;
+  motion->user = &guard;
   motion->regex = std::move(regex.value());
   reg.motions.push_back(std::move(motion));
   return 0;
@@ -172,7 +202,9 @@ std::optional<Diagnostic> incompatible_abi(const std::string& path, const doodle
 }  // namespace
 
 LoadedPlugin::~LoadedPlugin() {
-  if (initialized && entry->deinit) entry->deinit(&host);
+  if (!initialized || !entry->deinit) return;
+  PluginCallScope running(deinit_call);
+  entry->deinit(&host);
 }
 
 std::string PluginMessage::line() const {
@@ -181,9 +213,24 @@ std::string PluginMessage::line() const {
 }
 
 PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
+  if (auto refused = run_plugin_trial(path, host_abi)) {
+    PluginLoadResult result;
+    result.errors.push_back(std::move(*refused));
+    return result;
+  }
+  return load_plugin_module(path, taken, host_abi);
+}
+
+PluginLoadResult load_plugin_module(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
   PluginLoadResult result;
+  const std::string label = plugin_label(path);
   // Modules stay loaded for the life of the process: their callbacks are referenced by motions.
-  void* handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  void* handle = nullptr;
+  {
+    const PluginCall loading{label.c_str(), "while its module was loaded"};
+    PluginCallScope running(loading);
+    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  }
   if (!handle) {
     const char* why = dlerror();
     result.errors.push_back(make_error(path, std::string("cannot load: ") + (why ? why : "unknown reason")));
@@ -194,7 +241,12 @@ PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std
     result.errors.push_back(make_error(path, "missing symbol " DOODLE_PLUGIN_ENTRY_SYMBOL " (not a doodle plugin)"));
     return result;
   }
-  const doodle_plugin_descriptor* entry = entry_fn();
+  const doodle_plugin_descriptor* entry = nullptr;
+  {
+    const PluginCall entering{label.c_str(), "in " DOODLE_PLUGIN_ENTRY_SYMBOL};
+    PluginCallScope running(entering);
+    entry = entry_fn();
+  }
   if (!entry) {
     result.errors.push_back(make_error(path, DOODLE_PLUGIN_ENTRY_SYMBOL "() returned null"));
     return result;
@@ -211,13 +263,20 @@ PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std
   plugin->name = entry->name && *entry->name ? entry->name : fs::path(path).stem().string();
   plugin->path = path;
   plugin->entry = entry;
+  plugin->label = label;
+  plugin->init_call = PluginCall{plugin->label.c_str(), "in init"};
+  plugin->deinit_call = PluginCall{plugin->label.c_str(), "in deinit"};
   plugin->host = doodle_host{sizeof(doodle_host), host_abi.major, host_abi.minor, plugin.get(),
                              &register_motion, &log_message, &get_extension};
   Registration reg;
   reg.path = path;
   reg.taken = &taken;
   plugin->loading = &reg;
-  int status = entry->init(&plugin->host);
+  int status = 0;
+  {
+    PluginCallScope running(plugin->init_call);
+    status = entry->init(&plugin->host);
+  }
   {
     std::lock_guard lock(plugin->mutex);
     plugin->loading = nullptr;

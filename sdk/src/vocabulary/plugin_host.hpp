@@ -6,6 +6,7 @@
 #include <doodle/vocabulary.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -34,11 +35,36 @@ Result<std::string> find_plugin_module(const std::string& name);
 bool lies_directly_in(const std::string& path, const std::vector<std::string>& folders);
 // Whether a module lies in one of the bundled plugin folders (our own code).
 bool is_bundled_plugin(const std::string& module_path);
-// Loads a module found by find_plugin_module. Fails (in `errors`, where = the module) when it
+// Loads a module found by find_plugin_module, once its trial run passed (run_plugin_trial). Fails (in `errors`, where = the module) when it
 // cannot be opened, lacks the entry symbol, is of another ABI major or a newer minor than `host`,
-// has no init or its init refuses; each registration that is refused is listed and the others
+// has no init or its init refuses, or its trial run crashed, hung or exited; each registration that is refused is listed and the others
 // kept. Motions whose names are in `taken` are refused as duplicates.
 PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken,
                                   PluginAbi host = {});
+
+// "plugin 'x' (/path/x.so)": a plugin named by its file's stem (its name in vocabulary.json) and
+// its module, as crash reports and trial refusals name it.
+std::string plugin_label(const std::string& module_path);
+
+// load_plugin_file without the trial run: what the trial child itself runs.
+PluginLoadResult load_plugin_module(const std::string& path, const std::vector<std::string>& taken,
+                                    PluginAbi host = {});
+
+// How long a plugin's trial run (loading its module, init, and every motion's identify on a few
+// test gestures) may take before it counts as hung and is stopped. Honest plugins take
+// milliseconds; the limit only has to tell a loop from slow code.
+constexpr double kPluginTrialSeconds = 2.0;
+
+// Loads the module in a short-lived child process (fork) that runs init, every registered
+// motion's identify on the trial gestures, and deinit, and reports each call, then its success,
+// on a pipe.
+// nullopt when it passed; else why the plugin is refused (where = the module): it crashed (the
+// signal and the call), it hung (stopped after kPluginTrialSeconds) or it exited without
+// reporting success. A result is kept per (path, size, modification time) for the process.
+std::optional<Diagnostic> run_plugin_trial(const std::string& path, PluginAbi host = {});
+
+// In the trial child: announce every plugin call on `fd` (plugin_calls.cpp), and let crash
+// signals kill the child plainly.
+void report_plugin_calls_to(int fd);
 
 }  // namespace doodle

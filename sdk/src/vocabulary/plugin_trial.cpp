@@ -1,0 +1,190 @@
+// A plugin's trial run: before a process trusts a module, a forked child loads it, runs its init,
+// every registered motion's identify on a few test gestures and its deinit, and reports each call
+// and then its success on a pipe. A crash, a hang or an exit without the report refuses the plugin, named
+// with its module and the call that was running, and the parent never ran any of its code.
+#include <doodle/plugin_calls.hpp>
+#include <doodle/thresholds.hpp>
+
+#include <fcntl.h>
+#include <poll.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <map>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "vocabulary/plugin_host.hpp"
+
+namespace doodle {
+namespace {
+
+constexpr char kPassed[] = "OK\n";
+constexpr size_t kMaxReport = 1 << 16;  // a plugin that writes on the pipe cannot grow it further
+
+// A few ordinary words, as the recognizer would measure them: a walking step, a jump arc, a front
+// flip (one loop at the top), a straight stroke along the ground. Every motion is asked about
+// every one of them, whatever its expression: each plugin must answer any gesture.
+std::vector<doodle_gesture> trial_gestures() {
+  auto arc = [](const char* word, double length, double height, int loops, const char* previous) {
+    doodle_gesture g{};
+    g.struct_size = sizeof(doodle_gesture);
+    g.word = word;
+    g.t0 = 0, g.t1 = 0.2 + length, g.t_apex = 0.5 * g.t1;
+    g.start_x = 0, g.end_x = length, g.apex_x = 0.5 * length, g.apex_y = height;
+    g.height = height, g.length = length, g.alpha = 0.5, g.direction = 1;
+    g.loops = loops, g.clockwise_loops = loops, g.clockwise_measure = loops;
+    g.straight_tokens = height > 0 ? 0 : 1;
+    g.pause_after = 0.1, g.feet_together = 1, g.previous = previous;
+    g.turning_runs = height > 0 ? 1 : 0, g.turning = height > 0 ? 0.5 + loops : 0;
+    return g;
+  };
+  return {arc("ab", 0.5, 0.15, 0, ""), arc("ab", 1.2, 0.8, 0, "walk"), arc("aab", 1.0, 1.1, 1, "jump"),
+          arc("h", 0.4, 0.0, 0, "stand")};
+}
+
+// The default thresholds, by name, as plugins read them.
+struct TrialThresholds {
+  std::map<std::string, double, std::less<>> values;
+  static double get(const void* context, const char* name, double fallback) {
+    if (!name) return fallback;
+    const auto& values = static_cast<const TrialThresholds*>(context)->values;
+    auto it = values.find(std::string_view(name));
+    return it == values.end() ? fallback : it->second;
+  }
+};
+
+[[noreturn]] void run_trial_child(int report_fd, const std::string& path, PluginAbi host) {
+  report_plugin_calls_to(report_fd);
+  // What the plugin prints during its trial is not the user's business; its real run shows it.
+  if (int null = ::open("/dev/null", O_WRONLY); null >= 0) {
+    ::dup2(null, 1);
+    ::dup2(null, 2);
+  }
+  PluginLoadResult loaded = load_plugin_module(path, {}, host);
+  TrialThresholds thresholds;
+  for (auto& [name, value] : threshold_values(Vocabulary{})) thresholds.values.emplace(name, value);
+  for (auto& [name, value] : structure_threshold_values(StructureThresholds{})) thresholds.values.emplace(name, value);
+  const doodle_thresholds view{sizeof(doodle_thresholds), &thresholds, &TrialThresholds::get};
+  for (const auto& motion : loaded.motions)
+    for (const doodle_gesture& gesture : trial_gestures()) {
+      doodle_identification out{sizeof(doodle_identification), gesture.height, gesture.loops, 0, 0, nullptr};
+      motion->identify(motion->user, &gesture, &view, &out);
+    }
+  loaded = PluginLoadResult{};  // the last holder goes: deinit runs, as after a real load
+  ssize_t written = ::write(report_fd, kPassed, sizeof kPassed - 1);
+  ::_exit(written == ssize_t(sizeof kPassed - 1) ? 0 : 1);
+}
+
+// The last call the child announced ("in identify of motion 'y'"), or where it was otherwise.
+std::string last_call(const std::string& report) {
+  std::string call = "before its first call";
+  std::istringstream lines(report);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind("C ", 0) == 0) call = line.substr(2);
+  return call;
+}
+
+std::string seconds_text(double seconds) {
+  std::ostringstream out;
+  out << seconds;
+  return out.str();
+}
+
+// Runs the trial; nullopt when it passed.
+std::optional<Diagnostic> run_trial(const std::string& path, PluginAbi host) {
+  const std::string label = plugin_label(path);
+  int pipe_fds[2];
+  if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
+    return make_error(path, label + " could not be tried (no pipe: " + std::strerror(errno) + "), so it is not loaded");
+  pid_t child = ::fork();
+  if (child < 0) {
+    ::close(pipe_fds[0]);
+    ::close(pipe_fds[1]);
+    return make_error(path, label + " could not be tried (fork: " + std::strerror(errno) + "), so it is not loaded");
+  }
+  if (child == 0) {
+    ::close(pipe_fds[0]);
+    run_trial_child(pipe_fds[1], path, host);
+  }
+  ::close(pipe_fds[1]);
+  using clock = std::chrono::steady_clock;
+  const auto deadline = clock::now() + std::chrono::duration<double>(kPluginTrialSeconds);
+  auto ms_left = [&] {
+    return int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count());
+  };
+  std::string report;
+  bool passed = false;
+  while (!passed) {
+    int left = ms_left();
+    if (left <= 0) break;
+    pollfd readable{pipe_fds[0], POLLIN, 0};
+    int ready = ::poll(&readable, 1, left);
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready <= 0) break;
+    char buffer[4096];
+    ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) break;  // end of file: the child closed it or died
+    if (report.size() < kMaxReport) report.append(buffer, size_t(n));
+    passed = report.size() >= sizeof kPassed - 1 &&
+             report.compare(report.size() - (sizeof kPassed - 1), sizeof kPassed - 1, kPassed) == 0;
+  }
+  ::close(pipe_fds[0]);
+  // The child exits right after its report; one that closed the pipe and went on is waited for
+  // until the deadline, then stopped.
+  int status = 0;
+  bool stopped = false;
+  while (true) {
+    pid_t done = ::waitpid(child, &status, WNOHANG);
+    if (done == child) break;
+    if (done < 0 && errno != EINTR) return make_error(path, label + " could not be tried (waitpid failed)");
+    if (ms_left() <= 0) {
+      ::kill(child, SIGKILL);
+      while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
+      stopped = true;
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  const std::string call = last_call(report);
+  if (stopped)
+    return make_error(path, label + " did not finish its trial run within " + seconds_text(kPluginTrialSeconds) +
+                                " s (stopped " + call + "), so it is not loaded");
+  if (WIFSIGNALED(status))
+    return make_error(path, label + " crashed with " + signal_name(WTERMSIG(status)) + " " + call +
+                                " during its trial run, so it is not loaded");
+  if (!passed || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    return make_error(path, label + " exited (status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
+                                ") " + call + " during its trial run without finishing it, so it is not loaded");
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<Diagnostic> run_plugin_trial(const std::string& path, PluginAbi host) {
+  // A module tried once is not tried again while it is the same file.
+  struct stat info{};
+  if (::stat(path.c_str(), &info) != 0) return std::nullopt;  // dlopen will say why it cannot load
+  std::ostringstream key;
+  key << path << '\n' << info.st_size << '\n' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec << '\n'
+      << host.major << '.' << host.minor;
+  static std::mutex mutex;
+  static std::map<std::string, std::optional<Diagnostic>> tried;
+  {
+    std::lock_guard lock(mutex);
+    if (auto it = tried.find(key.str()); it != tried.end()) return it->second;
+  }
+  std::optional<Diagnostic> verdict = run_trial(path, host);
+  std::lock_guard lock(mutex);
+  tried.emplace(key.str(), verdict);
+  return verdict;
+}
+
+}  // namespace doodle
