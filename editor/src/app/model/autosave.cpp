@@ -1,6 +1,8 @@
 // Autosave on a worker thread, and finding the autosave a crashed session left behind.
 #include "app/model/autosave.hpp"
 
+#include <doodle/plugin_calls.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,6 +40,15 @@ std::unique_ptr<FileLock> FileLock::try_lock(const std::string& path) {
 FileLock::~FileLock() { ::close(fd_); }
 
 namespace {
+
+// The autosave form of a document: its file, and the path it was editing.
+SketchFile autosave_file(const Document& document) {
+  SketchFile file = to_file(document.content());
+  nlohmann::json& editor = file.extra_top["editor"];
+  if (!editor.is_object()) editor = nlohmann::json::object();
+  editor["autosave"] = {{"path", document.path()}};
+  return file;
+}
 
 std::string lock_path_of(const fs::path& autosave) {
   fs::path lock = autosave;
@@ -114,6 +125,7 @@ Autosaver::Autosaver(SessionFiles files, double interval) : interval_seconds(int
 }
 
 Autosaver::~Autosaver() {
+  clear_crash_copy();
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
@@ -124,6 +136,8 @@ Autosaver::~Autosaver() {
 
 void Autosaver::update(const Document& document, double now) {
   if (!document.dirty()) {
+    if (crash_copy_revision_ != 0) clear_crash_copy();
+    crash_copy_revision_ = 0;
     if (have_autosave_) {  // saved (or undone back to the saved state): nothing to recover
       std::lock_guard lock(mutex_);
       pending_.reset();
@@ -134,11 +148,13 @@ void Autosaver::update(const Document& document, double now) {
     }
     return;
   }
+  if (document.revision() != crash_copy_revision_) {
+    // Every edit, not every interval: the crash handler can only write bytes made beforehand.
+    set_crash_copy(autosave_path_, write_sketch(autosave_file(document)));
+    crash_copy_revision_ = document.revision();
+  }
   if (document.revision() == submitted_revision_ || now - last_submit_ < interval_seconds) return;
-  SketchFile file = to_file(document.content());
-  nlohmann::json& editor = file.extra_top["editor"];
-  if (!editor.is_object()) editor = nlohmann::json::object();
-  editor["autosave"] = {{"path", document.path()}};
+  SketchFile file = autosave_file(document);
   {
     std::lock_guard lock(mutex_);
     pending_ = std::move(file);
@@ -180,12 +196,20 @@ void Autosaver::run() {
   }
 }
 
+void Autosaver::save_now(const Document& document) {
+  last_submit_ = -1e300;
+  update(document, 0);
+  flush();
+}
+
 void Autosaver::flush() {
   std::unique_lock lock(mutex_);
   done_.wait(lock, [this] { return !pending_ && !remove_pending_ && !busy_; });
 }
 
 void Autosaver::clean_exit() {
+  clear_crash_copy();
+  crash_copy_revision_ = 0;
   flush();
   std::error_code error;
   fs::remove(autosave_path_, error);

@@ -4,6 +4,9 @@
 // ~/.local/share/doodle), beside a lock file the editor holds (flock) while it runs. A clean exit
 // removes both. On start, an autosave whose lock nobody holds is a crashed session's and is
 // offered for recovery; a second editor never offers (or deletes) a running one's autosave.
+// After each edit the document is also kept serialized as the process's crash copy
+// (set_crash_copy in <doodle/plugin_calls.hpp>): a crash (a plugin's, say) writes it to this
+// autosave from the signal handler, so the next start offers even the last stroke.
 #pragma once
 #include <condition_variable>
 #include <memory>
@@ -64,6 +67,9 @@ class Autosaver {
   // Called every frame with a steady clock: when the document changed since the last autosave and
   // the interval has passed, a copy goes to the writer. A clean document removes the autosave.
   void update(const Document& document, double now);
+  // Writes the unsaved document now, whatever the interval, and waits until it is on disk: before
+  // something that may crash (loading a plugin the user just approved).
+  void save_now(const Document& document);
   void flush();       // waits until everything handed over is on disk
   void clean_exit();  // removes the autosave and touches the clean-exit marker
   uint64_t writes() const;
@@ -79,6 +85,7 @@ class Autosaver {
   std::string autosave_path_, lock_path_;
   std::unique_ptr<FileLock> lock_;
   uint64_t submitted_revision_ = 0;
+  uint64_t crash_copy_revision_ = 0;  // the revision the crash copy holds (0: none)
   bool have_autosave_ = false;
   double last_submit_ = -1e300;
   mutable std::mutex mutex_;

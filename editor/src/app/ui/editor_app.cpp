@@ -268,6 +268,9 @@ void draw_prompts(App& app) {
         else
           document.log.info("approved plugin " + request.plugin + " (" + request.path + ")");
       answered();
+      // The plugin's trial run refuses one that crashes at once; one that crashes later still
+      // costs no drawing: the work is on disk before its code runs here.
+      ui.autosaver->save_now(document);
       document.reload_vocabularies();
     }
     ImGui::SameLine();
@@ -684,6 +687,9 @@ void write_stats(App& app) {
   for (double d : app.ui.document.live_start_delays()) starts.push_back(float(1000 * d));
   out["live_start_ms"] = {{"count", starts.size()}, {"median", percentile(starts, 0.5)},
                           {"p90", percentile(starts, 0.9)}, {"worst", percentile(starts, 1.0)}};
+  // What the window offers, for tests that drive it: the crashed session's autosave it offers to
+  // restore ("" when none).
+  out["recovery_offered"] = app.ui.recovery ? app.ui.recovery->autosave_path : "";
   write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
 }
 

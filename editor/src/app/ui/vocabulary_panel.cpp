@@ -17,7 +17,10 @@ void draw_vocabulary_panel(EditorUi& ui) {
     ImGui::SameLine();
     if (ImGui::RadioButton(name.c_str(), name == current) && name != current) document.apply(edit::SetVocabulary{name, ""});
   }
-  if (ImGui::Button("Reload vocabularies and plugins")) document.reload_vocabularies();
+  if (ImGui::Button("Reload vocabularies and plugins")) {
+    ui.autosaver->save_now(document);  // a rebuilt plugin is new code: the work is on disk first
+    document.reload_vocabularies();
+  }
   if (!scene.vocabulary) {
     ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", scene.vocabulary_error.c_str());
     return;
