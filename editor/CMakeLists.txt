@@ -48,6 +48,11 @@ function(doodle_link_editor_model_tests)
       add_test(NAME editor_e2e COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_e2e.py
                ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/editor_e2e)
       set_tests_properties(editor_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:")
+      # Condition-waiting window tests: a long doodle, one spanning days, two editors' autosaves.
+      add_test(NAME editor_windows_e2e COMMAND Python3::Interpreter
+               ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_windows_e2e.py ${PROJECT_BINARY_DIR}
+               ${PROJECT_BINARY_DIR}/editor_windows_e2e)
+      set_tests_properties(editor_windows_e2e PROPERTIES TIMEOUT 300 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:")
     endif()
   endif()
 endfunction()

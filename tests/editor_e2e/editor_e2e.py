@@ -493,6 +493,11 @@ def main():
         xvfb.wait()
         shutil.rmtree(home, ignore_errors=True)
     print(f"screenshots in {OUT}")
+    return verdict()
+
+
+def verdict():
+    """The exit status of a run: 1 when a check failed, else 0, said on the last line."""
     if failures:
         print(f"{len(failures)} checks failed")
         return 1

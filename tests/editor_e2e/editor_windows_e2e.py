@@ -1,0 +1,260 @@
+#!/usr/bin/env python3
+"""Window tests of the real editor under Xvfb that wait on conditions (files, window names, the
+editor's stats file), never on fixed sleeps:
+
+- a 400-step doodle (about 95 KB) and a doodle spanning three days open, draw their timeline (once
+  a SIGFPE in ImGui's PathArcToFast, and a tick loop that ate 1.5 GB), keep answering and quit
+  cleanly;
+- two editors at once: B, started while A has unsaved work, does not offer A's live autosave;
+  after kill -9 of A, C offers it, and restoring it gives A's strokes.
+
+Reuses tests/editor_e2e/editor_e2e.py's Xvfb, xdotool and drawing helpers. Skips (exit 0, "SKIP")
+when Xvfb, xdotool or import are missing.
+
+usage: tests/editor_e2e/editor_windows_e2e.py [BUILD_DIR] [OUT_DIR]
+"""
+import glob
+import json
+import os
+import shutil
+import signal
+import subprocess
+import sys
+import tempfile
+import time
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import editor_e2e as e2e  # noqa: E402  (reads BUILD_DIR and OUT_DIR from the same arguments)
+from editor_e2e import arc, check, read_json, stroke, tail, xdo  # noqa: E402
+
+OUT = e2e.OUT
+DOODLE = e2e.DOODLE
+START_TIMEOUT = 30  # seconds for a window to show up on a loaded 2-core machine
+
+
+def wait_until(condition, timeout, poke=None):
+    """condition()'s first true value, polled every 0.1 s, or None after timeout seconds. poke()
+    runs every 0.3 s meanwhile: the editor draws frames (and writes its stats) only on events."""
+    deadline = time.time() + timeout
+    poked = 0.0
+    while time.time() < deadline:
+        value = condition()
+        if value:
+            return value
+        if poke and time.time() - poked > 0.3:
+            poke()
+            poked = time.time()
+        time.sleep(0.1)
+    return None
+
+
+def wiggle():
+    """Moves the mouse over the canvas (no button): events that make the editor draw a frame."""
+    x = 300 + int(time.time() * 10) % 40
+    xdo("mousemove", x, 300)
+
+
+def read_json_or_none(path):
+    try:
+        return read_json(path)
+    except (OSError, ValueError):
+        return None
+
+
+class Editor:
+    """`doodle edit PATH` with its own stats file and log."""
+
+    def __init__(self, name, path):
+        self.name = name
+        self.stats = os.path.join(OUT, f"windows_{name}_stats.json")
+        self.log_path = os.path.join(OUT, f"windows_{name}.log")
+        if os.path.exists(self.stats):
+            os.remove(self.stats)
+        env = dict(e2e.ENV, DOODLE_EDITOR_STATS=self.stats)
+        self.log = open(self.log_path, "w")
+        self.process = subprocess.Popen([DOODLE, "edit", path], env=env, stdout=self.log, stderr=subprocess.STDOUT)
+        self.window = wait_until(self.find_window, START_TIMEOUT)
+
+    def find_window(self):
+        if self.process.poll() is not None:
+            return None
+        found = subprocess.run(["xdotool", "search", "--all", "--pid", str(self.process.pid), "--name", "doodle"],
+                               capture_output=True, text=True, env=e2e.ENV)
+        return found.stdout.split()[0] if found.returncode == 0 and found.stdout.strip() else None
+
+    def running(self):
+        return self.process.poll() is None
+
+    def stats_where(self, test, timeout=20):
+        """The editor's stats once test(stats) holds (the editor must be drawing frames to write
+        them: the mouse is wiggled meanwhile), or None."""
+        def ready():
+            stats = read_json_or_none(self.stats)
+            return stats if stats is not None and test(stats) else None
+        return wait_until(ready, timeout, poke=wiggle)
+
+    def quit(self, timeout=20):
+        """Ctrl+Q, and the exit status (None when it did not exit)."""
+        if not self.running():
+            return self.process.returncode
+        xdo("key", "--clearmodifiers", "ctrl+q")
+        try:
+            return self.process.wait(timeout=timeout)
+        except subprocess.TimeoutExpired:
+            return None
+
+    def kill(self):
+        if self.running():
+            self.process.send_signal(signal.SIGKILL)
+        self.process.wait()
+        self.log.close()
+
+    def tail(self):
+        return tail(self.log_path)
+
+
+def rss_mb(pid):
+    try:
+        with open(f"/proc/{pid}/status") as f:
+            for line in f:
+                if line.startswith("VmRSS:"):
+                    return int(line.split()[1]) / 1024
+    except OSError:
+        pass
+    return 0
+
+
+def write_sketch(path, strokes):
+    with open(path, "w") as f:
+        json.dump({"format": "motion-doodle", "version": 1, "vocabulary": "human", "character": {"preset": "human"},
+                   "motion": [[[round(x, 3), round(y, 3), round(t, 3)] for x, y, t in s] for s in strokes]}, f,
+                  separators=(",", ":"))
+
+
+def step_points(x0, t0, length=0.5, height=0.15, n=11, seconds=0.4):
+    return [(x, y, t0 + seconds * i / n) for i, (x, y) in enumerate(arc(x0, x0 + length, height, n))]
+
+
+def long_doodles():
+    """A 400-step doodle in one stroke (about 95 KB), and two steps three days apart."""
+    steps = []
+    for k in range(400):
+        points = step_points(0.5 * k, 0.4 * k)
+        steps += points if not steps else points[1:]
+    long_path = os.path.join(OUT, "windows_400_steps.json")
+    write_sketch(long_path, [steps])
+    days_path = os.path.join(OUT, "windows_three_days.json")
+    write_sketch(days_path, [step_points(0, 0), step_points(0.5, 3 * 86400.0)])
+    return (long_path, len(steps)), (days_path, 2 * 12)
+
+
+def open_draw_and_quit(name, path, points):
+    """The editor opens the file, draws frames with its timeline and keeps answering, then quits."""
+    editor = Editor(name, path)
+    check(editor.window is not None, f"{name}: the editor opens a window ({editor.tail() if not editor.window else ''})")
+    if editor.window is None:
+        editor.kill()
+        return
+    stats = editor.stats_where(lambda s: s.get("motion_points") == points and s.get("frames", 0) > 0)
+    check(stats is not None and editor.running(),
+          f"{name}: it draws frames of the {points}-point doodle, timeline included "
+          f"({'running' if editor.running() else f'exited with {editor.process.returncode}'}; {editor.tail()})")
+    frames = stats.get("frames", 0) if stats else 0
+    later = editor.stats_where(lambda s: s.get("frames", 0) > frames, timeout=10)
+    check(later is not None, f"{name}: it keeps drawing frames when poked (it answers)")
+    check(rss_mb(editor.process.pid) < 1024, f"{name}: it stays under 1 GB ({rss_mb(editor.process.pid):.0f} MB)")
+    e2e.shot(f"windows_{name}.png")
+    status = editor.quit()
+    check(status == 0, f"{name}: Ctrl+Q quits cleanly (status {status})")
+    editor.kill()
+
+
+def two_editors(home):
+    """B started while A has unsaved work leaves A's autosave alone; C, after A's kill -9, offers it."""
+    autosaves = os.path.join(home, ".local/share/doodle/autosave")
+    sketch = os.path.join(OUT, "windows_two_editors.json")
+    if os.path.exists(sketch):
+        os.remove(sketch)
+    a = Editor("A", sketch)
+    check(a.window is not None, f"A: the editor opens a window ({a.tail() if not a.window else ''})")
+    if a.window is None:
+        a.kill()
+        return
+    drawn = arc(0.0, 0.6, 0.2) + arc(0.6, 1.2, 0.2)[1:]
+    stroke(drawn)
+
+    def a_autosave():
+        for path in glob.glob(os.path.join(autosaves, f"session-{a.process.pid}-*.json")):
+            content = read_json_or_none(path)
+            if content and len(content.get("motion", [])) == 1:
+                return path
+        return None
+    a_file = wait_until(a_autosave, 20, poke=wiggle)
+    check(a_file is not None, f"A autosaves its unsaved stroke ({os.listdir(autosaves) if os.path.isdir(autosaves) else []})")
+    if a_file is None:
+        a.kill()
+        return
+
+    b = Editor("B", os.path.join(OUT, "windows_b.json"))
+    check(b.window is not None, f"B: a second editor opens beside A ({b.tail() if not b.window else ''})")
+    b_stats = b.stats_where(lambda s: "recovery_offered" in s) if b.window else None
+    check(b_stats is not None and b_stats["recovery_offered"] == "",
+          f"B does not offer A's live autosave ({b_stats.get('recovery_offered') if b_stats else 'no stats'})")
+    check(os.path.exists(a_file), "A's autosave is still there after B started")
+    b.kill()
+    a.kill()  # kill -9: A's drawing is only in its autosave now
+    check(os.path.exists(a_file), "A's autosave survives its kill -9")
+
+    c = Editor("C", sketch)
+    check(c.window is not None, f"C: the editor starts again ({c.tail() if not c.window else ''})")
+    if c.window is None:
+        c.kill()
+        return
+    c_stats = c.stats_where(lambda s: s.get("recovery_offered"))
+    check(c_stats is not None and c_stats["recovery_offered"] == a_file,
+          f"C offers A's drawing for recovery ({c_stats.get('recovery_offered') if c_stats else 'no stats'})")
+    xdo("key", "Return")  # Restore
+    restored = c.stats_where(lambda s: s.get("recovery_offered") == "" and s.get("motion_points", 0) >= len(drawn))
+    check(restored is not None, "restoring puts A's stroke in C's document")
+    xdo("key", "--clearmodifiers", "ctrl+s")
+    saved = wait_until(lambda: read_json_or_none(sketch), 10, poke=wiggle)
+    motion = saved.get("motion", []) if saved else []
+    xs = [p[0] for p in motion[0]] if len(motion) == 1 else []
+    check(len(motion) == 1 and len(motion[0]) >= len(drawn) and abs(xs[0]) < 0.05 and abs(xs[-1] - 1.2) < 0.05,
+          f"the restored drawing, saved, is A's stroke ({len(motion)} strokes, x {xs[:1]} .. {xs[-1:]})")
+    status = c.quit()
+    check(status == 0, f"C quits cleanly once saved (status {status})")
+    c.kill()
+
+
+def main():
+    for tool in ("Xvfb", "xdotool", "import"):
+        if not shutil.which(tool):
+            return e2e.skip(f"{tool} is not installed (apt-get install xvfb xdotool imagemagick)")
+    if not os.access(DOODLE, os.X_OK):
+        return e2e.skip(f"{DOODLE} is not built")
+    os.makedirs(OUT, exist_ok=True)
+    home = tempfile.mkdtemp(prefix="doodle-windows-home-")
+    e2e.ENV = dict(os.environ, HOME=home)
+    e2e.ENV.pop("XDG_DATA_HOME", None)
+    xvfb, display = e2e.start_xvfb()
+    if xvfb is None:
+        return e2e.skip(f"Xvfb could not start ({display}); its log: {tail(os.path.join(OUT, 'xvfb.log'))}")
+    e2e.ENV["DISPLAY"] = display
+    started = time.time()
+    try:
+        (long_path, long_points), (days_path, days_points) = long_doodles()
+        print(f"400-step doodle: {os.path.getsize(long_path) / 1024:.0f} KB, {long_points} points", flush=True)
+        open_draw_and_quit("400_steps", long_path, long_points)
+        open_draw_and_quit("three_days", days_path, days_points)
+        two_editors(home)
+    finally:
+        xvfb.terminate()
+        xvfb.wait()
+        shutil.rmtree(home, ignore_errors=True)
+    print(f"window tests took {time.time() - started:.1f} s")
+    return e2e.verdict()
+
+
+if __name__ == "__main__":
+    sys.exit(main())
