@@ -218,6 +218,25 @@ TEST(Document, SaveAndOpenRoundTripWithThresholdOverrides) {
   fs::remove_all(dir);
 }
 
+TEST(Document, AThresholdOverrideOutOfItsRangeIsNamedAndNotTaken) {
+  fs::path dir = temp_dir("override-range");
+  std::string path = (dir / "doodle.json").string();
+  std::ofstream(path) << R"({"format": "motion-doodle", "version": 1, "character": {"preset": "human"},
+      "motion": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6]]],
+      "editor": {"thresholds": {"h_walk": 1e300, "d_maxstep": 1e-320, "stand_pause": 0.8}}})";
+  Document document;
+  ASSERT_TRUE(document.open(path));
+  std::string warnings;
+  for (const auto& entry : document.log.entries())
+    if (entry.level == LogLevel::warning) warnings += entry.text + "\n";
+  EXPECT_NE(warnings.find(path + ": editor.thresholds.h_walk: 1e+300 is outside ["), std::string::npos) << warnings;
+  EXPECT_NE(warnings.find(path + ": editor.thresholds.d_maxstep: 1e-320 is outside ["), std::string::npos) << warnings;
+  EXPECT_NEAR(document.threshold_value("h_walk"), 0.40, 1e-12) << "not clamped to the slider's end: not taken";
+  EXPECT_NEAR(document.threshold_value("d_maxstep"), 1.00, 1e-12);
+  EXPECT_NEAR(document.threshold_value("stand_pause"), 0.8, 1e-12) << "the override in range is taken";
+  fs::remove_all(dir);
+}
+
 TEST(Document, ThresholdChangeRerunsRecognitionAtOnce) {
   Document document;
   use_sketched_human(document);

@@ -50,6 +50,30 @@ TEST(Programs, BrokenDataIsReportedWithItsPlace) {
   EXPECT_NE(first_problem(json::object()).find("programs.walk: missing stages"), std::string::npos);
 }
 
+TEST(Programs, NumbersOutsideTheirRangesAreRefusedWithTheValueAndTheRange) {
+  json walk = human_programs()["walk"];
+  auto with = [&](const json::json_pointer& place, json value) {
+    json program = walk;
+    program[place] = std::move(value);
+    return first_problem(program);
+  };
+  EXPECT_EQ(with(json::json_pointer("/stages/1/key/knee"), 1e300),
+            "programs.walk.stages[1].key.knee: 1e+300 is outside [-360, 360] degrees");
+  EXPECT_EQ(with(json::json_pointer("/stages/0/key/hip_height"), -0.5),
+            "programs.walk.stages[0].key.hip_height: -0.5 is outside [0.1, 2] of the standing hip height");
+  EXPECT_EQ(with(json::json_pointer("/base/hip_forward"), 1e300),
+            "programs.walk.base.hip_forward: 1e+300 is outside [-2, 2] leg lengths");
+  EXPECT_EQ(with(json::json_pointer("/stages/0/duration"), 1e-320),
+            "programs.walk.stages[0].duration: 1e-320 is outside [0.001, 1] of the time named by \"of\"");
+  EXPECT_EQ(with(json::json_pointer("/flight/min_apex_rise"), 1e300),
+            "programs.walk.flight.min_apex_rise: 1e+300 is outside [0, 10] leg lengths");
+  EXPECT_EQ(with(json::json_pointer("/flight/blend"), 0), "programs.walk.flight.blend: 0 is outside (0, 0.5] of the flight");
+  EXPECT_NE(with(json::json_pointer("/feet/swing/lift"), -1).find("programs.walk.feet.swing.lift: expected \"motion\" or a number in [0, 1] leg lengths (-1)"),
+            std::string::npos);
+  EXPECT_NE(with(json::json_pointer("/rotation/turns"), 1e300).find("programs.walk.rotation.turns: expected \"motion\" or a whole number in [0, 8] whole turns (1e+300)"),
+            std::string::npos);
+}
+
 TEST(Programs, SynthesisRefusesMissingOrBrokenPrograms) {
   Skeleton human = make_preset_human();
   std::vector<Motion> motions = {make_motion("walk", 0, 0.6, 0, 0.5, 0.15)};

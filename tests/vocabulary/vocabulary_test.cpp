@@ -168,6 +168,30 @@ TEST(VocabularyData, BrokenThresholdsAreListedAndDefaultsKept) {
   EXPECT_DOUBLE_EQ(v->thresholds.stand_pause, 0.8);
 }
 
+TEST(VocabularyData, NumbersOutsideTheirRangesAreNamedWithTheValueAndTheRange) {
+  TempVocabulary temp(R"({"plugins": [], "preset_leg_length": 1e-320,
+                          "thresholds": {"h_walk": 1e300, "d_maxstep": 1e-320, "stand_pause": -1}})");
+  std::ofstream(temp.dir / "gestures.json") << R"({"gestures": [
+      {"motion": "walk", "strokes": [[[0, 0, 0], [1e300, 0.2, 0.3]]]},
+      {"motion": "hop", "strokes": [[[0, 0, -1e300]]]},
+      {"motion": "jump", "strokes": [[[0, 0, 0], [0.5, 1.0, 0.4], [1.0, 0, 0.8]]]}]})";
+  auto v = load_with_test_plugins(temp);
+  ASSERT_TRUE(v);
+  std::string errors = all_errors(*v);
+  std::string file = (temp.dir / "vocabulary.json").string();
+  for (std::string expected : {file + ": preset_leg_length: 1e-320 is outside [0.05, 10] m; 0.84 is kept",
+                               file + ": thresholds.h_walk: 1e+300 is outside [", file + ": thresholds.d_maxstep: 1e-320 is outside [",
+                               file + ": thresholds.stand_pause: -1 is outside [",
+                               std::string("gestures.json: gestures[0].strokes[0][1]: x = 1e+300 is out of range"),
+                               std::string("gestures.json: gestures[1].strokes[0][0]: t = -1e+300 is out of range")})
+    EXPECT_NE(errors.find(expected), std::string::npos) << "expected: " << expected << "\nerrors: " << errors;
+  EXPECT_EQ(v->errors.size(), 6u) << errors;
+  EXPECT_DOUBLE_EQ(v->preset_leg_length, 0.84);
+  EXPECT_DOUBLE_EQ(v->thresholds.h_walk, 0.40);
+  EXPECT_DOUBLE_EQ(v->thresholds.d_maxstep, 1.00);
+  ASSERT_EQ(v->gesture_examples.size(), 1u) << "the entry in range still loads";
+}
+
 TEST(VocabularyData, UnreadableVocabularyJsonIsAnError) {
   TempVocabulary temp("{ not json");
   auto v = load_vocabulary_directory(temp.dir.string());

@@ -2,6 +2,8 @@
 // place; a program that loads is guaranteed to be playable (timing sums, stance at both ends).
 #include "synthesis/program.hpp"
 
+#include <doodle/number_range.hpp>
+
 #include <cmath>
 #include <optional>
 
@@ -13,6 +15,24 @@ using nlohmann::json;
 constexpr const char* kBodyNames[kBodyChannelCount] = {"pitch", "waist", "upper_back", "neck", "hip_height", "hip_forward"};
 constexpr const char* kLimbNames[kLimbChannelCount] = {"hip", "knee", "ankle", "toe", "heel", "shoulder", "elbow"};
 constexpr const char* kRoleNames[2] = {"swing", "stance"};
+
+// The ranges of a program's numbers (docs/contract.md, "Ranges"). Angles stay within a turn either
+// way (whole turns in flight come from "rotation"); the stance root stays where legs can carry it;
+// a stage lasts at least a thousandth of its time, so no stage divides by nearly nothing.
+constexpr NumberRange kAngleRange{-360, 360, "degrees"};
+constexpr NumberRange kHipHeightRange{0.1, 2, "of the standing hip height"};
+constexpr NumberRange kHipForwardRange{-2, 2, "leg lengths"};
+constexpr NumberRange kStageDurationRange{0.001, 1, "of the time named by \"of\""};
+constexpr NumberRange kLiftRange{0, 1, "leg lengths"};
+constexpr NumberRange kMinApexRiseRange{0, 10, "leg lengths"};
+constexpr NumberRange kFlightBlendRange{0, 0.5, "of the flight", true};
+constexpr NumberRange kTurnsRange{0, 8, "whole turns"};
+
+const NumberRange& channel_range(const std::string& name) {
+  if (name == "hip_height") return kHipHeightRange;
+  if (name == "hip_forward") return kHipForwardRange;
+  return kAngleRange;
+}
 
 // Sets channel `name` in `key` (role-indexed); unprefixed limb names set both roles.
 bool set_channel(Channels& key, const std::string& name, double value) {
@@ -37,10 +57,10 @@ std::optional<Diagnostic> apply_key(Channels& key, const json& data, const std::
     for (const auto& [name, value] : data.items()) {
       bool prefixed = name.rfind("swing_", 0) == 0 || name.rfind("stance_", 0) == 0;
       if (prefixed != (pass == 1)) continue;
-      if (!value.is_number()) return make_error(where + "." + name, "not a number");
-      double v = value.get<double>();
-      if (!std::isfinite(v)) return make_error(where + "." + name, "not finite");
-      if (!set_channel(key, name, v)) return make_error(where + "." + name, "unknown channel (see docs/synthesis.md)");
+      if (!set_channel(key, name, 0)) return make_error(where + "." + name, "unknown channel (see docs/synthesis.md)");
+      auto v = read_number(value, channel_range(name), where + "." + name);
+      if (!v) return v.error();
+      set_channel(key, name, *v);
     }
   }
   return std::nullopt;
@@ -80,8 +100,9 @@ std::optional<Diagnostic> parse_feet(ProgramSpec& program, const json& feet, con
     if (spec.contains("lift")) {
       const json& lift = spec["lift"];
       if (lift.is_string() && lift.get<std::string>() == "motion") foot.lift_from_motion = true;
-      else if (lift.is_number() && lift.get<double>() >= 0 && lift.get<double>() <= 1) foot.lift_fraction = lift.get<double>();
-      else return make_error(at + ".lift", "expected \"motion\" or a fraction of the leg length in [0, 1]");
+      else if (auto fraction = read_number(lift, kLiftRange, at + ".lift")) foot.lift_fraction = *fraction;
+      else return make_error(at + ".lift", "expected \"motion\" or a number in " + kLiftRange.text() + " (" +
+                                               lift.dump() + ")");
     }
   }
   return std::nullopt;
@@ -91,10 +112,9 @@ std::optional<Diagnostic> parse_stage(StageSpec& stage, const json& data, const 
   if (!data.is_object()) return make_error(where, "not an object");
   stage.name = data.value("name", std::string());
   if (!data.contains("duration")) return make_error(where, "missing duration");
-  if (!data["duration"].is_number()) return make_error(where + ".duration", "not a number");
-  stage.fraction = data["duration"].get<double>();
-  if (!(stage.fraction > 0 && stage.fraction <= 1))
-    return make_error(where + ".duration", "must be a fraction in (0, 1] of the time named by \"of\"");
+  auto duration = read_number(data["duration"], kStageDurationRange, where + ".duration");
+  if (!duration) return duration.error();
+  stage.fraction = *duration;
   std::string of = data.contains("of") && data["of"].is_string() ? data["of"].get<std::string>() : "motion";
   if (data.contains("of") && !data["of"].is_string()) return make_error(where + ".of", "not a string");
   if (of == "motion") stage.basis = TimeBasis::motion;
@@ -159,14 +179,14 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
     const json& flight = data["flight"];
     if (!flight.is_object()) return make_error(where + ".flight", "not an object");
     if (flight.contains("min_apex_rise")) {
-      if (!flight["min_apex_rise"].is_number() || flight["min_apex_rise"].get<double>() < 0)
-        return make_error(where + ".flight.min_apex_rise", "expected a non-negative fraction of the leg length");
-      program.min_apex_rise = flight["min_apex_rise"].get<double>();
+      auto rise = read_number(flight["min_apex_rise"], kMinApexRiseRange, where + ".flight.min_apex_rise");
+      if (!rise) return rise.error();
+      program.min_apex_rise = *rise;
     }
     if (flight.contains("blend")) {
-      double blend = flight["blend"].is_number() ? flight["blend"].get<double>() : -1;
-      if (!(blend > 0 && blend <= 0.5)) return make_error(where + ".flight.blend", "expected a fraction in (0, 0.5]");
-      program.flight_blend = blend;
+      auto blend = read_number(flight["blend"], kFlightBlendRange, where + ".flight.blend");
+      if (!blend) return blend.error();
+      program.flight_blend = *blend;
     }
   }
   if (data.contains("rotation")) {
@@ -174,8 +194,10 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
     if (!rotation.is_object()) return make_error(where + ".rotation", "not an object");
     const json turns = rotation.value("turns", json("motion"));
     if (turns.is_string() && turns.get<std::string>() == "motion") program.turns_from_motion = true;
-    else if (turns.is_number_integer() && turns.get<int>() >= 0 && turns.get<int>() <= 8) program.turns = turns.get<int>();
-    else return make_error(where + ".rotation.turns", "expected \"motion\" or a whole number of turns in [0, 8]");
+    else if (auto count = read_number(turns, kTurnsRange, where + ".rotation.turns"); count && turns.is_number_integer())
+      program.turns = int(*count);
+    else return make_error(where + ".rotation.turns", "expected \"motion\" or a whole number in " + kTurnsRange.text() +
+                                                          " (" + turns.dump() + ")");
     std::string direction = rotation.value("direction", std::string("front"));
     if (direction == "front") program.turn_sign = 1;
     else if (direction == "back") program.turn_sign = -1;

@@ -1,6 +1,7 @@
 // Loads a vocabulary directory: vocabulary.json (plugins, thresholds, preset, programs folder),
 // the plugins it names and its keyframe programs. What fails is listed, the rest still loads.
 #include <doodle/json_text.hpp>
+#include <doodle/number_range.hpp>
 #include <doodle/thresholds.hpp>
 #include <doodle/vocabulary.hpp>
 
@@ -17,7 +18,8 @@ namespace {
 
 using nlohmann::json;
 
-constexpr double kMinPresetLegLength = 0.05, kMaxPresetLegLength = 10.0;  // metres
+// A leg length far outside a character's scales every jump line to nothing or to the sky.
+constexpr NumberRange kPresetLegLengthRange{0.05, 10, "m"};
 
 Result<json> read_json_file(const fs::path& path) {
   std::error_code error;
@@ -107,18 +109,13 @@ void load_thresholds(Vocabulary& vocabulary, const json& thresholds, const std::
       vocabulary.errors.push_back(make_error(where, "unknown threshold (see `doodle vocab show` for the names)"));
       continue;
     }
-    if (!value.is_number()) {
-      vocabulary.errors.push_back(make_error(where, "not a number"));
+    // The table's range is the one the inspector's slider offers too.
+    auto v = read_number(value, NumberRange{info->min, info->max}, where);
+    if (!v) {
+      vocabulary.errors.push_back(make_error(where, v.error().message + "; the default is kept"));
       continue;
     }
-    double v = value.get<double>();
-    if (!(v >= info->min && v <= info->max)) {
-      std::ostringstream message;
-      message << v << " is outside " << info->min << " .. " << info->max << "; the default is kept";
-      vocabulary.errors.push_back(make_error(where, message.str()));
-      continue;
-    }
-    info->set(vocabulary, v);
+    info->set(vocabulary, *v);
   }
 }
 
@@ -224,14 +221,9 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
   else vocabulary->errors.push_back(make_error(file.string(), "kind: '" + kind + "' is not human or mechbot"));
   if (root->contains("thresholds")) load_thresholds(*vocabulary, (*root)["thresholds"], file.string());
   if (root->contains("preset_leg_length")) {
-    // A leg length far outside a character's scales every jump line to nothing or to the sky.
-    const json& leg = (*root)["preset_leg_length"];
-    if (leg.is_number() && leg.get<double>() >= kMinPresetLegLength && leg.get<double>() <= kMaxPresetLegLength)
-      vocabulary->preset_leg_length = leg.get<double>();
-    else
-      vocabulary->errors.push_back(make_error(file.string(), "preset_leg_length: " + leg.dump() + " is not a number in " +
-                                                                 std::to_string(kMinPresetLegLength) + " .. " +
-                                                                 std::to_string(kMaxPresetLegLength) + " m; 0.84 is kept"));
+    auto leg = read_number((*root)["preset_leg_length"], kPresetLegLengthRange, file.string() + ": preset_leg_length");
+    if (leg) vocabulary->preset_leg_length = *leg;
+    else vocabulary->errors.push_back(make_error(leg.error().where, leg.error().message + "; 0.84 is kept"));
   }
   if (root->contains("feet_apart_after") && (*root)["feet_apart_after"].is_array())
     for (const auto& name : (*root)["feet_apart_after"])

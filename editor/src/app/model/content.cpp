@@ -1,6 +1,7 @@
 // The document content, its file form and the commands that change it.
 #include "app/model/content.hpp"
 
+#include <doodle/number_range.hpp>
 #include <doodle/thresholds.hpp>
 
 #include <algorithm>
@@ -25,7 +26,7 @@ SketchFile to_file(const DocumentContent& content) {
   return file;
 }
 
-DocumentContent from_file(SketchFile sketch) {
+DocumentContent from_file(SketchFile sketch, std::vector<Diagnostic>* problems) {
   DocumentContent content;
   auto editor = sketch.extra_top.find("editor");
   if (editor != sketch.extra_top.end() && editor->is_object()) {
@@ -33,8 +34,11 @@ DocumentContent from_file(SketchFile sketch) {
     if (thresholds != editor->end() && thresholds->is_object()) {
       for (const auto& [name, value] : thresholds->items()) {
         const ThresholdInfo* info = find_threshold(name);
-        if (info && value.is_number() && std::isfinite(value.get<double>()))
-          content.thresholds[name] = std::clamp(value.get<double>(), info->min, info->max);
+        if (!info) continue;  // a threshold of another doodle's: ignored, as unknown keys are
+        auto number = read_number(value, NumberRange{info->min, info->max}, "editor.thresholds." + name);
+        if (number) content.thresholds[name] = *number;
+        else if (problems)
+          problems->push_back(make_error(number.error().where, number.error().message + "; the vocabulary's value is kept"));
       }
     }
     editor->erase("thresholds");

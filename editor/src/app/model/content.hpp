@@ -21,7 +21,10 @@ struct DocumentContent {
 DocumentContent default_content();
 // To and from the sketch file form (docs/contract.md, "Sketch files"); from_file keeps unknown keys.
 SketchFile to_file(const DocumentContent& content);
-DocumentContent from_file(SketchFile sketch);
+// A threshold override (the editor's "editor": {"thresholds": {...}}) that is not a number in the
+// table's range is not taken, and listed in `problems` when given ("editor.thresholds.h_walk:
+// 1e+300 is outside [0.05, 2]; the vocabulary's value is kept").
+DocumentContent from_file(SketchFile sketch, std::vector<Diagnostic>* problems = nullptr);
 
 // ---------------------------------------------------------------------------------------------
 // Commands: every undoable change. A panel builds one and hands it to Document::apply.

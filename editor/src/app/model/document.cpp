@@ -150,7 +150,9 @@ bool Document::open(const std::string& path) {
   playback = Playback{};
   live_playback_ = false;
   last_stroke_end_wall_ = -1;
-  set_content(from_file(std::move(sketch.value())), state_id_, Stage::vocabulary);
+  std::vector<Diagnostic> problems;
+  set_content(from_file(std::move(sketch.value()), &problems), state_id_, Stage::vocabulary);
+  for (const auto& problem : problems) log.warning(path + ": " + problem.text());
   mode_ = scene_.character.skeleton ? EditMode::motion : EditMode::character;
   log.info("opened " + path + ": " + std::to_string(content_.sketch.motion.size()) + " motion strokes, " +
            std::to_string(scene_.recognition.motions.size()) + " motions; " + scene_.character.status);
