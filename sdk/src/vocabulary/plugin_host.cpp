@@ -151,7 +151,8 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   motion->summary = desc->summary ? desc->summary : "";
   motion->has_backward = desc->has_backward != 0;
   motion->priority = desc->priority;
-  auto& guard = *plugin.guards.emplace_back(new GuardedMotion{desc->identify, desc->user, "in identify of motion '" + name + "'", {}});
+  auto& guard = *plugin.guards.emplace_back(
+      new GuardedMotion{desc->identify, desc->user, "in identify of motion '" + name + "'", {}});
   guard.call = PluginCall{plugin.label.c_str(), guard.call_text.c_str()};
   motion->identify = &guarded_identify;
   motion->user = &guard;
