@@ -6,7 +6,9 @@ editor's stats file), never on fixed sleeps:
   a SIGFPE in ImGui's PathArcToFast, and a tick loop that ate 1.5 GB), keep answering and quit
   cleanly;
 - two editors at once: B, started while A has unsaved work, does not offer A's live autosave;
-  after kill -9 of A, C offers it, and restoring it gives A's strokes.
+  after kill -9 of A, C offers it, and restoring it gives A's strokes;
+- a plugin that passes its trial run and crashes later on a gesture kills the editor, which names
+  it on stderr and keeps the strokes drawn before for the next start.
 
 Reuses tests/editor_e2e/editor_e2e.py's Xvfb, xdotool and drawing helpers. Skips (exit 0, "SKIP")
 when Xvfb, xdotool or import are missing.
@@ -227,6 +229,70 @@ def two_editors(home):
     c.kill()
 
 
+def plugin_crash(home):
+    """An approved plugin that passes its trial run and crashes on a high arc (test-plugins/
+    fragile.so) kills the editor, which names it and keeps the strokes drawn before; the next
+    start offers them."""
+    plugins = os.path.join(e2e.BUILD, "test-plugins")
+    fragile = os.path.realpath(os.path.join(plugins, "fragile.so"))
+    if not os.path.exists(fragile):
+        check(False, f"the test plugin {fragile} is built")
+        return
+    vocabulary = os.path.join(home, ".local/share/doodle/vocabularies/mine")
+    shutil.rmtree(vocabulary, ignore_errors=True)
+    shutil.copytree(os.path.join(e2e.ROOT, "vocabularies/human/programs"), os.path.join(vocabulary, "programs"))
+    with open(os.path.join(vocabulary, "vocabulary.json"), "w") as f:
+        json.dump({"plugins": ["locomotion", "jumps", "flips", "fragile"]}, f)
+    # Approved as the editor's "Trust and load" would (sdk/src/vocabulary/plugin_approval.cpp).
+    info = os.stat(fragile)
+    os.makedirs(os.path.join(home, ".config/doodle"), exist_ok=True)
+    with open(os.path.join(home, ".config/doodle/approved-plugins.json"), "w") as f:
+        json.dump({"approved": [{"path": fragile, "size": info.st_size, "mtime_ns": info.st_mtime_ns}]}, f)
+    sketch = os.path.join(OUT, "windows_plugin_crash.json")
+    with open(sketch, "w") as f:
+        json.dump({"format": "motion-doodle", "version": 1, "vocabulary": "mine", "character": {"preset": "human"},
+                   "motion": []}, f)
+    saved_env = e2e.ENV
+    e2e.ENV = dict(saved_env, DOODLE_PLUGIN_PATH=plugins)
+    try:
+        d = Editor("D", sketch)
+        check(d.window is not None, f"D: the editor opens a sketch of the vocabulary with the plugin ({d.tail() if not d.window else ''})")
+        if d.window is None:
+            d.kill()
+            return
+        # Two walking steps within the autosave interval (the second is only in the crash copy),
+        # then an arc 2.8 m high, which the plugin crashes on.
+        stroke(arc(0.0, 0.6, 0.2))
+        stroke(arc(0.6, 1.2, 0.2))
+        stroke(arc(1.2, 2.6, 2.8, n=30))
+        died = wait_until(lambda: not d.running(), 20, poke=wiggle)
+        d.kill()
+        log = open(d.log_path, errors="replace").read()
+        check(died and d.process.returncode == -signal.SIGSEGV,
+              f"D dies of the plugin's SIGSEGV (status {d.process.returncode})")
+        check(f"doodle: error: plugin 'fragile' ({fragile}) crashed with SIGSEGV in identify of motion 'fragile'" in log,
+              f"D names the plugin and the call on stderr ({d.tail()})")
+        check("the unsaved drawing was kept in" in log, "D says where it kept the unsaved drawing")
+        e = Editor("E", sketch)
+        check(e.window is not None, f"E: the editor starts again ({e.tail() if not e.window else ''})")
+        if e.window is None:
+            e.kill()
+            return
+        offered = e.stats_where(lambda s: s.get("recovery_offered"))
+        check(offered is not None, "E offers the drawing D had when the plugin crashed")
+        xdo("key", "Return")  # Restore
+        e.stats_where(lambda s: s.get("recovery_offered") == "")
+        xdo("key", "--clearmodifiers", "ctrl+s")
+        restored = wait_until(lambda: (read_json_or_none(sketch) or {}).get("motion"), 10, poke=wiggle)
+        check(restored is not None and len(restored) == 2,
+              f"restored and saved, it holds both steps drawn before the crash ({len(restored or [])} strokes)")
+        status = e.quit()
+        check(status == 0, f"E quits cleanly once saved (status {status})")
+        e.kill()
+    finally:
+        e2e.ENV = saved_env
+
+
 def main():
     for tool in ("Xvfb", "xdotool", "import"):
         if not shutil.which(tool):
@@ -248,6 +314,7 @@ def main():
         open_draw_and_quit("400_steps", long_path, long_points)
         open_draw_and_quit("three_days", days_path, days_points)
         two_editors(home)
+        plugin_crash(home)
     finally:
         xvfb.terminate()
         xvfb.wait()

@@ -2,7 +2,7 @@
 // (tests/CMakeLists.txt defines HOSTILE_<WAY> and the module's name, test-plugins/<name>.so):
 //   crash_init      its init dereferences null          crash_identify  its identify does
 //   hang_identify   its identify never returns          exit_init       its init calls _exit(0)
-//   fragile         its identify crashes only on an arc higher than 3 m (no trial gesture is),
+//   fragile         its identify crashes only on an arc higher than 2.5 m (no trial gesture is),
 //                   so it passes its trial run and crashes later, on that gesture.
 // Each registers one motion named as the module, asked before every bundled one.
 #include <doodle/plugin.h>
@@ -22,7 +22,7 @@ int identify(void*, const doodle_gesture* gesture, const doodle_thresholds*, doo
 #elif defined(HOSTILE_HANG_IDENTIFY)
   for (volatile bool forever = true; forever;) {}
 #elif defined(HOSTILE_FRAGILE)
-  if (gesture->height > 3.0) crash();
+  if (gesture->height > 2.5) crash();
 #endif
   (void)gesture;
   return 0;
