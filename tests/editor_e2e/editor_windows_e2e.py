@@ -207,26 +207,33 @@ def two_editors(home):
     a.kill()  # kill -9: A's drawing is only in its autosave now
     check(os.path.exists(a_file), "A's autosave survives its kill -9")
 
-    c = Editor("C", sketch)
-    check(c.window is not None, f"C: the editor starts again ({c.tail() if not c.window else ''})")
-    if c.window is None:
-        c.kill()
-        return
-    c_stats = c.stats_where(lambda s: s.get("recovery_offered"))
-    check(c_stats is not None and c_stats["recovery_offered"] == a_file,
-          f"C offers A's drawing for recovery ({c_stats.get('recovery_offered') if c_stats else 'no stats'})")
-    xdo("key", "Return")  # Restore
-    restored = c.stats_where(lambda s: s.get("recovery_offered") == "" and s.get("motion_points", 0) >= len(drawn))
-    check(restored is not None, "restoring puts A's stroke in C's document")
-    xdo("key", "--clearmodifiers", "ctrl+s")
-    saved = wait_until(lambda: read_json_or_none(sketch), 10, poke=wiggle)
-    motion = saved.get("motion", []) if saved else []
+    offered, motion = restart_and_restore("C", sketch)
+    check(offered == a_file, f"C offers A's drawing for recovery ({offered})")
     xs = [p[0] for p in motion[0]] if len(motion) == 1 else []
     check(len(motion) == 1 and len(motion[0]) >= len(drawn) and abs(xs[0]) < 0.05 and abs(xs[-1] - 1.2) < 0.05,
           f"the restored drawing, saved, is A's stroke ({len(motion)} strokes, x {xs[:1]} .. {xs[-1:]})")
-    status = c.quit()
-    check(status == 0, f"C quits cleanly once saved (status {status})")
-    c.kill()
+
+
+def restart_and_restore(name, sketch):
+    """Starts the editor again on sketch, restores the crashed session it offers (Enter) and saves
+    it (Ctrl+S), then quits: (the autosave it offered or None, the motion strokes saved)."""
+    editor = Editor(name, sketch)
+    check(editor.window is not None, f"{name}: the editor starts again ({editor.tail() if not editor.window else ''})")
+    if editor.window is None:
+        editor.kill()
+        return None, []
+    stats = editor.stats_where(lambda s: s.get("recovery_offered"))
+    offered = stats["recovery_offered"] if stats else None
+    saved = None
+    if offered:
+        xdo("key", "Return")  # Restore
+        editor.stats_where(lambda s: s.get("recovery_offered") == "")
+        xdo("key", "--clearmodifiers", "ctrl+s")
+        saved = wait_until(lambda: (read_json_or_none(sketch) or {}).get("motion"), 10, poke=wiggle)
+    status = editor.quit()
+    check(status == 0, f"{name} quits cleanly once saved (status {status})")
+    editor.kill()
+    return offered, saved or []
 
 
 def plugin_crash(home):
@@ -273,22 +280,9 @@ def plugin_crash(home):
         check(f"doodle: error: plugin 'fragile' ({fragile}) crashed with SIGSEGV in identify of motion 'fragile'" in log,
               f"D names the plugin and the call on stderr ({d.tail()})")
         check("the unsaved drawing was kept in" in log, "D says where it kept the unsaved drawing")
-        e = Editor("E", sketch)
-        check(e.window is not None, f"E: the editor starts again ({e.tail() if not e.window else ''})")
-        if e.window is None:
-            e.kill()
-            return
-        offered = e.stats_where(lambda s: s.get("recovery_offered"))
+        offered, motion = restart_and_restore("E", sketch)
         check(offered is not None, "E offers the drawing D had when the plugin crashed")
-        xdo("key", "Return")  # Restore
-        e.stats_where(lambda s: s.get("recovery_offered") == "")
-        xdo("key", "--clearmodifiers", "ctrl+s")
-        restored = wait_until(lambda: (read_json_or_none(sketch) or {}).get("motion"), 10, poke=wiggle)
-        check(restored is not None and len(restored) == 2,
-              f"restored and saved, it holds both steps drawn before the crash ({len(restored or [])} strokes)")
-        status = e.quit()
-        check(status == 0, f"E quits cleanly once saved (status {status})")
-        e.kill()
+        check(len(motion) == 2, f"restored and saved, it holds both steps drawn before the crash ({len(motion)} strokes)")
     finally:
         e2e.ENV = saved_env
 
