@@ -25,6 +25,7 @@ import sys
 import tempfile
 import time
 
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import editor_e2e as e2e  # noqa: E402  (reads BUILD_DIR and OUT_DIR from the same arguments)
 from editor_e2e import arc, check, read_json, stroke, tail, xdo  # noqa: E402

@@ -46,6 +46,7 @@ class CrashCopy : public ::testing::Test {
   autosaver.flush();
   draw_second(document);
   autosaver.update(document, 2.0);
+  autosaver.flush();  // the worker has serialized the crash copy (no periodic write is due)
   PluginPolicy everything;
   everything.allow_all = true;
   auto mine = load_vocabulary("mine", everything);

@@ -125,19 +125,26 @@ Autosaver::Autosaver(SessionFiles files, double interval) : interval_seconds(int
 }
 
 Autosaver::~Autosaver() {
-  clear_crash_copy();
   {
     std::lock_guard lock(mutex_);
     stop_ = true;
   }
   wake_.notify_all();
   worker_.join();
+  drop_crash_copy();
+}
+
+void Autosaver::drop_crash_copy() {
+  std::lock_guard lock(mutex_);
+  crash_pending_.reset();
+  ++crash_generation_;
+  clear_crash_copy();
+  crash_copy_revision_.reset();
 }
 
 void Autosaver::update(const Document& document, double now) {
   if (!document.dirty()) {
-    if (crash_copy_revision_ != 0) clear_crash_copy();
-    crash_copy_revision_ = 0;
+    if (crash_copy_revision_) drop_crash_copy();
     if (have_autosave_) {  // saved (or undone back to the saved state): nothing to recover
       std::lock_guard lock(mutex_);
       pending_.reset();
@@ -148,9 +155,14 @@ void Autosaver::update(const Document& document, double now) {
     }
     return;
   }
-  if (document.revision() != crash_copy_revision_) {
+  if (crash_copy_revision_ != document.revision()) {
     // Every edit, not every interval: the crash handler can only write bytes made beforehand.
-    set_crash_copy(autosave_path_, write_sketch(autosave_file(document)));
+    {
+      std::lock_guard lock(mutex_);
+      crash_pending_ = autosave_file(document);
+      ++crash_generation_;
+    }
+    wake_.notify_all();
     crash_copy_revision_ = document.revision();
   }
   if (document.revision() == submitted_revision_ || now - last_submit_ < interval_seconds) return;
@@ -169,8 +181,21 @@ void Autosaver::update(const Document& document, double now) {
 void Autosaver::run() {
   std::unique_lock lock(mutex_);
   while (true) {
-    wake_.wait(lock, [this] { return stop_ || pending_ || remove_pending_; });
-    if (!pending_ && !remove_pending_ && stop_) return;
+    wake_.wait(lock, [this] { return stop_ || pending_ || remove_pending_ || crash_pending_; });
+    if (!pending_ && !remove_pending_ && !crash_pending_ && stop_) return;
+    if (crash_pending_) {
+      SketchFile copy = std::move(*crash_pending_);
+      crash_pending_.reset();
+      const uint64_t generation = crash_generation_;
+      busy_ = true;
+      lock.unlock();
+      std::string bytes = write_sketch(copy);
+      lock.lock();
+      busy_ = false;
+      if (generation == crash_generation_) set_crash_copy(autosave_path_, std::move(bytes));
+      done_.notify_all();
+      continue;
+    }
     std::optional<SketchFile> file = std::move(pending_);
     pending_.reset();
     bool remove = remove_pending_;
@@ -204,12 +229,11 @@ void Autosaver::save_now(const Document& document) {
 
 void Autosaver::flush() {
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return !pending_ && !remove_pending_ && !busy_; });
+  done_.wait(lock, [this] { return !pending_ && !remove_pending_ && !crash_pending_ && !busy_; });
 }
 
 void Autosaver::clean_exit() {
-  clear_crash_copy();
-  crash_copy_revision_ = 0;
+  drop_crash_copy();
   flush();
   std::error_code error;
   fs::remove(autosave_path_, error);

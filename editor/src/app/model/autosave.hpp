@@ -4,9 +4,10 @@
 // ~/.local/share/doodle), beside a lock file the editor holds (flock) while it runs. A clean exit
 // removes both. On start, an autosave whose lock nobody holds is a crashed session's and is
 // offered for recovery; a second editor never offers (or deletes) a running one's autosave.
-// After each edit the document is also kept serialized as the process's crash copy
-// (set_crash_copy in <doodle/plugin_calls.hpp>): a crash (a plugin's, say) writes it to this
-// autosave from the signal handler, so the next start offers even the last stroke.
+// After each edit the document is also kept serialized (by the worker, so an edit never waits for
+// the serializer) as the process's crash copy (set_crash_copy in <doodle/plugin_calls.hpp>): a
+// crash (a plugin's, say) writes it to this autosave from the signal handler, so the next start
+// offers even the last stroke.
 #pragma once
 #include <condition_variable>
 #include <memory>
@@ -80,12 +81,15 @@ class Autosaver {
 
  private:
   void run();
+  void drop_crash_copy();  // the document is clean (or the editor is leaving): nothing to keep
 
   SessionFiles files_;
   std::string autosave_path_, lock_path_;
   std::unique_ptr<FileLock> lock_;
   uint64_t submitted_revision_ = 0;
-  uint64_t crash_copy_revision_ = 0;  // the revision the crash copy holds (0: none)
+  std::optional<uint64_t> crash_copy_revision_;  // the revision handed to the crash copy; none when clean
+  std::optional<SketchFile> crash_pending_;       // for the worker to serialize into the crash copy
+  uint64_t crash_generation_ = 0;  // bumped at each hand-over and clear: an older copy is not published
   bool have_autosave_ = false;
   double last_submit_ = -1e300;
   mutable std::mutex mutex_;
