@@ -57,6 +57,8 @@ foreach(hostile crash_init crash_identify hang_identify exit_init fragile)
   string(TOUPPER ${hostile} way)
   doodle_test_plugin(${hostile} hostile.cpp)
   target_compile_definitions(test_plugin_${hostile} PRIVATE HOSTILE_${way} HOSTILE_NAME="${hostile}")
+  # A real fault, not a sanitizer's report of one (DOODLE_SANITIZE): the trial must see the signal.
+  target_compile_options(test_plugin_${hostile} PRIVATE -fno-sanitize=all)
 endforeach()
 # The plugin host's tests also load modules directly, as a host of another minor would.
 if(TARGET vocabulary_tests)
