@@ -1,6 +1,8 @@
 // Autosave on a worker thread, and finding the autosave a crashed session left behind.
 #include "app/model/autosave.hpp"
 
+#include <doodle/plugin_calls.hpp>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -38,6 +40,15 @@ std::unique_ptr<FileLock> FileLock::try_lock(const std::string& path) {
 FileLock::~FileLock() { ::close(fd_); }
 
 namespace {
+
+// The autosave form of a document: its file, and the path it was editing.
+SketchFile autosave_file(const Document& document) {
+  SketchFile file = to_file(document.content());
+  nlohmann::json& editor = file.extra_top["editor"];
+  if (!editor.is_object()) editor = nlohmann::json::object();
+  editor["autosave"] = {{"path", document.path()}};
+  return file;
+}
 
 std::string lock_path_of(const fs::path& autosave) {
   fs::path lock = autosave;
@@ -120,10 +131,20 @@ Autosaver::~Autosaver() {
   }
   wake_.notify_all();
   worker_.join();
+  drop_crash_copy();
+}
+
+void Autosaver::drop_crash_copy() {
+  std::lock_guard lock(mutex_);
+  crash_pending_.reset();
+  ++crash_generation_;
+  clear_crash_copy();
+  crash_copy_revision_.reset();
 }
 
 void Autosaver::update(const Document& document, double now) {
   if (!document.dirty()) {
+    if (crash_copy_revision_) drop_crash_copy();
     if (have_autosave_) {  // saved (or undone back to the saved state): nothing to recover
       std::lock_guard lock(mutex_);
       pending_.reset();
@@ -134,11 +155,18 @@ void Autosaver::update(const Document& document, double now) {
     }
     return;
   }
+  if (crash_copy_revision_ != document.revision()) {
+    // Every edit, not every interval: the crash handler can only write bytes made beforehand.
+    {
+      std::lock_guard lock(mutex_);
+      crash_pending_ = autosave_file(document);
+      ++crash_generation_;
+    }
+    wake_.notify_all();
+    crash_copy_revision_ = document.revision();
+  }
   if (document.revision() == submitted_revision_ || now - last_submit_ < interval_seconds) return;
-  SketchFile file = to_file(document.content());
-  nlohmann::json& editor = file.extra_top["editor"];
-  if (!editor.is_object()) editor = nlohmann::json::object();
-  editor["autosave"] = {{"path", document.path()}};
+  SketchFile file = autosave_file(document);
   {
     std::lock_guard lock(mutex_);
     pending_ = std::move(file);
@@ -153,8 +181,21 @@ void Autosaver::update(const Document& document, double now) {
 void Autosaver::run() {
   std::unique_lock lock(mutex_);
   while (true) {
-    wake_.wait(lock, [this] { return stop_ || pending_ || remove_pending_; });
-    if (!pending_ && !remove_pending_ && stop_) return;
+    wake_.wait(lock, [this] { return stop_ || pending_ || remove_pending_ || crash_pending_; });
+    if (!pending_ && !remove_pending_ && !crash_pending_ && stop_) return;
+    if (crash_pending_) {
+      SketchFile copy = std::move(*crash_pending_);
+      crash_pending_.reset();
+      const uint64_t generation = crash_generation_;
+      busy_ = true;
+      lock.unlock();
+      std::string bytes = write_sketch(copy);
+      lock.lock();
+      busy_ = false;
+      if (generation == crash_generation_) set_crash_copy(autosave_path_, std::move(bytes));
+      done_.notify_all();
+      continue;
+    }
     std::optional<SketchFile> file = std::move(pending_);
     pending_.reset();
     bool remove = remove_pending_;
@@ -180,12 +221,19 @@ void Autosaver::run() {
   }
 }
 
+void Autosaver::save_now(const Document& document) {
+  last_submit_ = -1e300;
+  update(document, 0);
+  flush();
+}
+
 void Autosaver::flush() {
   std::unique_lock lock(mutex_);
-  done_.wait(lock, [this] { return !pending_ && !remove_pending_ && !busy_; });
+  done_.wait(lock, [this] { return !pending_ && !remove_pending_ && !crash_pending_ && !busy_; });
 }
 
 void Autosaver::clean_exit() {
+  drop_crash_copy();
   flush();
   std::error_code error;
   fs::remove(autosave_path_, error);
