@@ -2,6 +2,7 @@
 // where words end, what is measured on them (apex ratio, loops and their turning, dips), and
 // which motion the bundled plugins pick.
 #include <doodle/recognizer.hpp>
+#include <doodle/thresholds.hpp>
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
 
@@ -485,6 +486,23 @@ TEST_F(Identification, AShakyInvertedVTurnsSharplyAtItsTopWhereverItsTokensSplit
     EXPECT_GE(h.sharp_corners, 1) << "direction " << direction << ": the foot turns sharply";
     EXPECT_EQ(h.corners, 0) << "direction " << direction << ": but far below the top";
   }
+}
+
+// The structure thresholds are in the threshold table like the others: a vocabulary (or the
+// inspector) that allows an arc two sharp corners has a step drawn with two kinks read as a walk.
+TEST_F(Identification, AStructureThresholdSetByTheVocabularyReachesThePlugins) {
+  doodle_gesture kinked = arc_gesture(0.6, 0.2, 0.5);
+  kinked.sharp_corners = 2;
+  EXPECT_EQ(identify("ab", kinked), "unknown");
+  auto values = threshold_values(*vocabulary);
+  ASSERT_EQ(values.count("arc_max_sharp_corners"), 1u);
+  EXPECT_DOUBLE_EQ(values.at("arc_max_sharp_corners"), 1.0);
+  RecognitionThresholds lenient = vocabulary->thresholds;
+  lenient.arc_max_sharp_corners = 2;
+  Word w;
+  w.symbols = "ab";
+  kinked.word = "ab";
+  EXPECT_EQ(identify_word(w, kinked, *vocabulary, lenient, nullptr).type, "walk");
 }
 
 TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutAs) {

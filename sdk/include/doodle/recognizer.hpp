@@ -51,23 +51,6 @@ struct Recognition {
   std::vector<double> commit_times;   // per motion: sketch time it was committed (streaming)
 };
 
-// Thresholds of a word's structure: how it is measured (sharp corners, runs of turning) and how
-// much of it each family of gestures has at most, so that a scribble is told from a gesture.
-// Plugins read them by these names, like the vocabulary's thresholds. They are not yet in the
-// vocabulary's threshold table (sdk/src/vocabulary/thresholds.cpp), so vocabulary.json cannot
-// override them: every vocabulary has these values.
-struct StructureThresholds {
-  double structure_spacing = 0.01;   // the path is walked with dividers this far apart (m) to measure its turning
-  double sharp_turn_deg = 75;        // turning this much between the chords sharp_turn_reach before
-  double sharp_turn_reach = 0.02;    // and after a point (m) is a sharp corner; the tangent is the chord twice that
-  double sharp_turn_one_side_deg = 90;  // ... where both sides run nearly straight, or one for a turn this sharp
-  double turning_run_deg = 45;       // turning one way this much before turning back is a run
-  double arc_max_sharp_corners = 1;  // an arc and its loops (steps, jumps, flips) are smooth: at most this many sharp corners
-  double figure_max_sharp_corners = 3;  // a flat top, a dip or a low loop (butterfly, handspring, moonwalk): at most this many
-  double curl_max_turning_runs = 5;  // loops, dips and flat tops turn back and forth at most this often
-};
-// Every structure threshold by name, as plugins read them.
-std::map<std::string, double> structure_threshold_values(const StructureThresholds& structure);
 
 // --- Stages, each pure and testable alone -------------------------------------------------
 
@@ -86,8 +69,7 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
 
 // What identification sees of a word: start, end, apex, alpha, loops and their turning, dips.
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
-                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
-                            const StructureThresholds& structure = {});
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds);
 
 // Asks the motions whose expressions match the word, by priority; the first that accepts wins.
 Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,

@@ -57,6 +57,15 @@ struct RecognitionThresholds {
                                     // sharp_turn_reach, straight sides) no deeper than this * the
                                     // height below the apex is a corner of the top (where a shaky
                                     // V's tokens need not meet); tremor's kinks lie far lower
+  // The structure pass (words.cpp, measure_structure): the word's path walked with dividers.
+  double structure_spacing = 0.01;   // the dividers' spacing (m)
+  double sharp_turn_deg = 75;        // turning this much between the chords sharp_turn_reach before
+  double sharp_turn_reach = 0.02;    // and after a point (m) is a sharp corner; the tangent is the chord twice that
+  double sharp_turn_one_side_deg = 90;  // ... where both sides run nearly straight, or one for a turn this sharp
+  double turning_run_deg = 45;       // turning one way this much before turning back is a run
+  double arc_max_sharp_corners = 1;  // an arc and its loops (steps, jumps, flips) are smooth: at most this many sharp corners
+  double figure_max_sharp_corners = 3;  // a flat top, a dip or a low loop (butterfly, handspring, moonwalk): at most this many
+  double curl_max_turning_runs = 5;  // loops, dips and flat tops turn back and forth at most this often
   double min_gesture_length = 0.08; // a lone token shorter than this that fits nothing is a tick, not a gesture
   // Live reading (recognizer.cpp, read_provisionally): when the pen comes down to the ground the
   // open word is read from the tokens so far, at up to this many points of each visit to it ...

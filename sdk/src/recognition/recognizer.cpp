@@ -13,17 +13,6 @@
 
 namespace doodle {
 
-std::map<std::string, double> structure_threshold_values(const StructureThresholds& structure) {
-  return {{"structure_spacing", structure.structure_spacing},
-          {"sharp_turn_deg", structure.sharp_turn_deg},
-          {"sharp_turn_reach", structure.sharp_turn_reach},
-          {"sharp_turn_one_side_deg", structure.sharp_turn_one_side_deg},
-          {"turning_run_deg", structure.turning_run_deg},
-          {"arc_max_sharp_corners", structure.arc_max_sharp_corners},
-          {"figure_max_sharp_corners", structure.figure_max_sharp_corners},
-          {"curl_max_turning_runs", structure.curl_max_turning_runs}};
-}
-
 const char* to_string(Direction direction) {
   switch (direction) {
     case Direction::forward: return "forward";
@@ -59,7 +48,6 @@ ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThreshold
   scaled.character_thresholds = vocabulary.character_thresholds;
   ThresholdView view;
   for (auto& [name, value] : threshold_values(scaled)) view.values.emplace(name, value);
-  for (auto& [name, value] : structure_threshold_values(StructureThresholds{})) view.values.emplace(name, value);
   return view;
 }
 
@@ -102,8 +90,7 @@ struct Probe {
   enum Field { height, length, alpha, clockwise, sharp_corners, turning_runs } field;
 };
 
-std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThresholds& th,
-                                   const StructureThresholds& structure) {
+std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThresholds& th) {
   double alpha_scale = std::max(1e-6, 0.5 * (th.stomp_alpha - th.tiptoe_alpha));
   std::vector<Probe> probes = {
       {"height", "h_walk", g.height, th.h_walk, 0.5 * th.h_walk, Probe::height},
@@ -122,10 +109,10 @@ std::vector<Probe> deciding_probes(const doodle_gesture& g, const RecognitionThr
   }
   // The structure: counts, so the limit lies half-way between the most allowed and one more; a
   // count one past it (or short of it) is clear.
-  for (auto [name, most] : {std::pair{"arc_max_sharp_corners", structure.arc_max_sharp_corners},
-                            std::pair{"figure_max_sharp_corners", structure.figure_max_sharp_corners}})
+  for (auto [name, most] : {std::pair{"arc_max_sharp_corners", th.arc_max_sharp_corners},
+                            std::pair{"figure_max_sharp_corners", th.figure_max_sharp_corners}})
     probes.push_back({"sharp corners", name, double(g.sharp_corners), most + 0.5, 1, Probe::sharp_corners});
-  probes.push_back({"turning runs", "curl_max_turning_runs", double(g.turning_runs), structure.curl_max_turning_runs + 0.5,
+  probes.push_back({"turning runs", "curl_max_turning_runs", double(g.turning_runs), th.curl_max_turning_runs + 0.5,
                     2, Probe::turning_runs});
   return probes;
 }
@@ -209,7 +196,7 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
   };
   std::vector<Decided> decided;
   const Decided* closest = nullptr;
-  const std::vector<Probe> probes = deciding_probes(gesture, thresholds, StructureThresholds{});
+  const std::vector<Probe> probes = deciding_probes(gesture, thresholds);
   decided.reserve(probes.size());
   for (const Probe& probe : probes) {
     doodle_gesture other = crossed(gesture, probe);

@@ -256,7 +256,7 @@ double wrap_angle(double a) {
 // it keeps turning one way, counted once it has turned turning_run_deg (a hysteresis: wobbles
 // smaller than that do not end it).
 // `top_corner` is set to the lowest height at which a sharp corner's sharpest point lies (or -inf).
-void measure_structure(const std::vector<Vec2>& path, const StructureThresholds& structure, doodle_gesture& g,
+void measure_structure(const std::vector<Vec2>& path, const RecognitionThresholds& structure, doodle_gesture& g,
                        double& top_corner) {
   top_corner = -INFINITY;
   const size_t k = std::max<size_t>(1, size_t(std::lround(structure.sharp_turn_reach / structure.structure_spacing)));
@@ -349,8 +349,7 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
 }
 
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
-                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
-                            const StructureThresholds& structure) {
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
   doodle_gesture g{};
   g.struct_size = sizeof(doodle_gesture);
   const Token& first = tokens[word.first_token];
@@ -432,7 +431,7 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.dips = std::max(0, minima - g.loops);
 
   double top_corner;
-  measure_structure(divider_path(points, p0, p1, structure.structure_spacing), structure, g, top_corner);
+  measure_structure(divider_path(points, p0, p1, thresholds.structure_spacing), thresholds, g, top_corner);
   // A shaky hand's V turns sharply at its top, but tremor moves the vertical turn where its
   // tokens split away from it (or bows both sides): a sharp corner at the top counts as the
   // junction's, when no junction was counted.

@@ -70,7 +70,6 @@ struct TrialThresholds {
   PluginLoadResult loaded = load_plugin_module(path, {}, host);
   TrialThresholds thresholds;
   for (auto& [name, value] : threshold_values(Vocabulary{})) thresholds.values.emplace(name, value);
-  for (auto& [name, value] : structure_threshold_values(StructureThresholds{})) thresholds.values.emplace(name, value);
   const doodle_thresholds view{sizeof(doodle_thresholds), &thresholds, &TrialThresholds::get};
   for (const auto& motion : loaded.motions)
     for (const doodle_gesture& gesture : trial_gestures()) {

@@ -54,6 +54,14 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("corner_wide_reach", &R::corner_wide_reach, "... measured over this much path each side (m)", 0.005, 0.3);
     recognition("corner_concentration", &R::corner_concentration, "... when that turn is at least this * the turn between its sides' chords", 0.0, 1.0);
     recognition("top_corner_depth", &R::top_corner_depth, "a sharp corner this near the apex (* height below it) is a corner of the top", 0.0, 1.0);
+    recognition("structure_spacing", &R::structure_spacing, "the structure pass walks the path with dividers this far apart (m)", 0.002, 0.1);
+    recognition("sharp_turn_deg", &R::sharp_turn_deg, "turning this much between chords sharp_turn_reach each side is a sharp corner (deg)", 10, 170);
+    recognition("sharp_turn_reach", &R::sharp_turn_reach, "... chords this long (m)", 0.005, 0.2);
+    recognition("sharp_turn_one_side_deg", &R::sharp_turn_one_side_deg, "a turn this sharp needs one straight side only (deg)", 10, 180);
+    recognition("turning_run_deg", &R::turning_run_deg, "turning one way this much before turning back is a run (deg)", 5, 180);
+    recognition("arc_max_sharp_corners", &R::arc_max_sharp_corners, "an arc (step, jump, flip) has at most this many sharp corners", 0, 20);
+    recognition("figure_max_sharp_corners", &R::figure_max_sharp_corners, "a flat top, dip or low loop has at most this many sharp corners", 0, 20);
+    recognition("curl_max_turning_runs", &R::curl_max_turning_runs, "loops, dips and flat tops turn back and forth at most this often", 0, 50);
     recognition("min_gesture_length", &R::min_gesture_length, "a lone token shorter than this fitting nothing is ignored (m)", 0.0, 0.5);
     recognition("provisional_attempts", &R::provisional_attempts, "points of each touch-down at which the open word is read live", 0.0, 100.0);
     recognition("provisional_end_tolerance", &R::provisional_end_tolerance, "a live reading stands when the final word ends within this (s)", 0.0, 1.0);
