@@ -232,5 +232,29 @@ TEST(LiveReading, AnArcIsReadWhenThePenReachesTheGround) {
   EXPECT_GE(shown_before_final, read_early);
 }
 
+// A shuffle ended by a pause is read as the pen comes to rest, not once the rest is word_pause
+// long: the character starts shuffling a moment after the pen stops, with the pen still down.
+TEST(LiveReading, AShuffleEndedByAPauseIsReadAsThePenComesToRest) {
+  ASSERT_TRUE(human());
+  const double rate = 120;
+  for (double length : {0.3, 0.6, 1.5}) {  // shuffles, and a slide
+    MotionPoints m;
+    m.stroke_starts.push_back(0);
+    double t = 0;
+    for (double x = 0; x <= length; x += 1.2 / rate, t += 1 / rate) m.points.push_back({x, 0.004, t});
+    for (int i = 0; i < int(0.8 * rate); ++i, t += 1 / rate) m.points.push_back({length, 0.004, t});
+    // ... then a step.
+    for (int i = 1; i <= int(0.5 * rate); ++i, t += 1 / rate) {
+      double u = i / (0.5 * rate);
+      m.points.push_back({length + 0.4 * u, 0.004 + 0.2 * std::sin(kPi * u), t});
+    }
+    Recognition r = recognize(m, *human(), human()->thresholds);
+    ASSERT_GE(r.motions.size(), 2u) << length;
+    EXPECT_EQ(r.motions[0].type, length > human()->thresholds.d_maxstep ? "slide" : "shuffle") << length;
+    double delay = r.commit_times[0] - r.motions[0].t1;
+    EXPECT_LE(delay, human()->thresholds.tokenizer.pause_min_time + 0.05) << length << " m: committed " << delay << " s after its end";
+  }
+}
+
 }  // namespace
 }  // namespace doodle

@@ -327,6 +327,8 @@ struct StreamingRecognizer::State {
   static constexpr double kBottomFraction = 0.4;
   static constexpr int kMostPointsBeforeTheBottom = 6;
   double ground_entered_at = 0;
+  size_t rest_anchor = 0;     // the point the pen has stayed near since (a rest on the ground)
+  bool rest_read = false;     // ... and whether this rest was read
   double reading_credit = 0;  // tail points the live readings may still tokenize
   static constexpr double kReadingCreditPerPoint = 8;
   static constexpr double kGroundStrokeSeconds = 0.2;  // a visit this long may be a shuffle
@@ -602,8 +604,13 @@ struct StreamingRecognizer::State {
     size_t first = 0;
     for (size_t i = 0; i < word_tokens.size(); ++i) {
       if (!word_ends_after(word_tokens, i, first, points, thresholds)) continue;
-      if (along_ground_in(word_tokens, first, i) && (i + 1 == word_tokens.size() || along_ground_in(word_tokens, i + 1, i + 1)))
-        continue;  // a stroke along the ground goes on while the next one does
+      // A stroke along the ground goes on while the next one does, and the last one may yet go
+      // on, unless the pen has come to rest at its end (a shuffle ended by a pause is read as
+      // the pause begins, not once it is word_pause long).
+      bool last = i + 1 == word_tokens.size();
+      bool resting = last && word_tokens[i].pause_after >= thresholds.tokenizer.pause_min_time;
+      if (along_ground_in(word_tokens, first, i) && ((last && !resting) || (!last && along_ground_in(word_tokens, i + 1, i + 1))))
+        continue;
       // A word read before keeps its reading (only its end moves on): the one the pen is ending
       // now is the news, and identifying is most of a reading's cost.
       bool newest = i + 1 == word_tokens.size();
@@ -663,6 +670,18 @@ struct StreamingRecognizer::State {
     if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds)
       provisional_attempts = int(thresholds.provisional_attempts);  // read at once: off the ground is past the bottom
     pen_on_ground = on_ground;
+    // The pen coming to rest on the ground (still within pause_radius for pause_min_time) may
+    // end a stroke along it: read once per rest.
+    const auto& points = tokenizer.points();
+    const double radius = thresholds.tokenizer.pause_radius;
+    Vec2 moved = points.back().position() - points[std::min(rest_anchor, points.size() - 1)].position();
+    if (glm::dot(moved, moved) > radius * radius) {
+      rest_anchor = points.size() - 1;
+      rest_read = false;
+    } else if (on_ground && !rest_read && now() - points[rest_anchor].t >= thresholds.tokenizer.pause_min_time) {
+      rest_read = true;
+      read_provisionally();
+    }
     if (provisional_attempts <= 0) return;
     lowest_on_ground = std::min(lowest_on_ground, y);
     bool at_bottom = y <= kBottomFraction * thresholds.ground_tolerance ||
