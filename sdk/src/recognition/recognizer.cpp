@@ -667,8 +667,10 @@ struct StreamingRecognizer::State {
       lowest_on_ground = y;
       ground_entered_at = now();
     }
+    // Read once, at once: off the ground is past the bottom, and a later point would show the
+    // stroke along the ground no differently.
     if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds)
-      provisional_attempts = int(thresholds.provisional_attempts);  // read at once: off the ground is past the bottom
+      provisional_attempts = std::min(1, int(thresholds.provisional_attempts));
     pen_on_ground = on_ground;
     // The pen coming to rest on the ground (still within pause_radius for pause_min_time) may
     // end a stroke along it: read once per rest.
