@@ -1,5 +1,5 @@
 // Headless rendering of an animation to a video or PNG frames (EGL, no display): the engine of
-// `doodle render`, and what `doodle` does with the bundled example when there is no display.
+// `doodle render` (commands/render.cpp), which the editor's File > Export runs too.
 #pragma once
 #include <doodle/render.hpp>
 
@@ -32,10 +32,5 @@ std::string find_on_path(const std::string& name);
 // carries --json); returns the exit status. Defined in commands/render.cpp beside the command.
 int render_sketch_file(const Args& args, const std::string& sketch_path, const std::string& out_path,
                        const RenderSettings& settings);
-
-// Renders the bundled example (examples/walk_and_flip.json, found beside the executable or in the
-// source tree) to out_path; an empty out_path picks walk_and_flip.mp4 (or a frames folder when
-// ffmpeg is missing). Returns the exit status. Defined in headless.cpp.
-int render_example_headless(const std::string& out_path);
 
 }  // namespace doodle::cli
