@@ -47,12 +47,14 @@ function(doodle_link_editor_model_tests)
     if(Python3_FOUND)
       add_test(NAME editor_e2e COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_e2e.py
                ${PROJECT_BINARY_DIR} ${PROJECT_BINARY_DIR}/editor_e2e)
-      set_tests_properties(editor_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:")
+      # The two window tests each run an editor drawing with llvmpipe on its own Xvfb: not at once.
+      set_tests_properties(editor_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:" RESOURCE_LOCK editor_window)
       # Condition-waiting window tests: a long doodle, one spanning days, two editors' autosaves.
       add_test(NAME editor_windows_e2e COMMAND Python3::Interpreter
                ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_windows_e2e.py ${PROJECT_BINARY_DIR}
                ${PROJECT_BINARY_DIR}/editor_windows_e2e)
-      set_tests_properties(editor_windows_e2e PROPERTIES TIMEOUT 300 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:")
+      set_tests_properties(editor_windows_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:"
+                          RESOURCE_LOCK editor_window)
     endif()
   endif()
 endfunction()

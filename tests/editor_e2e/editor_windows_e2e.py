@@ -32,7 +32,10 @@ from editor_e2e import arc, check, read_json, stroke, tail, xdo  # noqa: E402
 
 OUT = e2e.OUT
 DOODLE = e2e.DOODLE
-START_TIMEOUT = 30  # seconds for a window to show up on a loaded 2-core machine
+START_TIMEOUT = 60  # seconds for a window to show up on a loaded 2-core machine
+# Conditions are polled, so a generous limit costs nothing when the editor is quick; a whole suite
+# running beside it on two cores (llvmpipe drawing too) can slow a frame by seconds.
+WAIT_TIMEOUT = 60
 
 
 def wait_until(condition, timeout, poke=None):
@@ -88,7 +91,7 @@ class Editor:
     def running(self):
         return self.process.poll() is None
 
-    def stats_where(self, test, timeout=20):
+    def stats_where(self, test, timeout=WAIT_TIMEOUT):
         """The editor's stats once test(stats) holds (the editor must be drawing frames to write
         them: the mouse is wiggled meanwhile), or None."""
         def ready():
@@ -96,7 +99,7 @@ class Editor:
             return stats if stats is not None and test(stats) else None
         return wait_until(ready, timeout, poke=wiggle)
 
-    def quit(self, timeout=20):
+    def quit(self, timeout=WAIT_TIMEOUT):
         """Ctrl+Q, and the exit status (None when it did not exit)."""
         if not self.running():
             return self.process.returncode
@@ -163,7 +166,7 @@ def open_draw_and_quit(name, path, points):
           f"{name}: it draws frames of the {points}-point doodle, timeline included "
           f"({'running' if editor.running() else f'exited with {editor.process.returncode}'}; {editor.tail()})")
     frames = stats.get("frames", 0) if stats else 0
-    later = editor.stats_where(lambda s: s.get("frames", 0) > frames, timeout=10)
+    later = editor.stats_where(lambda s: s.get("frames", 0) > frames)
     check(later is not None, f"{name}: it keeps drawing frames when poked (it answers)")
     check(rss_mb(editor.process.pid) < 1024, f"{name}: it stays under 1 GB ({rss_mb(editor.process.pid):.0f} MB)")
     e2e.shot(f"windows_{name}.png")
@@ -192,7 +195,7 @@ def two_editors(home):
             if content and len(content.get("motion", [])) == 1:
                 return path
         return None
-    a_file = wait_until(a_autosave, 20, poke=wiggle)
+    a_file = wait_until(a_autosave, WAIT_TIMEOUT, poke=wiggle)
     check(a_file is not None, f"A autosaves its unsaved stroke ({os.listdir(autosaves) if os.path.isdir(autosaves) else []})")
     if a_file is None:
         a.kill()
@@ -230,7 +233,7 @@ def restart_and_restore(name, sketch):
         xdo("key", "Return")  # Restore
         editor.stats_where(lambda s: s.get("recovery_offered") == "")
         xdo("key", "--clearmodifiers", "ctrl+s")
-        saved = wait_until(lambda: (read_json_or_none(sketch) or {}).get("motion"), 10, poke=wiggle)
+        saved = wait_until(lambda: (read_json_or_none(sketch) or {}).get("motion"), WAIT_TIMEOUT, poke=wiggle)
     status = editor.quit()
     check(status == 0, f"{name} quits cleanly once saved (status {status})")
     editor.kill()
@@ -273,7 +276,7 @@ def plugin_crash(home):
         stroke(arc(0.0, 0.6, 0.2))
         stroke(arc(0.6, 1.2, 0.2))
         stroke(arc(1.2, 2.6, 2.8, n=30))
-        died = wait_until(lambda: not d.running(), 20, poke=wiggle)
+        died = wait_until(lambda: not d.running(), WAIT_TIMEOUT, poke=wiggle)
         d.kill()
         log = open(d.log_path, errors="replace").read()
         check(died and d.process.returncode == -signal.SIGSEGV,
