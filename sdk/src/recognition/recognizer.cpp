@@ -327,6 +327,7 @@ struct StreamingRecognizer::State {
   static constexpr double kBottomFraction = 0.4;
   static constexpr int kMostPointsBeforeTheBottom = 6;
   double ground_entered_at = 0;
+  double visit_min_x = 0, visit_max_x = 0;  // how far along x this visit to the ground went
   size_t rest_anchor = 0;     // the point the pen has stayed near since (a rest on the ground)
   bool rest_read = false;     // ... and whether this rest was read
   double reading_credit = 0;  // tail points the live readings may still tokenize
@@ -661,15 +662,24 @@ struct StreamingRecognizer::State {
     // cost a third of the recognition time).
     const double y = tokenizer.points().back().y;
     bool on_ground = y <= thresholds.ground_tolerance;
+    const double x = tokenizer.points().back().x;
     if (on_ground && !pen_on_ground) {
       provisional_attempts = int(thresholds.provisional_attempts);
       points_on_ground = 0;
       lowest_on_ground = y;
       ground_entered_at = now();
+      visit_min_x = visit_max_x = x;
+    }
+    if (on_ground) {
+      visit_min_x = std::min(visit_min_x, x);
+      visit_max_x = std::max(visit_max_x, x);
     }
     // Read once, at once: off the ground is past the bottom, and a later point would show the
     // stroke along the ground no differently.
-    if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds)
+    // A visit that stayed within min_gesture_length in x (a landing held, then a take-off) holds
+    // no stroke along the ground.
+    if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds &&
+        visit_max_x - visit_min_x >= thresholds.min_gesture_length)
       provisional_attempts = std::min(1, int(thresholds.provisional_attempts));
     pen_on_ground = on_ground;
     // The pen coming to rest on the ground (still within pause_radius for pause_min_time) may
