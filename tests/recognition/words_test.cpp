@@ -505,6 +505,21 @@ TEST_F(Identification, AStructureThresholdSetByTheVocabularyReachesThePlugins) {
   EXPECT_EQ(identify_word(w, kinked, *vocabulary, lenient, nullptr).type, "walk");
 }
 
+// A backward gesture is its forward drawing mirrored: a pointed "m" drawn right to left rises
+// along "\" (f) and falls along "/" (e), the mirror of the forward "efef", and is a handspring too.
+TEST_F(Identification, ABackwardDrawingIsMatchedAsItsMirror) {
+  doodle_gesture m = arc_gesture(1.4, 0.8, 0.5);
+  m.dips = 1;
+  m.sharp_corners = 3;
+  EXPECT_EQ(identify("efef", m), "front_handspring");
+  m.direction = -1;
+  m.end_x = -m.end_x;
+  m.apex_x = -m.apex_x;
+  Motion backward = identify_motion("fefe", m);
+  EXPECT_EQ(backward.type, "front_handspring");
+  EXPECT_EQ(backward.direction, Direction::backward);
+}
+
 TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutAs) {
   // Straight up and back down with a curved fall (or rise) is still a stomp or a tuck jump.
   EXPECT_EQ(identify("gb", arc_gesture(0.02, 0.28, 0.5)), "stomp_in_place");

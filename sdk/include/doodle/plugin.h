@@ -54,7 +54,7 @@ static inline int doodle_plugin_abi_is_compatible(uint32_t host_major, uint32_t 
  * pauses). Lengths in metres, times in seconds, y up, ground y = 0. */
 typedef struct doodle_gesture {
   uint32_t struct_size;      /* sizeof(doodle_gesture) in the host that measured it */
-  const char* word;          /* its tokens, e.g. "ab", "abab", "ef", "h" */
+  const char* word;          /* its tokens, e.g. "ab", "abab", "ef", "h"; a backward word mirrored (e and f swapped) */
   double t0, t1, t_apex;     /* sketch times: start, end, highest point */
   double start_x, start_y, end_x, end_y, apex_x, apex_y;
   double height;             /* apex above the ground */

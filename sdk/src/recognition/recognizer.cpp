@@ -150,12 +150,16 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
   doodle_gesture gesture = gesture_in;
   // Set here, where every gesture is handed to the plugins, whoever measured it.
   gesture.struct_size = sizeof(doodle_gesture);
+  // A backward gesture is the forward drawing mirrored (docs/vocabulary.md): expressions and
+  // plugins see its word as if drawn forward, with the diagonals '/' (e) and '\' (f) swapped.
   std::string word_storage = word.symbols;
+  if (gesture.direction < 0)
+    for (char& c : word_storage) c = c == 'e' ? 'f' : c == 'f' ? 'e' : c;
   gesture.word = word_storage.c_str();
 
   std::vector<const RegisteredMotion*> candidates;
   for (const auto& motion : vocabulary.motions)
-    if (motion->identify && motion->regex.full_match(word.symbols)) candidates.push_back(motion.get());
+    if (motion->identify && motion->regex.full_match(word_storage)) candidates.push_back(motion.get());
   std::stable_sort(candidates.begin(), candidates.end(),
                    [](const RegisteredMotion* a, const RegisteredMotion* b) { return a->priority > b->priority; });
 
