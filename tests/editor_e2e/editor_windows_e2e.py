@@ -325,13 +325,13 @@ def taps():
           f"taps: the Inspector tab shows at the start ({stats.get('visible_tab') if stats else 'no stats'})")
 
     def tab_shows(name):
-        return editor.stats_where(lambda s: s.get("visible_tab") == name, timeout=10)
+        return editor.stats_where(lambda s: s.get("visible_tab") == name)
     # From the canvas, then from over a button of the panel (ImGui hovers it the frame before).
     tap(*TABS["Log"])
     check(tab_shows("Log") is not None, "taps: a tap on the Log tab shows the log")
     # Frames drawn with the pointer over the Clear log button (kept there, a few pixels to and fro).
     frames = (read_json_or_none(editor.stats) or {}).get("frames", 0)
-    hovered = wait_until(lambda: (read_json_or_none(editor.stats) or {}).get("frames", 0) > frames + 2, 10,
+    hovered = wait_until(lambda: (read_json_or_none(editor.stats) or {}).get("frames", 0) > frames + 2, WAIT_TIMEOUT,
                          poke=lambda: xdo("mousemove", CLEAR_LOG[0] + int(time.time() * 10) % 2 * 6, CLEAR_LOG[1]))
     check(hovered is not None, "taps: the editor draws frames with the pointer over the log's button")
     tap(*TABS["Character"])
@@ -344,7 +344,7 @@ def taps():
 
     # stats_where's pokes move the mouse over the canvas: that neither opens nor closes a menu.
     def menu_open(name):
-        return editor.stats_where(lambda s: s.get("open_menu") == name, timeout=10)
+        return editor.stats_where(lambda s: s.get("open_menu") == name)
     tap(*MENUS["File"])
     check(menu_open("File") is not None, "taps: a tap on File opens its menu")
     xdo("key", "Escape")
