@@ -19,6 +19,11 @@ option(DOODLE_WERROR "Treat compiler warnings as errors (the test command and CI
 if(DOODLE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12-14 warn falsely inside libstdc++'s <regex> under -fsanitize=address (GCC PR 105616);
+  # the plain build keeps the warning, as an error.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 add_compile_options(-Wall -Wextra)
 if(DOODLE_WERROR)
