@@ -53,6 +53,14 @@ function(doodle_link_editor_model_tests)
                ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_windows_e2e.py ${PROJECT_BINARY_DIR}
                ${PROJECT_BINARY_DIR}/editor_windows_e2e)
       set_tests_properties(editor_windows_e2e PROPERTIES TIMEOUT 300 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:")
+      # Under the sanitizers the editor runs with ASan and UBSan but no leak check: at exit GLFW
+      # dlcloses libGLX_mesa and swrast_dri.so, and what their globals held is then reported as
+      # leaked from "<unknown module>", which no suppression can name (with the modules kept
+      # loaded, the editor exits with no report).
+      if(DOODLE_SANITIZE)
+        set_tests_properties(editor_e2e editor_windows_e2e PROPERTIES
+                             ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+      endif()
     endif()
   endif()
 endfunction()

@@ -1,17 +1,36 @@
 #!/usr/bin/env bash
 # Runs the whole test suite: installs what is missing, builds, runs ctest.
 # With --sanitize it runs the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer
-# (in build-sanitize/).
+# (in build-sanitize/), as CI does (.ci/run); arguments after --sanitize go to ctest
+# (`--sanitize -L unit` runs only the stages' unit tests, `-L unit-render` one stage's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
 # setup.sh installs ffmpeg, Mesa's EGL, gltf-validator and three.js: tests needing them must run.
 export DOODLE_REQUIRE_TOOLS=${DOODLE_REQUIRE_TOOLS:-1}
 if [ "${1:-}" = "--sanitize" ]; then
+  shift
   BUILD_DIR=build-sanitize scripts/setup.sh -DDOODLE_SANITIZE=ON -DDOODLE_BENCHMARKS=OFF -DDOODLE_WERROR=ON
   cd build-sanitize
-  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1 ctest --output-on-failure -j"$jobs" --timeout 1800
-  exit
+  # A report stops the process that made it (-fno-sanitize-recover, halt_on_error) and is written
+  # to reports/, so that it fails this run even where it was in a child process whose failure a
+  # test expected (a `doodle` run that must exit 1) or whose stderr a test kept to itself.
+  reports=$PWD/sanitizer-reports
+  rm -rf "$reports"
+  mkdir -p "$reports"
+  export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_exe_name=1:log_path=$reports/asan"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+  status=0
+  ctest --output-on-failure -j"$jobs" --timeout 1800 "$@" || status=$?
+  if compgen -G "$reports/*" >/dev/null; then
+    for report in "$reports"/*; do
+      echo "== sanitizer report $report" >&2
+      cat "$report" >&2
+    done
+    echo "test: the sanitizers reported (above, and kept in $reports)" >&2
+    status=1
+  fi
+  exit "$status"
 fi
 # Warnings are errors here (and so in CI): a new warning fails the tests, not a later reader.
 scripts/setup.sh -DDOODLE_WERROR=ON

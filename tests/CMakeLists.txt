@@ -17,7 +17,9 @@ function(doodle_test_folder stage)
   target_compile_definitions(${target} PRIVATE
     DOODLE_SOURCE_DIR="${PROJECT_SOURCE_DIR}" DOODLE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   add_dependencies(${target} doodle_plugins doodle)
-  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  # One label (gtest_discover_tests flattens a list), a regular expression away from either
+  # selection: `ctest -L unit` runs every stage's tests, `ctest -L unit-render` one stage's.
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit-${stage})
 endfunction()
 
 foreach(stage sketch character recognition vocabulary synthesis render export cli editor_model)
@@ -80,5 +82,5 @@ if(Python3_FOUND AND TARGET doodle)
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/character_corpus.py --n 300 --seed 1
                    --doodle $<TARGET_FILE:doodle> --out ${PROJECT_BINARY_DIR}/outside_character_failures
                    --min-correct 88 --max-mislabelled 0.5)
-  set_tests_properties(outside_motion_corpus outside_character_corpus PROPERTIES TIMEOUT 600)
+  set_tests_properties(outside_motion_corpus outside_character_corpus PROPERTIES TIMEOUT 600 LABELS outside)
 endif()
