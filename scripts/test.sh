@@ -12,14 +12,17 @@ if [ "${1:-}" = "--sanitize" ]; then
   shift
   BUILD_DIR=build-sanitize scripts/setup.sh -DDOODLE_SANITIZE=ON -DDOODLE_BENCHMARKS=OFF -DDOODLE_WERROR=ON
   cd build-sanitize
-  # A report stops the process that made it (-fno-sanitize-recover, halt_on_error) and is written
-  # to reports/, so that it fails this run even where it was in a child process whose failure a
-  # test expected (a `doodle` run that must exit 1) or whose stderr a test kept to itself.
+  # A report stops the process that made it (-fno-sanitize-recover, halt_on_error). ASan's and
+  # LSan's are written to sanitizer-reports/, so that one fails this run even where it was in a
+  # child process whose failure a test expected (a `doodle` run that must exit 1) or whose stderr
+  # a test kept to itself. UBSan's go to stderr only (the combined runtime ignores log_path for
+  # them), so it exits with 86, a status no doodle command has
+  # (docs/contract.md, "Exit status and errors": 0, 1 or 2), which a test of an error then sees.
   reports=$PWD/sanitizer-reports
   rm -rf "$reports"
   mkdir -p "$reports"
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:check_initialization_order=1:strict_init_order=1:log_exe_name=1:log_path=$reports/asan"
-  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:log_path=$reports/ubsan"
+  export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86"
   status=0
   ctest --output-on-failure -j"$jobs" --timeout 1800 "$@" || status=$?
   if compgen -G "$reports/*" >/dev/null; then
