@@ -679,9 +679,8 @@ struct StreamingRecognizer::State {
       visit_max_x = std::max(visit_max_x, x);
     }
     // Read once, at once: off the ground is past the bottom, and a later point would show the
-    // stroke along the ground no differently.
-    // A visit that stayed within min_gesture_length in x (a landing held, then a take-off) holds
-    // no stroke along the ground.
+    // stroke along the ground no differently. A visit that stayed within min_gesture_length in x
+    // (a landing held, then a take-off) holds no stroke along the ground: not read.
     if (!on_ground && pen_on_ground && now() - ground_entered_at >= kGroundStrokeSeconds &&
         visit_max_x - visit_min_x >= thresholds.min_gesture_length)
       provisional_attempts = std::min(1, int(thresholds.provisional_attempts));
@@ -690,7 +689,7 @@ struct StreamingRecognizer::State {
     // end a stroke along it: read once per rest.
     const auto& points = tokenizer.points();
     const double radius = thresholds.tokenizer.pause_radius;
-    Vec2 moved = points.back().position() - points[std::min(rest_anchor, points.size() - 1)].position();
+    Vec2 moved = points.back().position() - points[rest_anchor].position();  // rest_anchor < size: points only grow
     if (glm::dot(moved, moved) > radius * radius) {
       rest_anchor = points.size() - 1;
       rest_read = false;

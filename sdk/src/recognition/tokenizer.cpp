@@ -800,7 +800,6 @@ void StreamingTokenizer::reserve(size_t count) {
   // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
 }
 
-
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
   if (state_->finished) return;  // the sketch is over
   state_->add_point(point, pen_down);

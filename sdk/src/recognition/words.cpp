@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <optional>
 
 namespace doodle {
 namespace {
@@ -255,7 +254,7 @@ double wrap_angle(double a) {
 // chord twice that long, so that tremor and pixel steps do not turn it; a run is a stretch where
 // it keeps turning one way, counted once it has turned turning_run_deg (a hysteresis: wobbles
 // smaller than that do not end it).
-// `top_corner` is set to the lowest height at which a sharp corner's sharpest point lies (or -inf).
+// `top_corner` is set to the height of the highest sharp corner's sharpest point (or -inf: none).
 void measure_structure(const std::vector<Vec2>& path, const RecognitionThresholds& structure, doodle_gesture& g,
                        double& top_corner) {
   top_corner = -INFINITY;
