@@ -187,7 +187,13 @@ def two_editors(home):
         a.kill()
         return
     drawn = arc(0.0, 0.6, 0.2) + arc(0.6, 1.2, 0.2)[1:]
-    stroke(drawn)
+    # Drawn once the editor draws frames, and again if a loaded machine kept the first stroke from
+    # reaching it (the check below is on the autosave of a stroke the editor did get).
+    a.stats_where(lambda s: s.get("frames", 0) > 0)
+    for _ in range(2):
+        stroke(drawn)
+        if a.stats_where(lambda s: s.get("motion_points", 0) > 0, timeout=20):
+            break
 
     def a_autosave():
         for path in glob.glob(os.path.join(autosaves, f"session-{a.process.pid}-*.json")):
