@@ -1,6 +1,6 @@
 // When a rest between two gestures is a stand: the pen held for more than stand_pause. A slowly
 // ended stroke and a slowly started one are not part of the hold, and a coarse mouse that jitters
-// by one whole pixel while held is still holding.
+// by one whole pixel, or a trembling hand, while held is still holding.
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
@@ -45,6 +45,15 @@ struct Drawing {
       add({p.x + jitter(rng), p.y + jitter(rng)});
     }
   }
+  // The pen held at p by a hand with a tremor: a circling of `amplitude` metres at `hz`.
+  void tremble(Vec2 p, double seconds, double amplitude, double hz) {
+    int n = int(seconds * rate);
+    for (int i = 1; i <= n; ++i) {
+      t += 1 / rate;
+      double phase = 2 * kPi * hz * i / rate;
+      add({p.x + amplitude * std::sin(phase), p.y + amplitude * (1 - std::cos(phase))});
+    }
+  }
   // A walking step from x0 to x1 (an arc of the given height), slow at both ends.
   void step(double x0, double x1, double height, double seconds) {
     int n = int(seconds * rate);
@@ -67,6 +76,18 @@ class Stands : public test::WithHumanVocabulary {
     d.shuffle(0.0, 0.3, 1.0);
     d.hold({0.3, 0.0}, held, tremor, rng);
     d.step(0.3, 0.8, 0.15, 1.2);
+    return types_of(d);
+  }
+  // The same, held by a hand trembling `amplitude` metres at `hz`.
+  std::vector<std::string> shuffle_tremble_step(double held, double amplitude, double hz) {
+    Drawing d;
+    d.rate = 150;
+    d.shuffle(0.0, 0.3, 1.0);
+    d.tremble({0.3, 0.0}, held, amplitude, hz);
+    d.step(0.3, 0.8, 0.15, 1.2);
+    return types_of(d);
+  }
+  std::vector<std::string> types_of(const Drawing& d) {
     std::vector<std::string> types;
     for (const Motion& m : recognize(d.motion, *vocabulary, vocabulary->thresholds).motions) types.push_back(m.type);
     return types;
@@ -95,6 +116,17 @@ TEST_F(Stands, ACoarseMouseJitteringByAPixelIsHolding) {
   // A zoomed-out canvas: 5 mm pixels, events only when the pointer moves, one pixel of jitter.
   EXPECT_EQ(joined(shuffle_hold_step(0.8, 0.005, 0.003)), "shuffle stand walk");
   EXPECT_EQ(joined(shuffle_hold_step(0.25, 0.005, 0.003)), "shuffle walk");
+}
+
+TEST_F(Stands, APenHeldByATremblingHandIsHolding) {
+  // Essential tremor: the held pen circles 5-7 mm at 4.5-8 Hz, moving a centimetre within
+  // hold_window, which a steady hand's hold never does.
+  for (double amplitude : {0.005, 0.007})
+    for (double hz : {4.5, 8.0}) {
+      SCOPED_TRACE(testing::Message() << amplitude << " m at " << hz << " Hz");
+      EXPECT_EQ(joined(shuffle_tremble_step(0.8, amplitude, hz)), "shuffle stand walk");
+      EXPECT_EQ(joined(shuffle_tremble_step(0.25, amplitude, hz)), "shuffle walk");
+    }
 }
 
 }  // namespace

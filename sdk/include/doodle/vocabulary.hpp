@@ -29,6 +29,7 @@ struct RecognitionThresholds {
   double hold_window = 0.1;       // the pen counts as held (for stand_pause) where it moves less
   double hold_radius = 0.004;     // than this in hold_window: the slow end of one stroke and the
                                   // slow start of the next are not part of the stand
+  double tremor_window = 0.25;    // where a held pen trembles, its position averaged over this (s)
   double tiptoe_alpha = 0.35;     // apex ratio below this: tip-toe
   double stomp_alpha = 0.65;      // apex ratio above this: stomp walk
   double apex_band = 0.002;       // the apex is placed within the stretch around the highest point

@@ -283,6 +283,19 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
   return motion;
 }
 
+// Each position of points[first..end) replaced by the mean of the points of [lo, hi) within
+// `half_width` seconds either side.
+void average_over(std::span<const TimedPoint> points, size_t first, size_t end, size_t lo, size_t hi, double half_width,
+                  std::vector<Vec2>& out) {
+  Vec2 sum{0, 0};
+  size_t from = lo, to = lo;  // the points summed: [from, to)
+  for (size_t j = first; j < end; ++j) {
+    while (to < hi && points[to].t <= points[j].t + half_width) sum += points[to++].position();
+    while (points[from].t < points[j].t - half_width) sum -= points[from++].position();
+    out[j - first] = sum / double(to - from);
+  }
+}
+
 }  // namespace
 
 Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
@@ -365,12 +378,33 @@ struct StreamingRecognizer::State {
       end = *lift;
       lifted = true;
     }
+    const double window = thresholds.hold_window;
     const double hold = std::max(thresholds.hold_radius, 2 * (std::isfinite(input_quantum) ? input_quantum : 0.0));
-    const double window = thresholds.hold_window, r2 = hold * hold;
+    const double r2 = hold * hold;
+    std::vector<Vec2> at(end - token.last);
+    for (size_t j = token.last; j < end; ++j) at[j - token.last] = points[j].position();
     auto moved2 = [&](size_t a, size_t b) {
-      Vec2 d = points[a].position() - points[b].position();
+      Vec2 d = at[a - token.last] - at[b - token.last];
       return d.x * d.x + d.y * d.y;
     };
+    // A shaky hand's tremor moves a held pen by a centimetre within hold_window, and most of a
+    // rest is holding: where the median move exceeds the hold radius, the pen is followed by its
+    // position averaged over tremor_window, in which tremor cancels out while the slow end of a
+    // stroke still moves on.
+    std::vector<double> moves;
+    for (size_t j = token.last, k = token.last; j < end; ++j) {
+      k = std::max(k, j);
+      while (k + 1 < end && points[k].t < points[j].t + window) ++k;
+      moves.push_back(moved2(k, j));
+    }
+    if (!moves.empty()) {
+      auto middle = moves.begin() + static_cast<std::ptrdiff_t>(moves.size() / 2);
+      std::nth_element(moves.begin(), middle, moves.end());
+      // Averaged over the stroke, not only the rest: the slow end of the stroke before moves on.
+      size_t stroke_first = *std::prev(std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last));
+      if (*middle > r2)
+        average_over(points, token.last, end, stroke_first, lifted ? end : points.size(), 0.5 * thresholds.tremor_window, at);
+    }
     size_t first = end;
     for (size_t j = token.last, k = token.last; j < end; ++j) {
       k = std::max(k, j);

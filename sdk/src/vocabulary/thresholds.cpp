@@ -39,6 +39,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("stand_pause", &R::stand_pause, "pen still this long brings a stand (s)", 0.1, 3.0);
     recognition("hold_window", &R::hold_window, "a held pen moves less than hold_radius in this (s)", 0.02, 1.0);
     recognition("hold_radius", &R::hold_radius, "a held pen moves less than this in hold_window (m)", 0.0005, 0.05);
+    recognition("tremor_window", &R::tremor_window, "where a held pen trembles more than hold_radius, its position is averaged over this (s)", 0.0, 1.0);
     recognition("tiptoe_alpha", &R::tiptoe_alpha, "apex ratio below this: tip-toe", 0.05, 0.5);
     recognition("stomp_alpha", &R::stomp_alpha, "apex ratio above this: stomp walk", 0.5, 0.95);
     recognition("apex_band", &R::apex_band, "the apex is placed within the top that stays this near its height (m)", 0.0, 0.05);
