@@ -37,6 +37,8 @@ Token curved_token(const std::vector<TimedPoint>& points, size_t a, size_t b) {
   t.t0 = points[a].t;
   t.t1 = points[b].t;
   t.symbol = t.end.y >= t.start.y ? 'a' : 'b';
+  t.max_y = -INFINITY;
+  for (size_t i = a; i <= b; ++i) t.max_y = std::max(t.max_y, points[i].y);
   return t;
 }
 
@@ -266,6 +268,36 @@ TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   EXPECT_LT(loop_tokens[1].end.y, th.ground_tolerance);
   EXPECT_FALSE(word_ends_after(loop_tokens, 1, 0, looped, th));
   EXPECT_TRUE(word_ends_after(loop_tokens, 3, 0, looped, th));
+}
+
+// A shuffle drawn by a trembling hand comes out curved and rising ('a') rather than flat ('h'),
+// but it stays along the ground: its word ends there, and the jump after it is a word of its own
+// (before, the two were one word, read as a jump or as unknown).
+TEST(WordEnds, AfterAStrokeAlongTheGroundThatATremorCurved) {
+  RecognitionThresholds th;
+  auto points = sample([](double s) {
+    if (s < 0.4) return Vec2{0.3 * s / 0.4, 0.012 * s / 0.4 + 0.004 * std::sin(2 * kPi * 3 * s / 0.4)};  // the shuffle
+    return arc((s - 0.4) / 0.6, 0.8, 0.7) + Vec2{0.3, 0.012 * (1 - (s - 0.4) / 0.6)};                 // a jump
+  }, 600, 2.0);
+  std::vector<Token> tokens{curved_token(points, 0, 240), curved_token(points, 240, 420), curved_token(points, 420, 599)};
+  ASSERT_EQ(tokens[0].symbol, 'a');
+  ASSERT_LT(tokens[0].max_y, th.ground_tolerance);
+  EXPECT_TRUE(word_ends_after(tokens, 0, 0, points, th));
+  // The jump's rise, starting on the ground, is no stroke along it.
+  EXPECT_FALSE(word_ends_after(tokens, 1, 1, points, th));
+  EXPECT_TRUE(word_ends_after(tokens, 2, 1, points, th));
+
+  // But the bottom of a low loop, where a token may lie wholly in the ground band, is still
+  // inside the loop: the flip's word goes on.
+  auto looped = sample([](double s) { return looped_arc(s, 0.8, 0.35, 1, {true}, 0.17); }, 400);
+  size_t a = 0, b = 0;
+  for (size_t i = 130; i < 270; ++i)  // the loop: s in 0.3..0.7
+    if (looped[i].y < 0.05) (a == 0 ? a : b) = i;
+  ASSERT_GT(a, 100u);
+  ASSERT_GT(b, a + 2);
+  std::vector<Token> loop_tokens{curved_token(looped, 0, a), curved_token(looped, a, b), curved_token(looped, b, 399)};
+  ASSERT_LT(loop_tokens[1].max_y, th.ground_tolerance);
+  EXPECT_FALSE(word_ends_after(loop_tokens, 1, 0, looped, th));
 }
 
 // A loop drawn larger than its jump reaches forward past the landing: the pen is back on the

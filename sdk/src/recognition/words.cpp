@@ -329,8 +329,12 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   // A flat stroke on the ground ends the word (a shuffle or slide), but not one rising as much
   // as a step is high: that is the first half of a very low arc, drawn nearly flat.
   if (token.symbol == 'h') return on_ground && token.end.y - token.start.y < thresholds.step_min_height;
+  // So does a stroke that stays along the ground however a trembling hand curved it ('a' or
+  // 'b'), unless it is the bottom of a loop (below).
+  bool along_ground = token.max_y <= thresholds.ground_tolerance &&
+                      token.max_y - std::min(token.start.y, token.end.y) < thresholds.step_min_height;
   bool falling = token.end.y < token.start.y;
-  if (!falling) return false;
+  if (!falling && !along_ground) return false;
   size_t first_point = tokens[word_first].first;
   int direction = travel_direction(points, first_point, token.last);
   // The bottom of a loop is not the end of the word, however low it is drawn; a loop is left
@@ -340,7 +344,7 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
       scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
   if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
   if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
-  if (on_ground) return true;
+  if (on_ground || along_ground) return true;
   double apex = -INFINITY;
   for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
   double fraction = thresholds.low_dip_fraction;
