@@ -74,6 +74,19 @@ inline bool is_inverted_v(const doodle_gesture* g) {
   return straight == 2 || g->corners >= 1;
 }
 
+// Straight up and back down in place (stomp in place, tuck jump): two tokens of any straight or
+// curved kind, or a rise and a fall that a trembling hand split into more ("agb", "ggg"), with
+// no dip or loop on the way and no more sharp corners than a figure has (an in-place zigzag goes
+// down and up again, a star drawn from one point curls and turns sharply at every tip).
+constexpr const char* kUpDownExpression = "[aefg][befg]|[aeg]+[bfg]+";
+inline bool is_up_down(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (g->dips != 0 || g->loops != 0) {
+    if (out) out->refusal = g->dips != 0 ? "it goes down and up again on the way" : "it curls on the way";
+    return false;
+  }
+  return has_curl_structure(g, t, "figure_max_sharp_corners", 3, out);
+}
+
 // A stroke along the ground: horizontal straight tokens, or tokens that came out curved but stay
 // lower than a step (a lone rising or falling token, or anything under step_min_height).
 constexpr const char* kGroundExpression = "[abh]+";

@@ -7,6 +7,12 @@ using namespace doodle_rules;
 
 int butterfly(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_airborne(g, t) || !g->flat_top || g->loops != 0 || g->dips != 0 || !has_figure_structure(g, t, out)) return 0;
+  // The flat top covers a share of the length: in place there is none to cover (a trembling
+  // tuck jump's top wobbles over a few millimetres).
+  if (is_in_place(g, t)) {
+    out->refusal = "it goes up and down in place, with no flat top to fly along";
+    return 0;
+  }
   out->twists = 1;
   return 1;
 }

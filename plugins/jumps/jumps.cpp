@@ -15,7 +15,7 @@ int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_ident
   return is_airborne(g, t) && !is_in_place(g, t) && g->loops == 0 && is_inverted_v(g);
 }
 int tuck_jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_in_place(g, t) || g->height <= threshold(t, "h_walk", 0.40)) return 0;
+  if (!is_in_place(g, t) || g->height <= threshold(t, "h_walk", 0.40) || !is_up_down(g, t, out)) return 0;
   out->in_place = 1;
   return 1;
 }
@@ -24,7 +24,7 @@ int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
       motion("jump", kArcExpression, 1, 5, jump, "an arc over the jump line taken with the feet together"),
       motion("leap", kArcExpression, 1, 5, leap, "an arc over the jump line taken with the feet apart"),
-      motion("tuck_jump", kInvertedVExpression, 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
+      motion("tuck_jump", kUpDownExpression, 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
       motion("hop", kInvertedVExpression, 1, 8, hop, "a tall inverted V of two straight strokes"),
   };
   return register_all(host, motions);

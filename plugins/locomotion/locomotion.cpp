@@ -39,7 +39,7 @@ int slide(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_ide
   return 1;
 }
 int stomp_in_place(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_in_place(g, t) || g->height > threshold(t, "h_walk", 0.40)) return 0;
+  if (!is_in_place(g, t) || g->height > threshold(t, "h_walk", 0.40) || !is_up_down(g, t, out)) return 0;
   out->in_place = 1;
   return 1;
 }
@@ -49,7 +49,7 @@ int init(const doodle_host* host) {
       motion("tiptoe", kArcExpression, 1, 20, tiptoe, "a low arc whose apex comes early (alpha < tiptoe_alpha)"),
       motion("stomp_walk", kArcExpression, 1, 20, stomp_walk, "a low arc whose apex comes late (alpha > stomp_alpha)"),
       motion("walk", kArcExpression, 1, 10, walk, "a low arc (below the jump line, shorter than d_maxstep)"),
-      motion("stomp_in_place", kInvertedVExpression, 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
+      motion("stomp_in_place", kUpDownExpression, 0, 30, stomp_in_place, "a straight stroke up and back down at the same place"),
       motion("stiff_walk", kInvertedVExpression, 1, 25, stiff_walk, "a low inverted V of two straight strokes"),
       motion("moonwalk", kCurlExpression, 1, 10, moonwalk, "a low arc with a loop at its top"),
       motion("shuffle", kGroundExpression, 1, 10, shuffle, "a short straight stroke along the ground"),

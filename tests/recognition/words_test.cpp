@@ -556,6 +556,21 @@ TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutA
   // Straight up and back down with a curved fall (or rise) is still a stomp or a tuck jump.
   EXPECT_EQ(identify("gb", arc_gesture(0.02, 0.28, 0.5)), "stomp_in_place");
   EXPECT_EQ(identify("ag", arc_gesture(0.03, 0.9, 0.5)), "tuck_jump");
+  // A trembling hand splits the rise or the fall in two: still up and down in place, and a tuck
+  // jump's wobbling top is no butterfly's flat top (in place there is no length to fly along).
+  EXPECT_EQ(identify("agb", arc_gesture(0.03, 0.25, 0.5)), "stomp_in_place");
+  doodle_gesture shaky_tuck = arc_gesture(0.02, 0.8, 0.5);
+  shaky_tuck.flat_top = 1;
+  EXPECT_EQ(identify("gag", shaky_tuck), "tuck_jump");
+  EXPECT_EQ(identify("ggg", shaky_tuck), "tuck_jump");
+  // ... but what curls or dips on the way is not: a star drawn from one point, a zigzag in place.
+  doodle_gesture star = arc_gesture(0.07, 1.4, 0.5);
+  star.loops = 2;
+  star.sharp_corners = 5;
+  EXPECT_EQ(identify("afgg", star), "unknown");
+  doodle_gesture zigzag = arc_gesture(0.05, 0.3, 0.5);
+  zigzag.dips = 1;
+  EXPECT_EQ(identify("agbg", zigzag), "unknown");
   // A stroke along the ground that came out as a lone falling curve, or wobbles lower than a step.
   EXPECT_EQ(identify("b", arc_gesture(0.5, 0.02, 0.0)), "shuffle");
   EXPECT_EQ(identify("abab", arc_gesture(1.6, 0.02, 0.5)), "slide");
