@@ -564,13 +564,13 @@ TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutA
   EXPECT_EQ(identify("gag", shaky_tuck), "tuck_jump");
   EXPECT_EQ(identify("ggg", shaky_tuck), "tuck_jump");
   // ... but what curls or dips on the way is not: a star drawn from one point, a zigzag in place.
-  doodle_gesture star = arc_gesture(0.07, 1.4, 0.5);
-  star.loops = 2;
-  star.sharp_corners = 5;
-  EXPECT_EQ(identify("afgg", star), "unknown");
-  doodle_gesture zigzag = arc_gesture(0.05, 0.3, 0.5);
-  zigzag.dips = 1;
-  EXPECT_EQ(identify("agbg", zigzag), "unknown");
+  auto in_place = [](double height, int loops, int dips, int sharp_corners) {
+    doodle_gesture g = arc_gesture(0.06, height, 0.5);
+    g.loops = loops, g.dips = dips, g.sharp_corners = sharp_corners;
+    return g;
+  };
+  EXPECT_EQ(identify("afgg", in_place(1.4, 2, 0, 5)), "unknown");
+  EXPECT_EQ(identify("agbg", in_place(0.3, 0, 1, 0)), "unknown");
   // A stroke along the ground that came out as a lone falling curve, or wobbles lower than a step.
   EXPECT_EQ(identify("b", arc_gesture(0.5, 0.02, 0.0)), "shuffle");
   EXPECT_EQ(identify("abab", arc_gesture(1.6, 0.02, 0.5)), "slide");
