@@ -18,6 +18,12 @@ int butterfly(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle
 }
 int front_handspring(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_airborne(g, t) || g->loops != 0 || g->dips < 1 || !has_figure_structure(g, t, out)) return 0;
+  // One "m": a second dip is a zigzag, and an apex behind the take-off or past the landing is
+  // a pen going back and forth, not a jump arc travelling over its dip.
+  if (g->dips > 1 || g->alpha < 0 || g->alpha > 1) {
+    out->refusal = g->dips > 1 ? "it dips more than once" : "its highest point is not between take-off and landing";
+    return 0;
+  }
   out->rotations = 1;
   return 1;
 }

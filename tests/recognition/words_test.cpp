@@ -552,6 +552,21 @@ TEST_F(Identification, ABackwardDrawingIsMatchedAsItsMirror) {
   EXPECT_EQ(backward.direction, Direction::backward);
 }
 
+// A front handspring is one "m" travelling over its dip. A zigzag scribbled from the ground
+// comes out with the same tokens: with two dips, or its highest point behind the take-off
+// (the pen went back and forth), it is not one.
+TEST_F(Identification, AHandspringIsOneMTravellingOverItsDip) {
+  auto m = [](int dips, double alpha) {
+    doodle_gesture g = arc_gesture(1.0, 0.8, alpha);
+    g.dips = dips, g.sharp_corners = 3;
+    return g;
+  };
+  EXPECT_EQ(identify("efef", m(1, 0.3)), "front_handspring");
+  EXPECT_EQ(identify("ghefeg", m(2, 0.8)), "unknown");
+  EXPECT_EQ(identify("afgg", m(1, -0.13)), "unknown");
+  EXPECT_EQ(identify("gafgg", m(1, 1.77)), "unknown");
+}
+
 TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutAs) {
   // Straight up and back down with a curved fall (or rise) is still a stomp or a tuck jump.
   EXPECT_EQ(identify("gb", arc_gesture(0.02, 0.28, 0.5)), "stomp_in_place");
