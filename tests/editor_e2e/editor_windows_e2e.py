@@ -8,7 +8,10 @@ editor's stats file), never on fixed sleeps:
 - two editors at once: B, started while A has unsaved work, does not offer A's live autosave;
   after kill -9 of A, C offers it, and restoring it gives A's strokes;
 - a plugin that passes its trial run and crashes later on a gesture kills the editor, which names
-  it on stderr and keeps the strokes drawn before for the next start.
+  it on stderr and keeps the strokes drawn before for the next start;
+- taps (press and release with no delay, within one frame, as a tablet gives) do what clicks do: a
+  tap on an inspector tab shows that tab's content, even with the pointer over another widget just
+  before; Escape closes a menu, and a tap on another menu title then opens it.
 
 Reuses tests/editor_e2e/editor_e2e.py's Xvfb, xdotool and drawing helpers. Skips (exit 0, "SKIP")
 when Xvfb, xdotool or import are missing.
@@ -175,16 +178,25 @@ def open_draw_and_quit(name, path, points):
     editor.kill()
 
 
+def fresh_editor(name, file_name):
+    """An editor on a new sketch OUT/file_name (removed first): (the Editor, the sketch's path), or
+    (None, path) when no window showed up (a failed check says so)."""
+    sketch = os.path.join(OUT, file_name)
+    if os.path.exists(sketch):
+        os.remove(sketch)
+    editor = Editor(name, sketch)
+    check(editor.window is not None, f"{name}: the editor opens a window ({editor.tail() if not editor.window else ''})")
+    if editor.window is None:
+        editor.kill()
+        return None, sketch
+    return editor, sketch
+
+
 def two_editors(home):
     """B started while A has unsaved work leaves A's autosave alone; C, after A's kill -9, offers it."""
     autosaves = os.path.join(home, ".local/share/doodle/autosave")
-    sketch = os.path.join(OUT, "windows_two_editors.json")
-    if os.path.exists(sketch):
-        os.remove(sketch)
-    a = Editor("A", sketch)
-    check(a.window is not None, f"A: the editor opens a window ({a.tail() if not a.window else ''})")
-    if a.window is None:
-        a.kill()
+    a, sketch = fresh_editor("A", "windows_two_editors.json")
+    if a is None:
         return
     drawn = arc(0.0, 0.6, 0.2) + arc(0.6, 1.2, 0.2)[1:]
     # Drawn once the editor draws frames, and again if a loaded machine kept the first stroke from
@@ -297,6 +309,64 @@ def plugin_crash(home):
         e2e.ENV = saved_env
 
 
+# Where the right column's tabs and the menu titles are in the default 1280 x 720 window (menu bar
+# 21 px, toolbar 37 px, right column 400 px from x = 880).
+TABS = {"Inspector": (921, 76), "Character": (997, 76), "Vocabulary": (1078, 76), "Log": (1140, 76)}
+MENUS = {"File": (22, 10), "Edit": (63, 10), "Play": (105, 10), "View": (150, 10)}
+CLEAR_LOG = (920, 138)  # the Log tab's first widget
+
+
+def tap(x, y):
+    """Moves there and presses and releases at once: both reach the editor within one frame."""
+    xdo("mousemove", x, y, "mousedown", 1, "mouseup", 1)
+
+
+def taps():
+    """Tabs and menus answer taps (the editor's stats file says which tab shows, which menu is open)."""
+    editor, _ = fresh_editor("taps", "windows_taps.json")
+    if editor is None:
+        return
+    stats = editor.stats_where(lambda s: s.get("visible_tab"))
+    check(stats is not None and stats["visible_tab"] == "Inspector",
+          f"taps: the Inspector tab shows at the start ({stats.get('visible_tab') if stats else 'no stats'})")
+
+    def tab_shows(name):
+        return editor.stats_where(lambda s: s.get("visible_tab") == name)
+    # From the canvas, then from over a button of the panel (ImGui hovers it the frame before).
+    tap(*TABS["Log"])
+    check(tab_shows("Log") is not None, "taps: a tap on the Log tab shows the log")
+    # Frames drawn with the pointer over the Clear log button (kept there, a few pixels to and fro).
+    frames = (read_json_or_none(editor.stats) or {}).get("frames", 0)
+    hovered = wait_until(lambda: (read_json_or_none(editor.stats) or {}).get("frames", 0) > frames + 2, WAIT_TIMEOUT,
+                         poke=lambda: xdo("mousemove", CLEAR_LOG[0] + int(time.time() * 10) % 2 * 6, CLEAR_LOG[1]))
+    check(hovered is not None, "taps: the editor draws frames with the pointer over the log's button")
+    tap(*TABS["Character"])
+    shown = tab_shows("Character")
+    check(shown is not None, "taps: a tap on the Character tab, the pointer over the log's button just before, "
+          f"shows the character panel ({(read_json_or_none(editor.stats) or {}).get('visible_tab')})")
+    e2e.shot("windows_taps_tab.png")
+    tap(*TABS["Inspector"])
+    check(tab_shows("Inspector") is not None, "taps: and a tap on the Inspector tab brings the inspector back")
+
+    # stats_where's pokes move the mouse over the canvas: that neither opens nor closes a menu.
+    def menu_open(name):
+        return editor.stats_where(lambda s: s.get("open_menu") == name)
+    tap(*MENUS["File"])
+    check(menu_open("File") is not None, "taps: a tap on File opens its menu")
+    xdo("key", "Escape")
+    check(menu_open("") is not None,
+          f"taps: Escape closes the menu ({(read_json_or_none(editor.stats) or {}).get('open_menu')!r} open)")
+    tap(*MENUS["Edit"])
+    check(menu_open("Edit") is not None, "taps: after Escape, a tap on Edit opens the Edit menu "
+          f"({(read_json_or_none(editor.stats) or {}).get('open_menu')!r} open)")
+    e2e.shot("windows_taps_menu.png")
+    xdo("key", "Escape")
+    menu_open("")
+    status = editor.quit()
+    check(status == 0, f"taps: Ctrl+Q quits cleanly (status {status})")
+    editor.kill()
+
+
 def main():
     for tool in ("Xvfb", "xdotool", "import"):
         if not shutil.which(tool):
@@ -319,6 +389,7 @@ def main():
         open_draw_and_quit("three_days", days_path, days_points)
         two_editors(home)
         plugin_crash(home)
+        taps()
     finally:
         xvfb.terminate()
         xvfb.wait()

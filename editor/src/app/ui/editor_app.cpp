@@ -2,7 +2,8 @@
 // and the panels, routes shortcuts to commands, asks before unsaved work is lost, autosaves,
 // offers to recover a crashed session, and sleeps in glfwWaitEventsTimeout when nothing moves.
 //
-// [SECTION] Window callbacks (pointer events are queued with their own time stamps)
+// [SECTION] Window callbacks (pointer events are queued with their own time stamps; ImGui's input
+//           is queued too and fed one transition per button and key per frame: UiInputQueue)
 // [SECTION] Prompts: unsaved changes, open, save as, export, recovery
 // [SECTION] Menu bar, toolbar, shortcuts
 // [SECTION] Main loop
@@ -15,6 +16,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +28,7 @@
 #include <time.h>
 
 #include "app/model/export_job.hpp"
+#include "app/model/ui_input_queue.hpp"
 #include "app/ui/editor_app.hpp"
 
 #include <doodle/files.hpp>
@@ -57,6 +60,12 @@ struct App {
   // Where the last cursor event put the pointer: button and wheel events happen there (asking
   // glfwGetCursorPos would give where the pointer is by the time the event is processed).
   double cursor_x = 0, cursor_y = 0;
+  // ImGui's pointer and keys: queued by our callbacks (ImGui's backend installs none), fed to
+  // ImGuiIO one frame at a time so that a tap within one frame is not lost.
+  UiInputQueue imgui_input;
+  UiInputState imgui_state;
+  // What the window shows, for the stats file: the right column's tab, the open menu ("" if none).
+  std::string visible_tab, open_menu;
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -69,6 +78,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
   App& app = app_of(window);
   app.cursor_x = x, app.cursor_y = y;
   app.ui.events.push_back({PointerEvent::move, 0, x, y, 0, glfwGetTime()});
+  app.imgui_input.push(UiInput::cursor_at(x, y));
   app.wake_frames = 3;
 }
 
@@ -76,25 +86,56 @@ void on_button(GLFWwindow* window, int button, int action, int) {
   App& app = app_of(window);
   app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, app.cursor_x,
                            app.cursor_y, 0, glfwGetTime()});
+  app.imgui_input.push(UiInput::button_event(button, action == GLFW_PRESS));
   app.wake_frames = 3;
 }
 
-void on_scroll(GLFWwindow* window, double, double dy) {
+void on_scroll(GLFWwindow* window, double dx, double dy) {
   App& app = app_of(window);
   app.ui.events.push_back({PointerEvent::scroll, 0, app.cursor_x, app.cursor_y, dy, glfwGetTime()});
+  app.imgui_input.push(UiInput::scroll_by(dx, dy));
   app.wake_frames = 3;
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   App& app = app_of(window);
   if (action == GLFW_PRESS || action == GLFW_REPEAT) app.keys.push_back({key, mods});
+  // ImGui repeats held keys itself, from how long they are down.
+  if (action != GLFW_REPEAT) app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS));
   app.wake_frames = 3;
 }
 
-void on_char(GLFWwindow* window, unsigned) { app_of(window).wake_frames = 3; }
+void on_char(GLFWwindow* window, unsigned character) {
+  App& app = app_of(window);
+  app.imgui_input.push(UiInput::text_input(character));
+  app.wake_frames = 3;
+}
 void on_refresh(GLFWwindow* window) { app_of(window).wake_frames = 3; }
 void on_size(GLFWwindow* window, int, int) { app_of(window).wake_frames = 3; }
-void on_focus(GLFWwindow* window, int) { app_of(window).wake_frames = 3; }
+void on_focus(GLFWwindow* window, int focused) {
+  if (ImGui::GetCurrentContext()) ImGui::GetIO().AddFocusEvent(focused != 0);
+  app_of(window).wake_frames = 3;
+}
+
+// One frame's share of the queued input into ImGuiIO, after ImGui_ImplGlfw_NewFrame (which sets the
+// display size and the time, and would read the mouse as it is now, not as it was at the events).
+void feed_imgui_input(App& app, ImGuiIO& io) {
+  UiInputState& state = app.imgui_state;
+  state.apply(app.imgui_input.take_frame());
+  io.MousePos = state.has_cursor ? ImVec2(float(state.x), float(state.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int i = 0; i < UiInputState::kButtons && i < IM_ARRAYSIZE(io.MouseDown); ++i)
+    io.MouseDown[i] = state.buttons[size_t(i)];
+  io.MouseWheel += float(state.wheel_y);
+  io.MouseWheelH += float(state.wheel_x);
+  for (int k = 0; k < UiInputState::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k)
+    io.KeysDown[k] = state.keys[size_t(k)];
+  auto down = [&](int a, int b) { return state.keys[size_t(a)] || state.keys[size_t(b)]; };
+  io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
+  io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+  io.KeyAlt = down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
+  io.KeySuper = down(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+  for (unsigned character : state.text) io.AddInputCharacter(character);
+}
 
 void request_quit(App& app) {
   if (app.ui.document.dirty()) {
@@ -397,8 +438,16 @@ void request_export(EditorUi& ui, const std::string& command, const std::string&
 void draw_menu_bar(App& app) {
   EditorUi& ui = app.ui;
   Document& document = ui.document;
+  app.open_menu.clear();
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
+  // A menu of the bar: Escape closes it (ImGui's keyboard navigation, which would, is off).
+  auto begin_menu = [&app](const char* name) {
+    if (!ImGui::BeginMenu(name)) return false;
+    app.open_menu = name;
+    if (app.popup_escape) ImGui::CloseCurrentPopup();
+    return true;
+  };
+  if (begin_menu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) guarded(app, PendingAction::new_document);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded(app, PendingAction::open);
     if (ImGui::BeginMenu("Open Recent", !ui.recent_files.empty())) {
@@ -432,7 +481,7 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit(app);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  if (begin_menu("Edit")) {
     std::string undo_text = "Undo " + document.undo_label(), redo_text = "Redo " + document.redo_label();
     if (ImGui::MenuItem(undo_text.c_str(), "Ctrl+Z", false, document.can_undo())) undo(ui);
     if (ImGui::MenuItem(redo_text.c_str(), "Ctrl+Shift+Z", false, document.can_redo())) redo(ui);
@@ -443,7 +492,7 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Reset thresholds")) document.apply(edit::ResetThresholds{});
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Play")) {
+  if (begin_menu("Play")) {
     if (ImGui::MenuItem(document.playback.playing ? "Pause" : "Play", "Space")) document.toggle_play();
     if (ImGui::MenuItem("Replay from the start", "R")) document.replay();
     ImGui::MenuItem("Loop", "L", &document.playback.loop);
@@ -455,7 +504,7 @@ void draw_menu_bar(App& app) {
     ImGui::TextDisabled("speed %.2fx", document.playback.speed);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  if (begin_menu("View")) {
     if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character)) document.set_mode(EditMode::character);
     if (ImGui::MenuItem("Motion mode", "M", document.mode() == EditMode::motion)) document.set_mode(EditMode::motion);
     ImGui::Separator();
@@ -631,6 +680,7 @@ void draw_right_column(App& app, const Rect& area) {
     for (int i = 0; i < 4; ++i) {
       ImGuiTabItemFlags flags = ui.right_tab_request == i ? ImGuiTabItemFlags_SetSelected : 0;
       if (ImGui::BeginTabItem(names[i], nullptr, flags)) {
+        app.visible_tab = names[i];
         ImGui::BeginChild("panel");
         panels[i](ui);
         ImGui::EndChild();
@@ -690,6 +740,9 @@ void write_stats(App& app) {
   // What the window offers, for tests that drive it: the crashed session's autosave it offers to
   // restore ("" when none).
   out["recovery_offered"] = app.ui.recovery ? app.ui.recovery->autosave_path : "";
+  // The right column's tab whose content shows, and the menu of the bar that is open ("" if none).
+  out["visible_tab"] = app.visible_tab;
+  out["open_menu"] = app.open_menu;
   write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
 }
 
@@ -726,7 +779,7 @@ int run_editor(const EditorOptions& options) {
   glfwSetWindowUserPointer(window, app.get());
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
-  // Ours first: ImGui_ImplGlfw_InitForOpenGL(window, true) chains to them.
+  // Ours only: ImGui's backend is initialised without callbacks and gets its input from our queue.
   glfwSetCursorPosCallback(window, on_cursor);
   glfwSetMouseButtonCallback(window, on_button);
   glfwSetScrollCallback(window, on_scroll);
@@ -748,7 +801,7 @@ int run_editor(const EditorOptions& options) {
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::error_code font_error;
   if (fs::exists(font, font_error)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplGlfw_InitForOpenGL(window, false);
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   auto renderer = GlRenderer::create();
@@ -795,7 +848,8 @@ int run_editor(const EditorOptions& options) {
   std::string title;
   double next_frame = 0, last_frame = glfwGetTime();
   while (!ui.quit) {
-    bool busy = document.animating() || app->wake_frames > 0 || ui.drawing;
+    // Queued input for ImGui keeps frames coming until it is all fed.
+    bool busy = document.animating() || app->wake_frames > 0 || ui.drawing || !app->imgui_input.empty();
     if (busy) {
       double wait = next_frame - glfwGetTime();
       if (wait > 0) glfwWaitEventsTimeout(wait);
@@ -820,6 +874,7 @@ int run_editor(const EditorOptions& options) {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    feed_imgui_input(*app, io);
     ImGui::NewFrame();
     float width = io.DisplaySize.x, height = io.DisplaySize.y;
     float menu_h = ImGui::GetFrameHeight(), tool_h = ImGui::GetFrameHeightWithSpacing() + 12;

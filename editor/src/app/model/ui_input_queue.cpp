@@ -1,0 +1,67 @@
+#include "app/model/ui_input_queue.hpp"
+
+#include <algorithm>
+
+namespace doodle::editor {
+
+std::vector<UiInput> UiInputQueue::take_frame() {
+  std::vector<UiInput> frame;
+  std::vector<int> buttons_changed, keys_changed;
+  bool moved = false, button_changed = false, scrolled = false;
+  auto contains = [](const std::vector<int>& codes, int code) {
+    return std::find(codes.begin(), codes.end(), code) != codes.end();
+  };
+  while (!pending_.empty()) {
+    const UiInput& next = pending_.front();
+    bool fits = true;
+    switch (next.kind) {
+      case UiInput::Kind::cursor: fits = !button_changed && !scrolled; break;
+      case UiInput::Kind::scroll: fits = !button_changed; break;
+      case UiInput::Kind::button:
+        fits = !contains(buttons_changed, next.code) && !(next.down && moved);
+        break;
+      case UiInput::Kind::key: fits = !contains(keys_changed, next.code); break;
+      case UiInput::Kind::text: break;
+    }
+    if (!fits && !frame.empty()) break;
+    switch (next.kind) {
+      case UiInput::Kind::cursor: moved = true; break;
+      case UiInput::Kind::scroll: scrolled = true; break;
+      case UiInput::Kind::button:
+        buttons_changed.push_back(next.code);
+        button_changed = true;
+        break;
+      case UiInput::Kind::key: keys_changed.push_back(next.code); break;
+      case UiInput::Kind::text: break;
+    }
+    frame.push_back(next);
+    pending_.pop_front();
+  }
+  return frame;
+}
+
+void UiInputState::apply(const std::vector<UiInput>& frame) {
+  wheel_x = wheel_y = 0;
+  text.clear();
+  for (const UiInput& input : frame) {
+    switch (input.kind) {
+      case UiInput::Kind::cursor:
+        has_cursor = true;
+        x = input.x, y = input.y;
+        break;
+      case UiInput::Kind::button:
+        if (input.code >= 0 && input.code < kButtons) buttons[size_t(input.code)] = input.down;
+        break;
+      case UiInput::Kind::key:
+        if (input.code >= 0 && input.code < kKeys) keys[size_t(input.code)] = input.down;
+        break;
+      case UiInput::Kind::text: text.push_back(input.character); break;
+      case UiInput::Kind::scroll:
+        wheel_x += input.x;
+        wheel_y += input.y;
+        break;
+    }
+  }
+}
+
+}  // namespace doodle::editor
