@@ -179,18 +179,58 @@ def listing_row(i):
     return LISTING_X, LISTING_ROW0 + i * LISTING_ROW_H
 
 
+def wait_until(condition, timeout, poke=None):
+    """condition()'s first true value, polled every 0.1 s, or None after timeout seconds. poke()
+    runs every 0.3 s meanwhile: the editor draws frames (and writes its stats) only on events."""
+    deadline = time.time() + timeout
+    poked = 0.0
+    while time.time() < deadline:
+        value = condition()
+        if value:
+            return value
+        if poke and time.time() - poked > 0.3:
+            poke()
+            poked = time.time()
+        time.sleep(0.1)
+    return None
+
+
+def wiggle(x0=300, y=300):
+    """Moves the mouse a little (no button): events that make the editor draw a frame."""
+    xdo("mousemove", x0 + int(time.time() * 10) % 40, y)
+
+
+def read_json_or_none(path):
+    try:
+        return read_json(path)
+    except (OSError, ValueError):
+        return None
+
+
+# Seconds a polled condition may take: a whole suite running beside the editor on two cores
+# (llvmpipe drawing too) can slow a frame by seconds; a quick editor costs no more than it needs.
+WAIT_TIMEOUT = 60
+
+
 def replace_field_text(text):
-    """Ctrl+A in the focused text field, then types text. The keys are held for a while: Dear
-    ImGui 1.86 reads key state once a frame and misses a press and release within one frame."""
-    xdo("keydown", "ctrl", "sleep", 0.1, "keydown", "a", "sleep", 0.1, "keyup", "a", "sleep", 0.05, "keyup", "ctrl",
-        "sleep", 0.1)
+    """Ctrl+A in the focused text field, then types text, and nothing more: the caller presses
+    Enter at once, while the editor may still be feeding the characters to the field."""
+    xdo("keydown", "ctrl", "keydown", "a", "keyup", "a", "keyup", "ctrl")
     xdo("type", "--delay", 30, text)
-    time.sleep(0.2)
 
 
-def browse_and_save_as(window, home):
+def browse_and_save_as(window, home, stats_path):
     """Ctrl+O, click into two folders, double-click a sketch; Save as with a typed name (.json is
-    added); Save as over another file asks first; the recent files remember both."""
+    added) and Enter pressed right after it; Save as over another file asks first; the recent files
+    remember both. Each step waits for what the editor shows (its stats file names the open prompt
+    and the browser's folder; the window title; the files), never a fixed time."""
+    def shows(test):
+        # The dialog covers the middle: the mouse wiggles over the canvas's left edge, outside it.
+        return wait_until(lambda: (lambda s: s if s is not None and test(s) else None)(read_json_or_none(stats_path)),
+                          WAIT_TIMEOUT, poke=lambda: wiggle(20, 400))
+
+    def titled(prefix):
+        return wait_until(lambda: window_name(window).startswith(prefix), WAIT_TIMEOUT, poke=lambda: wiggle(20, 400))
     browse = os.path.join(OUT, "browse")
     shutil.rmtree(browse, ignore_errors=True)
     os.makedirs(os.path.join(browse, "sub"))
@@ -200,38 +240,40 @@ def browse_and_save_as(window, home):
         shutil.copy(os.path.join(OUT, "e2e_doodle.json"), os.path.join(browse, name))
     # The dialog shows the folder of the open file (OUT): "..", "browse/", then OUT's sketches.
     xdo("key", "--clearmodifiers", "ctrl+o")
-    time.sleep(0.8)
+    check(shows(lambda s: s.get("open_prompt") == "Open sketch" and s.get("browser_folder") == OUT) is not None,
+          "Ctrl+O shows the Open prompt in the open file's folder")
     shot("11_open_dialog.png")
     xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1)
-    time.sleep(0.5)
+    check(shows(lambda s: s.get("browser_folder") == browse) is not None, "a click on browse/ enters it")
     shot("12_open_dialog_browse.png")  # "..", "sub/", walk2.json, walk10.json; no notes.txt
     xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1)
-    time.sleep(0.5)
+    check(shows(lambda s: s.get("browser_folder") == os.path.join(browse, "sub")) is not None,
+          "a click on sub/ enters it")
     xdo("mousemove", *listing_row(1), "sleep", STEP, "click", 1, "sleep", 0.1, "click", 1)
-    time.sleep(0.8)
-    check(window_name(window).startswith("copy.json"),
-          f"clicking into browse/sub/ and double-clicking copy.json opens it (title '{window_name(window)}')")
+    check(titled("copy.json"),
+          f"double-clicking copy.json opens it (title '{window_name(window)}')")
     xdo("key", "--clearmodifiers", "ctrl+shift+s")
-    time.sleep(0.6)
+    shows(lambda s: s.get("open_prompt") == "Save sketch as")
     replace_field_text("renamed")
     xdo("key", "Return")
-    time.sleep(0.8)
     renamed = os.path.join(browse, "sub", "renamed.json")
-    check(os.path.exists(renamed), "Save as with a typed name writes renamed.json beside the open file")
-    check(window_name(window).startswith("renamed.json"), f"the title follows ({window_name(window)})")
+    titled("rename")  # the save, whatever name it took: a lost last character gives "rename.json"
+    check(window_name(window).startswith("renamed.json"), f"the title follows Save as ({window_name(window)})")
+    check(os.path.exists(renamed), "Save as with a typed name and Enter at once writes renamed.json beside the open "
+          f"file ({sorted(os.listdir(os.path.join(browse, 'sub')))})")
     before = os.path.getmtime(copy)
     xdo("key", "--clearmodifiers", "ctrl+shift+s")
-    time.sleep(0.6)
+    shows(lambda s: s.get("open_prompt") == "Save sketch as")
     replace_field_text("copy.json")
     xdo("key", "Return")
-    time.sleep(0.6)
+    asked = shows(lambda s: s.get("open_prompt") in ("Replace", ""))
     shot("13_replace_prompt.png")
-    check(os.path.getmtime(copy) == before and window_name(window).startswith("renamed.json"),
-          "Save as over another file asks before replacing it")
+    check(asked is not None and asked.get("open_prompt") == "Replace" and os.path.getmtime(copy) == before and
+          window_name(window).startswith("renamed.json"),
+          f"Save as over another file asks before replacing it (prompt {asked and asked.get('open_prompt')!r}, "
+          f"files {sorted(os.listdir(os.path.join(browse, 'sub')))})")
     xdo("key", "Return")
-    time.sleep(0.8)
-    check(os.path.getmtime(copy) > before or window_name(window).startswith("copy.json"),
-          "Replace (Enter) writes it")
+    check(titled("copy.json") and os.path.getmtime(copy) > before, "Replace (Enter) writes it")
     recent = os.path.join(home, ".local/share/doodle/recent.json")
     listed = read_json(recent) if os.path.exists(recent) else []
     check(len(listed) >= 2 and listed[0] == copy and renamed in listed,
@@ -446,7 +488,7 @@ def main():
         xdo("key", "--clearmodifiers", "ctrl+s")
         time.sleep(0.8)
         check(len(read_json(sketch).get("motion", [])) == 3, "the recovered stroke is saved back to the file")
-        browse_and_save_as(window, home)
+        browse_and_save_as(window, home, stats_path + ".2")
         # Unsaved work: quitting asks first; Escape cancels; undoing back to the saved state
         # makes the document clean again, and then Ctrl+Q quits at once.
         stroke(arc(4.7, 5.1, 0.15))

@@ -31,7 +31,7 @@ import time
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import editor_e2e as e2e  # noqa: E402  (reads BUILD_DIR and OUT_DIR from the same arguments)
-from editor_e2e import arc, check, read_json, stroke, tail, xdo  # noqa: E402
+from editor_e2e import arc, check, read_json_or_none, stroke, tail, wait_until, wiggle, xdo  # noqa: E402
 
 OUT = e2e.OUT
 DOODLE = e2e.DOODLE
@@ -39,35 +39,6 @@ START_TIMEOUT = 60  # seconds for a window to show up on a loaded 2-core machine
 # Conditions are polled, so a generous limit costs nothing when the editor is quick; a whole suite
 # running beside it on two cores (llvmpipe drawing too) can slow a frame by seconds.
 WAIT_TIMEOUT = 60
-
-
-def wait_until(condition, timeout, poke=None):
-    """condition()'s first true value, polled every 0.1 s, or None after timeout seconds. poke()
-    runs every 0.3 s meanwhile: the editor draws frames (and writes its stats) only on events."""
-    deadline = time.time() + timeout
-    poked = 0.0
-    while time.time() < deadline:
-        value = condition()
-        if value:
-            return value
-        if poke and time.time() - poked > 0.3:
-            poke()
-            poked = time.time()
-        time.sleep(0.1)
-    return None
-
-
-def wiggle():
-    """Moves the mouse over the canvas (no button): events that make the editor draw a frame."""
-    x = 300 + int(time.time() * 10) % 40
-    xdo("mousemove", x, 300)
-
-
-def read_json_or_none(path):
-    try:
-        return read_json(path)
-    except (OSError, ValueError):
-        return None
 
 
 class Editor:

@@ -1,11 +1,13 @@
 // The window's events for Dear ImGui, one transition per button and key per frame: a tap shorter
 // than a frame reaches ImGui as a press in one frame and a release in the next, and a press comes
-// a frame after the cursor moves that led to it.
+// a frame after the cursor moves that led to it; the key presses the app's shortcuts and prompts
+// read come in the same frames as ImGui's keys, so a field has its characters before Enter.
 #include "app/model/ui_input_queue.hpp"
 
 #include <gtest/gtest.h>
 
 #include <initializer_list>
+#include <string>
 #include <vector>
 
 namespace doodle::editor {
@@ -138,6 +140,104 @@ TEST(UiInputQueue, OrderIsKeptAcrossFrames) {
   EXPECT_TRUE(states[1].buttons[0]);
   EXPECT_EQ(states[1].x, 1);
   EXPECT_EQ(states[2].x, 2);
+}
+
+// Typing into a field of a prompt whose Enter acts on the field, as the Save-as dialog does: each
+// frame the field takes that frame's characters (ImGui's InputText), then the prompt reads that
+// frame's presses. Returns the field's text when Enter was acted on ("<no Enter>" if never).
+std::string text_when_enter_is_acted_on(UiInputQueue& queue) {
+  UiInputState state;
+  std::string field;
+  for (int frame = 0; frame < 100 && !queue.empty(); ++frame) {
+    state.apply(queue.take_frame());
+    for (unsigned character : state.text) field += char(character);
+    for (const KeyPress& press : state.presses)
+      if (press.key == 257) return field;  // GLFW_KEY_ENTER
+  }
+  return "<no Enter>";
+}
+
+// The keys of a typed word as a window gives them: each key's press, its character, its release.
+void type_word(UiInputQueue& queue, const std::string& word) {
+  for (char c : word) {
+    int key = c >= 'a' && c <= 'z' ? c - 'a' + 65 : c;  // GLFW_KEY_A...
+    queue.push(UiInput::key_event(key, true));
+    queue.push(UiInput::text_input(unsigned(c)));
+    queue.push(UiInput::key_event(key, false));
+  }
+}
+
+TEST(UiInputQueue, CharactersTypedBeforeEnterReachTheFieldBeforeEnterIsActedOn) {
+  // "ab" and Enter within one frame (a loaded machine, or a fast typist): the prompt must not
+  // submit "a" or "" while the characters wait for their frames.
+  UiInputQueue queue;
+  type_word(queue, "ab");
+  queue.push(UiInput::key_event(257, true));
+  queue.push(UiInput::key_event(257, false));
+  EXPECT_EQ(text_when_enter_is_acted_on(queue), "ab");
+}
+
+TEST(UiInputQueue, AWholeFileNameTypedWithinAFrameIsKeptToItsLastCharacter) {
+  UiInputQueue queue;
+  type_word(queue, "copy.json");
+  queue.push(UiInput::key_event(257, true));
+  queue.push(UiInput::key_event(257, false));
+  EXPECT_EQ(text_when_enter_is_acted_on(queue), "copy.json");
+}
+
+TEST(UiInputQueue, PressesCarryTheirModifiersAndRepeatsArePressesWithoutATransition) {
+  UiInputQueue queue;
+  queue.push(UiInput::key_event(341, true));      // left Ctrl
+  queue.push(UiInput::key_event(90, true, 2));    // Z with GLFW_MOD_CONTROL
+  queue.push(UiInput::key_repeat(90, 2));         // held: the window repeats it
+  queue.push(UiInput::key_repeat(90, 2));
+  queue.push(UiInput::key_event(90, false, 2));
+  auto states = frames(queue);
+  ASSERT_EQ(states.size(), 2u);
+  EXPECT_EQ(states[0].presses, (std::vector<KeyPress>{{341, 0}, {90, 2}, {90, 2}, {90, 2}}));
+  EXPECT_TRUE(states[0].keys[90]);
+  EXPECT_TRUE(states[1].presses.empty());
+  EXPECT_FALSE(states[1].keys[90]);
+}
+
+TEST(UiInputQueue, KeysWhoseStateImGuiDoesNotReadNeedNoFrameEach) {
+  // Only Enter's state is read here: "json" typed within one frame reaches the field in one frame,
+  // Enter's press with it (after the characters), its release in the next.
+  UiInputQueue queue;
+  queue.set_state_keys({257});
+  type_word(queue, "json");
+  queue.push(UiInput::key_event(257, true));
+  queue.push(UiInput::key_event(257, false));
+  auto states = frames(queue);
+  ASSERT_EQ(states.size(), 2u);
+  EXPECT_EQ(states[0].text, (std::vector<unsigned>{'j', 's', 'o', 'n'}));
+  EXPECT_EQ(states[0].presses.back(), (KeyPress{257, 0}));
+  EXPECT_TRUE(states[0].keys[257]);
+  EXPECT_FALSE(states[1].keys[257]);
+  UiInputQueue again;
+  again.set_state_keys({257});
+  type_word(again, "json");
+  again.push(UiInput::key_event(257, true));
+  EXPECT_EQ(text_when_enter_is_acted_on(again), "json");
+}
+
+TEST(UiInputQueue, AKeyWhoseStateImGuiReadsStillGetsAFramePerTransition) {
+  UiInputQueue queue;
+  queue.set_state_keys({65});  // A, for Ctrl+A
+  type_word(queue, "aa");
+  EXPECT_EQ(frames(queue).size(), 4u);  // down, up, down, up: one transition of A a frame
+}
+
+TEST(UiInputQueue, AFrameKnowsWhenItsEventsArrived) {
+  UiInputQueue queue;
+  queue.push(UiInput::button_event(0, true), 10.0);
+  queue.push(UiInput::button_event(0, false), 10.05);
+  queue.push(UiInput::button_event(0, true), 10.2);
+  auto states = frames(queue);
+  ASSERT_EQ(states.size(), 3u);
+  EXPECT_EQ(states[0].time, 10.0);
+  EXPECT_EQ(states[1].time, 10.05);
+  EXPECT_EQ(states[2].time, 10.2) << "a double click 0.2 s apart, however long the frames between";
 }
 
 TEST(UiInputQueue, AnEmptyQueueGivesAnEmptyFrame) {

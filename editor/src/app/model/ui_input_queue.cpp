@@ -4,6 +4,16 @@
 
 namespace doodle::editor {
 
+void UiInputQueue::set_state_keys(const std::vector<int>& keys) {
+  state_keys_.assign(UiInputState::kKeys, false);
+  for (int key : keys)
+    if (key >= 0 && key < UiInputState::kKeys) state_keys_[size_t(key)] = true;
+}
+
+bool UiInputQueue::is_state_key(int key) const {
+  return state_keys_.empty() || (key >= 0 && size_t(key) < state_keys_.size() && state_keys_[size_t(key)]);
+}
+
 std::vector<UiInput> UiInputQueue::take_frame() {
   std::vector<UiInput> frame;
   std::vector<int> buttons_changed, keys_changed;
@@ -20,7 +30,9 @@ std::vector<UiInput> UiInputQueue::take_frame() {
       case UiInput::Kind::button:
         fits = !contains(buttons_changed, next.code) && !(next.down && moved);
         break;
-      case UiInput::Kind::key: fits = !contains(keys_changed, next.code); break;
+      case UiInput::Kind::key:
+        fits = next.repeat || !is_state_key(next.code) || !contains(keys_changed, next.code);
+        break;
       case UiInput::Kind::text: break;
     }
     if (!fits && !frame.empty()) break;
@@ -31,7 +43,9 @@ std::vector<UiInput> UiInputQueue::take_frame() {
         buttons_changed.push_back(next.code);
         button_changed = true;
         break;
-      case UiInput::Kind::key: keys_changed.push_back(next.code); break;
+      case UiInput::Kind::key:
+        if (!next.repeat) keys_changed.push_back(next.code);
+        break;
       case UiInput::Kind::text: break;
     }
     frame.push_back(next);
@@ -43,7 +57,9 @@ std::vector<UiInput> UiInputQueue::take_frame() {
 void UiInputState::apply(const std::vector<UiInput>& frame) {
   wheel_x = wheel_y = 0;
   text.clear();
+  presses.clear();
   for (const UiInput& input : frame) {
+    time = std::max(time, input.time);
     switch (input.kind) {
       case UiInput::Kind::cursor:
         has_cursor = true;
@@ -54,6 +70,7 @@ void UiInputState::apply(const std::vector<UiInput>& frame) {
         break;
       case UiInput::Kind::key:
         if (input.code >= 0 && input.code < kKeys) keys[size_t(input.code)] = input.down;
+        if (input.down) presses.push_back({input.code, input.mods});
         break;
       case UiInput::Kind::text: text.push_back(input.character); break;
       case UiInput::Kind::scroll:

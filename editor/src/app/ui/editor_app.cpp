@@ -40,32 +40,30 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct KeyPress {
-  int key = 0, mods = 0;
-};
-
 struct App {
   EditorUi ui;
   GLFWwindow* window = nullptr;
-  std::vector<KeyPress> keys;
   int wake_frames = 30;  // the first frames: until the window is surely mapped and exposed
   std::vector<std::thread> export_threads;
   std::string stats_path;
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
-  // Enter / Escape pressed while a prompt is open: its default button / Cancel. From our key
-  // callback, so that a tap shorter than a frame is not missed.
+  // Enter / Escape pressed while a prompt is open: its default button / Cancel. From the frame's
+  // key presses (imgui_state.presses), so that a text field has had the characters typed before.
   bool popup_enter = false, popup_escape = false;
   // Where the last cursor event put the pointer: button and wheel events happen there (asking
   // glfwGetCursorPos would give where the pointer is by the time the event is processed).
   double cursor_x = 0, cursor_y = 0;
   // ImGui's pointer and keys: queued by our callbacks (ImGui's backend installs none), fed to
-  // ImGuiIO one frame at a time so that a tap within one frame is not lost.
+  // ImGuiIO one frame at a time so that a tap within one frame is not lost. The shortcuts read
+  // the same frame's presses, so they happen in the order ImGui sees the keys.
   UiInputQueue imgui_input;
   UiInputState imgui_state;
-  // What the window shows, for the stats file: the right column's tab, the open menu ("" if none).
-  std::string visible_tab, open_menu;
+  double imgui_clock = 0;  // ImGui's time: the stamps of the events fed while some wait (feed_imgui_input)
+  // What the window shows, for the stats file: the right column's tab, the open menu and the open
+  // prompt (its title, "Replace" for the question before a file is replaced; "" if none).
+  std::string visible_tab, open_menu, open_prompt;
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -78,7 +76,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
   App& app = app_of(window);
   app.cursor_x = x, app.cursor_y = y;
   app.ui.events.push_back({PointerEvent::move, 0, x, y, 0, glfwGetTime()});
-  app.imgui_input.push(UiInput::cursor_at(x, y));
+  app.imgui_input.push(UiInput::cursor_at(x, y), glfwGetTime());
   app.wake_frames = 3;
 }
 
@@ -86,28 +84,28 @@ void on_button(GLFWwindow* window, int button, int action, int) {
   App& app = app_of(window);
   app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, app.cursor_x,
                            app.cursor_y, 0, glfwGetTime()});
-  app.imgui_input.push(UiInput::button_event(button, action == GLFW_PRESS));
+  app.imgui_input.push(UiInput::button_event(button, action == GLFW_PRESS), glfwGetTime());
   app.wake_frames = 3;
 }
 
 void on_scroll(GLFWwindow* window, double dx, double dy) {
   App& app = app_of(window);
   app.ui.events.push_back({PointerEvent::scroll, 0, app.cursor_x, app.cursor_y, dy, glfwGetTime()});
-  app.imgui_input.push(UiInput::scroll_by(dx, dy));
+  app.imgui_input.push(UiInput::scroll_by(dx, dy), glfwGetTime());
   app.wake_frames = 3;
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   App& app = app_of(window);
-  if (action == GLFW_PRESS || action == GLFW_REPEAT) app.keys.push_back({key, mods});
-  // ImGui repeats held keys itself, from how long they are down.
-  if (action != GLFW_REPEAT) app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS));
+  // A repeat is a press for the shortcuts only: ImGui repeats held keys itself.
+  if (action == GLFW_REPEAT) app.imgui_input.push(UiInput::key_repeat(key, mods), glfwGetTime());
+  else app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS, mods), glfwGetTime());
   app.wake_frames = 3;
 }
 
 void on_char(GLFWwindow* window, unsigned character) {
   App& app = app_of(window);
-  app.imgui_input.push(UiInput::text_input(character));
+  app.imgui_input.push(UiInput::text_input(character), glfwGetTime());
   app.wake_frames = 3;
 }
 void on_refresh(GLFWwindow* window) { app_of(window).wake_frames = 3; }
@@ -122,6 +120,13 @@ void on_focus(GLFWwindow* window, int focused) {
 void feed_imgui_input(App& app, ImGuiIO& io) {
   UiInputState& state = app.imgui_state;
   state.apply(app.imgui_input.take_frame());
+  // ImGui times double clicks (and key repeat) by its own clock: while input waits in the queue
+  // it reads the time the frame's events arrived, so that frames spent catching up do not count.
+  double now = glfwGetTime();
+  double target = app.imgui_input.empty() ? now : std::min(now, state.time);
+  double clock = std::max(app.imgui_clock + 1e-4, target);
+  if (app.imgui_clock > 0) io.DeltaTime = float(clock - app.imgui_clock);
+  app.imgui_clock = clock;
   io.MousePos = state.has_cursor ? ImVec2(float(state.x), float(state.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
   for (int i = 0; i < UiInputState::kButtons && i < IM_ARRAYSIZE(io.MouseDown); ++i)
     io.MouseDown[i] = state.buttons[size_t(i)];
@@ -246,6 +251,7 @@ void start_export(App& app) {
 
 void draw_prompts(App& app) {
   EditorUi& ui = app.ui;
+  app.open_prompt.clear();
   Document& document = ui.document;
   ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
   auto open_popup = [&](bool& request, const char* name) {
@@ -258,6 +264,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_recovery, "Recover unsaved work?");
   if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Recover unsaved work?";
     if (ui.recovery) {
       ImGui::Text("doodle did not exit cleanly last time.");
       ImGui::Text("Work autosaved %.0f s ago%s%s can be restored.", ui.recovery->age_seconds,
@@ -294,6 +301,7 @@ void draw_prompts(App& app) {
   if (!waiting.empty() && !ImGui::IsPopupOpen("Load a plugin?")) ImGui::OpenPopup("Load a plugin?");
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Load a plugin?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Load a plugin?";
     ImGui::Text("The vocabulary '%s' wants to load plugins that did not come with doodle:",
                 document.scene().vocabulary ? document.scene().vocabulary->name.c_str() : "");
     for (const auto& request : waiting) ImGui::BulletText("%s  (%s)", request.plugin.c_str(), request.path.c_str());
@@ -324,6 +332,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_confirm, "Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Unsaved changes";
     ImGui::Text("Save the changes to %s first?", document.display_name().c_str());
     if (ImGui::Button("Save", ImVec2(110, 0)) || app.popup_enter) {
       ImGui::CloseCurrentPopup();
@@ -349,6 +358,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_open_dialog, "Open sketch");
   if (ImGui::BeginPopupModal("Open sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Open sketch";
     FileDialogChoice choice = draw_file_dialog(ui, false, app.popup_enter, app.popup_escape);
     if (choice.cancelled || (!choice.path.empty() && open_file(ui, choice.path))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
@@ -358,12 +368,14 @@ void draw_prompts(App& app) {
   // Kept in the middle as its size changes (the replace question is smaller than the browser).
   ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Save sketch as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Save sketch as";
     auto save_and_continue = [&](const std::string& path) {
       if (!save_file_as(ui, path)) return;
       ImGui::CloseCurrentPopup();
       if (ui.pending != PendingAction::none) continue_pending(app);
     };
     if (!ui.confirm_replace.empty()) {
+      app.open_prompt = "Replace";
       ImGui::Text("%s already exists.", fs::path(ui.confirm_replace).filename().string().c_str());
       ImGui::TextDisabled("%s", fs::path(ui.confirm_replace).parent_path().string().c_str());
       ImGui::Text("Replace it with this sketch?");
@@ -391,6 +403,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_export_dialog, "Export");
   if (ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Export";
     ImGui::Text("doodle %s: the animation (replay timing) to", ui.export_command.c_str());
     ImGui::SetNextItemWidth(560);
     bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
@@ -619,7 +632,7 @@ void handle_shortcuts(App& app) {
   Document& document = ui.document;
   ImGuiIO& io = ImGui::GetIO();
   bool popup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  for (const KeyPress& k : app.keys) {
+  for (const KeyPress& k : app.imgui_state.presses) {
     bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     if (popup && (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER)) app.popup_enter = true;
     if (popup && k.key == GLFW_KEY_ESCAPE) app.popup_escape = true;
@@ -660,7 +673,6 @@ void handle_shortcuts(App& app) {
       default: break;
     }
   }
-  app.keys.clear();
 }
 
 void draw_right_column(App& app, const Rect& area) {
@@ -743,6 +755,10 @@ void write_stats(App& app) {
   // The right column's tab whose content shows, and the menu of the bar that is open ("" if none).
   out["visible_tab"] = app.visible_tab;
   out["open_menu"] = app.open_menu;
+  // The open prompt, and the file browser's folder and path field (the Open and Save-as prompts).
+  out["open_prompt"] = app.open_prompt;
+  out["browser_folder"] = app.ui.browser.folder();
+  out["browser_field"] = app.ui.browser.typed;
   write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
 }
 
@@ -802,6 +818,14 @@ int run_editor(const EditorOptions& options) {
   std::error_code font_error;
   if (fs::exists(font, font_error)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
   ImGui_ImplGlfw_InitForOpenGL(window, false);
+  {
+    // The keys whose state ImGui reads: its key map (set by the backend) and the modifiers.
+    std::vector<int> state_keys(std::begin(io.KeyMap), std::end(io.KeyMap));
+    for (int key : {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT,
+                    GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT, GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER})
+      state_keys.push_back(key);
+    app->imgui_input.set_state_keys(state_keys);
+  }
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   auto renderer = GlRenderer::create();
