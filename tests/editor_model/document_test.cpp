@@ -420,6 +420,53 @@ TEST(Document, UnidentifiableCharacterSaysWhatToRedraw) {
   EXPECT_NE(document.scene().character.status.find("Redraw"), std::string::npos) << document.scene().character.status;
 }
 
+// A human whose stroke 4 of 7 was drawn 0.6 m to the side: the failure names it, counted from 1,
+// for the canvas to highlight, and offers to draw that one again rather than the last one.
+TEST(Document, AFailedCharacterNamesTheCulpritStrokeAndItCanBeRedrawnInPlace) {
+  Document document;
+  document.apply(edit::RedrawCharacter{});
+  auto links = generated_human_links(5);
+  TimedStroke stray = links[3];
+  for (auto& p : stray) p.x += 0.6;
+  for (size_t i = 0; i < links.size(); ++i) document.apply(edit::AddCharacterStroke{i == 3 ? stray : links[i]});
+  const CharacterStages& character = document.scene().character;
+  ASSERT_TRUE(character.failed) << character.status;
+  EXPECT_EQ(character.culprits, std::vector<int>{3}) << character.status;
+  EXPECT_NE(character.status.find("stroke 4 is not joined"), std::string::npos) << character.status;
+  EXPECT_NE(character.status.find("Redraw stroke 4"), std::string::npos) << character.status;
+  EXPECT_EQ(character.status.find("Undo the last link"), std::string::npos) << character.status;
+  EXPECT_EQ(character.status.find("strokes["), std::string::npos) << character.status;
+
+  document.redraw_character_stroke(3);
+  EXPECT_EQ(document.stroke_to_redraw(), 3);
+  EXPECT_EQ(document.mode(), EditMode::character);
+  double wall = 50;
+  document.pen_down(links[3][0].position(), wall);
+  for (size_t k = 1; k < links[3].size(); ++k) document.pen_move(links[3][k].position(), wall += 0.01);
+  document.pen_up(wall += 0.01);
+  EXPECT_EQ(document.stroke_to_redraw(), -1);
+  ASSERT_EQ(document.content().sketch.character.strokes.size(), 7u) << "the stroke is replaced, not added";
+  EXPECT_TRUE(document.scene().character.skeleton) << document.scene().character.status;
+  EXPECT_EQ(document.undo_label(), "redraw character stroke 4");
+  document.undo();
+  EXPECT_EQ(document.content().sketch.character.strokes[3], stray);
+  EXPECT_TRUE(document.scene().character.failed);
+}
+
+TEST(Document, RedrawingAStrokeIsOnlyOfferedForAStrokeThatIsThere) {
+  Document document;  // the preset human: no strokes of its own
+  document.redraw_character_stroke(0);
+  EXPECT_EQ(document.stroke_to_redraw(), -1);
+  document.apply(edit::RedrawCharacter{});
+  document.apply(edit::AddCharacterStroke{arc(0, 0.5, 0.1, 0)});
+  document.redraw_character_stroke(1);
+  EXPECT_EQ(document.stroke_to_redraw(), -1);
+  document.redraw_character_stroke(0);
+  EXPECT_EQ(document.stroke_to_redraw(), 0);
+  document.apply(edit::AddCharacterStroke{arc(0, 0.5, 0.1, 1)});  // any other edit cancels it
+  EXPECT_EQ(document.stroke_to_redraw(), -1);
+}
+
 TEST(Document, NewDocumentForgetsEverything) {
   Document document;
   document.apply(edit::AddMotionStroke{arc(0, 0.6, 0.2, 0)});

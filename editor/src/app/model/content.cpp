@@ -61,6 +61,9 @@ std::string describe(const EditCommand& command) {
     std::string operator()(const edit::ResetThresholds&) const { return "reset the thresholds"; }
     std::string operator()(const edit::SetVocabulary& c) const { return "switch to " + c.name; }
     std::string operator()(const edit::RemoveLastCharacterStroke&) const { return "remove the last character stroke"; }
+    std::string operator()(const edit::ReplaceCharacterStroke& c) const {
+      return "redraw character stroke " + std::to_string(c.index + 1);
+    }
   };
   return std::visit(Visitor{}, command);
 }
@@ -142,6 +145,16 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
   if (std::holds_alternative<edit::RemoveLastCharacterStroke>(command)) {
     if (!sketch.character.preset.empty() || sketch.character.strokes.empty()) return false;
     sketch.character.strokes.pop_back();
+    return true;
+  }
+  if (auto* c = std::get_if<edit::ReplaceCharacterStroke>(&command)) {
+    if (!valid_stroke(c->stroke, problem)) return false;
+    if (!sketch.character.preset.empty() || c->index >= sketch.character.strokes.size()) {
+      if (problem) *problem = "no character stroke " + std::to_string(c->index + 1) + " to redraw";
+      return false;
+    }
+    sketch.character.strokes[c->index] = c->stroke;
+    sketch.character.strokes_have_time = true;
     return true;
   }
   if (auto* c = std::get_if<edit::UsePresetCharacter>(&command)) {

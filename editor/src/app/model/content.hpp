@@ -41,11 +41,15 @@ struct ResetThresholds {};                          // drop every override
 // Document fills it in); empty keeps the character as it is.
 struct SetVocabulary { std::string name; std::string preset; };
 struct RemoveLastCharacterStroke {};
+// One stroke of a sketched character drawn again in its place (index from 0), so that the links
+// keep their order and the annotations stay annotations.
+struct ReplaceCharacterStroke { size_t index = 0; TimedStroke stroke; };
 }  // namespace edit
 
 using EditCommand = std::variant<edit::AddMotionStroke, edit::AddCharacterStroke, edit::ClearMotion,
                                  edit::RedrawCharacter, edit::UsePresetCharacter, edit::SetThreshold,
-                                 edit::ResetThresholds, edit::SetVocabulary, edit::RemoveLastCharacterStroke>;
+                                 edit::ResetThresholds, edit::SetVocabulary, edit::RemoveLastCharacterStroke,
+                                 edit::ReplaceCharacterStroke>;
 
 // "draw a motion stroke", "set h_walk": what the Edit menu's Undo/Redo items name.
 std::string describe(const EditCommand& command);

@@ -73,6 +73,7 @@ bool Document::apply(const EditCommand& original, bool merge) {
     if (undo_.size() > max_undo) undo_.erase(undo_.begin());
   }
   redo_.clear();
+  stroke_to_redraw_ = -1;
   content_ = std::move(next);
   state_id_ = next_id_++;
   recompute(first_stale_stage(command));
@@ -80,6 +81,7 @@ bool Document::apply(const EditCommand& original, bool merge) {
     set_mode(EditMode::character);
     log.info("Redraw the character: " + scene_.character.status);
   } else if (std::holds_alternative<edit::AddCharacterStroke>(command) ||
+             std::holds_alternative<edit::ReplaceCharacterStroke>(command) ||
              std::holds_alternative<edit::RemoveLastCharacterStroke>(command) ||
              std::holds_alternative<edit::UsePresetCharacter>(command)) {
     log.add(scene_.character.failed ? LogLevel::warning : LogLevel::info, scene_.character.status);
@@ -91,6 +93,7 @@ bool Document::apply(const EditCommand& original, bool merge) {
 
 void Document::set_content(DocumentContent content, uint64_t id, Stage from) {
   pen_cancel();
+  stroke_to_redraw_ = -1;
   content_ = std::move(content);
   state_id_ = id;
   recompute(from);
@@ -310,8 +313,16 @@ void Document::pen_up(double wall) {
     if (!live_playback_) live_.cancel();
   } else {
     live_.cancel();
-    apply(edit::AddCharacterStroke{std::move(stroke)});
+    if (stroke_to_redraw_ >= 0) apply(edit::ReplaceCharacterStroke{size_t(stroke_to_redraw_), std::move(stroke)});
+    else apply(edit::AddCharacterStroke{std::move(stroke)});
   }
+}
+
+void Document::redraw_character_stroke(int index) {
+  const CharacterSketch& character = content_.sketch.character;
+  bool valid = index >= 0 && character.preset.empty() && size_t(index) < character.strokes.size();
+  stroke_to_redraw_ = valid ? index : -1;
+  if (valid) set_mode(EditMode::character);
 }
 
 void Document::pen_cancel() {

@@ -75,6 +75,11 @@ class Document {
   void pen_cancel();
   const LiveDrawing& live() const { return live_; }
   bool drawing() const { return live_.active(); }
+  // "Redraw stroke N": the next character stroke drawn replaces stroke `index` (from 0) of the
+  // sketched character instead of being added (edit::ReplaceCharacterStroke); -1 cancels. Any
+  // other change of the content cancels it too.
+  void redraw_character_stroke(int index);
+  int stroke_to_redraw() const { return stroke_to_redraw_; }
   // The live animation of the last motion stroke keeps playing after pen-up until it ends.
   bool playing_live() const { return live_playback_; }
   // Every motion stroke's live start delays (LiveDrawing::start_delays), for the editor's stats.
@@ -130,6 +135,7 @@ class Document {
   std::vector<double> live_start_delays_;
   double last_stroke_end_wall_ = -1;
   int selected_motion_ = -1;
+  int stroke_to_redraw_ = -1;
   std::vector<InputEvent> input_events_;
   void record(InputEvent::Kind kind, Vec2 world, double wall);
 };

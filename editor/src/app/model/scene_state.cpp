@@ -2,6 +2,8 @@
 // can show how far inference got and a slider change re-runs only what it affects.
 #include "app/model/scene_state.hpp"
 
+#include "app/model/stroke_problem.hpp"
+
 #include <doodle/thresholds.hpp>
 
 #include <chrono>
@@ -123,9 +125,22 @@ void infer_character(SceneState& state, const DocumentContent& content) {
                     (annotations ? " (" + std::to_string(annotations) + " annotation" + (annotations == 1 ? ")" : "s)") : "") +
                     (stages.from_preset ? "." : ". Draw annotations (eyes, a hat) or switch to Motion.");
   } else {
+    // Strokes counted from 1, and the advice names the strokes the failure is about rather than
+    // the last one drawn: the culprit of "a second torso" may be stroke 4 of 7.
     stages.failed = true;
-    stages.status = "Could not build the skeleton: " + skeleton.error().text() +
-                    ". Undo the last link (Ctrl+Z) and draw it again, or Redraw character.";
+    StrokeProblem problem = stroke_problem(skeleton.error());
+    stages.culprits = problem.strokes;
+    std::string advice;
+    int culprit = problem.at >= 0 ? problem.at : problem.strokes.size() == 1 ? problem.strokes[0] : -1;
+    if (culprit >= 0) {
+      std::string n = std::to_string(culprit + 1);
+      advice = "Redraw stroke " + n + " (highlighted; Character panel, Redraw stroke " + n + ")";
+    } else if (!problem.strokes.empty()) {
+      advice = "Redraw one of the highlighted strokes (Character panel, Redraw stroke)";
+    } else {
+      advice = "Redraw the links it is about (Character panel, Redraw stroke)";
+    }
+    stages.status = "Could not build the skeleton. " + problem.text + ". " + advice + ", or Redraw character.";
   }
   state.character = std::move(stages);
 }

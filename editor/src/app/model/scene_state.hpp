@@ -44,6 +44,7 @@ struct CharacterStages {
   std::optional<Skeleton> skeleton;    // stage 4
   bool failed = false;                 // every link is drawn but inference failed
   std::string status;                  // one line for the user: what happened, what to do
+  std::vector<int> culprits;           // the strokes a failure names (from 0), for the canvas to highlight
   int links_drawn() const { return int(std::min(strokes.size(), size_t(links_needed))); }
 };
 

@@ -145,6 +145,12 @@ void build_canvas_scene(EditorUi& ui, DrawList& out) {
   // Character mode: the strokes as drawn, and the inference stages over them.
   build_scene(input, style, out);
   const CharacterStages& character = scene.character;
+  // Under the strokes: the ones a failure names, and the one about to be drawn again.
+  for (int culprit : character.culprits)
+    if (culprit >= 0 && size_t(culprit) < character.strokes.size())
+      add_polyline(out, character.strokes[size_t(culprit)], rgb_hex(0xd62828, 0.35f), 16.0f, DrawRole::motion_marker);
+  if (int redraw = document.stroke_to_redraw(); redraw >= 0 && size_t(redraw) < character.strokes.size())
+    add_polyline(out, character.strokes[size_t(redraw)], rgb_hex(0xf2c14e, 0.6f), 16.0f, DrawRole::motion_marker);
   for (size_t i = 0; i < character.strokes.size(); ++i) {
     bool link = int(i) < character.links_needed;
     add_polyline(out, character.strokes[i], link ? style.ink : style.annotation_ink,
@@ -186,6 +192,17 @@ void build_canvas_scene(EditorUi& ui, DrawList& out) {
     add_points_path(out, stroke, 0, stroke.size(), style.ink, style.character_width, DrawRole::character);
   }
 }
+
+namespace {
+
+// A line of the canvas's status, wrapped to the canvas's width; returns the height it took.
+float add_wrapped_text(ImDrawList* draw, const EditorUi& ui, float y, ImU32 color, const char* text) {
+  float wrap = std::max(50.0f, ui.canvas.w - 20);
+  draw->AddText(ImGui::GetFont(), ImGui::GetFontSize(), ImVec2(ui.canvas.x + 10, y), color, text, nullptr, wrap);
+  return ImGui::CalcTextSize(text, nullptr, false, wrap).y;
+}
+
+}  // namespace
 
 void draw_canvas_overlay(EditorUi& ui) {
   Document& document = ui.document;
@@ -230,8 +247,8 @@ void draw_canvas_overlay(EditorUi& ui) {
     const char* mode_text = document.drawing() ? "Motion: drawing..." : "Motion mode";
     draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), mode_text);
     if (!scene.character.skeleton) {
-      draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 28), IM_COL32(200, 60, 40, 255),
-                    ("No character yet: " + scene.character.status).c_str());
+      add_wrapped_text(draw, ui, ui.canvas.y + 28, IM_COL32(200, 60, 40, 255),
+                       ("No character yet: " + scene.character.status).c_str());
     } else if (scene.motion.points.empty() && !document.drawing()) {
       const char* hint = "Draw a motion from the character's feet: low arcs walk, high arcs jump, a loop at the top flips,"
                          " holding the pen still stands.";
@@ -242,8 +259,23 @@ void draw_canvas_overlay(EditorUi& ui) {
     const CharacterStages& character = scene.character;
     std::snprintf(text, sizeof text, "Character mode: %d of %d links drawn", character.links_drawn(), character.links_needed);
     draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), text);
-    draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 28),
-                  character.failed ? IM_COL32(200, 40, 40, 255) : IM_COL32(40, 110, 60, 255), character.status.c_str());
+    float y = ui.canvas.y + 28;
+    y += add_wrapped_text(draw, ui, y, character.failed ? IM_COL32(200, 40, 40, 255) : IM_COL32(40, 110, 60, 255),
+                          character.status.c_str());
+    if (int redraw = document.stroke_to_redraw(); redraw >= 0) {
+      std::snprintf(text, sizeof text, "Draw stroke %d again: it takes the place of the highlighted one.", redraw + 1);
+      add_wrapped_text(draw, ui, y + 4, IM_COL32(150, 100, 0, 255), text);
+    }
+    // The strokes a failure names, named where they are.
+    for (int culprit : character.culprits) {
+      if (culprit < 0 || size_t(culprit) >= character.axes.size()) continue;
+      ImVec2 p = world_to_window(ui, character.axes[size_t(culprit)].major_end_b());
+      std::snprintf(text, sizeof text, "stroke %d", culprit + 1);
+      ImVec2 size = ImGui::CalcTextSize(text);
+      draw->AddRectFilled(ImVec2(p.x + 6, p.y - 2), ImVec2(p.x + size.x + 12, p.y + size.y + 2), IM_COL32(255, 235, 235, 230), 3);
+      draw->AddRect(ImVec2(p.x + 6, p.y - 2), ImVec2(p.x + size.x + 12, p.y + size.y + 2), IM_COL32(214, 40, 40, 255), 3);
+      draw->AddText(ImVec2(p.x + 9, p.y), IM_COL32(180, 30, 30, 255), text);
+    }
     // Labels on the links once known.
     for (size_t i = 0; i < character.labels.size() && i < character.axes.size(); ++i) {
       ImVec2 p = world_to_window(ui, character.axes[i].mean);

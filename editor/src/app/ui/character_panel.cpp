@@ -2,6 +2,9 @@
 // overlays, the label of each link, the joints found, and the buttons to redraw.
 #include <imgui.h>
 
+#include <algorithm>
+#include <cstdio>
+
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
@@ -23,6 +26,20 @@ void draw_character_panel(EditorUi& ui) {
   ImGui::BeginDisabled(character.from_preset || character.strokes.empty());
   if (ImGui::Button("Remove last stroke")) document.apply(edit::RemoveLastCharacterStroke{});
   ImGui::EndDisabled();
+  // The strokes a failure names, each offered to be drawn again in its place.
+  char label[48];
+  for (int culprit : character.culprits) {
+    if (character.from_preset || culprit < 0 || size_t(culprit) >= character.strokes.size()) continue;
+    std::snprintf(label, sizeof label, "Redraw stroke %d", culprit + 1);
+    if (ImGui::Button(label)) document.redraw_character_stroke(culprit);
+    ImGui::SameLine();
+  }
+  if (!character.culprits.empty()) ImGui::NewLine();
+  if (int redraw = document.stroke_to_redraw(); redraw >= 0) {
+    ImGui::TextColored(ImVec4(0.6f, 0.4f, 0.0f, 1), "Draw stroke %d again on the canvas.", redraw + 1);
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) document.redraw_character_stroke(-1);
+  }
 
   section_heading("Inference steps (shown in character mode)");
   ImGui::Checkbox("1. principal axes", &ui.show_axes);
@@ -36,15 +53,18 @@ void draw_character_panel(EditorUi& ui) {
     document.set_mode(EditMode::character);
 
   section_heading("3. labels");
-  if (ImGui::BeginTable("links", 3, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
+  if (ImGui::BeginTable("links", 4, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp)) {
     ImGui::TableSetupColumn("stroke");
     ImGui::TableSetupColumn("label");
     ImGui::TableSetupColumn("length");
+    ImGui::TableSetupColumn("");
     ImGui::TableHeadersRow();
     for (size_t i = 0; i < character.strokes.size(); ++i) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
-      ImGui::Text("%zu", i + 1);
+      bool culprit = std::find(character.culprits.begin(), character.culprits.end(), int(i)) != character.culprits.end();
+      if (culprit) ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%zu (!)", i + 1);
+      else ImGui::Text("%zu", i + 1);
       ImGui::TableNextColumn();
       bool link = int(i) < character.links_needed;
       if (!link) {
@@ -63,6 +83,12 @@ void draw_character_panel(EditorUi& ui) {
       }
       ImGui::TableNextColumn();
       if (link && i < character.axes.size()) ImGui::Text("%.2f m", character.axes[i].length());
+      ImGui::TableNextColumn();
+      if (!character.from_preset) {
+        ImGui::PushID(int(i));
+        if (ImGui::SmallButton("redraw")) document.redraw_character_stroke(int(i));
+        ImGui::PopID();
+      }
     }
     ImGui::EndTable();
   }
