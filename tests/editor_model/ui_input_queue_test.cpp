@@ -240,6 +240,32 @@ TEST(UiInputQueue, AFrameKnowsWhenItsEventsArrived) {
   EXPECT_EQ(states[2].time, 10.2) << "a double click 0.2 s apart, however long the frames between";
 }
 
+TEST(UiInputQueue, ImGuisClockReadsWhenAFramesEventsArrivedNotWhenTheFrameRan) {
+  // A double click, 0.12 s between the presses, fed by frames 0.4 s apart (a loaded machine): the
+  // clock ImGui times it by puts the presses 0.12 s apart, well within the double-click time.
+  UiInputQueue queue;
+  UiInputState state;
+  double clock = 0, now = 10.0, press_times[2] = {0, 0};
+  int presses = 0;
+  queue.push(UiInput::button_event(0, true), 10.0);
+  queue.push(UiInput::button_event(0, false), 10.05);
+  queue.push(UiInput::button_event(0, true), 10.12);
+  queue.push(UiInput::button_event(0, false), 10.17);
+  while (!queue.empty()) {
+    now += 0.4;
+    std::vector<UiInput> frame = queue.take_frame();
+    state.apply(frame);
+    double next = ui_clock(clock, frame, state, now);
+    EXPECT_GT(next, clock);
+    clock = next;
+    if (frame.front().down && presses < 2) press_times[presses++] = clock;
+  }
+  ASSERT_EQ(presses, 2);
+  EXPECT_NEAR(press_times[1] - press_times[0], 0.12, 1e-9);
+  // With nothing to feed, the clock catches up with now.
+  EXPECT_EQ(ui_clock(clock, {}, state, now + 0.4), now + 0.4);
+}
+
 TEST(UiInputQueue, AnEmptyQueueGivesAnEmptyFrame) {
   UiInputQueue queue;
   EXPECT_TRUE(queue.take_frame().empty());

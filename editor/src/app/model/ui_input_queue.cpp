@@ -54,6 +54,11 @@ std::vector<UiInput> UiInputQueue::take_frame() {
   return frame;
 }
 
+double ui_clock(double previous, const std::vector<UiInput>& frame, const UiInputState& state, double now) {
+  double target = frame.empty() ? now : std::min(now, state.time);
+  return std::max(previous + 1e-4, target);
+}
+
 void UiInputState::apply(const std::vector<UiInput>& frame) {
   wheel_x = wheel_y = 0;
   text.clear();

@@ -83,4 +83,10 @@ struct UiInputState {
   void apply(const std::vector<UiInput>& frame);  // clears the wheel, the text and the presses first
 };
 
+// ImGui's clock for a frame (ImGui times double clicks by it): the arrival time of the frame's
+// last event when it fed any, else `now`; never backwards, always a little forwards (ImGui wants a
+// positive frame time). Clicks queued together and fed over several frames keep the time between
+// them, however long those frames take.
+double ui_clock(double previous, const std::vector<UiInput>& frame, const UiInputState& state, double now);
+
 }  // namespace doodle::editor

@@ -119,12 +119,11 @@ void on_focus(GLFWwindow* window, int focused) {
 // display size and the time, and would read the mouse as it is now, not as it was at the events).
 void feed_imgui_input(App& app, ImGuiIO& io) {
   UiInputState& state = app.imgui_state;
-  state.apply(app.imgui_input.take_frame());
-  // ImGui times double clicks (and key repeat) by its own clock: while input waits in the queue
-  // it reads the time the frame's events arrived, so that frames spent catching up do not count.
-  double now = glfwGetTime();
-  double target = app.imgui_input.empty() ? now : std::min(now, state.time);
-  double clock = std::max(app.imgui_clock + 1e-4, target);
+  std::vector<UiInput> frame = app.imgui_input.take_frame();
+  state.apply(frame);
+  // ImGui times double clicks (and key repeat) by its own clock: it reads when the frame's events
+  // arrived, so that frames spent catching up on a slow machine do not count (ui_clock).
+  double clock = ui_clock(app.imgui_clock, frame, state, glfwGetTime());
   if (app.imgui_clock > 0) io.DeltaTime = float(clock - app.imgui_clock);
   app.imgui_clock = clock;
   io.MousePos = state.has_cursor ? ImVec2(float(state.x), float(state.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
@@ -811,6 +810,9 @@ int run_editor(const EditorOptions& options) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  // Events are stamped when the loop polls them, so on a slow machine two clicks 0.1 s apart can
+  // read a frame further apart: the desktops' own double-click time (0.4-0.5 s), not ImGui's 0.3.
+  io.MouseDoubleClickTime = 0.5f;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().FrameRounding = 3;
   ImGui::GetStyle().WindowRounding = 0;
