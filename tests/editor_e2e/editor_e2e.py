@@ -524,6 +524,26 @@ def main():
                   f"{latency['median']:.1f} p95 {latency['p95']:.1f} worst {latency['worst']:.1f}; idle CPU {idle_cpu:.1f}%; "
                   f"recognition {stats['recompute_ms']['recognition']:.2f} ms + synthesis "
                   f"{stats['recompute_ms']['synthesis']:.2f} ms for {stats['motion_points']} points")
+            # The frames drawn while the pen was down, where their time goes phase by phase, and the
+            # slowest one's phases: printed, never asserted (speed is measured: docs/style.md).
+            drawing = stats.get("drawing_frame_ms", {})
+
+            def phases(key):
+                return ", ".join(f"{name} {v['median']:.1f}/{v['p95']:.1f}/{v['worst']:.1f}"
+                                 for name, v in stats.get(key, {}).items())
+
+            def frame(key):
+                worst = stats.get(key, {})
+                return f"{worst.get('ms', 0):.1f} ms (wall " + ", ".join(
+                    f"{n} {v:.1f}" for n, v in worst.get("wall", {}).items()) + "; main-thread CPU " + ", ".join(
+                    f"{n} {v:.1f}" for n, v in worst.get("cpu", {}).items()) + ")"
+            print(f"while drawing: frame ms median {drawing.get('median', 0):.1f} p95 {drawing.get('p95', 0):.1f} "
+                  f"worst {drawing.get('worst', 0):.1f}, {drawing.get('over_50', 0)} of {drawing.get('count', 0)} "
+                  f"frames over 50 ms; phases ms median/p95/worst: wall {phases('drawing_phase_ms')}; main-thread "
+                  f"CPU {phases('drawing_phase_cpu_ms')}; the slowest frame {frame('worst_drawing_frame')}; the one "
+                  f"with the most main-thread CPU {frame('worst_drawing_frame_by_cpu')}; slowest stats write "
+                  f"(between frames, on the loop) {stats.get('stats_write_ms', 0):.1f} ms; still windows drawn anew "
+                  f"{stats.get('still_windows', {}).get('redrawn', 0)} of {stats.get('still_windows', {}).get('frames', 0)} frames")
             starts = stats.get("live_start_ms", {})
             print(f"live: a gesture's end -> the character playing it, sketch ms median {starts.get('median', 0):.0f} "
                   f"p90 {starts.get('p90', 0):.0f} worst {starts.get('worst', 0):.0f} ({starts.get('count', 0)} gestures)")

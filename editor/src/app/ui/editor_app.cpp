@@ -24,12 +24,15 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <time.h>
 
 #include "app/model/export_job.hpp"
 #include "app/model/ui_input_queue.hpp"
 #include "app/ui/editor_app.hpp"
+#include "app/ui/ui_layer_cache.hpp"
 
 #include <doodle/files.hpp>
 #include "app/ui/editor_ui.hpp"
@@ -40,12 +43,57 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Writes the stats file on a thread of its own: write_file_atomically fsyncs the file and its
+// folder, which took 15 ms on a quiet disk and up to 700 ms beside a build, once a second in the
+// middle of drawing. The newest text wins; what was posted last is on disk once this is gone.
+class StatsWriter {
+ public:
+  explicit StatsWriter(std::string path) : path_(std::move(path)), thread_([this] { run(); }) {}
+  ~StatsWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  void post(std::string text) {
+    {
+      std::lock_guard lock(mutex_);
+      pending_ = std::move(text);
+      has_pending_ = true;
+    }
+    wake_.notify_one();
+  }
+
+ private:
+  void run() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [this] { return has_pending_ || done_; });
+      if (!has_pending_) return;
+      std::string text = std::move(pending_);
+      has_pending_ = false;
+      lock.unlock();
+      write_file_atomically(path_, text);  // figures only: a failure is not the user's
+      lock.lock();
+    }
+  }
+  std::string path_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string pending_;
+  bool has_pending_ = false, done_ = false;
+  std::thread thread_;  // last: starts once the rest is ready
+};
+
 struct App {
   EditorUi ui;
   GLFWwindow* window = nullptr;
   int wake_frames = 30;  // the first frames: until the window is surely mapped and exposed
   std::vector<std::thread> export_threads;
   std::string stats_path;
+  std::unique_ptr<StatsWriter> stats_writer;  // when stats_path is set
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
@@ -64,6 +112,7 @@ struct App {
   // What the window shows, for the stats file: the right column's tab, the open menu and the open
   // prompt (its title, "Replace" for the question before a file is replaced; "" if none).
   std::string visible_tab, open_menu, open_prompt;
+  uint64_t still_redraws = 0, still_frames = 0;  // UiLayerCache: frames that drew the still windows anew, of all
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -714,11 +763,12 @@ void follow(EditorUi& ui) {
   if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
 }
 
-double process_cpu_seconds() {
+double cpu_seconds(clockid_t clock) {
   timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  clock_gettime(clock, &now);
   return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
 }
+double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
 float percentile(std::vector<float> values, double p) {
   if (values.empty()) return 0;
@@ -743,6 +793,52 @@ void write_stats(App& app) {
                         {"recompute_ms", {{"recognition", app.ui.document.scene().recognition_ms},
                                           {"synthesis", app.ui.document.scene().synthesis_ms}}},
                         {"motion_points", app.ui.document.scene().motion.points.size()}};
+  // The frames drawn while the pen was down, each phase over them, and the slowest of them phase by
+  // phase: where a hitch while drawing comes from.
+  std::vector<size_t> drawing;
+  for (size_t k = 0; k < s.frame_ms.size() && k < s.phase_ms.size() && k < s.frame_drawing.size(); ++k)
+    if (s.frame_drawing[k]) drawing.push_back(k);
+  std::vector<float> drawing_ms;
+  for (size_t k : drawing) drawing_ms.push_back(s.frame_ms[k]);
+  out["drawing_frame_ms"] = {{"count", drawing_ms.size()}, {"median", percentile(drawing_ms, 0.5)},
+                             {"p95", percentile(drawing_ms, 0.95)}, {"worst", percentile(drawing_ms, 1.0)},
+                             {"over_50", std::count_if(drawing_ms.begin(), drawing_ms.end(), [](float ms) { return ms > 50; })}};
+  auto by_phase = [&](const std::vector<FramePhaseMs>& per_frame) {
+    nlohmann::json phases = nlohmann::json::object();
+    for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
+      std::vector<float> values;
+      for (size_t k : drawing)
+        if (k < per_frame.size()) values.push_back(per_frame[k][p]);
+      phases[kFramePhaseNames[p]] = {{"median", percentile(values, 0.5)}, {"p95", percentile(values, 0.95)},
+                                     {"worst", percentile(values, 1.0)}};
+    }
+    return phases;
+  };
+  // The slowest drawing frame by a measure, with its phases in wall and main-thread CPU time.
+  auto slowest = [&](auto&& measure) {
+    nlohmann::json worst = nlohmann::json::object();
+    if (drawing.empty()) return worst;
+    size_t k = *std::max_element(drawing.begin(), drawing.end(), [&](size_t a, size_t b) { return measure(a) < measure(b); });
+    worst["ms"] = s.frame_ms[k];
+    for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
+      worst["wall"][kFramePhaseNames[p]] = s.phase_ms[k][p];
+      if (k < s.phase_cpu_ms.size()) worst["cpu"][kFramePhaseNames[p]] = s.phase_cpu_ms[k][p];
+    }
+    return worst;
+  };
+  auto thread_cpu = [&](size_t k) {
+    float sum = 0;
+    if (k < s.phase_cpu_ms.size())
+      for (float ms : s.phase_cpu_ms[k]) sum += ms;
+    return sum;
+  };
+  out["drawing_phase_ms"] = by_phase(s.phase_ms);
+  out["drawing_phase_cpu_ms"] = by_phase(s.phase_cpu_ms);
+  out["worst_drawing_frame"] = slowest([&](size_t k) { return s.frame_ms[k]; });
+  out["worst_drawing_frame_by_cpu"] = slowest(thread_cpu);
+  out["stats_write_ms"] = s.stats_write_ms;
+  // How often the menu bar, toolbar and panels were rasterized anew rather than copied.
+  out["still_windows"] = {{"redrawn", app.still_redraws}, {"frames", app.still_frames}};
   // Sketch milliseconds from each gesture's end to the live animation playing it.
   std::vector<float> starts;
   for (double d : app.ui.document.live_start_delays()) starts.push_back(float(1000 * d));
@@ -758,7 +854,8 @@ void write_stats(App& app) {
   out["open_prompt"] = app.open_prompt;
   out["browser_folder"] = app.ui.browser.folder();
   out["browser_field"] = app.ui.browser.typed;
-  write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
+  if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
+  app.stats_writer->post(out.dump(2) + "\n");
 }
 
 }  // namespace
@@ -871,6 +968,7 @@ int run_editor(const EditorOptions& options) {
   if (ui.recovery) ui.request_recovery = true;
 
   DrawList scene;
+  auto layer_cache = std::make_unique<UiLayerCache>();  // GL objects: goes before the context
   std::string title;
   double next_frame = 0, last_frame = glfwGetTime();
   while (!ui.quit) {
@@ -897,6 +995,15 @@ int run_editor(const EditorOptions& options) {
     const double dt = std::min(0.1, frame_start - last_frame);
     last_frame = frame_start;
     const bool animating = document.animating() || ui.drawing;
+    // Phase times of this frame (PerformanceStats::phase_ms): each lap ends the phase named.
+    FramePhaseMs phases{}, phases_cpu{};
+    double lap_start = frame_start, lap_cpu_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    auto lap = [&](FramePhase phase) {
+      double now = glfwGetTime(), cpu = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+      phases[size_t(phase)] += float((now - lap_start) * 1000);
+      phases_cpu[size_t(phase)] += float((cpu - lap_cpu_start) * 1000);
+      lap_start = now, lap_cpu_start = cpu;
+    };
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
@@ -915,7 +1022,10 @@ int run_editor(const EditorOptions& options) {
     }
 
     handle_shortcuts(*app);
+    const bool was_drawing = ui.drawing;
     process_canvas_input(ui);
+    const bool drawing_frame = was_drawing || ui.drawing;
+    lap(FramePhase::input);
     document.tick(dt, frame_start);
     follow(ui);
     ui.autosaver->update(document, frame_start);
@@ -924,6 +1034,7 @@ int run_editor(const EditorOptions& options) {
       for (auto& [ok, text] : ui.export_results) document.log.add(ok ? LogLevel::info : LogLevel::error, text);
       ui.export_results.clear();
     }
+    lap(FramePhase::tick);
 
     draw_menu_bar(*app);
     draw_toolbar(*app, toolbar);
@@ -935,15 +1046,18 @@ int run_editor(const EditorOptions& options) {
     app->popup_enter = app->popup_escape = false;
     draw_canvas_overlay(ui);
     ImGui::Render();
+    lap(FramePhase::panels);
 
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.93f, 0.93f, 0.93f, 1);
+    const float clear_color[4] = {0.93f, 0.93f, 0.93f, 1};
+    glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     float scale_x = width > 0 ? fb_w / width : 1, scale_y = height > 0 ? fb_h / height : 1;
     build_canvas_scene(ui, scene);
+    lap(FramePhase::scene);
     View view;
     view.x = int(ui.canvas.x * scale_x);
     view.width = int(ui.canvas.w * scale_x);
@@ -951,13 +1065,25 @@ int run_editor(const EditorOptions& options) {
     view.y = fb_h - int((ui.canvas.y + ui.canvas.h) * scale_y);
     view.pixel_ratio = scale_y;
     (*renderer)->draw(scene, ui.camera, view);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    // The menu bar, the toolbar and the panels are copied from the last frame while unchanged.
+    const std::vector<StillWindow> still = {{"##MainMenuBar", {0, 0}, {width, menu_h}},
+                                            {"##toolbar", {toolbar.x, toolbar.y}, {toolbar.x + toolbar.w, toolbar.y + toolbar.h}},
+                                            {"##panels", {right.x, right.y}, {right.x + right.w, right.y + right.h}}};
+    layer_cache->render(ImGui::GetDrawData(), still, clear_color,
+                       ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+    app->still_redraws = layer_cache->rerenders();
+    ++app->still_frames;
+    lap(FramePhase::render);
     glfwSwapBuffers(window);
+    lap(FramePhase::swap);
 
     const double frame_end = glfwGetTime();
     ++ui.stats.frames;
     if (animating) {
       ui.stats.frame_ms.push_back(float((frame_end - frame_start) * 1000));
+      ui.stats.phase_ms.push_back(phases);
+      ui.stats.phase_cpu_ms.push_back(phases_cpu);
+      ui.stats.frame_drawing.push_back(drawing_frame);
       ui.stats.frame_cpu_ms.push_back(float((process_cpu_seconds() - frame_cpu_start) * 1000));
     }
     for (double t : ui.pending_latency_events) ui.stats.latency_ms.push_back(float((frame_end - t) * 1000));
@@ -969,11 +1095,13 @@ int run_editor(const EditorOptions& options) {
     }
     if (frame_end - app->last_stats_write > 1.0) {
       write_stats(*app);
-      app->last_stats_write = frame_end;
+      app->last_stats_write = glfwGetTime();
+      ui.stats.stats_write_ms = std::max(ui.stats.stats_write_ms, float((app->last_stats_write - frame_end) * 1000));
     }
   }
 
   write_stats(*app);
+  app->stats_writer.reset();  // the last figures are on disk before the exit
   if (!options.record_input.empty()) {
     if (auto written = write_file_atomically(options.record_input, write_input_log(document.input_events())); !written)
       std::cerr << "doodle: error: " << written.error().text() << "\n";
@@ -981,6 +1109,7 @@ int run_editor(const EditorOptions& options) {
   for (auto& thread : app->export_threads) thread.join();
   ui.autosaver->clean_exit();
   ui.autosaver.reset();
+  layer_cache.reset();
   renderer->reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
