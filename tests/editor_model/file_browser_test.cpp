@@ -159,5 +159,18 @@ TEST(FileBrowser, RecentFilesAreShortUniqueAndSurviveARestart) {
   fs::remove_all(dir);
 }
 
+TEST(FileBrowser, ADoubleClickIsTwoPressesOnTheSameEntry) {
+  FileBrowser browser;
+  // A press on sub/ enters it; 0.2 s later the first press of a double click on the file that
+  // took its row: not a double click with the folder's, and the file's second press is one.
+  EXPECT_FALSE(browser.press("/d/sub", 10.0, 0.5));
+  EXPECT_FALSE(browser.press("/d/sub/copy.json", 10.2, 0.5));
+  EXPECT_TRUE(browser.press("/d/sub/copy.json", 10.3, 0.5));
+  // A third press starts again; presses too far apart are two clicks.
+  EXPECT_FALSE(browser.press("/d/sub/copy.json", 10.4, 0.5));
+  EXPECT_FALSE(browser.press("/d/sub/copy.json", 11.0, 0.5));
+  EXPECT_TRUE(browser.press("/d/sub/copy.json", 11.4, 0.5));
+}
+
 }  // namespace
 }  // namespace doodle::editor

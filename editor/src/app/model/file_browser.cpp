@@ -161,6 +161,13 @@ std::string FileBrowser::submit() {
   return (fs::path(where.folder) / file).string();
 }
 
+bool FileBrowser::press(const std::string& path, double time, double double_click_seconds) {
+  bool second = !last_press_.empty() && path == last_press_ && time - last_press_time_ <= double_click_seconds;
+  last_press_ = second ? "" : path;  // a third press starts again
+  last_press_time_ = time;
+  return second;
+}
+
 std::string FileBrowser::selected_path() const {
   TypedPath where = interpret_typed_path(typed, listing_.folder);
   if (where.file.empty() || where.folder != listing_.folder) return "";

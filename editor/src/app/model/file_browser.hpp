@@ -61,6 +61,11 @@ class FileBrowser {
   // The file the path field names in the shown folder ("" when it names a folder): the listing
   // highlights it.
   std::string selected_path() const;
+  // A press on the entry `path` at `time` (seconds): true when it completes a double click, the
+  // second press on that same entry within `double_click_seconds`. ImGui pairs any two presses
+  // close in time and place, and a click that enters a folder puts another entry under the
+  // pointer: a quick double click on that file would pair its first press with the folder's.
+  bool press(const std::string& path, double time, double double_click_seconds);
 
   std::string typed;  // the path field
 
@@ -69,6 +74,8 @@ class FileBrowser {
   std::string extension_ = ".json";
   bool keep_file_name_ = false;
   FolderListing listing_;
+  std::string last_press_;  // the entry of the last press that did not complete a double click
+  double last_press_time_ = 0;
 };
 
 // Recent files, most recent first, without duplicates, at most `limit`.

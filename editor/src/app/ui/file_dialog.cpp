@@ -39,11 +39,14 @@ FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_presse
   bool choose_picked = false;
 
   const float width = kPlacesWidth + kListingWidth + ImGui::GetStyle().ItemSpacing.x;
-  // A click that completes a double-click lands on whatever is under the pointer after the first
-  // click acted: it chooses a file only when the first click had picked that same file, and it
-  // does nothing to a folder (the first click entered one already).
-  const bool double_click = ImGui::IsMouseDoubleClicked(ImGuiMouseButton_Left);
+  // A double click is two presses on the same entry (FileBrowser::press, not ImGui's, which pairs
+  // a press on a folder with one on the file that took its row); it chooses a file that the first
+  // click had picked.
   const std::string selected = browser.selected_path();
+  auto second_press = [&](const std::string& path) {
+    return ImGui::IsItemClicked(ImGuiMouseButton_Left) &&
+           browser.press(path, ImGui::GetTime(), ImGui::GetIO().MouseDoubleClickTime);
+  };
 
   ImGui::TextDisabled("Folder");
   ImGui::SameLine();
@@ -64,11 +67,11 @@ FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_presse
     for (const std::string& recent : ui.recent_files) {
       ImGui::PushID(recent.c_str());
       std::string name = fs::path(recent).filename().string();
-      if (ImGui::Selectable(name.c_str(), recent == selected, ImGuiSelectableFlags_AllowDoubleClick)) {
+      if (ImGui::Selectable(name.c_str(), recent == selected)) {
         pick_file = recent;
         enter_folder = fs::path(recent).parent_path().string();
-        choose_picked = double_click && recent == selected;
       }
+      if (second_press(recent) && recent == selected) choose_picked = true;
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", recent.c_str());
       ImGui::PopID();
     }
@@ -86,13 +89,13 @@ FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_presse
                         : is_file                         ? entry.name
                                                           : entry.name + "/";
     if (!is_file) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.1f, 0.3f, 0.65f, 1));
-    if (ImGui::Selectable(label.c_str(), is_file && entry.path == selected, ImGuiSelectableFlags_AllowDoubleClick)) {
-      if (is_file) {
-        pick_file = entry.path;
-        choose_picked = double_click && entry.path == selected;
-      } else if (!double_click) {
-        enter_folder = entry.path;
-      }
+    if (ImGui::Selectable(label.c_str(), is_file && entry.path == selected)) {
+      if (is_file) pick_file = entry.path;
+      else enter_folder = entry.path;
+    }
+    if (second_press(entry.path) && is_file && entry.path == selected) {
+      pick_file = entry.path;
+      choose_picked = true;
     }
     if (!is_file) ImGui::PopStyleColor();
     ImGui::PopID();
