@@ -2,7 +2,8 @@
 // and the panels, routes shortcuts to commands, asks before unsaved work is lost, autosaves,
 // offers to recover a crashed session, and sleeps in glfwWaitEventsTimeout when nothing moves.
 //
-// [SECTION] Window callbacks (pointer events are queued with their own time stamps)
+// [SECTION] Window callbacks (pointer events are queued with their own time stamps; ImGui's input
+//           is queued too and fed one transition per button and key per frame: UiInputQueue)
 // [SECTION] Prompts: unsaved changes, open, save as, export, recovery
 // [SECTION] Menu bar, toolbar, shortcuts
 // [SECTION] Main loop
@@ -15,6 +16,7 @@
 #include <imgui_stdlib.h>
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -22,11 +24,15 @@
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <condition_variable>
+#include <mutex>
 #include <thread>
 #include <time.h>
 
 #include "app/model/export_job.hpp"
+#include "app/model/ui_input_queue.hpp"
 #include "app/ui/editor_app.hpp"
+#include "app/ui/ui_layer_cache.hpp"
 
 #include <doodle/files.hpp>
 #include "app/ui/editor_ui.hpp"
@@ -37,26 +43,76 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct KeyPress {
-  int key = 0, mods = 0;
+// Writes the stats file on a thread of its own: write_file_atomically fsyncs the file and its
+// folder, which took 15 ms on a quiet disk and up to 700 ms beside a build, once a second in the
+// middle of drawing. The newest text wins; what was posted last is on disk once this is gone.
+class StatsWriter {
+ public:
+  explicit StatsWriter(std::string path) : path_(std::move(path)), thread_([this] { run(); }) {}
+  ~StatsWriter() {
+    {
+      std::lock_guard lock(mutex_);
+      done_ = true;
+    }
+    wake_.notify_one();
+    thread_.join();
+  }
+  void post(std::string text) {
+    {
+      std::lock_guard lock(mutex_);
+      pending_ = std::move(text);
+      has_pending_ = true;
+    }
+    wake_.notify_one();
+  }
+
+ private:
+  void run() {
+    std::unique_lock lock(mutex_);
+    while (true) {
+      wake_.wait(lock, [this] { return has_pending_ || done_; });
+      if (!has_pending_) return;
+      std::string text = std::move(pending_);
+      has_pending_ = false;
+      lock.unlock();
+      write_file_atomically(path_, text);  // figures only: a failure is not the user's
+      lock.lock();
+    }
+  }
+  std::string path_;
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::string pending_;
+  bool has_pending_ = false, done_ = false;
+  std::thread thread_;  // last: starts once the rest is ready
 };
 
 struct App {
   EditorUi ui;
   GLFWwindow* window = nullptr;
-  std::vector<KeyPress> keys;
   int wake_frames = 30;  // the first frames: until the window is surely mapped and exposed
   std::vector<std::thread> export_threads;
   std::string stats_path;
+  std::unique_ptr<StatsWriter> stats_writer;  // when stats_path is set
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
-  // Enter / Escape pressed while a prompt is open: its default button / Cancel. From our key
-  // callback, so that a tap shorter than a frame is not missed.
+  // Enter / Escape pressed while a prompt is open: its default button / Cancel. From the frame's
+  // key presses (imgui_state.presses), so that a text field has had the characters typed before.
   bool popup_enter = false, popup_escape = false;
   // Where the last cursor event put the pointer: button and wheel events happen there (asking
   // glfwGetCursorPos would give where the pointer is by the time the event is processed).
   double cursor_x = 0, cursor_y = 0;
+  // ImGui's pointer and keys: queued by our callbacks (ImGui's backend installs none), fed to
+  // ImGuiIO one frame at a time so that a tap within one frame is not lost. The shortcuts read
+  // the same frame's presses, so they happen in the order ImGui sees the keys.
+  UiInputQueue imgui_input;
+  UiInputState imgui_state;
+  double imgui_clock = 0;  // ImGui's time: the stamps of the events fed while some wait (feed_imgui_input)
+  // What the window shows, for the stats file: the right column's tab, the open menu and the open
+  // prompt (its title, "Replace" for the question before a file is replaced; "" if none).
+  std::string visible_tab, open_menu, open_prompt;
+  uint64_t still_redraws = 0, still_frames = 0;  // UiLayerCache: frames that drew the still windows anew, of all
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -69,6 +125,7 @@ void on_cursor(GLFWwindow* window, double x, double y) {
   App& app = app_of(window);
   app.cursor_x = x, app.cursor_y = y;
   app.ui.events.push_back({PointerEvent::move, 0, x, y, 0, glfwGetTime()});
+  app.imgui_input.push(UiInput::cursor_at(x, y), glfwGetTime());
   app.wake_frames = 3;
 }
 
@@ -76,25 +133,62 @@ void on_button(GLFWwindow* window, int button, int action, int) {
   App& app = app_of(window);
   app.ui.events.push_back({action == GLFW_PRESS ? PointerEvent::press : PointerEvent::release, button, app.cursor_x,
                            app.cursor_y, 0, glfwGetTime()});
+  app.imgui_input.push(UiInput::button_event(button, action == GLFW_PRESS), glfwGetTime());
   app.wake_frames = 3;
 }
 
-void on_scroll(GLFWwindow* window, double, double dy) {
+void on_scroll(GLFWwindow* window, double dx, double dy) {
   App& app = app_of(window);
   app.ui.events.push_back({PointerEvent::scroll, 0, app.cursor_x, app.cursor_y, dy, glfwGetTime()});
+  app.imgui_input.push(UiInput::scroll_by(dx, dy), glfwGetTime());
   app.wake_frames = 3;
 }
 
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   App& app = app_of(window);
-  if (action == GLFW_PRESS || action == GLFW_REPEAT) app.keys.push_back({key, mods});
+  // A repeat is a press for the shortcuts only: ImGui repeats held keys itself.
+  if (action == GLFW_REPEAT) app.imgui_input.push(UiInput::key_repeat(key, mods), glfwGetTime());
+  else app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS, mods), glfwGetTime());
   app.wake_frames = 3;
 }
 
-void on_char(GLFWwindow* window, unsigned) { app_of(window).wake_frames = 3; }
+void on_char(GLFWwindow* window, unsigned character) {
+  App& app = app_of(window);
+  app.imgui_input.push(UiInput::text_input(character), glfwGetTime());
+  app.wake_frames = 3;
+}
 void on_refresh(GLFWwindow* window) { app_of(window).wake_frames = 3; }
 void on_size(GLFWwindow* window, int, int) { app_of(window).wake_frames = 3; }
-void on_focus(GLFWwindow* window, int) { app_of(window).wake_frames = 3; }
+void on_focus(GLFWwindow* window, int focused) {
+  if (ImGui::GetCurrentContext()) ImGui::GetIO().AddFocusEvent(focused != 0);
+  app_of(window).wake_frames = 3;
+}
+
+// One frame's share of the queued input into ImGuiIO, after ImGui_ImplGlfw_NewFrame (which sets the
+// display size and the time, and would read the mouse as it is now, not as it was at the events).
+void feed_imgui_input(App& app, ImGuiIO& io) {
+  UiInputState& state = app.imgui_state;
+  std::vector<UiInput> frame = app.imgui_input.take_frame();
+  state.apply(frame);
+  // ImGui times double clicks (and key repeat) by its own clock: it reads when the frame's events
+  // arrived, so that frames spent catching up on a slow machine do not count (ui_clock).
+  double clock = ui_clock(app.imgui_clock, frame, state, glfwGetTime());
+  if (app.imgui_clock > 0) io.DeltaTime = float(clock - app.imgui_clock);
+  app.imgui_clock = clock;
+  io.MousePos = state.has_cursor ? ImVec2(float(state.x), float(state.y)) : ImVec2(-FLT_MAX, -FLT_MAX);
+  for (int i = 0; i < UiInputState::kButtons && i < IM_ARRAYSIZE(io.MouseDown); ++i)
+    io.MouseDown[i] = state.buttons[size_t(i)];
+  io.MouseWheel += float(state.wheel_y);
+  io.MouseWheelH += float(state.wheel_x);
+  for (int k = 0; k < UiInputState::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k)
+    io.KeysDown[k] = state.keys[size_t(k)];
+  auto down = [&](int a, int b) { return state.keys[size_t(a)] || state.keys[size_t(b)]; };
+  io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
+  io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);
+  io.KeyAlt = down(GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT);
+  io.KeySuper = down(GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER);
+  for (unsigned character : state.text) io.AddInputCharacter(character);
+}
 
 void request_quit(App& app) {
   if (app.ui.document.dirty()) {
@@ -205,6 +299,7 @@ void start_export(App& app) {
 
 void draw_prompts(App& app) {
   EditorUi& ui = app.ui;
+  app.open_prompt.clear();
   Document& document = ui.document;
   ImVec2 centre(ImGui::GetIO().DisplaySize.x * 0.5f, ImGui::GetIO().DisplaySize.y * 0.5f);
   auto open_popup = [&](bool& request, const char* name) {
@@ -217,6 +312,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_recovery, "Recover unsaved work?");
   if (ImGui::BeginPopupModal("Recover unsaved work?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Recover unsaved work?";
     if (ui.recovery) {
       ImGui::Text("doodle did not exit cleanly last time.");
       ImGui::Text("Work autosaved %.0f s ago%s%s can be restored.", ui.recovery->age_seconds,
@@ -253,6 +349,7 @@ void draw_prompts(App& app) {
   if (!waiting.empty() && !ImGui::IsPopupOpen("Load a plugin?")) ImGui::OpenPopup("Load a plugin?");
   ImGui::SetNextWindowPos(centre, ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Load a plugin?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Load a plugin?";
     ImGui::Text("The vocabulary '%s' wants to load plugins that did not come with doodle:",
                 document.scene().vocabulary ? document.scene().vocabulary->name.c_str() : "");
     for (const auto& request : waiting) ImGui::BulletText("%s  (%s)", request.plugin.c_str(), request.path.c_str());
@@ -283,6 +380,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_confirm, "Unsaved changes");
   if (ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Unsaved changes";
     ImGui::Text("Save the changes to %s first?", document.display_name().c_str());
     if (ImGui::Button("Save", ImVec2(110, 0)) || app.popup_enter) {
       ImGui::CloseCurrentPopup();
@@ -308,6 +406,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_open_dialog, "Open sketch");
   if (ImGui::BeginPopupModal("Open sketch", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Open sketch";
     FileDialogChoice choice = draw_file_dialog(ui, false, app.popup_enter, app.popup_escape);
     if (choice.cancelled || (!choice.path.empty() && open_file(ui, choice.path))) ImGui::CloseCurrentPopup();
     ImGui::EndPopup();
@@ -317,12 +416,14 @@ void draw_prompts(App& app) {
   // Kept in the middle as its size changes (the replace question is smaller than the browser).
   ImGui::SetNextWindowPos(centre, ImGuiCond_Always, ImVec2(0.5f, 0.5f));
   if (ImGui::BeginPopupModal("Save sketch as", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Save sketch as";
     auto save_and_continue = [&](const std::string& path) {
       if (!save_file_as(ui, path)) return;
       ImGui::CloseCurrentPopup();
       if (ui.pending != PendingAction::none) continue_pending(app);
     };
     if (!ui.confirm_replace.empty()) {
+      app.open_prompt = "Replace";
       ImGui::Text("%s already exists.", fs::path(ui.confirm_replace).filename().string().c_str());
       ImGui::TextDisabled("%s", fs::path(ui.confirm_replace).parent_path().string().c_str());
       ImGui::Text("Replace it with this sketch?");
@@ -350,6 +451,7 @@ void draw_prompts(App& app) {
 
   open_popup(ui.request_export_dialog, "Export");
   if (ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Export";
     ImGui::Text("doodle %s: the animation (replay timing) to", ui.export_command.c_str());
     ImGui::SetNextItemWidth(560);
     bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
@@ -397,8 +499,16 @@ void request_export(EditorUi& ui, const std::string& command, const std::string&
 void draw_menu_bar(App& app) {
   EditorUi& ui = app.ui;
   Document& document = ui.document;
+  app.open_menu.clear();
   if (!ImGui::BeginMainMenuBar()) return;
-  if (ImGui::BeginMenu("File")) {
+  // A menu of the bar: Escape closes it (ImGui's keyboard navigation, which would, is off).
+  auto begin_menu = [&app](const char* name) {
+    if (!ImGui::BeginMenu(name)) return false;
+    app.open_menu = name;
+    if (app.popup_escape) ImGui::CloseCurrentPopup();
+    return true;
+  };
+  if (begin_menu("File")) {
     if (ImGui::MenuItem("New", "Ctrl+N")) guarded(app, PendingAction::new_document);
     if (ImGui::MenuItem("Open...", "Ctrl+O")) guarded(app, PendingAction::open);
     if (ImGui::BeginMenu("Open Recent", !ui.recent_files.empty())) {
@@ -432,7 +542,7 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Quit", "Ctrl+Q")) request_quit(app);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Edit")) {
+  if (begin_menu("Edit")) {
     std::string undo_text = "Undo " + document.undo_label(), redo_text = "Redo " + document.redo_label();
     if (ImGui::MenuItem(undo_text.c_str(), "Ctrl+Z", false, document.can_undo())) undo(ui);
     if (ImGui::MenuItem(redo_text.c_str(), "Ctrl+Shift+Z", false, document.can_redo())) redo(ui);
@@ -443,7 +553,7 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Reset thresholds")) document.apply(edit::ResetThresholds{});
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("Play")) {
+  if (begin_menu("Play")) {
     if (ImGui::MenuItem(document.playback.playing ? "Pause" : "Play", "Space")) document.toggle_play();
     if (ImGui::MenuItem("Replay from the start", "R")) document.replay();
     ImGui::MenuItem("Loop", "L", &document.playback.loop);
@@ -455,7 +565,7 @@ void draw_menu_bar(App& app) {
     ImGui::TextDisabled("speed %.2fx", document.playback.speed);
     ImGui::EndMenu();
   }
-  if (ImGui::BeginMenu("View")) {
+  if (begin_menu("View")) {
     if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character)) document.set_mode(EditMode::character);
     if (ImGui::MenuItem("Motion mode", "M", document.mode() == EditMode::motion)) document.set_mode(EditMode::motion);
     ImGui::Separator();
@@ -570,7 +680,7 @@ void handle_shortcuts(App& app) {
   Document& document = ui.document;
   ImGuiIO& io = ImGui::GetIO();
   bool popup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
-  for (const KeyPress& k : app.keys) {
+  for (const KeyPress& k : app.imgui_state.presses) {
     bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     if (popup && (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER)) app.popup_enter = true;
     if (popup && k.key == GLFW_KEY_ESCAPE) app.popup_escape = true;
@@ -611,7 +721,6 @@ void handle_shortcuts(App& app) {
       default: break;
     }
   }
-  app.keys.clear();
 }
 
 void draw_right_column(App& app, const Rect& area) {
@@ -631,6 +740,7 @@ void draw_right_column(App& app, const Rect& area) {
     for (int i = 0; i < 4; ++i) {
       ImGuiTabItemFlags flags = ui.right_tab_request == i ? ImGuiTabItemFlags_SetSelected : 0;
       if (ImGui::BeginTabItem(names[i], nullptr, flags)) {
+        app.visible_tab = names[i];
         ImGui::BeginChild("panel");
         panels[i](ui);
         ImGui::EndChild();
@@ -653,11 +763,12 @@ void follow(EditorUi& ui) {
   if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
 }
 
-double process_cpu_seconds() {
+double cpu_seconds(clockid_t clock) {
   timespec now{};
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &now);
+  clock_gettime(clock, &now);
   return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
 }
+double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
 float percentile(std::vector<float> values, double p) {
   if (values.empty()) return 0;
@@ -682,6 +793,52 @@ void write_stats(App& app) {
                         {"recompute_ms", {{"recognition", app.ui.document.scene().recognition_ms},
                                           {"synthesis", app.ui.document.scene().synthesis_ms}}},
                         {"motion_points", app.ui.document.scene().motion.points.size()}};
+  // The frames drawn while the pen was down, each phase over them, and the slowest of them phase by
+  // phase: where a hitch while drawing comes from.
+  std::vector<size_t> drawing;
+  for (size_t k = 0; k < s.frame_ms.size() && k < s.phase_ms.size() && k < s.frame_drawing.size(); ++k)
+    if (s.frame_drawing[k]) drawing.push_back(k);
+  std::vector<float> drawing_ms;
+  for (size_t k : drawing) drawing_ms.push_back(s.frame_ms[k]);
+  out["drawing_frame_ms"] = {{"count", drawing_ms.size()}, {"median", percentile(drawing_ms, 0.5)},
+                             {"p95", percentile(drawing_ms, 0.95)}, {"worst", percentile(drawing_ms, 1.0)},
+                             {"over_50", std::count_if(drawing_ms.begin(), drawing_ms.end(), [](float ms) { return ms > 50; })}};
+  auto by_phase = [&](const std::vector<FramePhaseMs>& per_frame) {
+    nlohmann::json phases = nlohmann::json::object();
+    for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
+      std::vector<float> values;
+      for (size_t k : drawing)
+        if (k < per_frame.size()) values.push_back(per_frame[k][p]);
+      phases[kFramePhaseNames[p]] = {{"median", percentile(values, 0.5)}, {"p95", percentile(values, 0.95)},
+                                     {"worst", percentile(values, 1.0)}};
+    }
+    return phases;
+  };
+  // The slowest drawing frame by a measure, with its phases in wall and main-thread CPU time.
+  auto slowest = [&](auto&& measure) {
+    nlohmann::json worst = nlohmann::json::object();
+    if (drawing.empty()) return worst;
+    size_t k = *std::max_element(drawing.begin(), drawing.end(), [&](size_t a, size_t b) { return measure(a) < measure(b); });
+    worst["ms"] = s.frame_ms[k];
+    for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
+      worst["wall"][kFramePhaseNames[p]] = s.phase_ms[k][p];
+      if (k < s.phase_cpu_ms.size()) worst["cpu"][kFramePhaseNames[p]] = s.phase_cpu_ms[k][p];
+    }
+    return worst;
+  };
+  auto thread_cpu = [&](size_t k) {
+    float sum = 0;
+    if (k < s.phase_cpu_ms.size())
+      for (float ms : s.phase_cpu_ms[k]) sum += ms;
+    return sum;
+  };
+  out["drawing_phase_ms"] = by_phase(s.phase_ms);
+  out["drawing_phase_cpu_ms"] = by_phase(s.phase_cpu_ms);
+  out["worst_drawing_frame"] = slowest([&](size_t k) { return s.frame_ms[k]; });
+  out["worst_drawing_frame_by_cpu"] = slowest(thread_cpu);
+  out["stats_write_ms"] = s.stats_write_ms;
+  // How often the menu bar, toolbar and panels were rasterized anew rather than copied.
+  out["still_windows"] = {{"redrawn", app.still_redraws}, {"frames", app.still_frames}};
   // Sketch milliseconds from each gesture's end to the live animation playing it.
   std::vector<float> starts;
   for (double d : app.ui.document.live_start_delays()) starts.push_back(float(1000 * d));
@@ -690,7 +847,15 @@ void write_stats(App& app) {
   // What the window offers, for tests that drive it: the crashed session's autosave it offers to
   // restore ("" when none).
   out["recovery_offered"] = app.ui.recovery ? app.ui.recovery->autosave_path : "";
-  write_file_atomically(app.stats_path, out.dump(2) + "\n");  // figures only: a failure is not the user's
+  // The right column's tab whose content shows, and the menu of the bar that is open ("" if none).
+  out["visible_tab"] = app.visible_tab;
+  out["open_menu"] = app.open_menu;
+  // The open prompt, and the file browser's folder and path field (the Open and Save-as prompts).
+  out["open_prompt"] = app.open_prompt;
+  out["browser_folder"] = app.ui.browser.folder();
+  out["browser_field"] = app.ui.browser.typed;
+  if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
+  app.stats_writer->post(out.dump(2) + "\n");
 }
 
 }  // namespace
@@ -726,7 +891,7 @@ int run_editor(const EditorOptions& options) {
   glfwSetWindowUserPointer(window, app.get());
   glfwMakeContextCurrent(window);
   glfwSwapInterval(1);
-  // Ours first: ImGui_ImplGlfw_InitForOpenGL(window, true) chains to them.
+  // Ours only: ImGui's backend is initialised without callbacks and gets its input from our queue.
   glfwSetCursorPosCallback(window, on_cursor);
   glfwSetMouseButtonCallback(window, on_button);
   glfwSetScrollCallback(window, on_scroll);
@@ -742,13 +907,24 @@ int run_editor(const EditorOptions& options) {
   ImGui::CreateContext();
   ImGuiIO& io = ImGui::GetIO();
   io.IniFilename = nullptr;  // the layout is fixed; nothing to remember
+  // Events are stamped when the loop polls them, so on a slow machine two clicks 0.1 s apart can
+  // read a frame further apart: the desktops' own double-click time (0.4-0.5 s), not ImGui's 0.3.
+  io.MouseDoubleClickTime = 0.5f;
   ImGui::StyleColorsLight();
   ImGui::GetStyle().FrameRounding = 3;
   ImGui::GetStyle().WindowRounding = 0;
   const char* font = "/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf";
   std::error_code font_error;
   if (fs::exists(font, font_error)) io.Fonts->AddFontFromFileTTF(font, 15.0f);
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplGlfw_InitForOpenGL(window, false);
+  {
+    // The keys whose state ImGui reads: its key map (set by the backend) and the modifiers.
+    std::vector<int> state_keys(std::begin(io.KeyMap), std::end(io.KeyMap));
+    for (int key : {GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL, GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT,
+                    GLFW_KEY_LEFT_ALT, GLFW_KEY_RIGHT_ALT, GLFW_KEY_LEFT_SUPER, GLFW_KEY_RIGHT_SUPER})
+      state_keys.push_back(key);
+    app->imgui_input.set_state_keys(state_keys);
+  }
   ImGui_ImplOpenGL3_Init("#version 330 core");
 
   auto renderer = GlRenderer::create();
@@ -792,10 +968,12 @@ int run_editor(const EditorOptions& options) {
   if (ui.recovery) ui.request_recovery = true;
 
   DrawList scene;
+  auto layer_cache = std::make_unique<UiLayerCache>();  // GL objects: goes before the context
   std::string title;
   double next_frame = 0, last_frame = glfwGetTime();
   while (!ui.quit) {
-    bool busy = document.animating() || app->wake_frames > 0 || ui.drawing;
+    // Queued input for ImGui keeps frames coming until it is all fed.
+    bool busy = document.animating() || app->wake_frames > 0 || ui.drawing || !app->imgui_input.empty();
     if (busy) {
       double wait = next_frame - glfwGetTime();
       if (wait > 0) glfwWaitEventsTimeout(wait);
@@ -817,9 +995,19 @@ int run_editor(const EditorOptions& options) {
     const double dt = std::min(0.1, frame_start - last_frame);
     last_frame = frame_start;
     const bool animating = document.animating() || ui.drawing;
+    // Phase times of this frame (PerformanceStats::phase_ms): each lap ends the phase named.
+    FramePhaseMs phases{}, phases_cpu{};
+    double lap_start = frame_start, lap_cpu_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    auto lap = [&](FramePhase phase) {
+      double now = glfwGetTime(), cpu = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+      phases[size_t(phase)] += float((now - lap_start) * 1000);
+      phases_cpu[size_t(phase)] += float((cpu - lap_cpu_start) * 1000);
+      lap_start = now, lap_cpu_start = cpu;
+    };
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    feed_imgui_input(*app, io);
     ImGui::NewFrame();
     float width = io.DisplaySize.x, height = io.DisplaySize.y;
     float menu_h = ImGui::GetFrameHeight(), tool_h = ImGui::GetFrameHeightWithSpacing() + 12;
@@ -834,7 +1022,10 @@ int run_editor(const EditorOptions& options) {
     }
 
     handle_shortcuts(*app);
+    const bool was_drawing = ui.drawing;
     process_canvas_input(ui);
+    const bool drawing_frame = was_drawing || ui.drawing;
+    lap(FramePhase::input);
     document.tick(dt, frame_start);
     follow(ui);
     ui.autosaver->update(document, frame_start);
@@ -843,6 +1034,7 @@ int run_editor(const EditorOptions& options) {
       for (auto& [ok, text] : ui.export_results) document.log.add(ok ? LogLevel::info : LogLevel::error, text);
       ui.export_results.clear();
     }
+    lap(FramePhase::tick);
 
     draw_menu_bar(*app);
     draw_toolbar(*app, toolbar);
@@ -854,15 +1046,18 @@ int run_editor(const EditorOptions& options) {
     app->popup_enter = app->popup_escape = false;
     draw_canvas_overlay(ui);
     ImGui::Render();
+    lap(FramePhase::panels);
 
     int fb_w = 0, fb_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.93f, 0.93f, 0.93f, 1);
+    const float clear_color[4] = {0.93f, 0.93f, 0.93f, 1};
+    glClearColor(clear_color[0], clear_color[1], clear_color[2], clear_color[3]);
     glClear(GL_COLOR_BUFFER_BIT);
     float scale_x = width > 0 ? fb_w / width : 1, scale_y = height > 0 ? fb_h / height : 1;
     build_canvas_scene(ui, scene);
+    lap(FramePhase::scene);
     View view;
     view.x = int(ui.canvas.x * scale_x);
     view.width = int(ui.canvas.w * scale_x);
@@ -870,13 +1065,25 @@ int run_editor(const EditorOptions& options) {
     view.y = fb_h - int((ui.canvas.y + ui.canvas.h) * scale_y);
     view.pixel_ratio = scale_y;
     (*renderer)->draw(scene, ui.camera, view);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    // The menu bar, the toolbar and the panels are copied from the last frame while unchanged.
+    const std::vector<StillWindow> still = {{"##MainMenuBar", {0, 0}, {width, menu_h}},
+                                            {"##toolbar", {toolbar.x, toolbar.y}, {toolbar.x + toolbar.w, toolbar.y + toolbar.h}},
+                                            {"##panels", {right.x, right.y}, {right.x + right.w, right.y + right.h}}};
+    layer_cache->render(ImGui::GetDrawData(), still, clear_color,
+                       ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+    app->still_redraws = layer_cache->rerenders();
+    ++app->still_frames;
+    lap(FramePhase::render);
     glfwSwapBuffers(window);
+    lap(FramePhase::swap);
 
     const double frame_end = glfwGetTime();
     ++ui.stats.frames;
     if (animating) {
       ui.stats.frame_ms.push_back(float((frame_end - frame_start) * 1000));
+      ui.stats.phase_ms.push_back(phases);
+      ui.stats.phase_cpu_ms.push_back(phases_cpu);
+      ui.stats.frame_drawing.push_back(drawing_frame);
       ui.stats.frame_cpu_ms.push_back(float((process_cpu_seconds() - frame_cpu_start) * 1000));
     }
     for (double t : ui.pending_latency_events) ui.stats.latency_ms.push_back(float((frame_end - t) * 1000));
@@ -888,11 +1095,13 @@ int run_editor(const EditorOptions& options) {
     }
     if (frame_end - app->last_stats_write > 1.0) {
       write_stats(*app);
-      app->last_stats_write = frame_end;
+      app->last_stats_write = glfwGetTime();
+      ui.stats.stats_write_ms = std::max(ui.stats.stats_write_ms, float((app->last_stats_write - frame_end) * 1000));
     }
   }
 
   write_stats(*app);
+  app->stats_writer.reset();  // the last figures are on disk before the exit
   if (!options.record_input.empty()) {
     if (auto written = write_file_atomically(options.record_input, write_input_log(document.input_events())); !written)
       std::cerr << "doodle: error: " << written.error().text() << "\n";
@@ -900,6 +1109,7 @@ int run_editor(const EditorOptions& options) {
   for (auto& thread : app->export_threads) thread.join();
   ui.autosaver->clean_exit();
   ui.autosaver.reset();
+  layer_cache.reset();
   renderer->reset();
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
