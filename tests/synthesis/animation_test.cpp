@@ -142,6 +142,53 @@ TEST(Animation, LowJumpArcsAreRaisedToAFeasibleApexAndClearTheGround) {
     EXPECT_GT(joints[size_t(foot)].y, human.hip_height - human.leg_length + 0.05) << "the feet leave the ground";
 }
 
+TEST(StageTiming, AJumpDrawnTooFastIsCompressedAndSaysSoOneDrawnSlowlyIsNot) {
+  Skeleton human = make_preset_human();
+  Animation quick = make(human, {make_motion("jump", 0, 1.4, 0, 0.45, 1.5)});
+  Animation slow = make(human, {make_motion("jump", 0, 1.4, 0, 1.6, 1.5)});
+  ASSERT_EQ(quick.playback().size(), 1u);
+  EXPECT_TRUE(quick.playback()[0].compressed);
+  EXPECT_EQ(quick.playback()[0].dropped_keys, std::vector<std::string>{"crouch"});
+  EXPECT_FALSE(slow.playback()[0].compressed);
+  EXPECT_TRUE(slow.playback()[0].dropped_keys.empty());
+  EXPECT_NEAR(quick.duration(), 0.45, 1e-9);  // timing wins
+  EXPECT_NEAR(slow.duration(), 1.6, 1e-9);
+}
+
+TEST(StageTiming, TheSpeedLimitsAreTheVocabularysData) {
+  // The same quick drawing for a body allowed to move much faster plays its program in full.
+  SynthesisOptions fast;
+  fast.limits.joint_speed = 5000;
+  fast.limits.limb_speed = 50;
+  Animation quick = make(make_preset_human(), {make_motion("jump", 0, 1.4, 0, 0.45, 1.5)}, fast);
+  EXPECT_FALSE(quick.playback()[0].compressed);
+}
+
+TEST(Flight, ADrawingImplyingTooMuchGravityJumpsLowerAndSaysSo) {
+  Skeleton human = make_preset_human();
+  std::vector<Motion> jump = {make_motion("jump", 0, 1.4, 0, 0.5, 1.6)};
+  SynthesisOptions cartoon;
+  cartoon.limits.gravity_max = 1000;
+  const MotionPlayback drawn = make(human, jump, cartoon).playback()[0];
+  const MotionPlayback capped = make(human, jump).playback()[0];  // the default range
+  EXPECT_GT(drawn.implied_gravity, MotionLimits{}.gravity_max);
+  EXPECT_DOUBLE_EQ(drawn.gravity, drawn.implied_gravity);
+  EXPECT_NEAR(drawn.apex_height, 1.6, 1e-9);
+  EXPECT_DOUBLE_EQ(capped.gravity, MotionLimits{}.gravity_max);
+  EXPECT_LT(capped.apex_height, 1.6 - 0.1);
+}
+
+TEST(Flight, ADoubleFlipTurnsAtASteadyRateInMidAir) {
+  Animation flip = make(make_preset_human(), {make_motion("back_flip", 0, 1.0, 0, 1.5, 2.2, 0.5, 2)});
+  // Mid-flight (around the drawn apex, 0.75 s) every 60 fps frame turns the body by the same angle.
+  std::vector<double> per_frame;
+  for (double t = 0.65; t < 0.85; t += 1.0 / 60) per_frame.push_back(flip.body_turn(t + 1.0 / 60) - flip.body_turn(t));
+  ASSERT_FALSE(per_frame.empty());
+  EXPECT_LT(per_frame.front(), -5.0);  // a back flip turns counter-clockwise
+  for (double turn : per_frame) EXPECT_NEAR(turn, per_frame.front(), 1e-6);
+  EXPECT_NEAR(flip.body_turn(1.5), -720, 1e-9);
+}
+
 TEST(Bake, FramesSpanTheDoodleAtTheAskedRate) {
   Skeleton human = make_preset_human();
   SynthesisOptions options;

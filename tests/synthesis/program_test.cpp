@@ -21,9 +21,24 @@ TEST(Programs, EveryMotionTypeHasAValidProgram) {
   for (const Diagnostic& problem : validate_programs(programs)) ADD_FAILURE() << problem.text();
 }
 
-std::string first_problem(json program) {
-  auto problems = validate_programs(json{{"walk", std::move(program)}});
+std::string first_problem(json program, const std::string& name = "walk") {
+  auto problems = validate_programs(json{{name, std::move(program)}});
   return problems.empty() ? "" : problems.front().text();
+}
+
+TEST(Programs, StageTimingFieldsAreCheckedWithTheirPlace) {
+  json jump = human_programs()["jump"];
+  json last_optional = jump;
+  last_optional["stages"][2]["optional"] = true;  // "rise", the last ascent stage
+  EXPECT_EQ(first_problem(last_optional, "jump"),
+            "programs.jump.stages[2].optional: the last stage of its time group cannot be optional (no later key to go on to)");
+  json not_boolean = jump;
+  not_boolean["stages"][0]["optional"] = "yes";
+  EXPECT_EQ(first_problem(not_boolean, "jump"), "programs.jump.stages[0].optional: expected true or false");
+  json bad_shrink = jump;
+  bad_shrink["stages"][4]["shrink"] = -1;
+  EXPECT_NE(first_problem(bad_shrink, "jump").find("programs.jump.stages[4].shrink: -1 is outside"), std::string::npos)
+      << first_problem(bad_shrink, "jump");
 }
 
 TEST(Programs, BrokenDataIsReportedWithItsPlace) {

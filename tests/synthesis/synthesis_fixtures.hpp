@@ -14,16 +14,21 @@
 
 namespace doodle::test {
 
-// programs/*.json of vocabularies/human, by file stem, as the vocabulary loader hands them over.
-inline nlohmann::json human_programs() {
+// The programs of a bundled vocabulary (the folder its vocabulary.json names, *.json by file
+// stem), as the vocabulary loader hands them over.
+inline nlohmann::json vocabulary_programs(const std::string& vocabulary) {
+  const std::filesystem::path folder = source_path("vocabularies/" + vocabulary);
+  std::ifstream description(folder / "vocabulary.json");
+  const std::string programs_folder = nlohmann::json::parse(description).value("programs", std::string("programs"));
   nlohmann::json programs = nlohmann::json::object();
-  for (const auto& entry : std::filesystem::directory_iterator(source_path("vocabularies/human/programs"))) {
+  for (const auto& entry : std::filesystem::directory_iterator(folder / programs_folder)) {
     if (entry.path().extension() != ".json") continue;
     std::ifstream in(entry.path());
     programs[entry.path().stem().string()] = nlohmann::json::parse(in);
   }
   return programs;
 }
+inline nlohmann::json human_programs() { return vocabulary_programs("human"); }
 
 // A gesture from x0 to x1 over [t0, t1] whose apex (height above the ground) comes at alpha of
 // the way through in time and space.

@@ -75,5 +75,24 @@ TEST(ComFlight, ThroughTakeoffApexTouchdownWithZeroVerticalSpeedAtApex) {
   EXPECT_NEAR((flight.position(0.7 + h).y - flight.position(0.7).y) / h, flight.velocity(0.7).y, 1e-4);
 }
 
+TEST(Ballistic, OneGravityCarriesTheFlightThroughItsApexInTheDrawnTime) {
+  // From 1.0 m up to 1.5 m and down to 0.9 m in 0.6 s: the two halves fall under one gravity.
+  auto fit = fit_ballistic(1.0, 0.9, 1.5, 0.6, 2, 1000);
+  EXPECT_DOUBLE_EQ(fit.gravity, fit.implied_gravity);
+  EXPECT_NEAR(fit.apex_height, 1.5, 1e-12);
+  EXPECT_NEAR(0.5 * fit.gravity * fit.t_apex * fit.t_apex, 0.5, 1e-9);
+  EXPECT_NEAR(0.5 * fit.gravity * (0.6 - fit.t_apex) * (0.6 - fit.t_apex), 0.6, 1e-9);
+}
+
+TEST(Ballistic, AGravityOutsideTheRangeIsClampedAndTheApexFollows) {
+  auto drawn = fit_ballistic(1.0, 1.0, 1.5, 0.3, 2, 1000);  // 0.5 m up and down in 0.3 s: about 44 m/s^2
+  auto capped = fit_ballistic(1.0, 1.0, 1.5, 0.3, 2, 20);
+  EXPECT_GT(drawn.implied_gravity, 20);
+  EXPECT_DOUBLE_EQ(capped.gravity, 20);
+  EXPECT_LT(capped.apex_height, 1.5);
+  EXPECT_NEAR(capped.apex_height - 1.0, 0.5 * 20 * 0.15 * 0.15, 1e-6);  // symmetric: half the time up
+  EXPECT_NEAR(capped.t_apex, 0.15, 1e-6);
+}
+
 }  // namespace
 }  // namespace doodle::synthesis

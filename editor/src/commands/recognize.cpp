@@ -17,6 +17,9 @@ int run(const Args& args) {
   if (!scene) return code;
   Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
   nlohmann::json out = recognition_to_json(recognition, scene->vocabulary->name);
+  // What synthesis noted (a motion compressed to its drawn time, a flight's gravity); a program
+  // that does not load is `bake`'s error to report, not recognition's.
+  if (auto animation = animate_recognition(*scene, recognition)) add_playback_notes(out, *animation);
   if (args.has("--json")) {
     std::cout << out.dump(2) << "\n";
     return kExitOk;

@@ -22,6 +22,13 @@ struct LoadedScene {
 // Loads the vocabulary the sketch names, resolves a preset, infers the skeleton. A vocabulary
 // that needs a plugin the policy does not allow is an error that names the plugin.
 Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& policy = {});
+// Synthesis of a loaded scene's recognized motions (replay timing, the vocabulary's motion
+// limits; t = 0 at the first motion point). Fails as synthesize does.
+Result<Animation> animate_recognition(const LoadedScene& scene, const Recognition& recognition);
+// Adds what synthesis noted about each motion to recognition_to_json's "motions" (docs/contract.md,
+// "recognize --json"): "notes" (["compressed"] when it was) and, for flights, "implied_gravity"
+// and "gravity".
+void add_playback_notes(nlohmann::json& recognition_json, const Animation& animation);
 // load_scene + recognize + synthesize (replay timing).
 struct AnimatedScene {
   LoadedScene scene;

@@ -5,6 +5,7 @@
 #include <doodle/character.hpp>
 #include <doodle/diagnostics.hpp>
 #include <doodle/motion.hpp>
+#include <doodle/motion_limits.hpp>
 
 #include <array>
 #include <limits>
@@ -30,6 +31,19 @@ struct SynthesisOptions {
   double end_time = -1;              // the doodle's end (sketch time); < 0: the last motion's end
   // Sketch time of t = 0, the first motion point; NaN (default): the first motion's t0.
   double start_time = std::numeric_limits<double>::quiet_NaN();
+  MotionLimits limits;  // the vocabulary's (Vocabulary::motion_limits)
+};
+
+// How synthesis played one motion in its drawn time (docs/synthesis.md, "Stages that adapt to
+// the drawn time"): what `recognize --json` and the inspector show about it.
+struct MotionPlayback {
+  // Drawn faster than its program plays within the speed limits even with its stages retimed:
+  // optional keys were dropped and moves made smaller so that the drawn timing holds.
+  bool compressed = false;
+  std::vector<std::string> dropped_keys;  // the stages whose keys were left out, in order
+  double implied_gravity = 0;             // m/s^2 the drawn flight time and apex imply; 0 without a flight
+  double gravity = 0;                     // m/s^2 the flight uses (implied_gravity within the limits)
+  double apex_height = 0;                 // m, the COM apex it reaches: the drawn one unless gravity was clamped
 };
 
 // Ground contact of one foot at a moment: planted (fixed on the ground, IK holds it), sliding
@@ -47,9 +61,14 @@ class Animation {
   void sample_into(double t, Pose& pose) const;  // same, reusing pose's storage
   int motion_at(double t) const;           // index into the motions, -1 between motions
   FootState foot_state(double t, int leg) const;  // leg 0: right (sketched), 1: left
+  // Whole-body turn of flips at t, degrees, clockwise positive, accumulated over the doodle (the
+  // keyframed lean, `pitch`, comes on top): how far the body has rotated as one piece.
+  double body_turn(double t) const;
   // Joint positions of the pose at t (world space, metres); joints the skeleton lacks stay at the hip.
   void joints_into(double t, Pose& scratch, std::array<Vec2, size_t(JointId::count)>& joints) const;
   const Skeleton& skeleton() const;
+  // One per motion given to synthesize, in order.
+  const std::vector<MotionPlayback>& playback() const;
   struct Data;
   std::shared_ptr<const Data> data;
 };
@@ -111,6 +130,15 @@ struct ComFlight {
   Vec2 velocity(double t) const;
 };
 ComFlight fit_com_flight(Vec2 start, double t0, double apex_height, double t_apex, Vec2 end, double t1);
+
+// A ballistic flight (one gravity) of flight_time from height y0 to y1 over apex_height: the
+// gravity that implies, that gravity clamped to [gravity_min, gravity_max], the apex the clamped
+// gravity reaches in that time (apex_height when it was not clamped) and when, after take-off.
+struct BallisticFit {
+  double implied_gravity = 0, gravity = 0, apex_height = 0, t_apex = 0;
+};
+BallisticFit fit_ballistic(double y0, double y1, double apex_height, double flight_time, double gravity_min,
+                           double gravity_max);
 
 }  // namespace synthesis
 

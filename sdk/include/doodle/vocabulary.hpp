@@ -4,6 +4,7 @@
 #pragma once
 #include <doodle/character.hpp>
 #include <doodle/diagnostics.hpp>
+#include <doodle/motion_limits.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/tokenizer.hpp>
 
@@ -116,6 +117,7 @@ struct Vocabulary {
   CharacterKind kind = CharacterKind::human;
   RecognitionThresholds thresholds;
   CharacterThresholds character_thresholds;
+  MotionLimits motion_limits;  // how fast synthesis may move the body (motion_limits.hpp)
   std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
   std::vector<std::string> plugin_names;
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded

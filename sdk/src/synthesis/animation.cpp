@@ -38,6 +38,7 @@ double Animation::duration() const { return data ? data->duration : 0; }
 double Animation::start_time() const { return data ? data->start_time : 0; }
 
 const Skeleton& Animation::skeleton() const { return (data ? *data : empty_data()).skeleton; }
+const std::vector<MotionPlayback>& Animation::playback() const { return (data ? *data : empty_data()).playback; }
 
 Pose Animation::sample(double t) const {
   Pose pose;
@@ -65,6 +66,12 @@ void Animation::joints_into(double t, Pose& scratch, std::array<Vec2, size_t(Joi
 int Animation::motion_at(double t) const {
   if (!data) return -1;
   return data->segments[synthesis::segment_index(*data, std::clamp(t, 0.0, data->duration))].motion;
+}
+
+double Animation::body_turn(double t) const {
+  if (!data) return 0;
+  const synthesis::Segment& segment = data->segments[synthesis::segment_index(*data, std::clamp(t, 0.0, data->duration))];
+  return segment.flight >= 0 ? synthesis::flight_turn(data->flights[size_t(segment.flight)], t) : segment.turn_base;
 }
 
 FootState Animation::foot_state(double t, int leg) const {

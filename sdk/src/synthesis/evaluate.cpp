@@ -119,15 +119,19 @@ FootSample sample_foot(const Data& data, int leg, double t, const Channels& ch) 
 }
 
 double flight_turn(const FlightSpan& flight, double t) {
-  // Nearly constant spin (angular momentum is conserved in flight), eased in and out over the
-  // first and last fifth so the turn starts and stops without a jolt.
-  constexpr double ease = 0.2;
+  // A steady spin (angular momentum is conserved in flight) between the feet leaving and
+  // reaching the ground, eased in and out over those blends: at full spin, feet reaching for a
+  // fixed landing spot would whip round (measured: a double flip's ankle 0.49 against 0.33 m a frame).
   double length = flight.t1 - flight.t0;
-  double u = std::clamp(length > 1e-9 ? (t - flight.t0) / length : 1.0, 0.0, 1.0);
-  double turned = u < ease       ? u * u / (2 * ease * (1 - ease))
-                  : u > 1 - ease ? 1 - (1 - u) * (1 - u) / (2 * ease * (1 - ease))
-                                 : (u - ease / 2) / (1 - ease);
-  return flight.turn_base + flight.turn_delta * turned;
+  if (length <= 1e-9) return flight.turn_base + flight.turn_delta;
+  double a = std::clamp(flight.blend_out / length, 1e-6, 0.5), b = std::clamp(flight.blend_in / length, 1e-6, 0.5);
+  double u = std::clamp((t - flight.t0) / length, 0.0, 1.0);
+  // Rate 0 at both ends rising linearly to a plateau over [a, 1 - b]: area a/2 + (1 - a - b) + b/2.
+  double area = 1 - 0.5 * (a + b);
+  double turned = u < a       ? 0.5 * u * u / a
+                  : u > 1 - b ? area - 0.5 * (1 - u) * (1 - u) / b
+                              : 0.5 * a + (u - a);
+  return flight.turn_base + flight.turn_delta * turned / area;
 }
 
 Vec2 stance_root(const Data& data, const Segment& segment, double t, const Channels& ch, const FootSample (&feet)[2],
@@ -176,8 +180,8 @@ void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
   hip = flight->com.position(t) - com_offset(rig, angles);
   // Feet leave their take-off spots and reach their landing spots: blend the keyframed (free) feet
   // with their ground paths near both ends of the flight.
-  double blend = std::max(flight->blend * (flight->t1 - flight->t0), 1e-9);
-  double free = smoothstep((t - flight->t0) / blend) * smoothstep((flight->t1 - t) / blend);
+  double free = smoothstep((t - flight->t0) / std::max(flight->blend_out, 1e-9)) *
+                smoothstep((flight->t1 - t) / std::max(flight->blend_in, 1e-9));
   if (free < 1) {
     // Angles of the free legs turn with the body in a flip: blend them unwrapped, counting the
     // turn made since take-off (first half) or still to make before touch-down (second half), so

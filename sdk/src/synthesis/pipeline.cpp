@@ -43,21 +43,38 @@ Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& pol
   return scene;
 }
 
+Result<Animation> animate_recognition(const LoadedScene& scene, const Recognition& recognition) {
+  SynthesisOptions options;
+  options.timing = Timing::replay;
+  options.limits = scene.vocabulary->motion_limits;
+  if (!scene.motion.points.empty()) {
+    // docs/contract.md: t = 0 is the first motion point, even when the first motion starts later.
+    options.start_time = scene.motion.points.front().t;
+    options.end_time = scene.motion.points.back().t;
+  }
+  return synthesize(scene.skeleton, recognition.motions, scene.vocabulary->programs, options);
+}
+
+void add_playback_notes(nlohmann::json& recognition_json, const Animation& animation) {
+  if (!recognition_json.contains("motions") || !recognition_json["motions"].is_array()) return;
+  nlohmann::json& motions = recognition_json["motions"];
+  const std::vector<MotionPlayback>& playback = animation.playback();
+  for (size_t i = 0; i < motions.size() && i < playback.size(); ++i) {
+    if (playback[i].compressed) motions[i]["notes"] = nlohmann::json::array({"compressed"});
+    if (playback[i].implied_gravity > 0) {
+      motions[i]["implied_gravity"] = playback[i].implied_gravity;
+      motions[i]["gravity"] = playback[i].gravity;
+    }
+  }
+}
+
 Result<AnimatedScene> animate_scene(const SketchFile& sketch, const PluginPolicy& policy) {
   auto scene = load_scene(sketch, policy);
   if (!scene) return scene.error();
   AnimatedScene animated;
   animated.scene = std::move(scene.value());
   animated.recognition = recognize(animated.scene.motion, *animated.scene.vocabulary, animated.scene.thresholds);
-  SynthesisOptions options;
-  options.timing = Timing::replay;
-  if (!animated.scene.motion.points.empty()) {
-    // docs/contract.md: t = 0 is the first motion point, even when the first motion starts later.
-    options.start_time = animated.scene.motion.points.front().t;
-    options.end_time = animated.scene.motion.points.back().t;
-  }
-  auto animation = synthesize(animated.scene.skeleton, animated.recognition.motions,
-                              animated.scene.vocabulary->programs, options);
+  auto animation = animate_recognition(animated.scene, animated.recognition);
   if (!animation) return animation.error();
   animated.animation = std::move(animation.value());
   return animated;

@@ -27,6 +27,7 @@ constexpr NumberRange kLiftRange{0, 1, "leg lengths"};
 constexpr NumberRange kMinApexRiseRange{0, 10, "leg lengths"};
 constexpr NumberRange kFlightBlendRange{0, 0.5, "of the flight", true};
 constexpr NumberRange kTurnsRange{0, 8, "whole turns"};
+constexpr NumberRange kShrinkRange{0, 10, "(priority: highest gives its time first)"};
 
 const NumberRange& channel_range(const std::string& name) {
   if (name == "hip_height") return kHipHeightRange;
@@ -143,6 +144,16 @@ std::optional<Diagnostic> parse_stage(StageSpec& stage, const json& data, const 
       return make_error(where + ".contact", "expected a state or {\"swing\": state, \"stance\": state}");
     }
   }
+  stage.shrink = stage.root == RootMode::flight ? 0 : 1;
+  if (data.contains("shrink")) {
+    auto shrink = read_number(data["shrink"], kShrinkRange, where + ".shrink");
+    if (!shrink) return shrink.error();
+    stage.shrink = *shrink;
+  }
+  if (data.contains("optional")) {
+    if (!data["optional"].is_boolean()) return make_error(where + ".optional", "expected true or false");
+    stage.optional = data["optional"].get<bool>();
+  }
   if (stage.root == RootMode::flight && (stage.contact[0] != FootState::air || stage.contact[1] != FootState::air))
     return make_error(where + ".contact", "a flight stage needs both feet in the air");
   stage.key = base;
@@ -226,6 +237,12 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
                                              std::to_string(sums[2]) + "; each must sum to 1");
   if (program.stages.front().root != RootMode::stance || program.stages.back().root != RootMode::stance)
     return make_error(where + ".stages", "the first and the last stage must have root \"stance\"");
+  // A dropped key hands its move to the next stage of its time group: the last of a group has none.
+  for (size_t i = 0; i < program.stages.size(); ++i)
+    if (program.stages[i].optional &&
+        (i + 1 == program.stages.size() || program.stages[i + 1].basis != program.stages[i].basis))
+      return make_error(where + ".stages[" + std::to_string(i) + "].optional",
+                        "the last stage of its time group cannot be optional (no later key to go on to)");
   return program;
 }
 

@@ -44,6 +44,12 @@ struct StageSpec {
   RootMode root = RootMode::stance;
   std::array<FootState, 2> contact{FootState::planted, FootState::planted};  // by role
   Channels key{};  // by role: values in data units (degrees, fractions)
+  // When the drawn time is too short for the program at the vocabulary's speed limits: stages
+  // with the highest `shrink` give their spare time first (0: never; flights default to 0, their
+  // time is the flight's), and an `optional` key may be dropped, the move going straight on to
+  // the next key of the same time group.
+  double shrink = 1;
+  bool optional = false;
 };
 
 struct ProgramSpec {

@@ -2,6 +2,7 @@
 // motion's staged program (stage timing from the sketch's ascent/descent times, keys at stage
 // ends, foot intervals from the contact states), then fit the COM flights to the stance poses
 // around them and set the velocity-continuity modifiers of take-off and landing stages.
+#include "synthesis/stage_timing.hpp"
 #include "synthesis/timeline.hpp"
 
 #include <algorithm>
@@ -16,6 +17,7 @@ namespace {
 using nlohmann::json;
 
 constexpr double kShortGap = 0.3;  // gaps shorter than this get no standing key of their own
+constexpr double kLongestFeetBlend = 0.4;  // of a flight: the most either feet blend may take
 
 ProgramSpec builtin_hold() {
   ProgramSpec hold;
@@ -45,7 +47,7 @@ struct Scheduled {
 
 class Builder {
  public:
-  Builder(Data& data, const ProgramSpec& hold) : data_(data), hold_(hold) {}
+  Builder(Data& data, const ProgramSpec& hold, const MotionLimits& limits) : data_(data), hold_(hold), limits_(limits) {}
 
   void begin(double foot_x) {
     foot_x_ = {foot_x, foot_x};
@@ -73,18 +75,17 @@ class Builder {
     if (std::abs(foot_x_[0] - foot_x_[1]) >= 0.01) swing = (foot_x_[0] - foot_x_[1]) * dir < 0 ? 0 : 1;  // trailing foot
     const int side_of[2] = {swing, 1 - swing};
 
-    // Stage timing: fixed fractions of the drawn ascent, descent or whole duration.
+    // Stage timing: fractions of the drawn ascent, descent or whole duration, adapted to the
+    // speed limits (stage_timing.hpp).
     double length = std::max(0.0, motion.t1 - motion.t0);
     double apex = length > 0 ? std::clamp(motion.t_apex, motion.t0 + 0.1 * length, motion.t1 - 0.1 * length) : motion.t0;
     double ascent = apex - motion.t0, descent = length - ascent;
-    std::vector<double> ends;
-    double t = start;
-    for (const StageSpec& stage : program.stages) {
-      double basis = stage.basis == TimeBasis::motion ? length : stage.basis == TimeBasis::ascent ? ascent : descent;
-      t += stage.fraction * basis;
-      ends.push_back(t);
-    }
-    ends.back() = start + length;
+    std::vector<Channels> keys;
+    for (const StageSpec& stage : program.stages) keys.push_back(to_sides(stage.key, swing));
+    const StagePlan plan = plan_stages(rig, program, keys, data_.keys.back().channels, start, ascent, descent, dir, limits_);
+    const std::vector<double>& ends = plan.ends;
+    data_.playback[index].compressed = plan.compressed;
+    data_.playback[index].dropped_keys = plan.dropped;
     const double apex_time = start + ascent;
 
     // Where each foot ends up.
@@ -164,7 +165,7 @@ class Builder {
         segment.turn_base = data_.flights.back().turn_base;
       }
       data_.segments.push_back(segment);
-      add_key(ends[s], to_sides(stage.key, swing));
+      if (plan.kept[s]) add_key(ends[s], plan.keys[s]);
     }
     last_swing_ = swing;
     travel_ = dir;
@@ -182,6 +183,7 @@ class Builder {
 
   Data& data_;
   const ProgramSpec& hold_;
+  const MotionLimits& limits_;
   std::array<double, 2> foot_x_{0, 0};
   int last_swing_ = 1;  // the first step swings the right (sketched) leg
   double travel_ = 1;
@@ -197,9 +199,32 @@ Vec2 raw_stance_root(const Data& data, const Segment& segment, double t) {
   return stance_root(data, segment, t, ch, feet, false);
 }
 
+// Seconds the feet need at the limb speed limit to go between their ground spots at ground_t and
+// the free (keyframed) legs at free_t, both relative to the hip.
+double feet_blend_time(const Data& data, const FlightSpan& flight, double ground_t, double free_t,
+                       const MotionLimits& limits) {
+  const Rig& rig = data.rig;
+  Channels ground, free;
+  sample_channels(data, ground_t, ground);
+  sample_channels(data, free_t, free);
+  BoneAngles angles;
+  keyframe_angles(rig, free, free[kPitch] + flight_turn(flight, free_t), angles);
+  const Vec2 hip = flight_root(data, flight, ground_t);
+  double longest = 0;
+  for (int leg = 0; leg < 2; ++leg) {
+    const LegBones& bones = rig.legs[size_t(leg)];
+    FootSample foot = sample_foot(data, leg, ground_t, ground);
+    Vec2 path_ball = foot.ball - hip, path_ankle = path_ball - direction(foot.foot_angle) * bones.foot_length;
+    Vec2 free_ankle = free_ankle_offset(rig, leg, angles);
+    Vec2 free_ball = free_ankle + direction(angles[size_t(bones.foot)]) * bones.foot_length;
+    longest = std::max({longest, glm::length(free_ankle - path_ankle), glm::length(free_ball - path_ball)});
+  }
+  return kPeakToMean * longest / limits.limb_speed;
+}
+
 // Fits each flight to the stance poses it leaves and lands in, then sets the take-off and landing
 // modifiers that make the hip's velocity continuous across both ends.
-void fit_flights(Data& data) {
+void fit_flights(Data& data, const MotionLimits& limits) {
   for (size_t f = 0; f < data.flights.size(); ++f) {
     FlightSpan& flight = data.flights[f];
     size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
@@ -208,8 +233,25 @@ void fit_flights(Data& data) {
     Vec2 start = raw_stance_root(data, takeoff, flight.t0) + free_com_offset(data, flight.t0, flight.turn_base);
     Vec2 end = raw_stance_root(data, landing, flight.t1) +
                free_com_offset(data, flight.t1, flight.turn_base + flight.turn_delta);
+    // One gravity for the whole flight (a ballistic arc through take-off, apex and touch-down):
+    // the drawing's when it lies within the vocabulary's range, else the nearer bound, the apex
+    // height following from it.
     double apex = std::max(flight.wanted_apex, std::max(start.y, end.y) + flight.min_rise);
-    flight.com = fit_com_flight(start, flight.t0, apex, flight.t_apex, end, flight.t1);
+    const BallisticFit fit = fit_ballistic(start.y, end.y, apex, flight.t1 - flight.t0, limits.gravity_min, limits.gravity_max);
+    flight.t_apex = flight.t0 + fit.t_apex;
+    flight.com = fit_com_flight(start, flight.t0, fit.apex_height, flight.t_apex, end, flight.t1);
+    if (flight.motion >= 0) {
+      MotionPlayback& playback = data.playback[size_t(flight.motion)];
+      playback.implied_gravity = fit.implied_gravity;
+      playback.gravity = fit.gravity;
+      playback.apex_height = fit.apex_height;
+    }
+    // The feet leave and reach the ground over the program's share of the flight, longer where
+    // that is too short for them at the speed limit, but never so long that the legs do not reach
+    // their keyframed pose in mid-flight.
+    const double length = flight.t1 - flight.t0, nominal = flight.blend * length, longest = kLongestFeetBlend * length;
+    flight.blend_out = std::clamp(feet_blend_time(data, flight, flight.t0, flight.t0 + nominal, limits), nominal, std::max(nominal, longest));
+    flight.blend_in = std::clamp(feet_blend_time(data, flight, flight.t1, flight.t1 - nominal, limits), nominal, std::max(nominal, longest));
   }
   for (const FlightSpan& flight : data.flights) {
     size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
@@ -293,7 +335,8 @@ Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> m
   data->rig = *rig;
   data->start_time = start_time;
   data->duration = duration;
-  Builder builder(*data, hold);
+  data->playback.resize(motions.size());
+  Builder builder(*data, hold, options.limits);
   builder.begin(motions.empty() ? 0.0 : motions[0].start.x);
   for (size_t k = 0; k < schedule.size(); ++k) {
     builder.fill(schedule[k].start);
@@ -304,7 +347,7 @@ Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> m
     data->segments.push_back({});
     for (int leg = 0; leg < 2; ++leg) data->feet[size_t(leg)].push_back({});
   }
-  fit_flights(*data);
+  fit_flights(*data, options.limits);
   Animation animation;
   animation.data = std::move(data);
   return animation;

@@ -43,7 +43,8 @@ struct FlightSpan {
   double wanted_apex = 0, min_rise = 0;
   ComFlight com;
   double turn_base = 0, turn_delta = 0;  // degrees, clockwise positive
-  double blend = 0.3;
+  double blend = 0.3;                      // the program's flight.blend, a fraction of the flight
+  double blend_out = 0, blend_in = 0;      // seconds over which the feet leave / reach the ground
   int motion = -1;
 };
 
@@ -66,6 +67,7 @@ struct Animation::Data {
   std::array<std::vector<synthesis::FootInterval>, 2> feet;
   std::vector<synthesis::Segment> segments;
   std::vector<synthesis::FlightSpan> flights;
+  std::vector<MotionPlayback> playback;  // one per motion
 };
 
 }  // namespace doodle

@@ -83,6 +83,30 @@ ComFlight fit_com_flight(Vec2 start, double t0, double apex_height, double t_ape
   return flight;
 }
 
+BallisticFit fit_ballistic(double y0, double y1, double apex_height, double flight_time, double gravity_min,
+                           double gravity_max) {
+  BallisticFit fit;
+  const double low = std::max(y0, y1);
+  const double time = std::max(flight_time, 1e-9);
+  // Time to fall from the apex to a height under gravity g is sqrt(2 dh / g): the two halves sum
+  // to the flight time, so sqrt(g) = (sqrt(2 (H - y0)) + sqrt(2 (H - y1))) / T.
+  auto root_g = [&](double apex) { return (std::sqrt(2 * (apex - y0)) + std::sqrt(2 * (apex - y1))) / time; };
+  fit.apex_height = std::max(apex_height, low);
+  fit.implied_gravity = root_g(fit.apex_height) * root_g(fit.apex_height);
+  fit.gravity = std::clamp(fit.implied_gravity, gravity_min, std::max(gravity_min, gravity_max));
+  if (fit.gravity != fit.implied_gravity) {
+    // The apex that gravity reaches in the flight time: root_g grows with the apex, so bisect.
+    double below = low, above = low + 0.5 * fit.gravity * time * time + 1;
+    for (int i = 0; i < 100; ++i) {
+      double mid = 0.5 * (below + above);
+      (root_g(mid) * root_g(mid) < fit.gravity ? below : above) = mid;
+    }
+    fit.apex_height = 0.5 * (below + above);
+  }
+  fit.t_apex = fit.gravity > 0 ? std::clamp(std::sqrt(2 * (fit.apex_height - y0) / fit.gravity), 0.0, time) : 0.5 * time;
+  return fit;
+}
+
 }  // namespace synthesis
 
 Vec2 center_of_mass(const Skeleton& skeleton, const Pose& pose) {

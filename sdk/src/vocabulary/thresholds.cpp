@@ -31,6 +31,9 @@ const std::vector<ThresholdInfo>& threshold_table() {
     auto character = [&](const char* name, double CharacterThresholds::*field, const char* doc, double lo, double hi) {
       t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.character_thresholds; }));
     };
+    auto motion = [&](const char* name, double MotionLimits::*field, const char* doc, double lo, double hi) {
+      t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.motion_limits; }));
+    };
     using R = RecognitionThresholds;
     using T = TokenizerThresholds;
     using C = CharacterThresholds;
@@ -102,6 +105,11 @@ const std::vector<ThresholdInfo>& threshold_table() {
     character("intersection_reach_fraction", &C::intersection_reach_fraction, "axis intersections farther than this * link length fall back to the midpoint", 0, 3);
     character("head_foot_separation_fraction", &C::head_foot_separation_fraction, "mech-bot: the foot end must reach this much lower than the head end", 0, 1);
     character("ball_fraction", &C::ball_fraction, "ball of the foot along the foot from the ankle", 0.05, 0.95);
+    using M = MotionLimits;
+    motion("joint_speed", &M::joint_speed, "synthesis turns a joint no faster than this at its peak (deg/s)", 100, 5000);
+    motion("limb_speed", &M::limb_speed, "synthesis moves a wrist, toe or head no faster than this at its peak (m/s)", 1, 50);
+    motion("gravity_min", &M::gravity_min, "flights implying less gravity than this use it, the apex following (m/s^2)", 0.5, 50);
+    motion("gravity_max", &M::gravity_max, "flights implying more gravity than this use it, the apex following (m/s^2)", 5, 1000);
     return t;
   }();
   return table;

@@ -94,6 +94,7 @@ void LiveDrawing::resynthesize() {
   std::vector<Motion> motions = recognition.motions;
   SynthesisOptions options;
   options.timing = Timing::live;
+  options.limits = vocabulary_->motion_limits;
   options.commit_times = recognition.commit_times;
   for (const Motion& m : recognizer_->provisional_motions()) motions.push_back(m);
   for (double t : recognizer_->provisional_times()) options.commit_times.push_back(t);

@@ -60,6 +60,7 @@ Result<Animation> animate(const Skeleton& skeleton, const Vocabulary& vocabulary
                           const MotionPoints& motion) {
   SynthesisOptions options;
   options.timing = Timing::replay;
+  options.limits = vocabulary.motion_limits;
   if (!motion.points.empty()) options.end_time = motion.points.back().t;
   return synthesize(skeleton, recognition.motions, vocabulary.programs, options);
 }
