@@ -1,4 +1,4 @@
-// `doodle bake --json FILE [--fps N]` end to end.
+// `doodle bake --json FILE [--fps N]` end to end, and what `recognize --json` says synthesis did.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -70,6 +70,39 @@ TEST(BakeCommand, CentreOfMassApexIsTheDrawnHeightOfEachFlight) {
   }
   std::filesystem::remove(file);
   EXPECT_EQ(flights, 2u);
+}
+
+// One jump arc 1.5 m long and high, drawn in `seconds`: recognize --json's motions.
+nlohmann::json recognized_jump(double seconds) {
+  nlohmann::json stroke = nlohmann::json::array();
+  for (int i = 0; i <= 100; ++i) {
+    double u = i / 100.0;
+    stroke.push_back({1.5 * u, 1.5 * std::sin(kPi * u), seconds * u});
+  }
+  nlohmann::json sketch = {{"format", "motion-doodle"}, {"version", 1}, {"character", {{"preset", "human"}}},
+                           {"motion", {stroke}}};
+  std::string file = (std::filesystem::temp_directory_path() /
+                      ("doodle-jump-" + std::to_string(::getpid()) + "-" + std::to_string(seconds) + ".json")).string();
+  std::ofstream(file) << sketch.dump();
+  std::string out, err;
+  EXPECT_EQ(run_command(doodle_executable() + " recognize --json " + file, &out, &err), 0) << err;
+  std::filesystem::remove(file);
+  return nlohmann::json::parse(out)["motions"];
+}
+
+TEST(RecognizeCommand, SaysWhenAMotionWasCompressedToItsDrawnTimeAndWhatGravityItsFlightHas) {
+  require_doodle();
+  auto quick = recognized_jump(0.4), slow = recognized_jump(1.6);
+  ASSERT_EQ(quick.size(), 1u);
+  ASSERT_EQ(slow.size(), 1u);
+  ASSERT_EQ(quick[0]["type"], "jump");
+  ASSERT_EQ(slow[0]["type"], "jump");
+  EXPECT_EQ(quick[0]["notes"], nlohmann::json::array({"compressed"}));
+  EXPECT_FALSE(slow[0].contains("notes"));
+  // Half a metre up and down in a fraction of 0.4 s is far more than the default range allows.
+  EXPECT_GT(quick[0]["implied_gravity"].get<double>(), quick[0]["gravity"].get<double>());
+  EXPECT_GT(slow[0]["gravity"].get<double>(), 0);
+  EXPECT_DOUBLE_EQ(slow[0]["gravity"].get<double>(), slow[0]["implied_gravity"].get<double>());
 }
 
 TEST(BakeCommand, ReportsBadInputAndUsage) {
