@@ -121,7 +121,8 @@ FootSample sample_foot(const Data& data, int leg, double t, const Channels& ch) 
 double flight_turn(const FlightSpan& flight, double t) {
   // A steady spin (angular momentum is conserved in flight) between the feet leaving and
   // reaching the ground, eased in and out over those blends: at full spin, feet reaching for a
-  // fixed landing spot would whip round (measured: a double flip's ankle 0.49 against 0.33 m a frame).
+  // fixed landing spot would whip round (measured, a double flip drawn at normal speed: an ankle
+  // 0.49 m a frame with the spin steady to touch-down, 0.33 m eased).
   double length = flight.t1 - flight.t0;
   if (length <= 1e-9) return flight.turn_base + flight.turn_delta;
   double a = std::clamp(flight.blend_out / length, 1e-6, 0.5), b = std::clamp(flight.blend_in / length, 1e-6, 0.5);
