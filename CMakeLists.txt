@@ -46,7 +46,6 @@ set(DOODLE_INSTALL_CMAKE_DIR lib/cmake/doodle)     # find_package(doodle): doodl
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(RE2 REQUIRED IMPORTED_TARGET re2)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(TinyGLTF REQUIRED)

@@ -4,7 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(cmake g++ pkg-config ninja-build libglm-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
-          libre2-dev libglfw3-dev libimgui-dev libtinygltf-dev libstb-dev libegl-dev libgles-dev
+          libglfw3-dev libimgui-dev libtinygltf-dev libstb-dev libegl-dev libgles-dev
           libgl1-mesa-dev ffmpeg xvfb xdotool imagemagick)
 missing=()
 for p in "${packages[@]}"; do

@@ -20,7 +20,7 @@ endfunction()
 
 doodle_stage(sketch DEPS glm::glm nlohmann_json::nlohmann_json)
 doodle_stage(character DEPS doodle::sketch)
-doodle_stage(recognition DEPS doodle::sketch PkgConfig::RE2)
+doodle_stage(recognition DEPS doodle::sketch)
 doodle_stage(vocabulary DEPS doodle::recognition doodle::character ${CMAKE_DL_LIBS})
 doodle_stage(synthesis DEPS doodle::vocabulary doodle::character doodle::recognition)
 doodle_stage(render DEPS doodle::synthesis OpenGL::OpenGL OpenGL::EGL)
