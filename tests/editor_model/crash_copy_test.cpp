@@ -37,7 +37,10 @@ class CrashCopy : public ::testing::Test {
 
 // What the editor does, up to a plugin crash: draw, autosave on its interval, draw again, then
 // recognize a gesture the plugin crashes on.
-[[noreturn]] void edit_then_crash_in_a_plugin(const SessionFiles& files) {
+// `pen_down_at_once`: the next stroke's pen comes down in the frame after the edit, before the
+// frame's update() handed the edit over and before the worker serialized it (the canvas asks for
+// the crash copy at each pen-down).
+[[noreturn]] void edit_then_crash_in_a_plugin(const SessionFiles& files, bool pen_down_at_once = false) {
   install_crash_report();
   Document document;
   Autosaver autosaver(files, 1e9);  // one periodic write only: the second stroke is the crash copy's
@@ -45,8 +48,12 @@ class CrashCopy : public ::testing::Test {
   autosaver.update(document, 1.0);
   autosaver.flush();
   draw_second(document);
-  autosaver.update(document, 2.0);
-  autosaver.flush();  // the worker has serialized the crash copy (no periodic write is due)
+  if (pen_down_at_once) {
+    autosaver.crash_copy_now(document);
+  } else {
+    autosaver.update(document, 2.0);
+    autosaver.flush();  // the worker has serialized the crash copy (no periodic write is due)
+  }
   PluginPolicy everything;
   everything.allow_all = true;
   auto mine = load_vocabulary("mine", everything);
@@ -55,14 +62,18 @@ class CrashCopy : public ::testing::Test {
 }
 
 TEST_F(CrashCopy, APluginCrashLeavesTheLastEditForRecovery) {
-  EXPECT_EXIT(edit_then_crash_in_a_plugin(files), ::testing::KilledBySignal(SIGSEGV),
-              "plugin 'fragile' \\(.*fragile.so\\) crashed with SIGSEGV in identify of motion 'fragile'");
-  auto recovery = find_recovery(files);
-  ASSERT_TRUE(recovery) << "nothing offered after the crash";
-  Document expected;
-  draw_first(expected);
-  draw_second(expected);
-  EXPECT_EQ(recovery->content, expected.content()) << "the recovered drawing is not the one that crashed";
+  for (bool pen_down_at_once : {false, true}) {
+    SCOPED_TRACE(pen_down_at_once ? "the next pen-down came at once" : "a frame passed");
+    SessionFiles files{(user.root / (pen_down_at_once ? "session-at-once" : "session")).string()};
+    EXPECT_EXIT(edit_then_crash_in_a_plugin(files, pen_down_at_once), ::testing::KilledBySignal(SIGSEGV),
+                "plugin 'fragile' \\(.*fragile.so\\) crashed with SIGSEGV in identify of motion 'fragile'");
+    auto recovery = find_recovery(files);
+    ASSERT_TRUE(recovery) << "nothing offered after the crash";
+    Document expected;
+    draw_first(expected);
+    draw_second(expected);
+    EXPECT_EQ(recovery->content, expected.content()) << "the recovered drawing is not the one that crashed";
+  }
 }
 
 TEST_F(CrashCopy, WorkIsOnDiskBeforeANewPluginLoads) {

@@ -142,6 +142,25 @@ void Autosaver::drop_crash_copy() {
   crash_copy_revision_.reset();
 }
 
+void Autosaver::hand_over_crash_copy(const Document& document) {
+  if (crash_copy_revision_ == document.revision()) return;
+  // Every edit, not every interval: the crash handler can only write bytes made beforehand.
+  {
+    std::lock_guard lock(mutex_);
+    crash_pending_ = autosave_file(document);
+    ++crash_generation_;
+  }
+  wake_.notify_all();
+  crash_copy_revision_ = document.revision();
+}
+
+void Autosaver::crash_copy_now(const Document& document) {
+  if (!document.dirty()) return;
+  hand_over_crash_copy(document);
+  std::unique_lock lock(mutex_);
+  done_.wait(lock, [this] { return !crash_pending_ && !crash_busy_; });
+}
+
 void Autosaver::update(const Document& document, double now) {
   if (!document.dirty()) {
     if (crash_copy_revision_) drop_crash_copy();
@@ -155,16 +174,7 @@ void Autosaver::update(const Document& document, double now) {
     }
     return;
   }
-  if (crash_copy_revision_ != document.revision()) {
-    // Every edit, not every interval: the crash handler can only write bytes made beforehand.
-    {
-      std::lock_guard lock(mutex_);
-      crash_pending_ = autosave_file(document);
-      ++crash_generation_;
-    }
-    wake_.notify_all();
-    crash_copy_revision_ = document.revision();
-  }
+  hand_over_crash_copy(document);
   if (document.revision() == submitted_revision_ || now - last_submit_ < interval_seconds) return;
   SketchFile file = autosave_file(document);
   {
@@ -187,11 +197,11 @@ void Autosaver::run() {
       SketchFile copy = std::move(*crash_pending_);
       crash_pending_.reset();
       const uint64_t generation = crash_generation_;
-      busy_ = true;
+      busy_ = crash_busy_ = true;
       lock.unlock();
       std::string bytes = write_sketch(copy);
       lock.lock();
-      busy_ = false;
+      busy_ = crash_busy_ = false;
       if (generation == crash_generation_) set_crash_copy(autosave_path_, std::move(bytes));
       done_.notify_all();
       continue;

@@ -72,6 +72,9 @@ class Autosaver {
   // something that may crash (loading a plugin the user just approved).
   void save_now(const Document& document);
   void flush();       // waits until everything handed over is on disk
+  // Makes the crash copy hold the document as it is now and waits for it (not for disk writes):
+  // before plugins see new input, which they may crash on (a pen put down right after an edit).
+  void crash_copy_now(const Document& document);
   void clean_exit();  // removes the autosave and touches the clean-exit marker
   uint64_t writes() const;
   std::string last_error() const;  // the last write error, "" after a write that succeeded
@@ -82,6 +85,7 @@ class Autosaver {
  private:
   void run();
   void drop_crash_copy();  // the document is clean (or the editor is leaving): nothing to keep
+  void hand_over_crash_copy(const Document& document);  // when it changed since the last one
 
   SessionFiles files_;
   std::string autosave_path_, lock_path_;
@@ -97,6 +101,7 @@ class Autosaver {
   std::optional<SketchFile> pending_;
   bool remove_pending_ = false;
   bool busy_ = false, stop_ = false;
+  bool crash_busy_ = false;  // the worker is serializing a crash copy
   uint64_t writes_ = 0;
   std::string last_error_;
   std::thread worker_;

@@ -305,6 +305,9 @@ void process_canvas_input(EditorUi& ui) {
     switch (event.kind) {
       case PointerEvent::press:
         if (event.button == 0 && inside && !ui.panning && !ui.drawing) {
+          // The live reading hands this stroke to the plugins: the last edit is in the crash
+          // copy first (the autosave worker makes it within a frame, but the pen may be quicker).
+          if (ui.autosaver) ui.autosaver->crash_copy_now(document);
           document.pen_down(canvas_to_world(ui, event.x, event.y), event.time);
           ui.drawing = true;
           ui.pending_latency_events.push_back(event.time);
