@@ -61,6 +61,10 @@ struct Word {
   double pause_after = 0;                  // rest after its last token (stand when long)
 };
 
+// The token lies within ground_tolerance of the ground and is flat: it rises less than
+// step_min_height above its lower end (a very low step is not a stroke along the ground).
+bool stays_along_ground(const Token& token, const RecognitionThresholds& thresholds);
+
 // Decides whether the word that ends with tokens[index] is over there (ground contact that is
 // not the bottom of a loop, a low dip between arcs, a pause or a pen lift). Causal: looks only
 // at tokens up to index and the points they cover.

@@ -554,15 +554,11 @@ struct StreamingRecognizer::State {
     commit(std::move(stand), std::move(trace), std::min(known, now()));
   }
 
-  // Every token of first..last lies within ground_tolerance of the ground and is flat: it rises
-  // less than step_min_height above its lower end (a very low step is not a ground stroke).
+  // Every token of first..last stays along the ground (stays_along_ground).
   bool along_ground(size_t first, size_t last) const { return along_ground_in(tokenizer.final_tokens(), first, last); }
   bool along_ground_in(const std::vector<Token>& tokens, size_t first, size_t last) const {
-    for (size_t k = first; k <= last; ++k) {
-      const Token& t = tokens[k];
-      if (t.max_y > thresholds.ground_tolerance || t.max_y - std::min(t.start.y, t.end.y) >= thresholds.step_min_height)
-        return false;
-    }
+    for (size_t k = first; k <= last; ++k)
+      if (!stays_along_ground(tokens[k], thresholds)) return false;
     return true;
   }
 

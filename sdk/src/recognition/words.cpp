@@ -319,6 +319,11 @@ void measure_structure(const std::vector<Vec2>& path, const RecognitionThreshold
 
 }  // namespace
 
+bool stays_along_ground(const Token& token, const RecognitionThresholds& thresholds) {
+  return token.max_y <= thresholds.ground_tolerance &&
+         token.max_y - std::min(token.start.y, token.end.y) < thresholds.step_min_height;
+}
+
 bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
                      std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
   const Token& token = tokens[index];
@@ -331,8 +336,7 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   if (token.symbol == 'h') return on_ground && token.end.y - token.start.y < thresholds.step_min_height;
   // So does a stroke that stays along the ground however a trembling hand curved it ('a' or
   // 'b'), unless it is the bottom of a loop (below).
-  bool along_ground = token.max_y <= thresholds.ground_tolerance &&
-                      token.max_y - std::min(token.start.y, token.end.y) < thresholds.step_min_height;
+  bool along_ground = stays_along_ground(token, thresholds);
   bool falling = token.end.y < token.start.y;
   if (!falling && !along_ground) return false;
   size_t first_point = tokens[word_first].first;
@@ -344,7 +348,7 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
       scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
   if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
   if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
-  if (on_ground || along_ground) return true;
+  if (on_ground) return true;  // a token along the ground is on it
   double apex = -INFINITY;
   for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
   double fraction = thresholds.low_dip_fraction;
