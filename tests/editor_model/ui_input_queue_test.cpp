@@ -167,22 +167,23 @@ void type_word(UiInputQueue& queue, const std::string& word) {
   }
 }
 
+// What the field holds when Enter, typed right after `word` within one frame, is acted on.
+std::string typed_then_enter(const std::string& word) {
+  UiInputQueue queue;
+  type_word(queue, word);
+  queue.push(UiInput::key_event(257, true));  // GLFW_KEY_ENTER
+  queue.push(UiInput::key_event(257, false));
+  return text_when_enter_is_acted_on(queue);
+}
+
 TEST(UiInputQueue, CharactersTypedBeforeEnterReachTheFieldBeforeEnterIsActedOn) {
   // "ab" and Enter within one frame (a loaded machine, or a fast typist): the prompt must not
   // submit "a" or "" while the characters wait for their frames.
-  UiInputQueue queue;
-  type_word(queue, "ab");
-  queue.push(UiInput::key_event(257, true));
-  queue.push(UiInput::key_event(257, false));
-  EXPECT_EQ(text_when_enter_is_acted_on(queue), "ab");
+  EXPECT_EQ(typed_then_enter("ab"), "ab");
 }
 
 TEST(UiInputQueue, AWholeFileNameTypedWithinAFrameIsKeptToItsLastCharacter) {
-  UiInputQueue queue;
-  type_word(queue, "copy.json");
-  queue.push(UiInput::key_event(257, true));
-  queue.push(UiInput::key_event(257, false));
-  EXPECT_EQ(text_when_enter_is_acted_on(queue), "copy.json");
+  EXPECT_EQ(typed_then_enter("copy.json"), "copy.json");
 }
 
 TEST(UiInputQueue, PressesCarryTheirModifiersAndRepeatsArePressesWithoutATransition) {
