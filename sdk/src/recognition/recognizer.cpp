@@ -10,6 +10,7 @@
 #include <limits>
 #include <sstream>
 #include <string_view>
+#include <unordered_map>
 
 namespace doodle {
 
@@ -141,11 +142,39 @@ std::string format_number(double value) {
   return out.str();
 }
 
+// The motions whose expressions match the whole word, in the order they are asked: by priority,
+// then load order.
+std::vector<const RegisteredMotion*> matching_motions(const Vocabulary& vocabulary, const std::string& word) {
+  std::vector<const RegisteredMotion*> candidates;
+  for (const auto& motion : vocabulary.motions)
+    if (motion->identify && motion->regex.full_match(word)) candidates.push_back(motion.get());
+  std::stable_sort(candidates.begin(), candidates.end(),
+                   [](const RegisteredMotion* a, const RegisteredMotion* b) { return a->priority > b->priority; });
+  return candidates;
+}
+
+// matching_motions remembered per word: a doodle repeats a few words ("ab", "h") hundreds of
+// times, and matching every expression against each was a fifteenth of the recognition time.
+// Bounded, so that a hostile sketch of ever new words costs no more than matching them.
+class CandidateCache {
+ public:
+  const std::vector<const RegisteredMotion*>& for_word(const Vocabulary& vocabulary, const std::string& word) {
+    auto found = by_word_.find(word);
+    if (found != by_word_.end()) return found->second;
+    if (by_word_.size() >= kMostWords) by_word_.clear();
+    return by_word_.emplace(word, matching_motions(vocabulary, word)).first->second;
+  }
+
+ private:
+  static constexpr size_t kMostWords = 512;
+  std::unordered_map<std::string, std::vector<const RegisteredMotion*>> by_word_;
+};
+
 // identify_word with the plugins' threshold view already built (a recognizer builds it once:
 // building it per word was a tenth of the whole recognition time).
 Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
                           const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace,
-                          bool with_confidence = true) {
+                          CandidateCache* cache, bool with_confidence = true) {
   doodle_thresholds thresholds_c{sizeof(doodle_thresholds), &view, &ThresholdView::get};
   doodle_gesture gesture = gesture_in;
   // Set here, where every gesture is handed to the plugins, whoever measured it.
@@ -157,11 +186,9 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     for (char& c : word_storage) c = c == 'e' ? 'f' : c == 'f' ? 'e' : c;
   gesture.word = word_storage.c_str();
 
-  std::vector<const RegisteredMotion*> candidates;
-  for (const auto& motion : vocabulary.motions)
-    if (motion->identify && motion->regex.full_match(word_storage)) candidates.push_back(motion.get());
-  std::stable_sort(candidates.begin(), candidates.end(),
-                   [](const RegisteredMotion* a, const RegisteredMotion* b) { return a->priority > b->priority; });
+  std::vector<const RegisteredMotion*> computed;
+  const std::vector<const RegisteredMotion*>& candidates =
+      cache ? cache->for_word(vocabulary, word_storage) : (computed = matching_motions(vocabulary, word_storage));
 
   Motion motion;
   motion.t0 = gesture.t0;
@@ -300,7 +327,7 @@ void average_over(std::span<const TimedPoint> points, size_t first, size_t end, 
 
 Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
                      const RecognitionThresholds& thresholds, WordTrace* trace) {
-  return identify_with_view(word, gesture, vocabulary, thresholds, make_view(vocabulary, thresholds), trace);
+  return identify_with_view(word, gesture, vocabulary, thresholds, make_view(vocabulary, thresholds), trace, nullptr);
 }
 
 struct StreamingRecognizer::State {
@@ -323,6 +350,7 @@ struct StreamingRecognizer::State {
   bool judged_ends = false;
 
   ThresholdView view;  // what plugins read thresholds from, built once
+  CandidateCache candidate_cache;
 
   // The live reading of the open word, taken when the pen comes down to the ground (where a
   // gesture ends) from the final tokens and the provisional tail: the tokenizer's look-ahead
@@ -515,7 +543,7 @@ struct StreamingRecognizer::State {
     gesture.feet_together = feet_together ? 1 : 0;
     gesture.previous = previous.c_str();
     WordTrace trace;
-    Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, &trace);
+    Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, &trace, &candidate_cache);
     word_open = false;
     // A lone short token that fits nothing is a tick of the pen (touching down before a lift, a
     // slip), not a gesture: it is left out rather than reported as unknown.
@@ -664,7 +692,7 @@ struct StreamingRecognizer::State {
       doodle_gesture gesture = measure_word(word, word_tokens, points, thresholds);
       gesture.feet_together = together ? 1 : 0;
       gesture.previous = before.c_str();
-      Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, false);
+      Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, &candidate_cache, false);
       first = i + 1;
       if (motion.type == "unknown") continue;
       together = feet_together_after(motion.type);
