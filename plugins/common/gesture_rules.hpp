@@ -84,7 +84,14 @@ inline bool is_up_down(const doodle_gesture* g, const doodle_thresholds* t, dood
     if (out) out->refusal = g->dips != 0 ? "it goes down and up again on the way" : "it curls on the way";
     return false;
   }
-  return has_curl_structure(g, t, "figure_max_sharp_corners", 3, out);
+  // Sharp corners only: the sides of a stroke straight up and down turn no way of their own, so
+  // a tremor's wobble along them counts as runs of turning (nine on a slow shaky stomp), while
+  // the expression (all rises, then all falls) and no dips or loops already leave a tangle out.
+  if (g->sharp_corners > threshold(t, "figure_max_sharp_corners", 3)) {
+    if (out) out->refusal = "it turns sharply at more corners than that has";
+    return false;
+  }
+  return true;
 }
 
 // A stroke along the ground: horizontal straight tokens, or tokens that came out curved but stay

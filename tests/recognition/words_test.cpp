@@ -253,6 +253,45 @@ TEST(MeasureWord, ALoopDrawnAboveThePathIsALoopAndARetracedStrokeIsNot) {
   EXPECT_TRUE(word_ends_after(up_down, 1, 0, retrace, th));
 }
 
+TEST(MeasureWord, AStrokeUpAndDownInPlaceDriftingSidewaysIsNoLoopAndEndsOnTheGround) {
+  RecognitionThresholds th;
+  // Stomps in place as a shaky hand draws them (corpus B's stomp_in_place read as unknown): the
+  // pen first slips 3 cm forward on the ground, goes straight up and comes down 4 cm behind its
+  // start, slanting sideways over the last centimetres, and goes straight up again (a tuck jump).
+  auto stomps = sample([](double s) {
+    if (s < 0.1) return Vec2{0.03 * s / 0.1, 0.0};
+    if (s < 0.3) return Vec2{0.03, 0.3 * (s - 0.1) / 0.2};
+    if (s < 0.5) {
+      double u = (s - 0.3) / 0.2;  // down, then slanting towards -x near the ground
+      return Vec2{0.03 - 0.07 * u * u * u, 0.3 * (1 - u)};
+    }
+    return Vec2{-0.04, 0.8 * (s - 0.5) / 0.5};
+  }, 500);
+  auto tokens = curved_tokens(stomps);
+  ASSERT_EQ(tokens.size(), 3u);  // along and up, down, up again
+  EXPECT_TRUE(word_ends_after(tokens, 1, 0, stomps, th));
+  Word up_down = whole_word(tokens);
+  up_down.last_token = 1;
+  up_down.symbols = "ab";
+  doodle_gesture g = measure_word(up_down, tokens, stomps, th);
+  EXPECT_EQ(g.loops, 0);
+  EXPECT_EQ(g.dips, 0);
+  EXPECT_LT(g.length, th.in_place_max);
+  // Drifting 4 cm towards -x on the way up, and slanting 5 cm back towards +x over the fall's
+  // last centimetres: the pen heads "back" at the ground, yet the word ends there.
+  auto slanted = sample([](double s) {
+    if (s < 0.25) return Vec2{-0.04 * s / 0.25, 0.3 * s / 0.25};
+    if (s < 0.5) {
+      double u = (s - 0.25) / 0.25;
+      return Vec2{-0.04 + 0.05 * std::pow(u, 6), 0.3 * (1 - u)};
+    }
+    return Vec2{0.01, 0.8 * (s - 0.5) / 0.5};
+  }, 500);
+  auto slanted_tokens = curved_tokens(slanted);
+  ASSERT_EQ(slanted_tokens.size(), 3u);
+  EXPECT_TRUE(word_ends_after(slanted_tokens, 1, 0, slanted, th));
+}
+
 TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   RecognitionThresholds th;
   // Two walking arcs: the first ends on the ground.
@@ -578,6 +617,11 @@ TEST_F(Identification, InPlaceUpDownsAndGroundStrokesWhateverTheirTokensCameOutA
   shaky_tuck.flat_top = 1;
   EXPECT_EQ(identify("gag", shaky_tuck), "tuck_jump");
   EXPECT_EQ(identify("ggg", shaky_tuck), "tuck_jump");
+  // A slow shaky stroke straight up and down wobbles into runs of turning either way (nine on
+  // corpus B's): its sides turn no way of their own, so that is tremor, not a tangle.
+  doodle_gesture wobbling_stomp = arc_gesture(0.05, 0.23, 0.1);
+  wobbling_stomp.turning_runs = 9, wobbling_stomp.sharp_corners = 2;
+  EXPECT_EQ(identify("gb", wobbling_stomp), "stomp_in_place");
   // ... but what curls or dips on the way is not: a star drawn from one point, a zigzag in place.
   auto in_place = [](double height, int loops, int dips, int sharp_corners) {
     doodle_gesture g = arc_gesture(0.06, height, 0.5);

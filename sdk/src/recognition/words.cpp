@@ -8,14 +8,17 @@
 namespace doodle {
 namespace {
 
-// +1 when the word travels towards +x, -1 towards -x: the sign at the farthest x reached so far
-// (so a loop that curls back does not flip it).
-int travel_direction(std::span<const TimedPoint> points, size_t first, size_t last) {
+// The farthest the word has gone in x from its start, signed: +x or -x.
+double farthest_travel(std::span<const TimedPoint> points, size_t first, size_t last) {
   double x0 = points[first].x, farthest = 0;
   for (size_t i = first; i <= last; ++i)
     if (std::abs(points[i].x - x0) > std::abs(farthest)) farthest = points[i].x - x0;
-  return farthest < 0 ? -1 : 1;
+  return farthest;
 }
+
+// +1 when the word travels towards +x, -1 towards -x: the sign at the farthest x reached so far
+// (so a loop that curls back does not flip it).
+int travel_direction(double farthest) { return farthest < 0 ? -1 : 1; }
 
 // Loops so far: each run in which the pen travels back (against the word's direction) by more
 // than `min_backtrack`, heading back while it does so (the backtrack is at least `heading_back`
@@ -340,14 +343,19 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   bool falling = token.end.y < token.start.y;
   if (!falling && !along_ground) return false;
   size_t first_point = tokens[word_first].first;
-  int direction = travel_direction(points, first_point, token.last);
+  double farthest = farthest_travel(points, first_point, token.last);
+  int direction = travel_direction(farthest);
   // The bottom of a loop is not the end of the word, however low it is drawn; a loop is left
   // when the pen passes its farthest point again, or on the ground once it has crossed its own
-  // way in (a loop drawn larger than the jump, reaching forward past the landing).
-  LoopScan loops =
-      scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
-  if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
-  if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
+  // way in (a loop drawn larger than the jump, reaching forward past the landing). A word that
+  // has stayed in place has no way to travel back against: a stroke up and down drifts sideways
+  // by a few centimetres, and its fall is not a loop drawn under.
+  if (std::abs(farthest) >= thresholds.in_place_max) {
+    LoopScan loops =
+        scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
+    if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
+    if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
+  }
   if (on_ground) return true;  // a token along the ground is on it
   double apex = -INFINITY;
   for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
@@ -375,11 +383,16 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.height = std::max(0.0, g.apex_y);
   double dx = g.end_x - g.start_x;
   g.length = std::abs(dx);
-  g.direction = travel_direction(points, p0, p1);
+  const double farthest = farthest_travel(points, p0, p1);
+  g.direction = travel_direction(farthest);
   g.alpha = g.length > 1e-6 ? (g.apex_x - g.start_x) / dx : 0.5;
   g.pause_after = word.pause_after;
 
-  g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back).loops;
+  // In place there is no way of travel to loop back against: a stroke up and down drifts
+  // sideways by a few centimetres, back and forth, and a tremor's hesitation at its top adds
+  // turning of either sense (neither backtracks nor turning tell a loop there).
+  if (std::abs(farthest) >= thresholds.in_place_max)
+    g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back).loops;
   for (size_t i = word.first_token; i <= word.last_token; ++i) {
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;
