@@ -406,7 +406,10 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
       bool kept_or_sharp =
           t.corner_after || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds) &&
                              turn_at(points, p0, p1, t.last, thresholds.corner_reach) >= thresholds.corner_turn_deg * kPi / 180);
-      if (((!t.curved() || !u.curved()) && kept_or_sharp) || concentrated_corner(points, p0, p1, t, u, thresholds)) ++g.corners;
+      // Two curved sides meet at a corner only where neither bows like a rounded step (below).
+      bool one_straight = !t.curved() || !u.curved();
+      bool could_be_v = one_straight || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds));
+      if ((one_straight && kept_or_sharp) || (could_be_v && concentrated_corner(points, p0, p1, t, u, thresholds))) ++g.corners;
     }
     if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
         std::min(t.start.y, t.end.y) > 0.5 * g.height)
@@ -455,7 +458,14 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   // A shaky hand's V turns sharply at its top, but tremor moves the vertical turn where its
   // tokens split away from it (or bows both sides): a sharp corner at the top counts as the
   // junction's, when no junction was counted.
-  if (g.corners == 0 && g.height > 0 && top_corner >= g.apex_y - thresholds.top_corner_depth * g.height) g.corners = 1;
+  // ... but not where every token came out curved and one bows like a rounded step: a tiptoe's
+  // early apex is so tight that it turns as sharply as a corner (and tremor sharpens it), yet
+  // its fall is a quarter ellipse, bowing 0.045-0.11 on corpus B where a shaky V's sides bow
+  // 0.04 at most.
+  auto word_tokens = tokens.subspan(word.first_token, word.last_token - word.first_token + 1);
+  bool could_be_v = g.straight_tokens > 0 ||
+                    std::all_of(word_tokens.begin(), word_tokens.end(), [&](const Token& t) { return nearly_straight(t, thresholds); });
+  if (g.corners == 0 && g.height > 0 && could_be_v && top_corner >= g.apex_y - thresholds.top_corner_depth * g.height) g.corners = 1;
   // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {
