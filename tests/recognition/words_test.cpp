@@ -292,6 +292,24 @@ TEST(MeasureWord, AStrokeUpAndDownInPlaceDriftingSidewaysIsNoLoopAndEndsOnTheGro
   EXPECT_TRUE(word_ends_after(slanted_tokens, 1, 0, slanted, th));
 }
 
+TEST(MeasureWord, ABacktrackThatDoesNotTurnThePenRoundIsNoLoop) {
+  RecognitionThresholds th;
+  // A walking step whose hand hesitates at the top and slips 3.5 cm back (and 1 cm down) before
+  // going on: a "Z" at the apex, turning one way and then back, nothing like a loop's whole turn.
+  auto slipped = sample([](double s) {
+    if (s < 0.45) return arc(s / 0.45 * 0.5, 0.6, 0.2);
+    if (s < 0.55) return arc(0.5, 0.6, 0.2) + Vec2{-0.035, -0.01} * ((s - 0.45) / 0.1);
+    return arc(0.5 + (s - 0.55) / 0.45 * 0.5, 0.6, 0.2) + Vec2{-0.035, -0.01} * ((1 - s) / 0.45);
+  }, 400);
+  auto tokens = curved_tokens(slipped);
+  doodle_gesture g = measure_word(whole_word(tokens), tokens, slipped, th);
+  EXPECT_EQ(g.loops, 0);
+  // A loop as small as a moonwalk's (14 cm across) on the same step is one.
+  auto looped = sample([](double s) { return looped_arc(s, 0.6, 0.2, 1, {true}, 0.07); }, 400);
+  auto looped_tokens = curved_tokens(looped);
+  EXPECT_EQ(measure_word(whole_word(looped_tokens), looped_tokens, looped, th).loops, 1);
+}
+
 TEST(WordEnds, AtTheGroundButNotAtTheBottomOfALoop) {
   RecognitionThresholds th;
   // Two walking arcs: the first ends on the ground.

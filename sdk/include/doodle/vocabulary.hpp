@@ -42,6 +42,7 @@ struct RecognitionThresholds {
   double loop_min_backtrack = 0.025; // a curl must turn back in x by this much to be a loop
   double loop_heading_back = 0.6;   // ... while heading back: backtrack >= this * the chord since
                                     // the pen was farthest (a retraced up-and-down stroke is not a loop)
+  double loop_min_net_turning = 0.2; // a lone loop turns the pen net this much (turns) beyond the arc
   double base_max_against_deg = 90; // the loops' sense: an arc's own turning (start to end tangent)
                                     // seeming to turn against its travel by more than this is taken
                                     // the travel's way round (a steep arc's ends are half a turn apart)

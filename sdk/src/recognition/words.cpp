@@ -490,6 +490,15 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
       double loops_turning = (turning - base) / (2 * kPi);  // counter-clockwise minus clockwise
       g.clockwise_measure = (g.loops - loops_turning) / 2;
       g.clockwise_loops = int(std::clamp(std::round(g.clockwise_measure), 0.0, double(g.loops)));
+      // A lone loop turns the pen a whole turn beyond the arc's own; a backtrack that turns it
+      // net less than loop_min_net_turning is no loop (a shaky walk's hesitation drifting back,
+      // a shuffle's tremor: 0.05-0.2 turns on corpus B, where real lone loops turn 0.6 or more).
+      // Two loops may turn opposite ways and cancel: those are not judged so.
+      if (g.loops == 1 && std::abs(loops_turning) < thresholds.loop_min_net_turning) {
+        g.loops = g.clockwise_loops = 0;
+        g.clockwise_measure = 0;
+        g.dips = minima;
+      }
     }
   }
   return g;

@@ -50,6 +50,7 @@ const std::vector<ThresholdInfo>& threshold_table() {
     recognition("min_clearance", &R::min_clearance, "jumps lacking this clearance get a vertical offset (m)", 0.0, 1.0);
     recognition("loop_min_backtrack", &R::loop_min_backtrack, "a curl turning back in x this much is a loop (m)", 0.005, 0.5);
     recognition("loop_heading_back", &R::loop_heading_back, "a loop's backtrack is at least this * its chord", 0.0, 1.0);
+    recognition("loop_min_net_turning", &R::loop_min_net_turning, "a lone loop turns the pen net this much beyond the arc, or is none (turns)", 0.0, 1.0);
     recognition("base_max_against_deg", &R::base_max_against_deg, "an arc seeming to turn against its travel by more than this turns the travel's way (deg)", 0, 180);
     recognition("corner_turn_deg", &R::corner_turn_deg, "a junction turning this much is a corner (deg)", 10, 170);
     recognition("corner_reach", &R::corner_reach, "the turn at a junction is measured over this much path (m)", 0.005, 0.2);
