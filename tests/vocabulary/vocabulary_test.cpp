@@ -168,6 +168,28 @@ TEST(VocabularyData, BrokenThresholdsAreListedAndDefaultsKept) {
   EXPECT_DOUBLE_EQ(v->thresholds.stand_pause, 0.8);
 }
 
+TEST(VocabularyData, ThresholdsThatCrossEachOtherAreNamedAndBothDefaultsKept) {
+  // Each within its range, but the least step higher than the jump line and a flight's least
+  // gravity above its most: no arc would be a step, every flight clamped both ways.
+  TempVocabulary temp(R"({"plugins": [], "thresholds": {"step_min_height": 0.25, "h_walk": 0.2,
+                          "gravity_min": 30, "gravity_max": 20, "d_maxstep": 1.5}})");
+  auto v = load_with_test_plugins(temp);
+  ASSERT_TRUE(v);
+  std::string errors = all_errors(*v);
+  EXPECT_EQ(v->errors.size(), 2u) << errors;
+  std::string file = (temp.dir / "vocabulary.json").string();
+  EXPECT_NE(errors.find(file + ": thresholds: step_min_height (0.25) must not exceed h_walk (0.2)"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gravity_min (30) must not exceed gravity_max (20)"), std::string::npos) << errors;
+  Vocabulary defaults;
+  EXPECT_DOUBLE_EQ(v->thresholds.step_min_height, defaults.thresholds.step_min_height);
+  EXPECT_DOUBLE_EQ(v->thresholds.h_walk, defaults.thresholds.h_walk);
+  EXPECT_DOUBLE_EQ(v->motion_limits.gravity_min, defaults.motion_limits.gravity_min);
+  EXPECT_DOUBLE_EQ(v->motion_limits.gravity_max, defaults.motion_limits.gravity_max);
+  EXPECT_DOUBLE_EQ(v->thresholds.d_maxstep, 1.5);  // in order with the rest: kept
+  // The defaults are in order.
+  EXPECT_TRUE(misordered_thresholds(defaults).empty());
+}
+
 TEST(VocabularyData, NumbersOutsideTheirRangesAreNamedWithTheValueAndTheRange) {
   TempVocabulary temp(R"({"plugins": [], "preset_leg_length": 1e-320,
                           "thresholds": {"h_walk": 1e300, "d_maxstep": 1e-320, "stand_pause": -1}})");

@@ -129,4 +129,25 @@ std::map<std::string, double> threshold_values(const Vocabulary& vocabulary) {
   return values;
 }
 
+const std::vector<ThresholdOrder>& threshold_orders() {
+  static const std::vector<ThresholdOrder> orders = {
+      {"step_min_height", "h_walk", "a step is higher than a stroke along the ground and lower than the jump line"},
+      {"in_place_max", "d_maxstep", "a step travels farther than a gesture done in place"},
+      {"corner_min_distance", "corner_max_distance", "a corner's sides are at least the shorter and at most the longer"},
+      {"parallel_axes_deg", "blend_axes_deg", "the blend runs from the parallel limit up to its own"},
+      {"gravity_min", "gravity_max", "a flight's gravity lies between the least and the most"},
+  };
+  return orders;
+}
+
+std::vector<const ThresholdOrder*> misordered_thresholds(const Vocabulary& vocabulary) {
+  std::vector<const ThresholdOrder*> misordered;
+  for (const ThresholdOrder& order : threshold_orders()) {
+    const ThresholdInfo* lower = find_threshold(order.lower);
+    const ThresholdInfo* upper = find_threshold(order.upper);
+    if (lower && upper && lower->get(vocabulary) > upper->get(vocabulary)) misordered.push_back(&order);
+  }
+  return misordered;
+}
+
 }  // namespace doodle

@@ -117,6 +117,19 @@ void load_thresholds(Vocabulary& vocabulary, const json& thresholds, const std::
     }
     info->set(vocabulary, *v);
   }
+  // Each value may lie within its range and still cross another's: such a pair goes back to its
+  // defaults, both, since which of the two was meant is not known.
+  const Vocabulary defaults;
+  for (const ThresholdOrder* order : misordered_thresholds(vocabulary)) {
+    const ThresholdInfo* lower = find_threshold(order->lower);
+    const ThresholdInfo* upper = find_threshold(order->upper);
+    std::ostringstream message;
+    message << order->lower << " (" << lower->get(vocabulary) << ") must not exceed " << order->upper << " ("
+            << upper->get(vocabulary) << "): " << order->why << "; both defaults are kept";
+    vocabulary.errors.push_back(make_error(file + ": thresholds", message.str()));
+    lower->set(vocabulary, lower->get(defaults));
+    upper->set(vocabulary, upper->get(defaults));
+  }
 }
 
 void load_programs(Vocabulary& vocabulary, const fs::path& dir) {
