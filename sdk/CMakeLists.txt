@@ -25,10 +25,13 @@ doodle_stage(vocabulary DEPS doodle::recognition doodle::character ${CMAKE_DL_LI
 doodle_stage(synthesis DEPS doodle::vocabulary doodle::character doodle::recognition)
 doodle_stage(render DEPS doodle::synthesis OpenGL::OpenGL OpenGL::EGL)
 doodle_stage(export DEPS doodle::synthesis TinyGLTF::TinyGLTF)
+doodle_stage(scene DEPS doodle::sketch)
+doodle_stage(placement DEPS doodle::scene doodle::synthesis)
 
 add_library(doodle_sdk INTERFACE)
 target_link_libraries(doodle_sdk INTERFACE doodle::sketch doodle::character doodle::recognition
-                      doodle::vocabulary doodle::synthesis doodle::render doodle::export)
+                      doodle::vocabulary doodle::synthesis doodle::render doodle::export
+                      doodle::scene doodle::placement)
 add_library(doodle::sdk ALIAS doodle_sdk)
 
 # The vocabulary stage finds its data and plugins in the installed layout beside the executable,

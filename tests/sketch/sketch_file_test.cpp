@@ -111,6 +111,75 @@ TEST(SketchFile, AVocabularyOrPresetIsANameNeverAPath) {
             "(no error)");
 }
 
+// "scene" (docs/scene.md): a relative path that stays in the sketch's folder; anything else is
+// refused with the key's place before any file is looked at.
+std::string with_scene(const std::string& scene_json) {
+  std::string text = kValid;
+  return text.substr(0, text.size() - 1) + ", \"scene\": " + scene_json + "}";
+}
+
+TEST(SketchFile, ASceneIsARelativePathThatRoundTrips) {
+  auto sketch = parse_sketch(with_scene("\"scenes/street.scene.json\""));
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->scene, "scenes/street.scene.json");
+  EXPECT_FALSE(sketch->extra_top.contains("scene"));
+  auto again = parse_sketch(write_sketch(*sketch));
+  ASSERT_TRUE(again) << again.error().text();
+  EXPECT_EQ(*again, *sketch);
+  auto without = parse_sketch(kValid);
+  ASSERT_TRUE(without);
+  EXPECT_EQ(write_sketch(*without).find("scene"), std::string::npos) << "a 2D sketch gains no scene key";
+}
+
+TEST(SketchFile, HostileScenesAreRefusedWithTheirPlace) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"\"/etc/passwd\"", "scene: \"/etc/passwd\" is an absolute path"},
+      {"\"~/scene.json\"", "is an absolute path"},
+      {"\"../outside.json\"", "climbs out with \"..\""},
+      {"\"a/../../outside.json\"", "climbs out with \"..\""},
+      {"\"a\\\\b.json\"", "a backslash"},
+      {"\"a\\nb.json\"", "control character"},
+      {"\"\"", "scene: is empty"},
+      {"5", "scene: must be a relative path"},
+      {"{\"path\": \"x\"}", "scene: must be a relative path"},
+      {"\"" + std::string(300, 'a') + "\"", "scene: is longer than 255 characters"},
+  };
+  for (const auto& [value, expected] : cases) {
+    std::string error = error_of(with_scene(value));
+    EXPECT_NE(error.find(expected), std::string::npos) << "scene: " << value << "\nerror: " << error;
+  }
+}
+
+TEST(SketchFile, ASceneResolvesOnlyInsideTheSketchsFolder) {
+  namespace fs = std::filesystem;
+  fs::path root = test::scratch_folder("scene-path");
+  fs::create_directories(root / "sketches" / "scenes");
+  fs::create_directories(root / "elsewhere");
+  std::ofstream(root / "sketches" / "scenes" / "street.json") << "{}";
+  std::ofstream(root / "elsewhere" / "secret.json") << "{}";
+  fs::create_symlink(root / "elsewhere", root / "sketches" / "escape");
+  fs::create_symlink(root / "elsewhere" / "secret.json", root / "sketches" / "link.json");
+  fs::create_symlink(root / "sketches" / "scenes" / "street.json", root / "sketches" / "inside.json");
+  const std::string sketch = (root / "sketches" / "doodle.json").string();
+
+  auto good = resolve_scene_path(sketch, "scenes/street.json");
+  ASSERT_TRUE(good) << good.error().text();
+  EXPECT_TRUE(fs::equivalent(good.value(), root / "sketches" / "scenes" / "street.json"));
+  auto linked_inside = resolve_scene_path(sketch, "inside.json");
+  EXPECT_TRUE(linked_inside) << "a link that stays inside is fine";
+  for (const char* escape : {"escape/secret.json", "link.json"}) {
+    auto refused = resolve_scene_path(sketch, escape);
+    ASSERT_FALSE(refused) << escape;
+    EXPECT_NE(refused.error().text().find("leads outside the sketch's folder"), std::string::npos) << refused.error().text();
+  }
+  auto missing = resolve_scene_path(sketch, "scenes/none.json");
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().text().find("scene: \"scenes/none.json\": no such file"), std::string::npos);
+  auto folder = resolve_scene_path(sketch, "scenes");
+  ASSERT_FALSE(folder);
+  EXPECT_NE(folder.error().text().find("not a regular file"), std::string::npos);
+}
+
 TEST(SketchFile, AKeyGivenTwiceIsRefusedWithItsPlace) {
   EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"vocabulary":"human","vocabulary":"mechbot",
                         "character":{"preset":"human"}})"),

@@ -2,6 +2,7 @@
 #pragma once
 #include <doodle/diagnostics.hpp>
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -12,5 +13,9 @@ namespace doodle {
 // the way) the temporary is removed, an earlier file at `path` is untouched, and the error says
 // what failed.
 Result<bool> write_file_atomically(const std::string& path, std::string_view bytes);
+
+// The bytes of a regular file of at most max_bytes; a folder, a pipe or a device is refused
+// before it is opened ("is a folder, not a <what>"). Errors are located at `path`.
+Result<std::string> read_text_file(const std::string& path, size_t max_bytes, const std::string& what);
 
 }  // namespace doodle

@@ -22,6 +22,9 @@ struct SketchFile {
   std::string vocabulary = "human";  // a name on the vocabulary search path (never a path)
   CharacterSketch character;
   std::vector<TimedStroke> motion;  // pen-down strokes in drawing order, t non-decreasing
+  // A scene file (docs/scene.md) as written: a relative path inside the sketch's folder, checked
+  // for form by the reader and resolved by resolve_scene_path; empty: the sketch is 2D.
+  std::string scene;
   nlohmann::json extra_top = nlohmann::json::object();  // unknown keys, preserved on write
   bool operator==(const SketchFile&) const = default;
 };
@@ -48,6 +51,10 @@ Result<std::vector<TimedStroke>> parse_motion_strokes(const nlohmann::json& valu
                                                       const SketchLimits& limits = {});
 // Reads and parses a file; errors are prefixed with the file name.
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits = {});
+
+// The file a sketch's "scene" names, resolved against the sketch file's folder: it must stay inside
+// that folder once every symbolic link is followed, and be a regular file. Errors name "scene".
+Result<std::string> resolve_scene_path(const std::string& sketch_path, const std::string& scene);
 
 // Writes version 1; parse_sketch(write_sketch(s)) == s.
 std::string write_sketch(const SketchFile& sketch);

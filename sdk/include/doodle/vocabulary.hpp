@@ -5,6 +5,7 @@
 #include <doodle/character.hpp>
 #include <doodle/diagnostics.hpp>
 #include <doodle/motion_limits.hpp>
+#include <doodle/scene_thresholds.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/tokenizer.hpp>
 
@@ -119,6 +120,7 @@ struct Vocabulary {
   RecognitionThresholds thresholds;
   CharacterThresholds character_thresholds;
   MotionLimits motion_limits;  // how fast synthesis may move the body (motion_limits.hpp)
+  SceneThresholds scene_thresholds;  // sketching over a 3D scene (scene_thresholds.hpp)
   std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
   std::vector<std::string> plugin_names;
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded

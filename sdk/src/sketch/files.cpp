@@ -6,6 +6,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
+#include <fstream>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -54,6 +55,26 @@ Result<bool> write_file_atomically(const std::string& path, std::string_view byt
     ::close(dir);
   }
   return true;
+}
+
+Result<std::string> read_text_file(const std::string& path, size_t max_bytes, const std::string& what) {
+  // A directory reads as a huge size and a FIFO blocks forever: only regular files are read.
+  std::error_code error;
+  auto status = std::filesystem::status(path, error);
+  if (!error && std::filesystem::is_directory(status)) return make_error(path, "is a folder, not a " + what);
+  if (!error && !std::filesystem::is_regular_file(status))
+    return make_error(path, "is not a regular file (a pipe or a device?)");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(path, "cannot open file");
+  in.seekg(0, std::ios::end);
+  std::streamoff size = in.tellg();
+  if (size < 0) return make_error(path, "cannot read file (is it a directory?)");
+  if (size_t(size) > max_bytes) return make_error(path, "file too large (" + std::to_string(size) + " bytes)");
+  in.seekg(0);
+  std::string text(size_t(size), '\0');
+  in.read(text.data(), size);
+  if (!in) return make_error(path, "cannot read file");
+  return text;
 }
 
 }  // namespace doodle

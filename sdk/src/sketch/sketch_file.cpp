@@ -8,9 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
-#include <unistd.h>
 
 namespace doodle {
 namespace {
@@ -112,6 +110,28 @@ Result<std::vector<TimedStroke>> read_motion(const json& value, StrokeReader& st
   return motion;
 }
 
+// The longest "scene" value: a short relative path, never a way to smuggle bytes in.
+constexpr size_t kMaxScenePathLength = 255;
+
+// The form of "scene" (docs/contract.md): a relative path that never climbs out of the sketch's
+// folder. Where its links lead is resolve_scene_path's to check, once the sketch's own path is known.
+Result<std::string> read_scene_field(const json& value) {
+  if (!value.is_string()) return make_error("scene", "must be a relative path to a scene file (a string)");
+  const std::string path = value.get<std::string>();
+  if (path.empty()) return make_error("scene", "is empty: give the scene file's path or leave the key out");
+  if (path.size() > kMaxScenePathLength)
+    return make_error("scene", "is longer than " + std::to_string(kMaxScenePathLength) + " characters");
+  for (unsigned char c : path)
+    if (c < 0x20 || c == 0x7f || c == '\\')
+      return make_error("scene", "contains a control character or a backslash: give a plain relative path with '/'");
+  if (path.front() == '/' || path.front() == '~')
+    return make_error("scene", "\"" + path + "\" is an absolute path: a sketch names a scene relative to its own folder");
+  for (const auto& part : std::filesystem::path(path))
+    if (part == "..")
+      return make_error("scene", "\"" + path + "\" climbs out with \"..\": a sketch may only name a scene beside it");
+  return path;
+}
+
 json stroke_json(const TimedStroke& stroke, bool with_time) {
   json out = json::array();
   for (const auto& p : stroke) out.push_back(with_time ? json{p.x, p.y, p.t} : json{p.x, p.y});
@@ -170,35 +190,46 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
     if (!motion) return motion.error();
     sketch.motion = std::move(motion.value());
   }
+  if (root.contains("scene")) {
+    auto scene = read_scene_field(root["scene"]);
+    if (!scene) return scene.error();
+    sketch.scene = std::move(scene.value());
+  }
   for (auto& [key, value] : root.items())
-    if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion")
+    if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion" &&
+        key != "scene")
       sketch.extra_top[key] = value;
   return sketch;
 }
 
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {
-  // A directory reads as a huge size and a FIFO blocks forever: only regular files are sketches.
-  std::error_code error;
-  auto status = std::filesystem::status(path, error);
-  if (!error && std::filesystem::is_directory(status)) return make_error(path, "is a folder, not a sketch file");
-  if (!error && !std::filesystem::is_regular_file(status))
-    return make_error(path, "is not a regular file (a pipe or a device?)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error(path, "cannot open file");
-  in.seekg(0, std::ios::end);
-  std::streamoff size = in.tellg();
-  if (size < 0) return make_error(path, "cannot read file (is it a directory?)");
-  if (size_t(size) > limits.max_bytes) return make_error(path, "file too large (" + std::to_string(size) + " bytes)");
-  in.seekg(0);
-  std::string text(size_t(size), '\0');
-  in.read(text.data(), size);
-  if (!in) return make_error(path, "cannot read file");
-  auto sketch = parse_sketch(text, limits);
+  auto text = read_text_file(path, limits.max_bytes, "sketch file");
+  if (!text) return text.error();
+  auto sketch = parse_sketch(text.value(), limits);
   if (!sketch) {
     Diagnostic error = sketch.error();
     return make_error(path, error.text());
   }
   return sketch;
+}
+
+Result<std::string> resolve_scene_path(const std::string& sketch_path, const std::string& scene) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  // The reader checked the form (relative, no ".."); what is left to check is where the links lead.
+  fs::path folder = fs::weakly_canonical(fs::absolute(fs::path(sketch_path), error).parent_path(), error);
+  if (error) return make_error("scene", "cannot resolve the sketch's folder: " + error.message());
+  fs::path target = fs::weakly_canonical(folder / scene, error);
+  if (error) return make_error("scene", "cannot resolve " + fs::path(scene).string() + ": " + error.message());
+  auto [end, unused] = std::mismatch(folder.begin(), folder.end(), target.begin(), target.end());
+  (void)unused;
+  if (end != folder.end())
+    return make_error("scene", "\"" + scene + "\" leads outside the sketch's folder (to " + target.string() +
+                                   "): a sketch may only name a scene beside it");
+  auto status = fs::status(target, error);
+  if (error || !fs::exists(status)) return make_error("scene", "\"" + scene + "\": no such file beside the sketch");
+  if (!fs::is_regular_file(status)) return make_error("scene", "\"" + scene + "\" is not a regular file");
+  return target.string();
 }
 
 std::string write_sketch(const SketchFile& sketch) {
@@ -219,6 +250,7 @@ std::string write_sketch(const SketchFile& sketch) {
   json motion = json::array();
   for (const auto& stroke : sketch.motion) motion.push_back(stroke_json(stroke, true));
   root["motion"] = std::move(motion);
+  if (!sketch.scene.empty()) root["scene"] = sketch.scene;
   for (auto& [key, value] : sketch.extra_top.items()) root[key] = value;
   return root.dump() + "\n";
 }

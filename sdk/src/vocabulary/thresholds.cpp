@@ -34,6 +34,9 @@ const std::vector<ThresholdInfo>& threshold_table() {
     auto motion = [&](const char* name, double MotionLimits::*field, const char* doc, double lo, double hi) {
       t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.motion_limits; }));
     };
+    auto scene = [&](const char* name, double SceneThresholds::*field, const char* doc, double lo, double hi) {
+      t.push_back(make_threshold(name, field, doc, lo, hi, [](auto& v) -> auto& { return v.scene_thresholds; }));
+    };
     using R = RecognitionThresholds;
     using T = TokenizerThresholds;
     using C = CharacterThresholds;
@@ -111,6 +114,13 @@ const std::vector<ThresholdInfo>& threshold_table() {
     motion("limb_speed", &M::limb_speed, "synthesis moves a wrist, toe or head no faster than this at its peak (m/s)", 1, 50);
     motion("gravity_min", &M::gravity_min, "flights implying less gravity than this use it, the apex following (m/s^2)", 0.5, 50);
     motion("gravity_max", &M::gravity_max, "flights implying more gravity than this use it, the apex following (m/s^2)", 5, 1000);
+    using S = SceneThresholds;
+    scene("scene_valley_rise", &S::valley_rise, "3D: the pen falls and rises this much (half image heights) around a gesture's end", 0.001, 0.2);
+    scene("scene_edge_on_deg", &S::edge_on_deg, "3D: a gesture travelling within this of the view direction is refused (deg)", 1, 45);
+    scene("scene_walkable_deg", &S::walkable_deg, "3D: surfaces sloping more than this are not ground (deg)", 5, 80);
+    scene("scene_turn_rate_deg", &S::turn_rate_deg, "3D: the body turns to a new heading at this mean rate (deg/s)", 30, 2000);
+    scene("scene_foot_offset", &S::foot_offset, "3D: feet this far left and right of the gesture's plane (m)", 0, 0.5);
+    scene("scene_shoulder_offset", &S::shoulder_offset, "3D: arms this far left and right of the gesture's plane (m)", 0, 0.5);
     return t;
   }();
   return table;
