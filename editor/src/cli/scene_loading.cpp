@@ -68,12 +68,34 @@ std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::str
 
 std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,
                                                      const SketchFile& sketch, int& exit_code) {
+  if (!sketch.scene.empty()) {
+    exit_code = report_error(args, path,
+                             "scene: this sketch is drawn over a scene (3D), and this command draws and writes 2D "
+                             "only so far; `doodle bake` and `doodle recognize` place it in its scene");
+    return std::nullopt;
+  }
   auto animated = animate_scene(sketch, plugin_policy(args));
   if (!animated) {
     exit_code = report_error(args, path, animated.error().text());
     return std::nullopt;
   }
   warn_vocabulary_problems(*animated->scene.vocabulary);
+  return std::move(animated.value());
+}
+
+std::optional<AnimatedInScene> animate_in_scene_or_report(const Args& args, const std::string& path,
+                                                          const SketchFile& sketch, int& exit_code) {
+  auto fail = [&](const std::string& message) {
+    exit_code = report_error(args, path, message);
+    return std::nullopt;
+  };
+  auto scene_path = resolve_scene_path(path, sketch.scene);
+  if (!scene_path) return fail(scene_path.error().text());
+  auto scene = read_scene_file(*scene_path);
+  if (!scene) return fail("scene: " + scene.error().text());
+  auto animated = animate_in_scene(sketch, *scene, plugin_policy(args));
+  if (!animated) return fail(animated.error().text());
+  warn_vocabulary_problems(*animated->animated.scene.vocabulary);
   return std::move(animated.value());
 }
 

@@ -2,6 +2,7 @@
 // with errors reported per docs/contract.md, "Exit status and errors".
 #pragma once
 #include <doodle/pipeline.hpp>
+#include <doodle/placement.hpp>
 
 #include <optional>
 
@@ -28,8 +29,13 @@ void print_plugin_messages(const Vocabulary& vocabulary);
 // code in exit_code), what of the vocabulary failed to load is warned about on stderr.
 std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
                                                 int& exit_code);
+// (A sketch with a scene is refused here: the commands that use these draw and write 2D only.)
 std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,
                                                      const SketchFile& sketch, int& exit_code);
+// For a sketch with a scene (docs/scene.md): resolves and reads the scene beside the sketch at
+// `path`, then back-projects, recognizes and synthesizes; failures are reported as above.
+std::optional<AnimatedInScene> animate_in_scene_or_report(const Args& args, const std::string& path,
+                                                          const SketchFile& sketch, int& exit_code);
 
 // "WxH" with both in 16..8192.
 bool parse_size(const std::string& text, int& width, int& height);

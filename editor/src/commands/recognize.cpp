@@ -7,12 +7,41 @@
 namespace doodle::cli {
 namespace {
 
+// A sketch drawn over a scene: recognition in the gestures' planes, with each motion's place in
+// the scene under "scene" (docs/scene.md).
+int recognize_in_scene(const Args& args, const std::string& path, const SketchFile& sketch) {
+  int code = kExitOk;
+  auto animated = animate_in_scene_or_report(args, path, sketch, code);
+  if (!animated) return code;
+  const Recognition& recognition = animated->animated.recognition;
+  nlohmann::json out = recognition_to_json(recognition, animated->animated.scene.vocabulary->name);
+  add_playback_notes(out, animated->animated.animation);
+  add_scene_to_recognition_json(out, recognition.motions, animated->doodle, animated->placement,
+                                animated->animated.animation.start_time());
+  if (args.has("--json")) {
+    std::cout << out.dump(2) << "\n";
+    return kExitOk;
+  }
+  auto print = [](const nlohmann::json& p) { std::cout << p[0].get<double>() << ", " << p[1].get<double>() << ", " << p[2].get<double>(); };
+  std::cout << std::fixed << std::setprecision(2);
+  for (const auto& motion : out["motions"]) {
+    std::cout << "  " << std::setw(6) << motion["t0"].get<double>() << " - " << std::setw(6) << motion["t1"].get<double>()
+              << "  " << motion["type"].get<std::string>() << "  from ";
+    print(motion["scene"]["start"]);
+    std::cout << " to ";
+    print(motion["scene"]["end"]);
+    std::cout << "\n";
+  }
+  return kExitOk;
+}
+
 int run(const Args& args) {
   int code = kExitOk;
   auto path = single_file_argument("recognize", args, code);
   if (!path) return code;
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
+  if (!sketch->scene.empty()) return recognize_in_scene(args, *path, *sketch);
   auto scene = load_scene_or_report(args, *path, *sketch, code);
   if (!scene) return code;
   Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
