@@ -148,5 +148,15 @@ TEST(BackProjection, WhatCannotBeReadIsRefusedWithItsPlace) {
       << face.error().text();
 }
 
+TEST(BackProjection, AHostileZigzagIsRefusedNotGroundThrough) {
+  // 30000 teeth, each a gesture end: more rays than any doodle needs against every solid.
+  Scene scene = street();
+  TimedStroke zigzag;
+  for (int i = 0; i < 60000; ++i) zigzag.push_back({-0.5 + i * 1e-5, -0.5 + (i % 2) * 0.05, i * 0.001});
+  auto refused = back_project(scene, {zigzag}, SceneThresholds{}, 0.1);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().text().find("motion[0][0]: more than"), std::string::npos) << refused.error().text();
+}
+
 }  // namespace
 }  // namespace doodle

@@ -14,6 +14,9 @@ namespace {
 // looked for among this many points each side (a loop is drawn in far fewer), which keeps the
 // work linear in the doodle.
 constexpr size_t kLoopWindow = 512;
+// More gestures than a doodle ever has (a gesture lasts a fraction of a second at least): each
+// casts two rays against every solid, so a hostile zigzag is refused rather than ground through.
+constexpr size_t kMaxGestures = 20000;
 // A ray this nearly parallel to a gesture's plane meets it nowhere useful.
 constexpr double kMinPlaneCosine = 1e-6;
 
@@ -126,6 +129,9 @@ Result<SceneDoodle> back_project(const Scene& scene, const std::vector<TimedStro
     size_t last = s + 1 < drawn.stroke_starts.size() ? drawn.stroke_starts[s + 1] - 1 : drawn.points.size() - 1;
     std::vector<size_t> ends = gesture_ends(drawn.points, first, last, thresholds.valley_rise);
     if (ends.size() == 1) ends.push_back(ends.front());  // a single point: an in-place gesture
+    if (out.planes.size() + ends.size() > kMaxGestures)
+      return make_error(place(drawn, first), "more than " + std::to_string(kMaxGestures) +
+                                                 " gestures: a doodle over a scene is cut into fewer");
     for (size_t g = 0; g + 1 < ends.size(); ++g) {
       auto start = ground_hit(ends[g]);
       if (!start) return start.error();
