@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 #include "scene_doodles.hpp"
 #include "test_support.hpp"
@@ -20,32 +21,83 @@ struct Example {
   std::vector<PlacedFrame> frames;
 };
 
+Example animate(SketchFile sketch, const Scene& scene) {
+  Example out;
+  out.sketch = std::move(sketch);
+  auto animated = animate_in_scene(out.sketch, scene);
+  EXPECT_TRUE(animated) << animated.error().text();
+  if (!animated) return out;
+  out.animated = std::move(animated.value());
+  out.frames = out.animated.frames(kFps);
+  return out;
+}
+
 const Example& figure1c() {
   static const Example example = [] {
-    Example out;
     std::string path = test::source_path("examples/figure1c.json");
     auto sketch = read_sketch_file(path);
     EXPECT_TRUE(sketch) << sketch.error().text();
-    out.sketch = sketch.value();
-    auto scene_path = resolve_scene_path(path, out.sketch.scene);
+    auto scene_path = resolve_scene_path(path, sketch->scene);
     EXPECT_TRUE(scene_path) << scene_path.error().text();
     auto scene = read_scene_file(scene_path.value());
     EXPECT_TRUE(scene) << scene.error().text();
-    auto animated = animate_in_scene(out.sketch, scene.value());
-    EXPECT_TRUE(animated) << animated.error().text();
-    out.animated = std::move(animated.value());
-    out.frames = out.animated.frames(kFps);
-    return out;
+    return animate(sketch.value(), scene.value());
   }();
   return example;
 }
 
 const std::vector<Motion>& motions_of(const Example& example) { return example.animated.animated.recognition.motions; }
 
-double highest_corner(const ProxySolid& solid) {
-  double top = -INFINITY;
-  for (const Vec3& c : solid.corners) top = std::max(top, c.y);
-  return top;
+// Checks that the motion at `index`, a flight, lands on the surface its gesture was drawn to end
+// on: the feet stand there as they stood at the start (the joints are above the soles), within
+// 2 cm of the drawn end. Returns the height of that surface.
+double expect_lands_where_drawn(const Example& example, size_t index) {
+  const Motion& flight = motions_of(example)[index];
+  // The gesture's drawn end: where the ray through the last point of its plane meets the scene.
+  const Scene& scene = example.animated.scene;
+  const auto& planes = example.animated.doodle.planes;
+  auto plane = std::min_element(planes.begin(), planes.end(), [&](const ScenePlane& p, const ScenePlane& q) {
+    return std::abs(p.route_start + p.length() - flight.end.x) < std::abs(q.route_start + q.length() - flight.end.x);
+  });
+  if (plane == planes.end()) return NAN;
+  const MotionPoints drawn = flatten_motion(example.sketch.motion);
+  auto hit = cast_ray(scene, scene.camera.position, scene.camera.ray_direction(drawn.points[plane->last].position()));
+  auto start = cast_ray(scene, scene.camera.position, scene.camera.ray_direction(drawn.points.front().position()));
+  EXPECT_TRUE(hit && start);
+  if (!hit || !start) return NAN;
+  // The first frame after the apex with both feet on the ground.
+  const Animation& animation = example.animated.animated.animation;
+  auto landed = std::find_if(example.frames.begin(), example.frames.end(), [&](const PlacedFrame& f) {
+    return f.motion > int(index) || (f.motion == int(index) && f.t > flight.t_apex - animation.start_time() &&
+                                     animation.foot_state(f.t, 0) == FootState::planted &&
+                                     animation.foot_state(f.t, 1) == FootState::planted);
+  });
+  EXPECT_NE(landed, example.frames.end());
+  if (landed == example.frames.end()) return NAN;
+  auto ankles = [](const PlacedFrame& f) {
+    return (f.joints[size_t(JointId::right_ankle)] + f.joints[size_t(JointId::left_ankle)]) / 2.0;
+  };
+  const double standing = ankles(example.frames.front()).y - start->point.y;
+  Vec3 feet = ankles(*landed);
+  EXPECT_NEAR(feet.y - hit->point.y, standing, 0.02) << flight.type << " " << index << ": the feet stand where it landed";
+  EXPECT_LT(std::hypot(feet.x - hit->point.x, feet.z - hit->point.z), 0.02)
+      << flight.type << " " << index << ": the feet land where the gesture was drawn to end";
+  return hit->point.y;
+}
+
+// The deepest any baked joint goes inside the proxies over the whole animation, and where.
+double deepest_joint(const Example& example, std::string& where) {
+  const Scene& scene = example.animated.scene;
+  const auto ids = baked_joint_ids(example.animated.animated.animation.skeleton());
+  double deepest = 0;
+  for (const PlacedFrame& frame : example.frames)
+    for (JointId id : ids) {
+      Penetration p = deepest_penetration(scene, frame.joints[size_t(id)]);
+      if (p.depth > deepest)
+        deepest = p.depth, where = std::string(to_string(id)) + " at t = " + std::to_string(frame.t) + " in " +
+                                   scene.solids[p.solid].name;
+    }
+  return deepest;
 }
 
 TEST(Figure1c, IsRecognizedAsDrawn) {
@@ -61,58 +113,60 @@ TEST(Figure1c, LandsOnTheRoofWhereItWasDrawn) {
   const auto& motions = motions_of(example);
   auto leap = std::find_if(motions.begin(), motions.end(), [](const Motion& m) { return m.type == "leap"; });
   ASSERT_NE(leap, motions.end());
-  size_t index = size_t(leap - motions.begin());
-  // The gesture's drawn end: where the ray through the last point of its plane meets the scene.
-  const Scene& scene = example.animated.scene;
-  const auto& planes = example.animated.doodle.planes;
-  auto plane = std::min_element(planes.begin(), planes.end(), [&](const ScenePlane& p, const ScenePlane& q) {
-    return std::abs(p.route_start + p.length() - leap->end.x) < std::abs(q.route_start + q.length() - leap->end.x);
-  });
-  ASSERT_NE(plane, planes.end());
-  const TimedPoint drawn_end = flatten_motion(example.sketch.motion).points[plane->last];
-  auto hit = cast_ray(scene, scene.camera.position, scene.camera.ray_direction(drawn_end.position()));
-  ASSERT_TRUE(hit);
-  const double roof = highest_corner(scene.solids[hit->solid]);
-  ASSERT_GE(roof, 1.5) << "the example's roof is at least 1.5 m up";
-  EXPECT_NEAR(hit->point.y, roof, 0.01);
-  // The first frame after the leap with both feet on the roof.
-  const Animation& animation = example.animated.animated.animation;
-  auto landed = std::find_if(example.frames.begin(), example.frames.end(), [&](const PlacedFrame& f) {
-    return f.motion > int(index) || (f.motion == int(index) && f.t > leap->t_apex - animation.start_time() &&
-                                     animation.foot_state(f.t, 0) == FootState::planted &&
-                                     animation.foot_state(f.t, 1) == FootState::planted);
-  });
-  ASSERT_NE(landed, example.frames.end());
-  // The feet stand on the roof as they stood on the street at the start (the joints are above
-  // the soles), at the end the gesture was drawn to.
-  auto ankles = [](const PlacedFrame& f) {
-    return (f.joints[size_t(JointId::right_ankle)] + f.joints[size_t(JointId::left_ankle)]) / 2.0;
-  };
-  const Vec2 first_point = example.sketch.motion.front().front().position();
-  auto start = cast_ray(scene, scene.camera.position, scene.camera.ray_direction(first_point));
-  ASSERT_TRUE(start);
-  const double street = start->point.y;
-  const double standing = ankles(example.frames.front()).y - street;
-  Vec3 feet = ankles(*landed);
-  EXPECT_NEAR(feet.y - roof, standing, 0.02) << "the feet stand on the roof";
-  EXPECT_LT(std::hypot(feet.x - hit->point.x, feet.z - hit->point.z), 0.02)
-      << "the feet land where the gesture was drawn to end";
+  double roof = expect_lands_where_drawn(example, size_t(leap - motions.begin()));
+  EXPECT_GE(roof, 1.5) << "the example's roof is at least 1.5 m up";
 }
 
 TEST(Figure1c, NoBodyPointInsideTheProxyGeometry) {
-  const Example& example = figure1c();
-  const Scene& scene = example.animated.scene;
-  const auto ids = baked_joint_ids(example.animated.animated.animation.skeleton());
-  double deepest = 0;
   std::string where;
-  for (const PlacedFrame& frame : example.frames) {
-    for (JointId id : ids) {
-      Penetration p = deepest_penetration(scene, frame.joints[size_t(id)]);
-      if (p.depth > deepest) deepest = p.depth, where = std::string(to_string(id)) + " at t = " + std::to_string(frame.t) +
-                                                       " in " + scene.solids[p.solid].name;
-    }
+  EXPECT_LE(deepest_joint(figure1c(), where), 0.005) << where;
+}
+
+// Generated streets: a box of random size and height, a route that turns towards it, a leap onto
+// it and one off, each drawn clearing the edge it passes by a metre.
+TEST(GeneratedScenes, LeapsLandOnTheirRoofsAndNothingGoesInside) {
+  auto rng = test::seeded_rng(2004);
+  std::uniform_real_distribution<double> unit(0, 1);
+  for (int trial = 0; trial < 6; ++trial) {
+    const double front = 6 + 2 * unit(rng), width = 3 + 2 * unit(rng), height = 0.5 + 1.3 * unit(rng);
+    const double lane = -1.5 + unit(rng), start_z = lane + 1.5 * (unit(rng) - 0.5);
+    std::string box = "{\"type\": \"box\", \"name\": \"block\", \"min\": [" + std::to_string(front) + ", 0, -3], \"max\": [" +
+                      std::to_string(front + width) + ", " + std::to_string(height) + ", 0.5]}";
+    auto scene = parse_scene(test::scene_text({front - 2, 4.5 + unit(rng), 15}, {front, 1, 0}, box));
+    ASSERT_TRUE(scene) << scene.error().text();
+    std::vector<test::SceneGesture> gestures;
+    Vec3 at{0, 0, start_z};
+    auto step_to = [&](Vec3 to) {  // walking steps of at most 0.8 m
+      const int steps = int(std::ceil(std::hypot(to.x - at.x, to.z - at.z) / 0.8));
+      for (int k = 0; k < steps; ++k) {
+        Vec3 next = at + (to - at) * (1.0 / (steps - k));
+        gestures.push_back({at, next, 0.25, 0.5});
+        at = next;
+      }
+    };
+    auto leap_to = [&](Vec3 to, double bump) {
+      gestures.push_back({at, to, bump, 1.1});
+      at = to;
+    };
+    step_to({front - 1.0, 0, lane});
+    leap_to({front + 1.2, height, lane}, height / 2 + 1.6);
+    step_to({front + width - 0.6, height, lane});
+    leap_to({front + width + 2.2, 0, lane}, height / 2 + 1.4);
+    gestures.push_back({at, at, 0, 0.8});  // the pen held still: a stand, the landing played out
+    SketchFile sketch;
+    sketch.character.preset = "human";
+    sketch.motion = {test::draw_over_scene(scene->camera, gestures)};
+    Example example = animate(sketch, *scene);
+    const auto& motions = motions_of(example);
+    std::vector<size_t> leaps;
+    for (size_t k = 0; k < motions.size(); ++k)
+      if (motions[k].type == "leap") leaps.push_back(k);
+    ASSERT_EQ(leaps.size(), 2u) << "trial " << trial;
+    EXPECT_NEAR(expect_lands_where_drawn(example, leaps[0]), height, 0.01) << "trial " << trial;
+    EXPECT_NEAR(expect_lands_where_drawn(example, leaps[1]), 0, 0.01) << "trial " << trial;
+    std::string where;
+    EXPECT_LE(deepest_joint(example, where), 0.005) << "trial " << trial << ": " << where;
   }
-  EXPECT_LE(deepest, 0.005) << where;
 }
 
 TEST(Figure1c, FlipsThroughTheWindow) {
