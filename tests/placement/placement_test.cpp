@@ -15,11 +15,7 @@ namespace {
 
 constexpr double kFps = 60;
 
-struct Example {
-  SketchFile sketch;
-  AnimatedInScene animated;
-  std::vector<PlacedFrame> frames;
-};
+using Example = test::SceneExample;
 
 Example animate(SketchFile sketch, const Scene& scene) {
   Example out;
@@ -33,16 +29,8 @@ Example animate(SketchFile sketch, const Scene& scene) {
 }
 
 const Example& figure1c() {
-  static const Example example = [] {
-    std::string path = test::source_path("examples/figure1c.json");
-    auto sketch = read_sketch_file(path);
-    EXPECT_TRUE(sketch) << sketch.error().text();
-    auto scene_path = resolve_scene_path(path, sketch->scene);
-    EXPECT_TRUE(scene_path) << scene_path.error().text();
-    auto scene = read_scene_file(scene_path.value());
-    EXPECT_TRUE(scene) << scene.error().text();
-    return animate(sketch.value(), scene.value());
-  }();
+  static const Example example = test::animate_sketch_in_scene(test::source_path("examples/figure1c.json"), kFps);
+  EXPECT_EQ(example.error, "");
   return example;
 }
 

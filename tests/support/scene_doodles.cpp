@@ -77,4 +77,20 @@ std::string scene_text(const Vec3& position, const Vec3& target, const std::stri
   return out.str();
 }
 
+SceneExample animate_sketch_in_scene(const std::string& path, double fps) {
+  SceneExample out;
+  auto read = read_sketch_file(path);
+  if (!read) return out.error = read.error().text(), out;
+  out.sketch = read.value();
+  auto scene_path = resolve_scene_path(path, out.sketch.scene);
+  if (!scene_path) return out.error = scene_path.error().text(), out;
+  auto scene = read_scene_file(scene_path.value());
+  if (!scene) return out.error = scene.error().text(), out;
+  auto animated = animate_in_scene(out.sketch, scene.value());
+  if (!animated) return out.error = animated.error().text(), out;
+  out.animated = std::move(animated.value());
+  out.frames = out.animated.frames(fps);
+  return out;
+}
+
 }  // namespace doodle::test

@@ -2,6 +2,7 @@
 // (ground point to ground point, a bump above the line between them, loops at the top) and
 // projected into the camera's image, the way a user drawing over that view would draw them.
 #pragma once
+#include <doodle/placement.hpp>
 #include <doodle/scene.hpp>
 
 #include <string>
@@ -25,5 +26,15 @@ TimedStroke draw_side_on(const std::vector<SceneGesture>& gestures, double rate 
 // A scene file's text: a camera at `position` looking at `target`, a ground and `proxies` (JSON
 // objects, comma-separated).
 std::string scene_text(const Vec3& position, const Vec3& target, const std::string& proxies, double fov = 50);
+
+// A sketch file with a scene, read, its scene resolved and read, animated in it and its frames
+// placed at `fps`; `error` says what failed on the way (empty when nothing did).
+struct SceneExample {
+  SketchFile sketch;
+  AnimatedInScene animated;
+  std::vector<PlacedFrame> frames;
+  std::string error;
+};
+SceneExample animate_sketch_in_scene(const std::string& path, double fps);
 
 }  // namespace doodle::test

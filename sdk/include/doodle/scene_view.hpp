@@ -1,0 +1,29 @@
+// A sketch over its scene seen from the scene camera (docs/scene.md): the proxies as shaded faces,
+// the ground below the horizon, the character as lines between its placed joints and the doodle
+// as drawn, in a DrawList in the camera's image coordinates (image_camera maps them to pixels).
+#pragma once
+#include <doodle/placement.hpp>
+#include <doodle/render.hpp>
+
+#include <span>
+
+namespace doodle {
+
+struct SceneViewStyle {
+  Rgba sky = rgb_hex(0xdfe8ef), ground = rgb_hex(0xb9b3a4), proxy = rgb_hex(0xc98e62), outline = rgb_hex(0x4a4036);
+  Rgba character = rgb_hex(0x2b2b33), doodle = rgb_hex(0x2f6fd0, 0.8f);
+  float character_width = 4, doodle_width = 2.5f, outline_width = 1;
+};
+
+// Maps image coordinates (origin at the centre, y up, one unit = half the height) to the pixels
+// of a width x height viewport.
+Camera2D image_camera(int width, int height);
+
+// The proxies (faces towards the camera, cut at the near plane, painted far to near and lit from
+// above), then the character of `frame` (joints in `joints`; nothing when frame is null) on top,
+// then the doodle. `aspect` = width / height of the picture.
+void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
+                      std::span<const TimedStroke> doodle, double aspect, DrawList& out,
+                      const SceneViewStyle& style = {});
+
+}  // namespace doodle

@@ -1,0 +1,115 @@
+// Drawing a scene sketch from its camera (docs/scene.md): proxy faces in painter's order, the
+// ground below the horizon, the placed character and the doodle, all projected into the image.
+#include <doodle/scene_view.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace doodle {
+namespace {
+
+// Faces are cut this far in front of the camera so that nothing behind it is projected.
+constexpr double kNearDepth = 0.05;
+// Light from above and in front; faces turned from it keep this much of their colour.
+const Vec3 kLight = glm::normalize(Vec3{0.35, 1.0, 0.55});
+constexpr float kAmbient = 0.55f;
+
+// The bones drawn between placed joints (a mech-bot lacks the arms: pairs it lacks are skipped).
+constexpr std::pair<JointId, JointId> kBones[] = {
+    {JointId::hip, JointId::waist},           {JointId::waist, JointId::upper_back},
+    {JointId::upper_back, JointId::neck},     {JointId::neck, JointId::head_top},
+    {JointId::neck, JointId::right_shoulder}, {JointId::right_shoulder, JointId::right_elbow},
+    {JointId::right_elbow, JointId::right_wrist}, {JointId::neck, JointId::left_shoulder},
+    {JointId::left_shoulder, JointId::left_elbow}, {JointId::left_elbow, JointId::left_wrist},
+    {JointId::hip, JointId::right_knee},      {JointId::right_knee, JointId::right_ankle},
+    {JointId::right_ankle, JointId::right_toe}, {JointId::hip, JointId::left_knee},
+    {JointId::left_knee, JointId::left_ankle}, {JointId::left_ankle, JointId::left_toe},
+};
+
+Rgba shaded(Rgba base, const Vec3& normal) {
+  float light = kAmbient + (1 - kAmbient) * float(std::max(0.0, glm::dot(normal, kLight)));
+  return {base.r * light, base.g * light, base.b * light, base.a};
+}
+
+// The polygon's part in front of the near plane (Sutherland-Hodgman against one plane).
+std::vector<Vec3> in_front(const SceneCamera& camera, const std::vector<Vec3>& polygon) {
+  std::vector<Vec3> out;
+  auto depth = [&](const Vec3& p) { return glm::dot(p - camera.position, camera.forward()) - kNearDepth; };
+  for (size_t i = 0; i < polygon.size(); ++i) {
+    const Vec3 &a = polygon[i], &b = polygon[(i + 1) % polygon.size()];
+    double da = depth(a), db = depth(b);
+    if (da >= 0) out.push_back(a);
+    if ((da >= 0) != (db >= 0)) out.push_back(a + (b - a) * (da / (da - db)));
+  }
+  return out;
+}
+
+}  // namespace
+
+Camera2D image_camera(int width, int height) {
+  (void)width;
+  Camera2D camera;
+  camera.center = {0, 0};
+  camera.pixels_per_metre = height / 2.0;
+  return camera;
+}
+
+void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
+                      std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style) {
+  out.clear();
+  out.background = style.sky;
+  const SceneCamera& camera = scene.camera;
+  // The ground plane fills the image below the horizon, where rays turn level.
+  const Vec3 forward = camera.forward(), up = camera.up();
+  const double horizon = std::clamp(-forward.y / (std::tan(camera.fov_deg * kPi / 360) * up.y), -2.0, 2.0);
+  const double wide = aspect + 1;
+  const Vec2 below[] = {{-wide, -2}, {wide, -2}, {wide, horizon}, {-wide, horizon}};
+  if (std::any_of(scene.solids.begin(), scene.solids.end(), [](const ProxySolid& s) { return s.corners.empty(); }))
+    out.add_fill(below, style.ground, DrawRole::ground_fill);
+
+  struct Face {
+    double distance;
+    std::vector<Vec2> points;
+    Rgba color;
+  };
+  std::vector<Face> faces;
+  for (const ProxySolid& solid : scene.solids)
+    for (size_t f = 0; f < solid.polygons.size(); ++f) {
+      const HalfSpace& plane = solid.faces[f];
+      std::vector<Vec3> corners;
+      for (int index : solid.polygons[f]) corners.push_back(solid.corners[size_t(index)]);
+      Vec3 centre{0, 0, 0};
+      for (const Vec3& c : corners) centre += c / double(corners.size());
+      if (glm::dot(plane.normal, camera.position) <= plane.offset) continue;  // turned away
+      std::vector<Vec3> visible = in_front(camera, corners);
+      if (visible.size() < 3) continue;
+      Face face{glm::length(centre - camera.position), {}, shaded(style.proxy, plane.normal)};
+      for (const Vec3& p : visible) face.points.push_back(camera.project(p));
+      faces.push_back(std::move(face));
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.distance > b.distance; });
+  for (const Face& face : faces) {
+    out.add_fill(face.points, face.color, DrawRole::ground_fill);
+    std::vector<Vec2> outline = face.points;
+    outline.push_back(face.points.front());
+    out.add_path(outline, style.outline, style.outline_width, DrawRole::ground);
+  }
+
+  if (frame) {
+    auto has = [&](JointId id) { return std::find(joints.begin(), joints.end(), id) != joints.end(); };
+    for (const auto& [from, to] : kBones) {
+      if (!has(from) || !has(to)) continue;
+      double d0 = 0, d1 = 0;
+      Vec2 bone[] = {camera.project(frame->joints[size_t(from)], &d0), camera.project(frame->joints[size_t(to)], &d1)};
+      if (d0 > kNearDepth && d1 > kNearDepth) out.add_path(bone, style.character, style.character_width, DrawRole::character);
+    }
+  }
+  std::vector<Vec2> line;
+  for (const TimedStroke& stroke : doodle) {
+    line.clear();
+    for (const TimedPoint& p : stroke) line.push_back(p.position());
+    out.add_path(line, style.doodle, style.doodle_width, DrawRole::doodle);
+  }
+}
+
+}  // namespace doodle
