@@ -26,8 +26,9 @@ struct ScenePlacement {
 };
 
 // Headings: each motion's direction of travel along the route, reached from the last one at
-// turn_rate_deg (mean; eased, so the peak is 1.5 times that) from the motion's start; a motion in
-// place keeps the heading. Ground: a motion from one height to another (a leap onto a roof) rises
+// turn_rate_deg (mean; eased, so the peak is 1.5 times that) from the motion's start, or for a
+// flight from its take-off (turning in the air drags no planted foot); a motion in place keeps
+// the heading. Ground: a motion from one height to another (a leap onto a roof) rises
 // or falls while both feet are off the ground, linearly in time, which keeps a flight a parabola.
 ScenePlacement plan_placement(const Animation& animation, const std::vector<Motion>& motions,
                               const SceneDoodle& doodle, const SceneThresholds& thresholds, double in_place_max);

@@ -76,19 +76,21 @@ ScenePlacement plan_placement(const Animation& animation, const std::vector<Moti
   bool have_heading = false;
   for (const Motion& motion : motions) {
     double t0 = std::max(0.0, motion.t0 - start), t1 = std::max(t0, motion.t1 - start);
+    auto flight = flight_of(animation, t0, t1);
+    // A flight turns in the air, where no planted foot is dragged round; others from their start.
+    const double turn_start = flight ? flight->first : t0;
     if (std::abs(motion.end.x - motion.start.x) >= in_place_max) {
       double target = heading_angle(doodle.route_direction((motion.start.x + motion.end.x) / 2));
       if (!have_heading) {
         plan.first_heading = target;
         have_heading = true;
       } else {
-        double from = plan.heading(t0);
+        double from = plan.heading(turn_start);
         double to = nearest_turn(target, from);
-        if (std::abs(to - from) > 1e-9) plan.turns.push_back({t0, t0 + std::abs(to - from) / rate, from, to});
+        if (std::abs(to - from) > 1e-9) plan.turns.push_back({turn_start, turn_start + std::abs(to - from) / rate, from, to});
       }
     }
     double low = doodle.route_point(motion.start.x).y, high = doodle.route_point(motion.end.x).y;
-    auto flight = flight_of(animation, t0, t1);
     double ramp0 = flight ? flight->first : t0, ramp1 = flight ? flight->second : t1;
     double floor = plan.ground_t.empty() ? 0 : plan.ground_t.back();
     plan.ground_t.push_back(std::max(floor, ramp0));
