@@ -6,7 +6,6 @@ add_executable(doodle src/main.cpp ${cli_sources} ${command_sources})
 target_include_directories(doodle PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(doodle PRIVATE doodle::sdk)
 target_compile_definitions(doodle PRIVATE DOODLE_VERSION="${PROJECT_VERSION}")
-target_link_libraries(doodle PRIVATE stb)
 install(TARGETS doodle RUNTIME DESTINATION bin)
 
 # The editor's document model (content, commands, undo/redo, autosave, live drawing): no window

@@ -25,10 +25,12 @@ doodle_stage(vocabulary DEPS doodle::recognition doodle::character ${CMAKE_DL_LI
 doodle_stage(synthesis DEPS doodle::vocabulary doodle::character doodle::recognition)
 doodle_stage(render DEPS doodle::synthesis OpenGL::OpenGL OpenGL::EGL)
 doodle_stage(export DEPS doodle::synthesis TinyGLTF::TinyGLTF)
+# Output jobs: render and export to files, with progress and cancellation (stb encodes the PNGs).
+doodle_stage(output DEPS doodle::render doodle::export stb)
 
 add_library(doodle_sdk INTERFACE)
 target_link_libraries(doodle_sdk INTERFACE doodle::sketch doodle::character doodle::recognition
-                      doodle::vocabulary doodle::synthesis doodle::render doodle::export)
+                      doodle::vocabulary doodle::synthesis doodle::render doodle::export doodle::output)
 add_library(doodle::sdk ALIAS doodle_sdk)
 
 # The vocabulary stage finds its data and plugins in the installed layout beside the executable,

@@ -22,7 +22,7 @@ function(doodle_test_folder stage)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit-${stage})
 endfunction()
 
-foreach(stage sketch character recognition vocabulary synthesis render export cli editor_model)
+foreach(stage sketch character recognition vocabulary synthesis render export output cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
 # The render tests read the PNGs `doodle render` writes (stb_image).

@@ -11,7 +11,8 @@ editor's stats file), never on fixed sleeps:
   it on stderr and keeps the strokes drawn before for the next start;
 - taps (press and release with no delay, within one frame, as a tablet gives) do what clicks do: a
   tap on an inspector tab shows that tab's content, even with the pointer over another widget just
-  before; Escape closes a menu, and a tap on another menu title then opens it.
+  before; Escape closes a menu, and a tap on another menu title then opens it;
+- File > Export renders in the editor's own process, and the file arrives.
 
 Reuses tests/editor_e2e/editor_e2e.py's Xvfb, xdotool and drawing helpers. Skips (exit 0, "SKIP")
 when Xvfb, xdotool or import are missing.
@@ -285,6 +286,8 @@ def plugin_crash(home):
 TABS = {"Inspector": (921, 76), "Character": (997, 76), "Vocabulary": (1078, 76), "Log": (1140, 76)}
 MENUS = {"File": (22, 10), "Edit": (63, 10), "Play": (105, 10), "View": (150, 10)}
 CLEAR_LOG = (920, 138)  # the Log tab's first widget
+EXPORT_ROW = 131  # File > Export, and its submenu's items (x from 225)
+EXPORT_ITEMS = {"mp4": 131, "gif": 150, "glb": 169, "bvh": 188}
 
 
 def tap(x, y):
@@ -338,6 +341,49 @@ def taps():
     editor.kill()
 
 
+def export_in_process():
+    """File > Export > GIF (or glTF without ffmpeg) renders in the editor's own process, beside its
+    window's GL context, and the file arrives complete under the suggested name."""
+    sketch = os.path.join(OUT, "windows_export.json")
+    use_gif = shutil.which("ffmpeg") is not None
+    out = os.path.join(OUT, "windows_export.gif" if use_gif else "windows_export.glb")
+    for path in (sketch, out):
+        if os.path.exists(path):
+            os.remove(path)
+    shutil.copy(os.path.join(e2e.ROOT, "examples", "walk_and_flip.json"), sketch)
+    editor = Editor("export", sketch)
+    check(editor.window is not None, f"export: the editor opens a window ({editor.tail() if not editor.window else ''})")
+    if editor.window is None:
+        editor.kill()
+        return
+    editor.stats_where(lambda s: s.get("frames", 0) > 0)
+    # File, then along the Export row into its submenu (ImGui opens a submenu on hover), then the item.
+    tap(*MENUS["File"])
+    check(editor.stats_where(lambda s: s.get("open_menu") == "File") is not None, "export: File opens")
+    item = EXPORT_ITEMS["gif" if use_gif else "glb"]
+    for x, y in ((40, EXPORT_ROW), (150, EXPORT_ROW), (250, EXPORT_ROW), (250, item)):
+        # Drawn frames with the pointer there (a pixel to and fro keeps them coming, and the menu open).
+        frames = (read_json_or_none(editor.stats) or {}).get("frames", 0)
+        wait_until(lambda: (read_json_or_none(editor.stats) or {}).get("frames", 0) > frames + 2, WAIT_TIMEOUT,
+                   poke=lambda: xdo("mousemove", x + int(time.time() * 10) % 2, y))
+    xdo("click", 1)
+    prompt = wait_until(lambda: (lambda s: s if s and s.get("open_prompt") == "Export" else None)(
+        read_json_or_none(editor.stats)), WAIT_TIMEOUT, poke=lambda: wiggle(20, 400))
+    check(prompt is not None, "export: the Export item opens the Export prompt")
+    e2e.shot("windows_export_prompt.png")
+    xdo("key", "Return")
+    done = wait_until(lambda: (lambda s: s if s and s.get("last_export") else None)(read_json_or_none(editor.stats)),
+                      WAIT_TIMEOUT, poke=lambda: wiggle(20, 400))
+    check(done is not None and done["last_export"] == "exported " + out,
+          f"export: the log says it was exported ({done and done.get('last_export')!r})")
+    check(os.path.exists(out) and os.path.getsize(out) > 0, f"export: {out} arrived")
+    left = [name for name in os.listdir(OUT) if "partial" in name]
+    check(not left, f"export: no temporary is left ({left})")
+    status = editor.quit()
+    check(status == 0, f"export: Ctrl+Q quits cleanly (status {status})")
+    editor.kill()
+
+
 def main():
     for tool in ("Xvfb", "xdotool", "import"):
         if not shutil.which(tool):
@@ -361,6 +407,7 @@ def main():
         two_editors(home)
         plugin_crash(home)
         taps()
+        export_in_process()
     finally:
         xvfb.terminate()
         xvfb.wait()

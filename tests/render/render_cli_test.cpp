@@ -146,7 +146,7 @@ TEST_F(RenderCli, AFolderGetsOnePngPerBakedFrame) {
   EXPECT_EQ((head[20] << 24) | (head[21] << 16) | (head[22] << 8) | head[23], 180);
 }
 
-// What the editor's export progress bar reads: "progress DONE/TOTAL" lines, ending at TOTAL/TOTAL.
+// --progress-lines, for a program reading the render's progress: "progress DONE/TOTAL" lines, ending at TOTAL/TOTAL.
 TEST_F(RenderCli, ProgressLinesCountTheFramesForAReadingProgram) {
   REQUIRE_PIPELINE(10, expected);
   fs::path frames = dir_ / "progress";

@@ -16,8 +16,6 @@ int run(const Args& args) {
   if (!args.positional.empty()) options.file = args.positional[0];
   options.record_input = args.get("--record");
   options.replay_input = args.get("--replay");
-  for (const char* name : {"render", "export"})
-    if (command_registry().count(name)) options.export_commands.push_back(name);
   return editor::run_editor(options);
 #else
   std::cerr << "doodle: error: this doodle was built without the editor (GLFW 3.3 and Dear ImGui were not found,\n"

@@ -1,8 +1,9 @@
 // `doodle export FILE -o OUT [--fps N]`: writes the animation as glTF 2.0 (.glb, or .gltf with the
 // buffer embedded) or BVH, sampled at N frames per second (default 60, the same as `bake`, so
-// that an export and a bake with the same --fps have their frames at the same times).
+// that an export and a bake with the same --fps have their frames at the same times). The work is
+// the SDK's export job (doodle/output.hpp).
 #include <doodle/export.hpp>
-#include <doodle/files.hpp>
+#include <doodle/output.hpp>
 
 #include <string>
 
@@ -19,8 +20,7 @@ int run(const Args& args) {
   if (!path) return code;
   const std::string out = args.get("-o");
   if (out.empty()) return report_usage("export", std::string("missing -o OUT (") + supported_export_extensions() + ")");
-  auto format = export_format_for_path(out);
-  if (!format)
+  if (!export_format_for_path(out))
     return report_usage("export", "cannot tell the format of '" + out + "': OUT must end in one of " +
                                       supported_export_extensions());
   auto fps = positive_option("export", args, "--fps", kDefaultFps, code);
@@ -30,10 +30,8 @@ int run(const Args& args) {
   if (!sketch) return code;
   auto scene = animate_scene_or_report(args, *path, *sketch, code);
   if (!scene) return code;
-  auto bytes = export_animation(scene->animation, *format, *fps);
-  if (!bytes) return report_error(args, *path, bytes.error().text());
-  if (auto written = write_file_atomically(out, bytes.value()); !written)
-    return report_error(args, out, written.error().text());
+  if (auto written = export_animation_file(scene->animation, *path, out, *fps); !written)
+    return report_error(args, "", written.error().text());
   return kExitOk;
 }
 

@@ -91,7 +91,6 @@ struct App {
   EditorUi ui;
   GLFWwindow* window = nullptr;
   int wake_frames = 30;  // the first frames: until the window is surely mapped and exposed
-  std::vector<std::thread> export_threads;
   std::string stats_path;
   std::unique_ptr<StatsWriter> stats_writer;  // when stats_path is set
   double last_stats_write = 0;
@@ -113,6 +112,7 @@ struct App {
   // prompt (its title, "Replace" for the question before a file is replaced; "" if none).
   std::string visible_tab, open_menu, open_prompt;
   uint64_t still_redraws = 0, still_frames = 0;  // UiLayerCache: frames that drew the still windows anew, of all
+  std::string last_export;  // the last export's outcome as the log has it, for the stats file
 };
 
 App& app_of(GLFWwindow* window) { return *static_cast<App*>(glfwGetWindowUserPointer(window)); }
@@ -273,28 +273,12 @@ void save_or_ask(App& app) {
   else remember_recent(app.ui, app.ui.document.path());
 }
 
-void start_export(App& app) {
-  EditorUi& ui = app.ui;
-  std::error_code error;
-  ExportRequest request{fs::read_symlink("/proc/self/exe", error).string(), ui.export_command, ui.export_path};
-  ui.document.log.info("export: running doodle " + ui.export_command + " -o " + ui.export_path);
-  {
-    std::lock_guard lock(ui.export_mutex);
-    if (ui.exports_running++ == 0) ui.export_started = glfwGetTime();
-    ui.export_fraction = -1;
-  }
-  app.export_threads.emplace_back([&ui, request, sketch = to_file(ui.document.content())] {
-    ExportOutcome outcome = run_export(request, sketch, [&ui](double fraction) {
-      std::lock_guard lock(ui.export_mutex);
-      ui.export_fraction = fraction;
-      glfwPostEmptyEvent();  // redraw the bar
-    });
-    std::lock_guard lock(ui.export_mutex);
-    --ui.exports_running;
-    ui.export_results.push_back({outcome.ok, outcome.ok ? "exported " + request.out_path
-                                                        : "export to " + request.out_path + " failed: " + outcome.output});
-    glfwPostEmptyEvent();  // wake the idle loop: the log shows the result without waiting for input
-  });
+void start_export(EditorUi& ui) {
+  const char* what = ui.export_kind == ExportKind::video ? "render" : "export";
+  ui.document.log.info(std::string("export: ") + what + " to " + ui.export_path);
+  if (ui.exports->status().running == 0) ui.export_started = glfwGetTime();
+  ui.export_error.clear();
+  ui.exports->start(ui.export_kind, to_file(ui.document.content()), ui.document.display_name(), ui.export_path);
 }
 
 void draw_prompts(App& app) {
@@ -452,11 +436,11 @@ void draw_prompts(App& app) {
   open_popup(ui.request_export_dialog, "Export");
   if (ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     app.open_prompt = "Export";
-    ImGui::Text("doodle %s: the animation (replay timing) to", ui.export_command.c_str());
+    ImGui::Text("%s the animation (replay timing) to", ui.export_kind == ExportKind::video ? "Render" : "Export");
     ImGui::SetNextItemWidth(560);
     bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
     if (ImGui::Button("Export", ImVec2(110, 0)) || enter || app.popup_enter) {
-      start_export(app);
+      start_export(ui);
       ImGui::CloseCurrentPopup();
     }
     ImGui::SameLine();
@@ -490,8 +474,8 @@ void redo(EditorUi& ui) {
   if (!ui.document.redo()) ui.document.log.info("nothing to redo");
 }
 
-void request_export(EditorUi& ui, const std::string& command, const std::string& extension) {
-  ui.export_command = command;
+void request_export(EditorUi& ui, ExportKind kind, const std::string& extension) {
+  ui.export_kind = kind;
   ui.export_path = suggested_path(ui.document, extension);
   ui.request_export_dialog = true;
 }
@@ -529,13 +513,10 @@ void draw_menu_bar(App& app) {
     if (ImGui::MenuItem("Save", "Ctrl+S")) save_or_ask(app);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) start_save_dialog(ui);
     if (ImGui::BeginMenu("Export")) {
-      bool render = std::count(ui.export_commands.begin(), ui.export_commands.end(), "render") > 0;
-      bool exporter = std::count(ui.export_commands.begin(), ui.export_commands.end(), "export") > 0;
-      if (ImGui::MenuItem("Video (.mp4)...", nullptr, false, render)) request_export(ui, "render", ".mp4");
-      if (ImGui::MenuItem("GIF (.gif)...", nullptr, false, render)) request_export(ui, "render", ".gif");
-      if (ImGui::MenuItem("glTF (.glb)...", nullptr, false, exporter)) request_export(ui, "export", ".glb");
-      if (ImGui::MenuItem("BVH (.bvh)...", nullptr, false, exporter)) request_export(ui, "export", ".bvh");
-      if (!render || !exporter) ImGui::TextDisabled("(this build lacks doodle %s)", !render ? "render" : "export");
+      if (ImGui::MenuItem("Video (.mp4)...")) request_export(ui, ExportKind::video, ".mp4");
+      if (ImGui::MenuItem("GIF (.gif)...")) request_export(ui, ExportKind::video, ".gif");
+      if (ImGui::MenuItem("glTF (.glb)...")) request_export(ui, ExportKind::animation_file, ".glb");
+      if (ImGui::MenuItem("BVH (.bvh)...")) request_export(ui, ExportKind::animation_file, ".bvh");
       ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -656,21 +637,22 @@ void draw_toolbar(App& app, const Rect& area) {
     ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "| autosave failed");
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\nSave the document (Ctrl+S) to keep your work.", problem.c_str());
   }
-  int exporting = 0;
-  double fraction = -1;
-  {
-    std::lock_guard lock(ui.export_mutex);
-    exporting = ui.exports_running;
-    fraction = ui.export_fraction;
-  }
-  if (exporting > 0) {  // a render reports its frames ("progress D/T"); glTF and BVH are quick
+  ExportStatus exporting = ui.exports->status();
+  if (exporting.running > 0) {  // a render reports its frames; glTF and BVH are quick
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s", exporting > 1 ? " (several)" : "",
+    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s", exporting.running > 1 ? " (several)" : "",
                        glfwGetTime() - ui.export_started);
-    if (fraction >= 0) {
+    if (exporting.fraction >= 0) {
       ImGui::SameLine();
-      ImGui::ProgressBar(float(fraction), ImVec2(140, 0));
+      ImGui::ProgressBar(float(exporting.fraction), ImVec2(80, 0));
     }
+    ImGui::SameLine();
+    if (ImGui::SmallButton("Cancel")) ui.exports->cancel_all();
+    tooltip("stop the export; an earlier file of that name stays as it was");
+  } else if (!ui.export_error.empty()) {  // a failed export is said where the user looks, not only in the log
+    ImGui::SameLine();
+    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "| export failed");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", ui.export_error.c_str());
   }
   ImGui::End();
 }
@@ -854,6 +836,9 @@ void write_stats(App& app) {
   out["open_prompt"] = app.open_prompt;
   out["browser_folder"] = app.ui.browser.folder();
   out["browser_field"] = app.ui.browser.typed;
+  // File > Export: how many run now, and the last one's outcome ("" before any ended).
+  out["exports_running"] = app.ui.exports ? app.ui.exports->status().running : 0;
+  out["last_export"] = app.last_export;
   if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
   app.stats_writer->post(out.dump(2) + "\n");
 }
@@ -932,7 +917,7 @@ int run_editor(const EditorOptions& options) {
     std::cerr << "doodle: error: " << renderer.error().text() << "\n";
     return 1;
   }
-  ui.export_commands = options.export_commands;
+  ui.exports = std::make_unique<ExportJobs>([] { glfwPostEmptyEvent(); });  // wakes the idle loop
   ui.autosaver = std::make_unique<Autosaver>(default_session_files());
   ui.recent_list_file = ui.autosaver->files().recent_files();
   ui.recent_files = read_recent_files(ui.recent_list_file);
@@ -982,11 +967,8 @@ int run_editor(const EditorOptions& options) {
     } else {
       glfwWaitEventsTimeout(1.0);
       ++ui.stats.idle_waits;
-      {
-        // A running export's elapsed time is redrawn once a second; a finished one is logged.
-        std::lock_guard lock(ui.export_mutex);
-        if (ui.exports_running > 0 || !ui.export_results.empty()) app->wake_frames = std::max(app->wake_frames, 1);
-      }
+      // A running export's elapsed time is redrawn once a second; a finished one is logged.
+      if (ui.exports->status().running > 0 || ui.exports->has_outcomes()) app->wake_frames = std::max(app->wake_frames, 1);
       ui.autosaver->update(document, glfwGetTime());
       if (app->wake_frames == 0 && !document.animating()) continue;
     }
@@ -1029,10 +1011,10 @@ int run_editor(const EditorOptions& options) {
     document.tick(dt, frame_start);
     follow(ui);
     ui.autosaver->update(document, frame_start);
-    {
-      std::lock_guard lock(ui.export_mutex);
-      for (auto& [ok, text] : ui.export_results) document.log.add(ok ? LogLevel::info : LogLevel::error, text);
-      ui.export_results.clear();
+    for (const ExportOutcome& outcome : ui.exports->take_outcomes()) {
+      document.log.add(outcome.ok || outcome.cancelled ? LogLevel::info : LogLevel::error, outcome.message);
+      app->last_export = outcome.message;
+      if (!outcome.ok && !outcome.cancelled) ui.export_error = outcome.message;
     }
     lap(FramePhase::tick);
 
@@ -1106,7 +1088,7 @@ int run_editor(const EditorOptions& options) {
     if (auto written = write_file_atomically(options.record_input, write_input_log(document.input_events())); !written)
       std::cerr << "doodle: error: " << written.error().text() << "\n";
   }
-  for (auto& thread : app->export_threads) thread.join();
+  ui.exports->wait();  // an export the user started is finished, not lost
   ui.autosaver->clean_exit();
   ui.autosaver.reset();
   layer_cache.reset();

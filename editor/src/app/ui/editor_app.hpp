@@ -1,13 +1,11 @@
 // The ImGui editor's entry point: a GLFW window with the canvas and the panels around it.
 #pragma once
 #include <string>
-#include <vector>
 
 namespace doodle::editor {
 
 struct EditorOptions {
   std::string file;                          // opened at start ("" : a new document)
-  std::vector<std::string> export_commands;  // subcommands of this executable the Export menu may run
   std::string record_input;                  // --record LOG: the session's input log, written at exit
   std::string replay_input;                  // --replay LOG: input played into the document at start
 };

@@ -13,6 +13,7 @@
 
 #include "app/model/autosave.hpp"
 #include "app/model/document.hpp"
+#include "app/model/export_job.hpp"
 #include "app/model/file_browser.hpp"
 
 struct ImVec2;
@@ -62,7 +63,7 @@ struct PerformanceStats {
 struct EditorUi {
   Document document;
   std::unique_ptr<Autosaver> autosaver;
-  std::vector<std::string> export_commands;
+  std::unique_ptr<ExportJobs> exports;  // File > Export, running on worker threads
 
   // Canvas
   Rect canvas;
@@ -94,17 +95,14 @@ struct EditorUi {
   std::string confirm_replace;             // Save as: the existing file waiting for "Replace"
   std::vector<std::string> recent_files;   // most recent first
   std::string recent_list_file;            // where they are kept ("" : not kept)
-  std::string export_command, export_path;
+  ExportKind export_kind = ExportKind::video;  // the Export prompt's
+  std::string export_path;
   std::optional<Recovery> recovery;
   bool quit = false;
   int right_tab_request = -1;  // select a tab of the right column next frame
 
-  // Exports running in the background report here.
-  std::mutex export_mutex;
-  std::vector<std::pair<bool, std::string>> export_results;
-  int exports_running = 0;
   double export_started = 0;  // glfwGetTime() when the first of the running exports began
-  double export_fraction = -1;  // of the latest render export, from its "progress D/T" lines (-1: unknown)
+  std::string export_error;   // the last export's failure, shown in the toolbar until the next starts
 
   PerformanceStats stats;
 };
