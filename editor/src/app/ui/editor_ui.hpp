@@ -1,12 +1,10 @@
 // State the panels share that is not part of the document: camera, overlays, layout rectangles,
-// pending prompts, performance figures. One struct, no globals (docs/style.md, "The editor").
+// pending prompts, the export prompt. One struct, no globals (docs/style.md, "The editor").
 #pragma once
 #include <doodle/render.hpp>
 
-#include <array>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
@@ -15,6 +13,7 @@
 #include "app/model/document.hpp"
 #include "app/model/export_job.hpp"
 #include "app/model/file_browser.hpp"
+#include "app/model/performance_stats.hpp"
 
 struct ImVec2;
 
@@ -37,28 +36,6 @@ struct PointerEvent {
 
 // What is waiting for the user to confirm that unsaved changes may go.
 enum class PendingAction { none, new_document, open, quit, open_path };
-
-// Where a busy frame's time goes, in the order the main loop runs them: the queued input, the
-// shortcuts and the pen events (streaming recognition, live synthesis, the edit at pen-up); the
-// document's clock and autosave; the panels (ImGui's widgets); the canvas scene; the GL drawing
-// of scene and widgets; the swap.
-enum class FramePhase { input, tick, panels, scene, render, swap, count };
-inline constexpr const char* kFramePhaseNames[] = {"input", "tick", "panels", "scene", "render", "swap"};
-using FramePhaseMs = std::array<float, size_t(FramePhase::count)>;
-
-struct PerformanceStats {
-  std::vector<float> frame_ms;         // every rendered frame while drawing or animating (wall clock)
-  std::vector<FramePhaseMs> phase_ms;  // the same frames, phase by phase
-  // The same, CPU time of the main thread alone: a phase slow in wall time but not here waited
-  // (for llvmpipe's threads, for a busy machine), one slow here ran our code that long.
-  std::vector<FramePhaseMs> phase_cpu_ms;
-  std::vector<bool> frame_drawing;     // the same frames: the pen was down (or went down) in it
-  float stats_write_ms = 0;            // the longest the loop spent on the stats file (between frames)
-  std::vector<float> frame_cpu_ms;     // the same frames: CPU time of the whole process (llvmpipe included)
-  std::vector<float> latency_ms;       // pointer event -> frame with that point swapped
-  std::vector<float> recompute_ms;     // full recognition + synthesis after an edit
-  uint64_t frames = 0, idle_waits = 0;
-};
 
 struct EditorUi {
   Document document;

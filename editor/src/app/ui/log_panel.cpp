@@ -1,21 +1,9 @@
 // The log panel: what loaded, what failed and why, and the editor's own performance figures.
 #include <imgui.h>
 
-#include <algorithm>
-#include <vector>
-
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
-
-namespace {
-float percentile(std::vector<float> values, double p) {
-  if (values.empty()) return 0;
-  size_t k = size_t(p * double(values.size() - 1));
-  std::nth_element(values.begin(), values.begin() + long(k), values.end());
-  return values[k];
-}
-}  // namespace
 
 void section_heading(const char* text) {
   ImGui::Spacing();

@@ -1,0 +1,30 @@
+// The stats file (DOODLE_EDITOR_STATS): the model's performance figures and what the window shows
+// (tab, menu, prompt, file browser), for the tests that drive the window and for benchmarks.
+#include "app/ui/editor_host.hpp"
+
+namespace doodle::editor {
+
+// Figures for tests and benchmarks, written when DOODLE_EDITOR_STATS names a file.
+void write_stats(EditorHost& app) {
+  if (app.stats_path.empty()) return;
+  nlohmann::json out = performance_figures(app.ui.stats, app.ui.document);
+  // How often the menu bar, toolbar and panels were rasterized anew rather than copied.
+  out["still_windows"] = {{"redrawn", app.still_redraws}, {"frames", app.still_frames}};
+  // What the window offers, for tests that drive it: the crashed session's autosave it offers to
+  // restore ("" when none).
+  out["recovery_offered"] = app.ui.recovery ? app.ui.recovery->autosave_path : "";
+  // The right column's tab whose content shows, and the menu of the bar that is open ("" if none).
+  out["visible_tab"] = app.visible_tab;
+  out["open_menu"] = app.open_menu;
+  // The open prompt, and the file browser's folder and path field (the Open and Save-as prompts).
+  out["open_prompt"] = app.open_prompt;
+  out["browser_folder"] = app.ui.browser.folder();
+  out["browser_field"] = app.ui.browser.typed;
+  // File > Export: how many run now, and the last one's outcome ("" before any ended).
+  out["exports_running"] = app.ui.exports ? app.ui.exports->status().running : 0;
+  out["last_export"] = app.last_export;
+  if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
+  app.stats_writer->post(out.dump(2) + "\n");
+}
+
+}  // namespace doodle::editor
