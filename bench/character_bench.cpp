@@ -13,7 +13,8 @@ void BM_InferSkeletonHuman7x80(benchmark::State& state) {
   doodle::test::CharacterGeneratorOptions options;
   options.min_points = options.max_points = 80;
   options.annotation_probability = 0;
-  doodle::test::GeneratedCharacter character = doodle::test::generate_character(rng, doodle::CharacterKind::human, options);
+  doodle::test::GeneratedCharacter character =
+      doodle::test::generate_character(rng, doodle::CharacterKind::human, options);
   for (auto _ : state) {
     auto skeleton = doodle::infer_skeleton(doodle::CharacterKind::human, character.strokes);
     if (!skeleton) state.SkipWithError(skeleton.error().text().c_str());

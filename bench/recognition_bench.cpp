@@ -83,7 +83,8 @@ void BM_RecognizeStreamingPerPoint(benchmark::State& state) {
   const MotionPoints& doodle = long_doodle(size_t(state.range(0)));
   for (auto _ : state) {
     StreamingRecognizer recognizer(vocabulary, vocabulary->thresholds);
-    for (size_t i = 0; i < doodle.points.size(); ++i) recognizer.add_point(doodle.points[i], i > 0 && doodle.is_stroke_start(i));
+    for (size_t i = 0; i < doodle.points.size(); ++i)
+      recognizer.add_point(doodle.points[i], i > 0 && doodle.is_stroke_start(i));
     recognizer.finish();
     benchmark::DoNotOptimize(recognizer.committed_count());
   }

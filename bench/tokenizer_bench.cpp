@@ -76,7 +76,10 @@ void BM_TokenizeStreaming(benchmark::State& state) {
     size_t next = 0, seen = 0;
     for (size_t i = 0; i < m.points.size(); ++i) {
       bool pen_down = false;
-      if (next < m.stroke_starts.size() && m.stroke_starts[next] == i) { pen_down = i > 0; ++next; }
+      if (next < m.stroke_starts.size() && m.stroke_starts[next] == i) {
+        pen_down = i > 0;
+        ++next;
+      }
       tokenizer.add_point(m.points[i], pen_down);
       seen = tokenizer.final_tokens().size();
     }

@@ -16,8 +16,10 @@ void print_help() {
             << "usage: doodle <command> [options]\n\ncommands:\n";
   for (const auto& [name, command] : command_registry()) {
     std::string usage = "  " + command.usage;
-    if (usage.size() < 44) usage.resize(44, ' ');
-    else usage += "\n" + std::string(44, ' ');
+    if (usage.size() < 44)
+      usage.resize(44, ' ');
+    else
+      usage += "\n" + std::string(44, ' ');
     std::cout << usage << command.summary << "\n";
   }
   std::cout << "\n  --help, -h                                this text\n"

@@ -29,7 +29,8 @@ int flip_twist(void*, const doodle_gesture* g, const doodle_thresholds* t, doodl
 int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
       motion("front_flip", kCurlExpression, 1, 10, front_flip, "a jump arc with clockwise loops, one per rotation"),
-      motion("back_flip", kCurlExpression, 1, 10, back_flip, "a jump arc with counter-clockwise loops, one per rotation"),
+      motion("back_flip", kCurlExpression, 1, 10, back_flip,
+             "a jump arc with counter-clockwise loops, one per rotation"),
       motion("flip_twist", kCurlExpression, 0, 10, flip_twist, "a jump arc with two loops turning opposite ways"),
   };
   return register_all(host, motions);

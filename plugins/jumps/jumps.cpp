@@ -24,7 +24,8 @@ int init(const doodle_host* host) {
   static const doodle_motion_desc motions[] = {
       motion("jump", kArcExpression, 1, 5, jump, "an arc over the jump line taken with the feet together"),
       motion("leap", kArcExpression, 1, 5, leap, "an arc over the jump line taken with the feet apart"),
-      motion("tuck_jump", kUpDownExpression, 0, 30, tuck_jump, "a straight stroke up over the jump line and back down in place"),
+      motion("tuck_jump", kUpDownExpression, 0, 30, tuck_jump,
+             "a straight stroke up over the jump line and back down in place"),
       motion("hop", kInvertedVExpression, 1, 8, hop, "a tall inverted V of two straight strokes"),
   };
   return register_all(host, motions);

@@ -46,8 +46,8 @@ TEST(PresetCharacters, TheHumanIsInferredWithContractSizes) {
   EXPECT_NEAR(skeleton->sketched_joints[size_t(JointId::hip)].y, 0.90, 0.01);
   EXPECT_NEAR(skeleton->sketched_joints[size_t(JointId::hip)].x, 0.0, 0.01);
   EXPECT_GT(skeleton->sketched_joints[size_t(JointId::right_toe)].x, 0.15) << "faces +x";
-  std::printf("[ preset   ] human: hip %.3f m, leg %.3f m, height %.3f m\n", skeleton->hip_height,
-              skeleton->leg_length, skeleton->height);
+  std::printf("[ preset   ] human: hip %.3f m, leg %.3f m, height %.3f m\n", skeleton->hip_height, skeleton->leg_length,
+              skeleton->height);
 }
 
 TEST(PresetCharacters, TheMechbotIsInferredAboutOnePointFourMetresTall) {

@@ -24,7 +24,8 @@ SessionFiles temp_session(const std::string& name) {
 
 TimedStroke line(double x0, double x1, double t0) {
   TimedStroke stroke;
-  for (int i = 0; i <= 20; ++i) stroke.push_back({x0 + (x1 - x0) * i / 20.0, 0.1 * std::sin(kPi * i / 20.0), t0 + i * 0.02});
+  for (int i = 0; i <= 20; ++i)
+    stroke.push_back({x0 + (x1 - x0) * i / 20.0, 0.1 * std::sin(kPi * i / 20.0), t0 + i * 0.02});
   return stroke;
 }
 

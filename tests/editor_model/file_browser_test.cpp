@@ -46,8 +46,8 @@ TEST(FileBrowser, ListsParentThenFoldersThenSketchFilesSorted) {
   FolderListing listing = list_folder(dir.string());
   EXPECT_TRUE(listing.error.empty()) << listing.error;
   EXPECT_EQ(listing.folder, dir.string());
-  EXPECT_EQ(names(listing), (std::vector<std::string>{"..", "Jumps", "linked", "walks", "Flip.JSON", "walk2.json",
-                                                      "walk10.json"}));
+  EXPECT_EQ(names(listing),
+            (std::vector<std::string>{"..", "Jumps", "linked", "walks", "Flip.JSON", "walk2.json", "walk10.json"}));
   EXPECT_EQ(listing.entries[0].kind, FolderEntry::parent);
   EXPECT_EQ(listing.entries[0].path, dir.parent_path().string());
   EXPECT_EQ(listing.entries[2].kind, FolderEntry::folder);  // a link to a folder is a folder

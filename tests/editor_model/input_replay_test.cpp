@@ -62,7 +62,8 @@ TEST(InputReplay, ARecordedLogPlayedIntoTheEditorGivesWhatRecognizeGivesOnTheSav
     fs::path file = fs::temp_directory_path() / ("doodle-replay-" + std::to_string(::getpid()) + ".json");
     ASSERT_TRUE(replayed.save_as(file.string())) << replayed.last_error();
     std::string out, err;
-    ASSERT_EQ(test::run_command(test::doodle_executable() + " recognize --json " + file.string(), &out, &err), 0) << err;
+    ASSERT_EQ(test::run_command(test::doodle_executable() + " recognize --json " + file.string(), &out, &err), 0)
+        << err;
     fs::remove(file);
     auto motions = nlohmann::json::parse(out)["motions"];
     const auto& shown = replayed.scene().recognition.motions;

@@ -28,7 +28,8 @@ TEST(StrokeProblem, ListsOfStrokesInTheMessageAreRenumberedAndNamed) {
   EXPECT_EQ(problem.strokes, (std::vector<int>{1, 2, 3, 4}));
   EXPECT_EQ(stroke_problem({"character", "(strokes 0 and 4 reach about as low)"}).text,
             "(strokes 1 and 5 reach about as low)");
-  EXPECT_EQ(stroke_problem({"character", "stroke 6 is not joined to the rest"}).text, "Stroke 7 is not joined to the rest");
+  EXPECT_EQ(stroke_problem({"character", "stroke 6 is not joined to the rest"}).text,
+            "Stroke 7 is not joined to the rest");
 }
 
 TEST(StrokeProblem, OtherNumbersAndWordsAreLeftAlone) {
@@ -42,7 +43,8 @@ TEST(StrokeProblem, OtherNumbersAndWordsAreLeftAlone) {
 }
 
 TEST(StrokeProblem, LocationsThatAreNotAStrokeAreKept) {
-  EXPECT_EQ(stroke_problem({"thresholds", "need 0 < waist_fraction < 1"}).text, "thresholds: need 0 < waist_fraction < 1");
+  EXPECT_EQ(stroke_problem({"thresholds", "need 0 < waist_fraction < 1"}).text,
+            "thresholds: need 0 < waist_fraction < 1");
   StrokeProblem odd = stroke_problem({"character.strokes[2].x", "odd"});
   EXPECT_EQ(odd.text, "character.strokes[2].x: odd");
 }

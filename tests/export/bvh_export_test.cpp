@@ -24,7 +24,8 @@ TEST(BvhExport, HierarchyChannelsFramesAndFrameTime) {
   // The hierarchy follows the bones.
   auto parent_name = [&](const std::string& name) {
     int j = find_joint(bvh, name);
-    return j < 0 || bvh.joints[size_t(j)].parent < 0 ? std::string() : bvh.joints[size_t(bvh.joints[size_t(j)].parent)].name;
+    return j < 0 || bvh.joints[size_t(j)].parent < 0 ? std::string()
+                                                     : bvh.joints[size_t(bvh.joints[size_t(j)].parent)].name;
   };
   EXPECT_EQ(parent_name("right_ankle"), "right_knee");
   EXPECT_EQ(parent_name("right_knee"), "right_hip");

@@ -137,8 +137,10 @@ class GltfPlayer {
     std::vector<glm::dquat> rotation(n, glm::dquat(1, 0, 0, 0));
     for (size_t i = 0; i < n; ++i) {
       const auto& node = model_.nodes[i];
-      if (node.translation.size() == 3) translation[i] = {node.translation[0], node.translation[1], node.translation[2]};
-      if (node.rotation.size() == 4) rotation[i] = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
+      if (node.translation.size() == 3)
+        translation[i] = {node.translation[0], node.translation[1], node.translation[2]};
+      if (node.rotation.size() == 4)
+        rotation[i] = glm::dquat(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
       if (node.scale.size() == 3) scale[i] = {node.scale[0], node.scale[1], node.scale[2]};
     }
     const auto& anim = model_.animations.at(size_t(animation));

@@ -76,7 +76,8 @@ TEST_F(OutputJob, AnExportReportsItsOneStep) {
     ++calls;
     EXPECT_EQ(done, total);
   };
-  auto written = export_animation_file(scene_->animation, "walk_and_flip.json", (dir_ / "walk.bvh").string(), 60, control);
+  auto written =
+      export_animation_file(scene_->animation, "walk_and_flip.json", (dir_ / "walk.bvh").string(), 60, control);
   ASSERT_TRUE(written) << written.error().text();
   EXPECT_EQ(calls, 1);
   EXPECT_EQ(content(dir_ / "walk.bvh").rfind("HIERARCHY", 0), 0u);
@@ -116,7 +117,8 @@ TEST_F(OutputJob, ACancelledExportKeepsTheEarlierFile) {
   std::atomic<bool> cancel{true};
   JobControl control;
   control.cancel = &cancel;
-  auto written = export_animation_file(scene_->animation, "walk_and_flip.json", (dir_ / "walk.glb").string(), 60, control);
+  auto written =
+      export_animation_file(scene_->animation, "walk_and_flip.json", (dir_ / "walk.glb").string(), 60, control);
   ASSERT_FALSE(written);
   EXPECT_EQ(written.error().message, "cancelled");
   EXPECT_EQ(content(dir_ / "walk.glb"), "earlier output");

@@ -51,7 +51,8 @@ TEST_F(Confidence, AnApexRatioNearTheTipToeLineNamesTheWalk) {
   EXPECT_EQ(stomp.type, "stomp_walk");
   EXPECT_EQ(stomp.runner_up, "walk");
   EXPECT_LT(stomp.confidence, 0.2);
-  EXPECT_GE(identify_motion("ab", arc_gesture(0.4, 0.18, 0.95)).confidence, 0.9) << "an apex this late is clearly a stomp";
+  EXPECT_GE(identify_motion("ab", arc_gesture(0.4, 0.18, 0.95)).confidence, 0.9)
+      << "an apex this late is clearly a stomp";
 }
 
 TEST_F(Confidence, ALoopOfUnclearSenseNamesTheOtherFlip) {

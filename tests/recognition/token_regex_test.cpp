@@ -3,7 +3,6 @@
 #include <doodle/token_regex.hpp>
 #include <gtest/gtest.h>
 
-
 namespace doodle {
 namespace {
 
@@ -73,7 +72,9 @@ TEST(TokenRegex, RefusesBrokenExpressionsWithTheirPlace) {
   for (const char* bad : {"(ab", "ab)", "[ab", "[]", "a{2", "a{3,1}", "a{99}", "*a", "a|*", "a1", ""}) {
     auto regex = TokenRegex::compile(bad);
     EXPECT_FALSE(regex) << bad;
-    if (!regex) { EXPECT_FALSE(regex.error().message.empty()); }
+    if (!regex) {
+      EXPECT_FALSE(regex.error().message.empty());
+    }
   }
   auto regex = TokenRegex::compile("a(b");
   ASSERT_FALSE(regex);

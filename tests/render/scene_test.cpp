@@ -133,8 +133,8 @@ TEST(Scene, BoneFramesChainFromTheHip) {
   Pose pose = standing_pose(skeleton, {2, 0.9});
   auto frames = bone_frames(skeleton, pose);
   ASSERT_EQ(frames.size(), skeleton.bones.size());
-  EXPECT_NEAR(glm::distance(frames[0].end, Vec2{2, 1.5}), 0, 1e-12);        // neck
-  EXPECT_NEAR(glm::distance(frames[4].end, Vec2{2.22, 0}), 0, 1e-12);      // right toe
+  EXPECT_NEAR(glm::distance(frames[0].end, Vec2{2, 1.5}), 0, 1e-12);                 // neck
+  EXPECT_NEAR(glm::distance(frames[4].end, Vec2{2.22, 0}), 0, 1e-12);                // right toe
   EXPECT_NEAR(glm::distance(frames[8].start, Vec2{2, 0.9 + 0.6 * 0.92}), 0, 1e-12);  // shoulder
   // A pose with fewer angles than bones keeps the reference angles for the rest.
   Pose short_pose;

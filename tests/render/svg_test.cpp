@@ -34,7 +34,8 @@ TEST(Svg, EveryPathFillAndLabelIsWrittenWhereTheCameraPutsIt) {
   // World (0, 0) is the pixel centre (100, 50); (1, 0) is 100 px right; widths double.
   EXPECT_NE(svg.find("data-role=\"ground\" points=\"50.0,50.0 150.0,50.0 \""), std::string::npos) << svg;
   EXPECT_NE(svg.find("stroke=\"#ff0000\" stroke-width=\"4.0\""), std::string::npos) << svg;
-  EXPECT_NE(svg.find("cx=\"100.0\" cy=\"0.0\" r=\"6.0\" fill=\"#00ff00\" fill-opacity=\"0.500\""), std::string::npos) << svg;
+  EXPECT_NE(svg.find("cx=\"100.0\" cy=\"0.0\" r=\"6.0\" fill=\"#00ff00\" fill-opacity=\"0.500\""), std::string::npos)
+      << svg;
   EXPECT_NE(svg.find("stroke-dasharray=\"20.0 10.0\""), std::string::npos) << svg;
   EXPECT_NE(svg.find(">a &lt; b &amp; &quot;c&quot;</text>"), std::string::npos) << svg;
   EXPECT_EQ(svg.substr(svg.size() - 7), "</svg>\n");

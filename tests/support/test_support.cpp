@@ -89,8 +89,9 @@ std::mt19937_64 seeded_rng(uint64_t default_seed) {
 }
 
 std::string mutate(std::string text, std::mt19937_64& rng) {
-  static const char* fragments[] = {"[", "]", "{", "}", ",", ":", "\"", "1e999", "-0", "null", "true", "NaN",
-                                    "[[[", "9999999999999999999999", "\\u0000", "\"t\"", "\"../x\"", "\"/tmp\""};
+  static const char* fragments[] = {"[",       "]",     "{",        "}",       ",",   ":",   "\"",
+                                    "1e999",   "-0",    "null",     "true",    "NaN", "[[[", "9999999999999999999999",
+                                    "\\u0000", "\"t\"", "\"../x\"", "\"/tmp\""};
   int mutations = 1 + int(rng() % 4);
   for (int m = 0; m < mutations && !text.empty(); ++m) {
     size_t at = rng() % text.size();

@@ -70,8 +70,8 @@ class WithHumanVocabulary : public ::testing::Test {
 }  // namespace doodle::test
 
 // Skips a test whose tool is missing on a developer's machine; fails it where the tools must be.
-#define DOODLE_SKIP_WITHOUT_TOOL(message)                                                          \
-  do {                                                                                             \
+#define DOODLE_SKIP_WITHOUT_TOOL(message)                                                        \
+  do {                                                                                           \
     if (::doodle::test::tools_required()) FAIL() << message << " (DOODLE_REQUIRE_TOOLS is set)"; \
-    GTEST_SKIP() << message;                                                                       \
+    GTEST_SKIP() << message;                                                                     \
   } while (0)

@@ -37,7 +37,8 @@ TEST_P(GestureExamples, EveryMotionHasOneAndItIsRecognizedAsThatMotion) {
     EXPECT_FALSE(example->caption.empty());
     Recognition r = recognize(flatten_motion(example->strokes), v, v.thresholds);
     ASSERT_FALSE(r.motions.empty());
-    bool shown = std::any_of(r.motions.begin(), r.motions.end(), [&](const Motion& m) { return m.type == motion->name; });
+    bool shown =
+        std::any_of(r.motions.begin(), r.motions.end(), [&](const Motion& m) { return m.type == motion->name; });
     EXPECT_TRUE(shown) << "recognized as: " << recognized_types(r);
     for (const auto& m : r.motions) EXPECT_NE(m.type, "unknown") << "recognized as: " << recognized_types(r);
   }
@@ -76,7 +77,8 @@ TEST(GestureExamples, SheetCommandWritesOnePicturePerMotion) {
     std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     EXPECT_EQ(svg.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u) << entry.path();
     EXPECT_NE(svg.find("data-role=\"ground\""), std::string::npos) << entry.path();
-    EXPECT_NE(svg.find(">" + entry.path().stem().string() + "</text>"), std::string::npos) << "unnamed " << entry.path();
+    EXPECT_NE(svg.find(">" + entry.path().stem().string() + "</text>"), std::string::npos)
+        << "unnamed " << entry.path();
     ++pictures;
   }
   fs::remove_all(dir);

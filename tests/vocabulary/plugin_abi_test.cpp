@@ -162,8 +162,8 @@ TEST_F(PluginAbiTest, DeinitRunsOnceWhenTheLastCopyOfTheVocabularyAndOfItsMotion
   auto copy = std::make_shared<Vocabulary>(*v);  // as the editor copies it to apply its sliders
   v.reset();
   EXPECT_EQ(marks(), "init\n") << "a copy still holds the plugin";
-  auto motion = *std::find_if(copy->motions.begin(), copy->motions.end(),
-                              [](auto& m) { return m->name == "lifecycle_step"; });
+  auto motion =
+      *std::find_if(copy->motions.begin(), copy->motions.end(), [](auto& m) { return m->name == "lifecycle_step"; });
   copy.reset();
   EXPECT_EQ(marks(), "init\n") << "a motion that calls into the plugin still exists";
   ::testing::internal::CaptureStderr();

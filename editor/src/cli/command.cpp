@@ -35,8 +35,10 @@ int report_usage(const std::string& command, const std::string& message) {
   std::cerr << "doodle: " << message << "\n";
   auto& registry = command_registry();
   auto it = registry.find(command);
-  if (it != registry.end()) std::cerr << "usage: doodle " << it->second.usage << "\n";
-  else std::cerr << "run 'doodle --help' for the commands\n";
+  if (it != registry.end())
+    std::cerr << "usage: doodle " << it->second.usage << "\n";
+  else
+    std::cerr << "run 'doodle --help' for the commands\n";
   return kExitUsage;
 }
 

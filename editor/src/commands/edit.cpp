@@ -25,10 +25,13 @@ int run(const Args& args) {
 #endif
 }
 
-DOODLE_COMMAND({"edit", "edit [FILE] [--record LOG] [--replay LOG]",
+DOODLE_COMMAND({"edit",
+                "edit [FILE] [--record LOG] [--replay LOG]",
                 "open the editor (the default with no command); --record writes the session's input log at exit,"
                 " --replay plays one into the document at start",
-                {"--record", "--replay"}, &run, {}});
+                {"--record", "--replay"},
+                &run,
+                {}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -21,8 +21,8 @@ int run(const Args& args) {
   const std::string out = args.get("-o");
   if (out.empty()) return report_usage("export", std::string("missing -o OUT (") + supported_export_extensions() + ")");
   if (!export_format_for_path(out))
-    return report_usage("export", "cannot tell the format of '" + out + "': OUT must end in one of " +
-                                      supported_export_extensions());
+    return report_usage(
+        "export", "cannot tell the format of '" + out + "': OUT must end in one of " + supported_export_extensions());
   auto fps = positive_option("export", args, "--fps", kDefaultFps, code);
   if (!fps) return code;
 
@@ -35,9 +35,12 @@ int run(const Args& args) {
   return kExitOk;
 }
 
-DOODLE_COMMAND(Command{"export", "export FILE -o OUT [--fps N]",
+DOODLE_COMMAND(Command{"export",
+                       "export FILE -o OUT [--fps N]",
                        "writes the animation as .glb/.gltf (skinned skeleton + animation) or .bvh",
-                       {"-o", "--fps"}, &run, {}});
+                       {"-o", "--fps"},
+                       &run,
+                       {}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -124,9 +124,14 @@ int run(const Args& args) {
   return kExitOk;
 }
 
-DOODLE_COMMAND(Command{"render", "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines] [--onion N]",
-                       "renders the animation headless: .mp4, .gif or a folder of PNG frames; with --onion N, OUT.png is one still with N ghost poses",
-                       {"-o", "--fps", "--size", "--camera", "--onion"}, &run, {"--skeleton", "--progress-lines"}});
+DOODLE_COMMAND(Command{
+    "render",
+    "render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton] [--progress-lines] [--onion N]",
+    "renders the animation headless: .mp4, .gif or a folder of PNG frames; with --onion N, OUT.png is one still with N "
+    "ghost poses",
+    {"-o", "--fps", "--size", "--camera", "--onion"},
+    &run,
+    {"--skeleton", "--progress-lines"}});
 
 }  // namespace
 }  // namespace doodle::cli

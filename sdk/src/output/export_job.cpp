@@ -10,8 +10,8 @@ Result<bool> export_animation_file(const Animation& animation, const std::string
                                    double fps, const JobControl& control) {
   auto format = export_format_for_path(out_path);
   if (!format)
-    return make_error(out_path, std::string("cannot tell the format: OUT must end in one of ") +
-                                    supported_export_extensions());
+    return make_error(out_path,
+                      std::string("cannot tell the format: OUT must end in one of ") + supported_export_extensions());
   auto bytes = export_animation(animation, *format, fps);
   if (!bytes) return make_error(source, bytes.error().text());
   if (control.cancelled()) return make_error(out_path, "cancelled");

@@ -65,10 +65,11 @@ class VideoSink : public FrameSink {
     std::ostringstream rate;
     rate.precision(10);
     rate << fps;
-    std::vector<std::string> argv = {ffmpeg, "-hide_banner", "-nostdin", "-loglevel", "error", "-y",
-                                     "-f", "rawvideo", "-pix_fmt", "rgba",
-                                     "-s", std::to_string(width) + "x" + std::to_string(height),
-                                     "-framerate", rate.str(), "-i", "pipe:0"};
+    std::vector<std::string> argv = {
+        ffmpeg,       "-hide_banner", "-nostdin", "-loglevel",
+        "error",      "-y",           "-f",       "rawvideo",
+        "-pix_fmt",   "rgba",         "-s",       std::to_string(width) + "x" + std::to_string(height),
+        "-framerate", rate.str(),     "-i",       "pipe:0"};
     if (kind == RenderOutput::mp4) {
       for (const char* arg : {"-c:v", "libx264", "-preset", "veryfast", "-crf", "18", "-pix_fmt", "yuv420p",
                               "-movflags", "+faststart", "-f", "mp4"})
@@ -293,7 +294,8 @@ class PngFolderSink : public FrameSink {
     auto put_back = [&](size_t set_aside, size_t moved_in) {
       std::error_code ignored;
       for (size_t i = 0; i < moved_in; ++i) fs::remove(fs::path(folder_) / new_frames[i], ignored);
-      for (size_t i = 0; i < set_aside; ++i) fs::rename(fs::path(aside) / old_frames[i], fs::path(folder_) / old_frames[i], ignored);
+      for (size_t i = 0; i < set_aside; ++i)
+        fs::rename(fs::path(aside) / old_frames[i], fs::path(folder_) / old_frames[i], ignored);
       fs::remove_all(aside, ignored);
     };
     for (size_t i = 0; i < old_frames.size(); ++i) {

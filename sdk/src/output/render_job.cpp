@@ -82,7 +82,8 @@ Result<bool> render_onion_still(const AnimatedScene& scene, const std::string& s
   std::vector<uint8_t> rgba;
   d.context->read_rgba(rgba);
   std::string png;
-  if (!output::encode_png(rgba, settings.width, settings.height, png)) return make_error(out_path, "cannot encode the PNG");
+  if (!output::encode_png(rgba, settings.width, settings.height, png))
+    return make_error(out_path, "cannot encode the PNG");
   if (control.cancelled()) return cancelled_at(out_path);
   if (auto written = write_file_atomically(out_path, png); !written) return written.error();
   if (control.progress) control.progress(1, 1);
@@ -99,9 +100,11 @@ Result<RenderOutput> render_output_kind(const std::string& out_path) {
   if (extension.empty() || out_path.back() == '/' || std::filesystem::is_directory(out_path, error))
     return RenderOutput::png_folder;
   if (extension == ".png")  // a still, not an animation
-    return make_error(out_path, "an animation cannot go into one .png: name an .mp4, a .gif or a folder for PNG "
-                                "frames, or add --onion N for one still with N ghost poses");
-  return make_error(out_path, "cannot render to '" + extension + "' files: name an .mp4, a .gif or a folder for PNG frames");
+    return make_error(out_path,
+                      "an animation cannot go into one .png: name an .mp4, a .gif or a folder for PNG "
+                      "frames, or add --onion N for one still with N ghost poses");
+  return make_error(out_path,
+                    "cannot render to '" + extension + "' files: name an .mp4, a .gif or a folder for PNG frames");
 }
 
 Result<bool> check_render_request(const std::string& out_path, const RenderSettings& settings) {
@@ -129,7 +132,8 @@ Result<bool> render_animation(const AnimatedScene& scene, const std::string& sou
   if (kind != RenderOutput::png_folder) {
     ffmpeg = find_on_path("ffmpeg");
     if (ffmpeg.empty())
-      return make_error(out_path, "ffmpeg is not on PATH; install it (apt-get install ffmpeg) or render PNG frames into a folder");
+      return make_error(
+          out_path, "ffmpeg is not on PATH; install it (apt-get install ffmpeg) or render PNG frames into a folder");
   }
   auto drawing = start_drawing(scene, source, out_path, settings, settings.camera);
   if (!drawing) return drawing.error();

@@ -37,8 +37,8 @@ Camera2D fit_camera(const Bounds& bounds, int width, int height, double margin_f
   return camera;
 }
 
-Camera2D follow_camera(const Camera2D& previous, const Bounds& subject, int width, int height,
-                       double view_height, double dead_zone) {
+Camera2D follow_camera(const Camera2D& previous, const Bounds& subject, int width, int height, double view_height,
+                       double dead_zone) {
   Camera2D camera = previous;
   if (width <= 0 || height <= 0 || !(view_height > 0)) return camera;
   camera.pixels_per_metre = height / view_height;

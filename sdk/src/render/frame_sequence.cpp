@@ -52,7 +52,8 @@ FrameSequence::FrameSequence(AnimatedSceneView scene, FrameSettings settings)
   // A wide doodle leaves height to spare: it goes above the scene, keeping the ground low in the
   // picture rather than floating in the middle over a band of earth.
   if (!all.empty()) {
-    double half_view = 0.5 * h / still.pixels_per_metre, margin = settings_.margin_fraction * h / still.pixels_per_metre;
+    double half_view = 0.5 * h / still.pixels_per_metre,
+           margin = settings_.margin_fraction * h / still.pixels_per_metre;
     still.center.y = all.min.y - margin + half_view;
   }
   double character_height = scene_.skeleton && scene_.skeleton->height > 0 ? scene_.skeleton->height : 1.75;

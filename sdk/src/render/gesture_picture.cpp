@@ -36,7 +36,8 @@ GesturePicture picture_of_gesture(const GestureExample& example, const Vocabular
   }
   for (const Token& token : picture.recognition.tokens) {
     const TimedPoint& middle = points.points[(token.first + token.last) / 2];
-    picture.labels.push_back({{middle.x, middle.y - 0.09}, std::string(1, token.symbol), style.token_color(token.symbol), 12.0f});
+    picture.labels.push_back(
+        {{middle.x, middle.y - 0.09}, std::string(1, token.symbol), style.token_color(token.symbol), 12.0f});
   }
   return picture;
 }

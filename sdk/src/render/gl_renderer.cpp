@@ -216,8 +216,8 @@ void GlRenderer::draw(const DrawList& list, const Camera2D& camera, const View& 
       glm::vec2 ra = relative(a), rb = relative(b);
       float dash_start = dash > 0 ? float(std::fmod(along_px, double(dash + gap))) : 0.0f;
       if (dash_start < 0) dash_start += dash + gap;
-      const float instance[kLineFloats] = {ra.x, ra.y, rb.x, rb.y, path.color.r, path.color.g, path.color.b,
-                                           path.color.a, half, dash_start, dash, gap};
+      const float instance[kLineFloats] = {ra.x,         ra.y,         rb.x, rb.y,       path.color.r, path.color.g,
+                                           path.color.b, path.color.a, half, dash_start, dash,         gap};
       line_data_.insert(line_data_.end(), instance, instance + kLineFloats);
       along_px += glm::length(b - a) * ppm;
     }

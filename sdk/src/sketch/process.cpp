@@ -28,8 +28,10 @@ int spawn(const std::vector<std::string>& argv, int in, int out, int err, pid_t&
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
   auto route = [&](int fd, int target, int null_flags) {
-    if (fd >= 0) posix_spawn_file_actions_adddup2(&actions, fd, target);
-    else posix_spawn_file_actions_addopen(&actions, target, "/dev/null", null_flags, 0);
+    if (fd >= 0)
+      posix_spawn_file_actions_adddup2(&actions, fd, target);
+    else
+      posix_spawn_file_actions_addopen(&actions, target, "/dev/null", null_flags, 0);
   };
   route(in, STDIN_FILENO, O_RDONLY);
   route(out, STDOUT_FILENO, O_WRONLY);

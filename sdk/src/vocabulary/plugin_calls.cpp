@@ -129,7 +129,7 @@ void install_crash_report() {
       alternate.ss_size = 1 << 16;
       ::sigaltstack(&alternate, nullptr);
     }
-    struct sigaction action{};
+    struct sigaction action {};
     action.sa_handler = &on_crash_signal;
     action.sa_flags = SA_RESETHAND | SA_NODEFER | SA_ONSTACK;
     sigemptyset(&action.sa_mask);

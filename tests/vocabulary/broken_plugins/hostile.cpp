@@ -20,7 +20,8 @@ int identify(void*, const doodle_gesture* gesture, const doodle_thresholds*, doo
 #if defined(HOSTILE_CRASH_IDENTIFY)
   crash();
 #elif defined(HOSTILE_HANG_IDENTIFY)
-  for (volatile bool forever = true; forever;) {}
+  for (volatile bool forever = true; forever;) {
+  }
 #elif defined(HOSTILE_FRAGILE)
   if (gesture->height > 2.5) crash();
 #endif

@@ -30,8 +30,8 @@ static int init(const doodle_host* host) {
   mark("init");
   kept_host = host;
   host->log(host->host_data, "hello from init");
-  snprintf(line, sizeof line, "host ABI %u.%u, struct_size %u", (unsigned)host->abi_version,
-           (unsigned)host->abi_minor, (unsigned)host->struct_size);
+  snprintf(line, sizeof line, "host ABI %u.%u, struct_size %u", (unsigned)host->abi_version, (unsigned)host->abi_minor,
+           (unsigned)host->struct_size);
   host->log(host->host_data, line);
   log = (const doodle_host_log*)host->get_extension(host, DOODLE_EXTENSION_LOG);
   if (!log || !DOODLE_HAS_FIELD(log, doodle_host_log, log)) return 6;

@@ -11,7 +11,7 @@ static int init(const doodle_host* host) {
   return host->register_motion(host->host_data, &d);
 }
 extern "C" DOODLE_PLUGIN_EXPORT const doodle_plugin_descriptor* doodle_plugin_entry(void) {
-  static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_MAJOR, "newer_minor", "1", "", init,
+  static const doodle_plugin_descriptor entry = {DOODLE_PLUGIN_ABI_MAJOR,     "newer_minor", "1", "", init,
                                                  DOODLE_PLUGIN_ABI_MINOR + 1, nullptr};
   return &entry;
 }

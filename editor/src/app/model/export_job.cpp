@@ -32,9 +32,8 @@ void ExportJobs::start(ExportKind kind, SketchFile sketch, const std::string& so
     }
   }
   Job& job = jobs_.emplace_back();
-  job.thread = std::thread([this, &job, kind, sketch = std::move(sketch), source, out_path, settings = render_settings] {
-    run(job, kind, sketch, source, out_path, settings);
-  });
+  job.thread = std::thread([this, &job, kind, sketch = std::move(sketch), source, out_path,
+                            settings = render_settings] { run(job, kind, sketch, source, out_path, settings); });
 }
 
 void ExportJobs::run(Job& job, ExportKind kind, const SketchFile& sketch, const std::string& source,
@@ -54,12 +53,13 @@ void ExportJobs::run(Job& job, ExportKind kind, const SketchFile& sketch, const 
   auto scene = animate_scene(sketch);
   Result<bool> written = scene.ok() ? Result<bool>(true) : Result<bool>(scene.error());
   if (scene) {
-    written = kind == ExportKind::video ? render_animation(*scene, source, out_path, settings, control)
-                                        : export_animation_file(scene->animation, source, out_path, kExportFps, control);
+    written = kind == ExportKind::video
+                  ? render_animation(*scene, source, out_path, settings, control)
+                  : export_animation_file(scene->animation, source, out_path, kExportFps, control);
   }
   outcome.ok = written.ok();
   outcome.cancelled = !written.ok() && job.cancel.load();
-  outcome.message = written.ok() ? "exported " + out_path
+  outcome.message = written.ok()        ? "exported " + out_path
                     : outcome.cancelled ? "export to " + out_path + " cancelled"
                                         : "export to " + out_path + " failed: " + written.error().text();
   {

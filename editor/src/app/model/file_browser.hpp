@@ -48,8 +48,8 @@ class FileBrowser {
   // Shows the folder of `path` (a file or a folder; "" is the working folder). For Save as,
   // keep_file_name: entering another folder keeps the file name in the path field.
   void start(const std::string& path, bool keep_file_name, const std::string& extension = ".json");
-  void enter(const std::string& folder);      // a click on a folder or ".."
-  void pick(const std::string& file_path);    // a click on a file: it goes into the path field
+  void enter(const std::string& folder);    // a click on a folder or ".."
+  void pick(const std::string& file_path);  // a click on a file: it goes into the path field
   // The path field was edited: the listing follows it once it names an existing folder.
   void typed_changed();
   // Enter or the Open/Save button: a typed folder is entered and "" returned; otherwise the

@@ -50,7 +50,7 @@ class LiveDrawing {
   const std::vector<TimedPoint>& points() const { return points_; }
   const std::vector<size_t>& stroke_starts() const { return stroke_starts_; }
   const std::vector<Token>& tokens() const;  // final + provisional (refreshed when asked)
-  const Recognition& recognition() const;                       // committed so far
+  const Recognition& recognition() const;    // committed so far
   const std::optional<Animation>& animation() const { return animation_; }  // live timing
   int synthesis_count() const { return synthesis_count_; }
   // Per gesture of this stroke (stands left out): sketch seconds from its end to the first live
@@ -75,7 +75,7 @@ class LiveDrawing {
   std::unique_ptr<StreamingTokenizer> tokenizer_;
   std::shared_ptr<const Vocabulary> vocabulary_;
   std::optional<Skeleton> skeleton_;
-  size_t synthesized_version_ = SIZE_MAX;  // the recognizer's live_version last synthesized
+  size_t synthesized_version_ = SIZE_MAX;               // the recognizer's live_version last synthesized
   std::vector<std::pair<std::string, double>> played_;  // type and start of each gesture played so far
   std::vector<double> start_delays_;
   std::optional<Animation> animation_;

@@ -21,20 +21,29 @@ double cpu_seconds(clockid_t clock) {
 }
 double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
 
+namespace {
+
+// A list of milliseconds as the stats file has it: the median, p95 and worst (and how many).
+nlohmann::json spread(const std::vector<float>& values, bool with_count = true) {
+  nlohmann::json out = {
+      {"median", percentile(values, 0.5)}, {"p95", percentile(values, 0.95)}, {"worst", percentile(values, 1.0)}};
+  if (with_count) out["count"] = values.size();
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json performance_figures(const PerformanceStats& stats, const Document& document) {
   const PerformanceStats& s = stats;
-  nlohmann::json out = {{"frames", s.frames},
-                        {"idle_waits", s.idle_waits},
-                        {"busy_frame_ms", {{"count", s.frame_ms.size()}, {"median", percentile(s.frame_ms, 0.5)},
-                                           {"p95", percentile(s.frame_ms, 0.95)}, {"worst", percentile(s.frame_ms, 1.0)}}},
-                        {"busy_frame_cpu_ms", {{"median", percentile(s.frame_cpu_ms, 0.5)},
-                                               {"p95", percentile(s.frame_cpu_ms, 0.95)},
-                                               {"worst", percentile(s.frame_cpu_ms, 1.0)}}},
-                        {"latency_ms", {{"count", s.latency_ms.size()}, {"median", percentile(s.latency_ms, 0.5)},
-                                        {"p95", percentile(s.latency_ms, 0.95)}, {"worst", percentile(s.latency_ms, 1.0)}}},
-                        {"recompute_ms", {{"recognition", document.scene().recognition_ms},
-                                          {"synthesis", document.scene().synthesis_ms}}},
-                        {"motion_points", document.scene().motion.points.size()}};
+  nlohmann::json out = {
+      {"frames", s.frames},
+      {"idle_waits", s.idle_waits},
+      {"busy_frame_ms", spread(s.frame_ms)},
+      {"busy_frame_cpu_ms", spread(s.frame_cpu_ms, false)},
+      {"latency_ms", spread(s.latency_ms)},
+      {"recompute_ms",
+       {{"recognition", document.scene().recognition_ms}, {"synthesis", document.scene().synthesis_ms}}},
+      {"motion_points", document.scene().motion.points.size()}};
   // The frames drawn while the pen was down, each phase over them, and the slowest of them phase by
   // phase: where a hitch while drawing comes from.
   std::vector<size_t> drawing;
@@ -42,17 +51,16 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
     if (s.frame_drawing[k]) drawing.push_back(k);
   std::vector<float> drawing_ms;
   for (size_t k : drawing) drawing_ms.push_back(s.frame_ms[k]);
-  out["drawing_frame_ms"] = {{"count", drawing_ms.size()}, {"median", percentile(drawing_ms, 0.5)},
-                             {"p95", percentile(drawing_ms, 0.95)}, {"worst", percentile(drawing_ms, 1.0)},
-                             {"over_50", std::count_if(drawing_ms.begin(), drawing_ms.end(), [](float ms) { return ms > 50; })}};
+  out["drawing_frame_ms"] = spread(drawing_ms);
+  out["drawing_frame_ms"]["over_50"] =
+      std::count_if(drawing_ms.begin(), drawing_ms.end(), [](float ms) { return ms > 50; });
   auto by_phase = [&](const std::vector<FramePhaseMs>& per_frame) {
     nlohmann::json phases = nlohmann::json::object();
     for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
       std::vector<float> values;
       for (size_t k : drawing)
         if (k < per_frame.size()) values.push_back(per_frame[k][p]);
-      phases[kFramePhaseNames[p]] = {{"median", percentile(values, 0.5)}, {"p95", percentile(values, 0.95)},
-                                     {"worst", percentile(values, 1.0)}};
+      phases[kFramePhaseNames[p]] = spread(values, false);
     }
     return phases;
   };
@@ -60,7 +68,8 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
   auto slowest = [&](auto&& measure) {
     nlohmann::json worst = nlohmann::json::object();
     if (drawing.empty()) return worst;
-    size_t k = *std::max_element(drawing.begin(), drawing.end(), [&](size_t a, size_t b) { return measure(a) < measure(b); });
+    size_t k =
+        *std::max_element(drawing.begin(), drawing.end(), [&](size_t a, size_t b) { return measure(a) < measure(b); });
     worst["ms"] = s.frame_ms[k];
     for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
       worst["wall"][kFramePhaseNames[p]] = s.phase_ms[k][p];
@@ -82,8 +91,10 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
   // Sketch milliseconds from each gesture's end to the live animation playing it.
   std::vector<float> starts;
   for (double d : document.live_start_delays()) starts.push_back(float(1000 * d));
-  out["live_start_ms"] = {{"count", starts.size()}, {"median", percentile(starts, 0.5)},
-                          {"p90", percentile(starts, 0.9)}, {"worst", percentile(starts, 1.0)}};
+  out["live_start_ms"] = {{"count", starts.size()},
+                          {"median", percentile(starts, 0.5)},
+                          {"p90", percentile(starts, 0.9)},
+                          {"worst", percentile(starts, 1.0)}};
   return out;
 }
 

@@ -32,11 +32,11 @@ struct PerformanceStats {
   // The same, CPU time of the main thread alone: a phase slow in wall time but not here waited
   // (for llvmpipe's threads, for a busy machine), one slow here ran our code that long.
   std::vector<FramePhaseMs> phase_cpu_ms;
-  std::vector<bool> frame_drawing;     // the same frames: the pen was down (or went down) in it
-  float stats_write_ms = 0;            // the longest the loop spent on the stats file (between frames)
-  std::vector<float> frame_cpu_ms;     // the same frames: CPU time of the whole process (llvmpipe included)
-  std::vector<float> latency_ms;       // pointer event -> frame with that point swapped
-  std::vector<float> recompute_ms;     // full recognition + synthesis after an edit
+  std::vector<bool> frame_drawing;  // the same frames: the pen was down (or went down) in it
+  float stats_write_ms = 0;         // the longest the loop spent on the stats file (between frames)
+  std::vector<float> frame_cpu_ms;  // the same frames: CPU time of the whole process (llvmpipe included)
+  std::vector<float> latency_ms;    // pointer event -> frame with that point swapped
+  std::vector<float> recompute_ms;  // full recognition + synthesis after an edit
   uint64_t frames = 0, idle_waits = 0;
 };
 

@@ -4,7 +4,7 @@
 namespace doodle::editor {
 
 struct Playback {
-  double time = 0;     // seconds into the animation
+  double time = 0;  // seconds into the animation
   bool playing = false;
   bool loop = false;
   double speed = 1.0;  // 0.1 .. 4
@@ -36,9 +36,7 @@ struct Playback {
   static constexpr double kSpeeds[kSpeedSteps] = {0.1, 0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 4.0};
   void toggle(double duration) { playing ? pause() : play(duration); }
   void replay() { time = 0, playing = true; }
-  void seek(double t, double duration) {
-    time = t < 0 ? 0 : (t > duration ? duration : t);
-  }
+  void seek(double t, double duration) { time = t < 0 ? 0 : (t > duration ? duration : t); }
   // Moves the clock on by dt wall seconds; stops at the end unless looping. True when it moved.
   bool advance(double dt, double duration) {
     if (!playing) return false;

@@ -27,9 +27,7 @@ std::vector<UiInput> UiInputQueue::take_frame() {
     switch (next.kind) {
       case UiInput::Kind::cursor: fits = !button_changed && !scrolled; break;
       case UiInput::Kind::scroll: fits = !button_changed; break;
-      case UiInput::Kind::button:
-        fits = !contains(buttons_changed, next.code) && !(next.down && moved);
-        break;
+      case UiInput::Kind::button: fits = !contains(buttons_changed, next.code) && !(next.down && moved); break;
       case UiInput::Kind::key:
         fits = next.repeat || !is_state_key(next.code) || !contains(keys_changed, next.code);
         break;

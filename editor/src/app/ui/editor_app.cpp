@@ -88,7 +88,8 @@ void start_session(EditorHost& app, const EditorOptions& options) {
   document.log.info("doodle editor: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   if (!options.file.empty()) {
     std::error_code error;
-    if (fs::exists(options.file, error)) open_file(ui, options.file);
+    if (fs::exists(options.file, error))
+      open_file(ui, options.file);
     else {
       // A new file of that name: saved there on the first Ctrl+S.
       document.set_path(options.file);
@@ -101,7 +102,8 @@ void start_session(EditorHost& app, const EditorOptions& options) {
     std::ifstream in(options.replay_input, std::ios::binary);
     std::stringstream text;
     text << in.rdbuf();
-    auto events = in ? parse_input_log(text.str()) : Result<std::vector<InputEvent>>(make_error("", "cannot open file"));
+    auto events =
+        in ? parse_input_log(text.str()) : Result<std::vector<InputEvent>>(make_error("", "cannot open file"));
     if (events) {
       replay_input(document, *events);
       document.log.info("replayed " + std::to_string(events->size()) + " input events from " + options.replay_input);
@@ -135,14 +137,17 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
     bool busy = document.animating() || app.wake_frames > 0 || ui.drawing || !app.imgui_input.empty();
     if (busy) {
       double wait = next_frame - glfwGetTime();
-      if (wait > 0) glfwWaitEventsTimeout(wait);
-      else glfwPollEvents();
+      if (wait > 0)
+        glfwWaitEventsTimeout(wait);
+      else
+        glfwPollEvents();
       if (glfwGetTime() < next_frame) continue;  // an event came early: it is queued with its time
     } else {
       glfwWaitEventsTimeout(1.0);
       ++ui.stats.idle_waits;
       // A running export's elapsed time is redrawn once a second; a finished one is logged.
-      if (ui.exports->status().running > 0 || ui.exports->has_outcomes()) app.wake_frames = std::max(app.wake_frames, 1);
+      if (ui.exports->status().running > 0 || ui.exports->has_outcomes())
+        app.wake_frames = std::max(app.wake_frames, 1);
       ui.autosaver->update(document, glfwGetTime());
       if (app.wake_frames == 0 && !document.animating()) continue;
     }
@@ -222,11 +227,12 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
     view.pixel_ratio = scale_y;
     renderer.draw(scene, ui.camera, view);
     // The menu bar, the toolbar and the panels are copied from the last frame while unchanged.
-    const std::vector<StillWindow> still = {{"##MainMenuBar", {0, 0}, {width, menu_h}},
-                                            {"##toolbar", {toolbar.x, toolbar.y}, {toolbar.x + toolbar.w, toolbar.y + toolbar.h}},
-                                            {"##panels", {right.x, right.y}, {right.x + right.w, right.y + right.h}}};
+    const std::vector<StillWindow> still = {
+        {"##MainMenuBar", {0, 0}, {width, menu_h}},
+        {"##toolbar", {toolbar.x, toolbar.y}, {toolbar.x + toolbar.w, toolbar.y + toolbar.h}},
+        {"##panels", {right.x, right.y}, {right.x + right.w, right.y + right.h}}};
     layer_cache->render(ImGui::GetDrawData(), still, clear_color,
-                       ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
+                        ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel));
     app.still_redraws = layer_cache->rerenders();
     ++app.still_frames;
     lap(FramePhase::render);
@@ -299,7 +305,8 @@ int run_editor(const EditorOptions& options) {
     std::cerr << "doodle: glfw error " << code << ": " << (description ? description : "") << "\n";
   });
   if (!glfwInit()) {
-    std::cerr << "doodle: error: cannot open a window (no display? DISPLAY=" << (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "")
+    std::cerr << "doodle: error: cannot open a window (no display? DISPLAY="
+              << (std::getenv("DISPLAY") ? std::getenv("DISPLAY") : "")
               << "). Without a display use: doodle render FILE -o OUT.mp4\n";
     return 1;
   }

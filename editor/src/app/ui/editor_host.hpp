@@ -40,7 +40,7 @@ struct EditorHost {
   // prompt (its title, "Replace" for the question before a file is replaced; "" if none).
   std::string visible_tab, open_menu, open_prompt;
   uint64_t still_redraws = 0, still_frames = 0;  // UiLayerCache: frames that drew the still windows anew, of all
-  std::string last_export;  // the last export's outcome as the log has it, for the stats file
+  std::string last_export;                       // the last export's outcome as the log has it, for the stats file
 };
 
 // --- main_window.cpp: GLFW callbacks (pointer events are queued with their own time stamps;
@@ -49,31 +49,31 @@ void install_window_callbacks(EditorHost& app);
 void feed_imgui_input(EditorHost& app, ImGuiIO& io);
 
 // --- host_actions.cpp: what menus, toolbar, shortcuts and prompts do alike -----------------
-void request_quit(EditorHost& app);                // asks first when there are unsaved changes
+void request_quit(EditorHost& app);  // asks first when there are unsaved changes
 bool open_file(EditorUi& ui, const std::string& path);
 bool save_file_as(EditorUi& ui, const std::string& path);
 void remember_recent(EditorUi& ui, const std::string& path);
 void start_open_dialog(EditorUi& ui);
 void start_save_dialog(EditorUi& ui);
-void continue_pending(EditorHost& app);            // runs what waited for unsaved changes
+void continue_pending(EditorHost& app);               // runs what waited for unsaved changes
 void guarded(EditorHost& app, PendingAction action);  // asks first when there are unsaved changes
 void save_or_ask(EditorHost& app);
 // The document's path with another extension ("untitled" in the working folder without one).
 std::string suggested_path(const Document& document, const std::string& extension);
 void request_export(EditorUi& ui, ExportKind kind, const std::string& extension);  // opens the prompt
-void start_export(EditorUi& ui);                   // the prompt's Export: runs it in the background
+void start_export(EditorUi& ui);  // the prompt's Export: runs it in the background
 void place_camera(EditorUi& ui);
 void zoom_canvas(EditorUi& ui, double factor);
 void undo(EditorUi& ui);
 void redo(EditorUi& ui);
-void follow(EditorUi& ui);                         // "Follow the character": keeps it in view
+void follow(EditorUi& ui);  // "Follow the character": keeps it in view
 
 // --- one file each ---------------------------------------------------------------------------
-void draw_prompts(EditorHost& app);                // prompts.cpp: unsaved changes, open, save as, export, recovery, plugins
-void draw_menu_bar(EditorHost& app);               // menu_bar.cpp
-void draw_toolbar(EditorHost& app, const Rect& area);   // toolbar.cpp
-void handle_shortcuts(EditorHost& app);            // shortcuts.cpp
+void draw_prompts(EditorHost& app);   // prompts.cpp: unsaved changes, open, save as, export, recovery, plugins
+void draw_menu_bar(EditorHost& app);  // menu_bar.cpp
+void draw_toolbar(EditorHost& app, const Rect& area);       // toolbar.cpp
+void handle_shortcuts(EditorHost& app);                     // shortcuts.cpp
 void draw_right_column(EditorHost& app, const Rect& area);  // panel_column.cpp: the tabs of panels
-void write_stats(EditorHost& app);                 // stats_file.cpp: DOODLE_EDITOR_STATS
+void write_stats(EditorHost& app);                          // stats_file.cpp: DOODLE_EDITOR_STATS
 
 }  // namespace doodle::editor

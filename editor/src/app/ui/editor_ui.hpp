@@ -68,10 +68,10 @@ struct EditorUi {
   // Plugin modules the user was asked about this session (answered "not now" or approved): a
   // vocabulary that needs an unapproved plugin asks once, never on every frame.
   std::vector<std::string> plugins_asked;
-  FileBrowser browser;                     // the Open and Save-as prompts
-  std::string confirm_replace;             // Save as: the existing file waiting for "Replace"
-  std::vector<std::string> recent_files;   // most recent first
-  std::string recent_list_file;            // where they are kept ("" : not kept)
+  FileBrowser browser;                         // the Open and Save-as prompts
+  std::string confirm_replace;                 // Save as: the existing file waiting for "Replace"
+  std::vector<std::string> recent_files;       // most recent first
+  std::string recent_list_file;                // where they are kept ("" : not kept)
   ExportKind export_kind = ExportKind::video;  // the Export prompt's
   std::string export_path;
   std::optional<Recovery> recovery;
@@ -85,8 +85,8 @@ struct EditorUi {
 };
 
 // --- Panels: each draws from the document and changes it only through commands --------------
-void draw_canvas_overlay(EditorUi& ui);        // labels, hints and status over the canvas
-void process_canvas_input(EditorUi& ui);       // drawing, pan, zoom from ui.events
+void draw_canvas_overlay(EditorUi& ui);                // labels, hints and status over the canvas
+void process_canvas_input(EditorUi& ui);               // drawing, pan, zoom from ui.events
 void build_canvas_scene(EditorUi& ui, DrawList& out);  // the world-space picture for GlRenderer
 void draw_timeline_panel(EditorUi& ui, const Rect& area);
 void draw_inspector_panel(EditorUi& ui);

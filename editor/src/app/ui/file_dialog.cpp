@@ -90,8 +90,10 @@ FileDialogChoice draw_file_dialog(EditorUi& ui, bool for_save, bool enter_presse
                                                           : entry.name + "/";
     if (!is_file) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.1f, 0.3f, 0.65f, 1));
     if (ImGui::Selectable(label.c_str(), is_file && entry.path == selected)) {
-      if (is_file) pick_file = entry.path;
-      else enter_folder = entry.path;
+      if (is_file)
+        pick_file = entry.path;
+      else
+        enter_folder = entry.path;
     }
     if (second_press(entry.path) && is_file && entry.path == selected) {
       pick_file = entry.path;

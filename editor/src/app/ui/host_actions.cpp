@@ -74,13 +74,17 @@ void continue_pending(EditorHost& app) {
 // Asks first when there are unsaved changes.
 void guarded(EditorHost& app, PendingAction action) {
   app.ui.pending = action;
-  if (app.ui.document.dirty()) app.ui.request_confirm = true;
-  else continue_pending(app);
+  if (app.ui.document.dirty())
+    app.ui.request_confirm = true;
+  else
+    continue_pending(app);
 }
 
 void save_or_ask(EditorHost& app) {
-  if (app.ui.document.path().empty() || !app.ui.document.save()) start_save_dialog(app.ui);
-  else remember_recent(app.ui, app.ui.document.path());
+  if (app.ui.document.path().empty() || !app.ui.document.save())
+    start_save_dialog(app.ui);
+  else
+    remember_recent(app.ui, app.ui.document.path());
 }
 
 void request_export(EditorUi& ui, ExportKind kind, const std::string& extension) {

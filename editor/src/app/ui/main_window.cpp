@@ -40,8 +40,10 @@ void on_scroll(GLFWwindow* window, double dx, double dy) {
 void on_key(GLFWwindow* window, int key, int, int action, int mods) {
   EditorHost& app = app_of(window);
   // A repeat is a press for the shortcuts only: ImGui repeats held keys itself.
-  if (action == GLFW_REPEAT) app.imgui_input.push(UiInput::key_repeat(key, mods), glfwGetTime());
-  else app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS, mods), glfwGetTime());
+  if (action == GLFW_REPEAT)
+    app.imgui_input.push(UiInput::key_repeat(key, mods), glfwGetTime());
+  else
+    app.imgui_input.push(UiInput::key_event(key, action == GLFW_PRESS, mods), glfwGetTime());
   app.wake_frames = 3;
 }
 
@@ -97,8 +99,7 @@ void feed_imgui_input(EditorHost& app, ImGuiIO& io) {
     io.MouseDown[i] = state.buttons[size_t(i)];
   io.MouseWheel += float(state.wheel_y);
   io.MouseWheelH += float(state.wheel_x);
-  for (int k = 0; k < UiInputState::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k)
-    io.KeysDown[k] = state.keys[size_t(k)];
+  for (int k = 0; k < UiInputState::kKeys && k < IM_ARRAYSIZE(io.KeysDown); ++k) io.KeysDown[k] = state.keys[size_t(k)];
   auto down = [&](int a, int b) { return state.keys[size_t(a)] || state.keys[size_t(b)]; };
   io.KeyCtrl = down(GLFW_KEY_LEFT_CONTROL, GLFW_KEY_RIGHT_CONTROL);
   io.KeyShift = down(GLFW_KEY_LEFT_SHIFT, GLFW_KEY_RIGHT_SHIFT);

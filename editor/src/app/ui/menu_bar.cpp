@@ -65,15 +65,18 @@ void draw_menu_bar(EditorHost& app) {
     if (ImGui::MenuItem("Replay from the start", "R")) document.replay();
     ImGui::MenuItem("Loop", "L", &document.playback.loop);
     ImGui::Separator();
-    if (ImGui::MenuItem("Slower", "[", false, document.playback.speed > Playback::kSpeeds[0] + 1e-6)) document.playback.slower();
-    if (ImGui::MenuItem("Faster", "]", false, document.playback.speed < Playback::kSpeeds[Playback::kSpeedSteps - 1] - 1e-6))
+    if (ImGui::MenuItem("Slower", "[", false, document.playback.speed > Playback::kSpeeds[0] + 1e-6))
+      document.playback.slower();
+    if (ImGui::MenuItem("Faster", "]", false,
+                        document.playback.speed < Playback::kSpeeds[Playback::kSpeedSteps - 1] - 1e-6))
       document.playback.faster();
     if (ImGui::MenuItem("Normal speed", "\\", false, document.playback.speed != 1.0)) document.playback.speed = 1.0;
     ImGui::TextDisabled("speed %.2fx", document.playback.speed);
     ImGui::EndMenu();
   }
   if (begin_menu("View")) {
-    if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character)) document.set_mode(EditMode::character);
+    if (ImGui::MenuItem("Character mode", "C", document.mode() == EditMode::character))
+      document.set_mode(EditMode::character);
     if (ImGui::MenuItem("Motion mode", "M", document.mode() == EditMode::motion)) document.set_mode(EditMode::motion);
     ImGui::Separator();
     ImGui::MenuItem("Gesture sheet", "G", &ui.show_gesture_sheet);

@@ -68,7 +68,8 @@ void draw_prompts(EditorHost& app) {
     ImGui::Text("The vocabulary '%s' wants to load plugins that did not come with doodle:",
                 document.scene().vocabulary ? document.scene().vocabulary->name.c_str() : "");
     for (const auto& request : waiting) ImGui::BulletText("%s  (%s)", request.plugin.c_str(), request.path.c_str());
-    ImGui::TextWrapped("A plugin is a program that runs with your rights. Load it only if you trust where it came from.");
+    ImGui::TextWrapped(
+        "A plugin is a program that runs with your rights. Load it only if you trust where it came from.");
     auto answered = [&] {
       for (const auto& request : waiting) ui.plugins_asked.push_back(request.path);
       ImGui::CloseCurrentPopup();
@@ -157,8 +158,10 @@ void draw_prompts(EditorHost& app) {
         ImGui::CloseCurrentPopup();
       } else if (!choice.path.empty()) {
         bool other_file = fs::absolute(choice.path, error) != fs::absolute(document.path(), error);
-        if (fs::exists(choice.path, error) && (document.path().empty() || other_file)) ui.confirm_replace = choice.path;
-        else save_and_continue(choice.path);
+        if (fs::exists(choice.path, error) && (document.path().empty() || other_file))
+          ui.confirm_replace = choice.path;
+        else
+          save_and_continue(choice.path);
       }
     }
     ImGui::EndPopup();

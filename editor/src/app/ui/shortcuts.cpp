@@ -23,8 +23,10 @@ void handle_shortcuts(EditorHost& app) {
         case GLFW_KEY_N: guarded(app, PendingAction::new_document); break;
         case GLFW_KEY_O: guarded(app, PendingAction::open); break;
         case GLFW_KEY_S:
-          if (shift) start_save_dialog(ui);
-          else save_or_ask(app);
+          if (shift)
+            start_save_dialog(ui);
+          else
+            save_or_ask(app);
           break;
         case GLFW_KEY_Z: shift ? redo(ui) : undo(ui); break;
         case GLFW_KEY_Y: redo(ui); break;

@@ -13,8 +13,9 @@ void draw_toolbar(EditorHost& app, const Rect& area) {
   Document& document = ui.document;
   ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
   ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
-  ImGui::Begin("##toolbar", nullptr, ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                         ImGuiWindowFlags_NoBringToFrontOnFocus | ImGuiWindowFlags_NoSavedSettings);
+  ImGui::Begin("##toolbar", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   ImGuiWindowFlags_NoSavedSettings);
   auto mode_button = [&](const char* label, EditMode mode, const char* tip) {
     bool active = document.mode() == mode;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.26f, 0.59f, 0.98f, 1.0f));
@@ -44,12 +45,14 @@ void draw_toolbar(EditorHost& app, const Rect& area) {
   ImGui::BeginDisabled(!document.can_undo());
   if (ImGui::Button("Undo")) undo(ui);
   ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Z  %s", document.undo_label().c_str());
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Ctrl+Z  %s", document.undo_label().c_str());
   ImGui::SameLine();
   ImGui::BeginDisabled(!document.can_redo());
   if (ImGui::Button("Redo")) redo(ui);
   ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("Ctrl+Shift+Z  %s", document.redo_label().c_str());
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Ctrl+Shift+Z  %s", document.redo_label().c_str());
   ImGui::SameLine();
   if (ImGui::Button("Clear motion")) document.apply(edit::ClearMotion{});
   tooltip("Ctrl+Backspace: keep the character, draw the motion again");
@@ -82,8 +85,8 @@ void draw_toolbar(EditorHost& app, const Rect& area) {
   ExportStatus exporting = ui.exports->status();
   if (exporting.running > 0) {  // a render reports its frames; glTF and BVH are quick
     ImGui::SameLine();
-    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s", exporting.running > 1 ? " (several)" : "",
-                       glfwGetTime() - ui.export_started);
+    ImGui::TextColored(ImVec4(0.2f, 0.45f, 0.75f, 1), "| exporting%s... %.0f s",
+                       exporting.running > 1 ? " (several)" : "", glfwGetTime() - ui.export_started);
     if (exporting.fraction >= 0) {
       ImGui::SameLine();
       ImGui::ProgressBar(float(exporting.fraction), ImVec2(80, 0));
