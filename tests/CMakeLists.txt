@@ -25,6 +25,8 @@ endfunction()
 foreach(stage sketch character recognition vocabulary synthesis render export output cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
+# The export tests read the glTF model as tinygltf holds it, the export stage's own header.
+target_include_directories(export_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 # The render tests read the PNGs `doodle render` writes (stb_image).
 target_link_libraries(render_tests PRIVATE stb)
 # tests/vocabulary/install_test installs this build and builds a plugin project against it with

@@ -21,6 +21,7 @@
 #include <map>
 #include <sstream>
 
+#include "export/gltf_model.hpp"
 #include "skeleton_fixtures.hpp"
 #include "test_support.hpp"
 

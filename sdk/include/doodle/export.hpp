@@ -9,7 +9,6 @@
 #include <optional>
 #include <span>
 #include <string>
-#include <tiny_gltf.h>
 #include <vector>
 
 namespace doodle {
@@ -71,15 +70,9 @@ RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const Expor
 std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translation,
                                       std::span<const double> local_angles);
 
-// glTF 2.0: one node per rig joint in the rig's hierarchy, one skin over them with inverse bind
-// matrices of the reference pose, a root node holding the strokes' ribbon mesh (each vertex
-// bound with weight 1 to the joint that carries its bone), and one animation "doodle" with
-// LINEAR translation (hip) and rotation keys at the clip's times. Fails on an empty clip.
-Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportClip& clip,
-                                         const ExportOptions& options = {});
-
-enum class GltfContainer { binary, json };  // .glb, or .gltf with the buffer embedded as a data URI
-Result<std::string> serialize_gltf(const tinygltf::Model& model, GltfContainer container);
+// glTF 2.0 (build_gltf_model, serialize_gltf) is built as tinygltf's model, declared in
+// sdk/src/export/gltf_model.hpp: the export stage's own, so that no public header includes
+// <tiny_gltf.h>. export_animation below gives its bytes.
 
 // BVH: ROOT hip (OFFSET 0: its position channels are absolute) with channels Xposition
 // Yposition Zposition Zrotation Xrotation Yrotation, every other joint Zrotation Xrotation

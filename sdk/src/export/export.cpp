@@ -1,6 +1,8 @@
 // The export entry point: the output format by extension, and animation -> file bytes.
 #include <doodle/export.hpp>
 
+#include "export/gltf_model.hpp"
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>

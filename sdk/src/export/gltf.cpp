@@ -2,6 +2,8 @@
 // ribbon meshes, and the clip as one animation; serialized as .glb or self-contained .gltf.
 #include <doodle/export.hpp>
 
+#include "export/gltf_model.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
