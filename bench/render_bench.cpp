@@ -2,7 +2,7 @@
 // the draw list, drawing it, and a whole frame with the RGBA readback `doodle render` does, plus
 // the cost of creating the context. Frames per second are reported as the `frames` rate.
 #include <benchmark/benchmark.h>
-#include <doodle/render.hpp>
+#include <doodle/gl_renderer.hpp>
 
 #define GL_GLEXT_PROTOTYPES 1
 #include <GL/gl.h>

@@ -2,7 +2,7 @@
 // what a viewer would notice (paper background, dark ground line, the character where it stands,
 // a dashed light-blue jump line, a different picture for a different pose). The frames are also
 // written as PPM images to <build>/test_output/render/ for looking at.
-#include <doodle/render.hpp>
+#include <doodle/gl_renderer.hpp>
 #include <gtest/gtest.h>
 
 #include "render_fixture.hpp"

@@ -2,6 +2,7 @@
 // in an offscreen EGL context of the asked size, and handed to a frame sink; or one onion-skin
 // still written atomically. Progress after every frame, cancellation checked between frames.
 #include <doodle/files.hpp>
+#include <doodle/gl_renderer.hpp>
 #include <doodle/output.hpp>
 #include <doodle/process.hpp>
 #include <doodle/synthesis.hpp>

@@ -5,7 +5,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <doodle/render.hpp>
+#include <doodle/gl_renderer.hpp>
 
 #include <glm/common.hpp>
 #include <glm/geometric.hpp>

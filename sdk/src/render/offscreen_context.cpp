@@ -6,7 +6,7 @@
 #include <GL/gl.h>
 #include <GL/glext.h>
 
-#include <doodle/render.hpp>
+#include <doodle/gl_renderer.hpp>
 
 #include <cstring>
 

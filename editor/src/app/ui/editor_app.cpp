@@ -22,6 +22,7 @@
 #include <time.h>
 
 #include <doodle/files.hpp>
+#include <doodle/gl_renderer.hpp>
 
 #include "app/ui/editor_app.hpp"
 #include "app/ui/editor_host.hpp"
