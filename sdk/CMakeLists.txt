@@ -27,11 +27,13 @@ doodle_stage(render DEPS doodle::synthesis doodle::placement OpenGL::OpenGL Open
 doodle_stage(export DEPS doodle::synthesis TinyGLTF::TinyGLTF)
 doodle_stage(scene DEPS doodle::sketch)
 doodle_stage(placement DEPS doodle::scene doodle::synthesis)
+# Output jobs: render and export to files, with progress and cancellation (stb encodes the PNGs).
+doodle_stage(output DEPS doodle::render doodle::export stb)
 
 add_library(doodle_sdk INTERFACE)
 target_link_libraries(doodle_sdk INTERFACE doodle::sketch doodle::character doodle::recognition
                       doodle::vocabulary doodle::synthesis doodle::render doodle::export
-                      doodle::scene doodle::placement)
+                      doodle::scene doodle::placement doodle::output)
 add_library(doodle::sdk ALIAS doodle_sdk)
 
 # The vocabulary stage finds its data and plugins in the installed layout beside the executable,

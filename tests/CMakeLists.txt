@@ -22,9 +22,11 @@ function(doodle_test_folder stage)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS unit-${stage})
 endfunction()
 
-foreach(stage sketch character recognition vocabulary synthesis render export scene placement cli editor_model)
+foreach(stage sketch character recognition vocabulary synthesis render export output scene placement cli editor_model)
   doodle_test_folder(${stage})
 endforeach()
+# The export tests read the glTF model as tinygltf holds it, the export stage's own header.
+target_include_directories(export_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 # The render tests read the PNGs `doodle render` writes (stb_image).
 target_link_libraries(render_tests PRIVATE stb)
 # tests/vocabulary/install_test installs this build and builds a plugin project against it with

@@ -16,8 +16,6 @@ int run(const Args& args) {
   if (!args.positional.empty()) options.file = args.positional[0];
   options.record_input = args.get("--record");
   options.replay_input = args.get("--replay");
-  for (const char* name : {"render", "export"})
-    if (command_registry().count(name)) options.export_commands.push_back(name);
   return editor::run_editor(options);
 #else
   std::cerr << "doodle: error: this doodle was built without the editor (GLFW 3.3 and Dear ImGui were not found,\n"
@@ -27,10 +25,13 @@ int run(const Args& args) {
 #endif
 }
 
-DOODLE_COMMAND({"edit", "edit [FILE] [--record LOG] [--replay LOG]",
+DOODLE_COMMAND({"edit",
+                "edit [FILE] [--record LOG] [--replay LOG]",
                 "open the editor (the default with no command); --record writes the session's input log at exit,"
                 " --replay plays one into the document at start",
-                {"--record", "--replay"}, &run, {}});
+                {"--record", "--replay"},
+                &run,
+                {}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -1,19 +1,19 @@
 // State the panels share that is not part of the document: camera, overlays, layout rectangles,
-// pending prompts, performance figures. One struct, no globals (docs/style.md, "The editor").
+// pending prompts, the export prompt. One struct, no globals (docs/style.md, "The editor").
 #pragma once
 #include <doodle/render.hpp>
 
-#include <array>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "app/model/autosave.hpp"
 #include "app/model/document.hpp"
+#include "app/model/export_job.hpp"
 #include "app/model/file_browser.hpp"
+#include "app/model/performance_stats.hpp"
 
 struct ImVec2;
 
@@ -37,32 +37,10 @@ struct PointerEvent {
 // What is waiting for the user to confirm that unsaved changes may go.
 enum class PendingAction { none, new_document, open, quit, open_path };
 
-// Where a busy frame's time goes, in the order the main loop runs them: the queued input, the
-// shortcuts and the pen events (streaming recognition, live synthesis, the edit at pen-up); the
-// document's clock and autosave; the panels (ImGui's widgets); the canvas scene; the GL drawing
-// of scene and widgets; the swap.
-enum class FramePhase { input, tick, panels, scene, render, swap, count };
-inline constexpr const char* kFramePhaseNames[] = {"input", "tick", "panels", "scene", "render", "swap"};
-using FramePhaseMs = std::array<float, size_t(FramePhase::count)>;
-
-struct PerformanceStats {
-  std::vector<float> frame_ms;         // every rendered frame while drawing or animating (wall clock)
-  std::vector<FramePhaseMs> phase_ms;  // the same frames, phase by phase
-  // The same, CPU time of the main thread alone: a phase slow in wall time but not here waited
-  // (for llvmpipe's threads, for a busy machine), one slow here ran our code that long.
-  std::vector<FramePhaseMs> phase_cpu_ms;
-  std::vector<bool> frame_drawing;     // the same frames: the pen was down (or went down) in it
-  float stats_write_ms = 0;            // the longest the loop spent on the stats file (between frames)
-  std::vector<float> frame_cpu_ms;     // the same frames: CPU time of the whole process (llvmpipe included)
-  std::vector<float> latency_ms;       // pointer event -> frame with that point swapped
-  std::vector<float> recompute_ms;     // full recognition + synthesis after an edit
-  uint64_t frames = 0, idle_waits = 0;
-};
-
 struct EditorUi {
   Document document;
   std::unique_ptr<Autosaver> autosaver;
-  std::vector<std::string> export_commands;
+  std::unique_ptr<ExportJobs> exports;  // File > Export, running on worker threads
 
   // Canvas
   Rect canvas;
@@ -90,28 +68,25 @@ struct EditorUi {
   // Plugin modules the user was asked about this session (answered "not now" or approved): a
   // vocabulary that needs an unapproved plugin asks once, never on every frame.
   std::vector<std::string> plugins_asked;
-  FileBrowser browser;                     // the Open and Save-as prompts
-  std::string confirm_replace;             // Save as: the existing file waiting for "Replace"
-  std::vector<std::string> recent_files;   // most recent first
-  std::string recent_list_file;            // where they are kept ("" : not kept)
-  std::string export_command, export_path;
+  FileBrowser browser;                         // the Open and Save-as prompts
+  std::string confirm_replace;                 // Save as: the existing file waiting for "Replace"
+  std::vector<std::string> recent_files;       // most recent first
+  std::string recent_list_file;                // where they are kept ("" : not kept)
+  ExportKind export_kind = ExportKind::video;  // the Export prompt's
+  std::string export_path;
   std::optional<Recovery> recovery;
   bool quit = false;
   int right_tab_request = -1;  // select a tab of the right column next frame
 
-  // Exports running in the background report here.
-  std::mutex export_mutex;
-  std::vector<std::pair<bool, std::string>> export_results;
-  int exports_running = 0;
   double export_started = 0;  // glfwGetTime() when the first of the running exports began
-  double export_fraction = -1;  // of the latest render export, from its "progress D/T" lines (-1: unknown)
+  std::string export_error;   // the last export's failure, shown in the toolbar until the next starts
 
   PerformanceStats stats;
 };
 
 // --- Panels: each draws from the document and changes it only through commands --------------
-void draw_canvas_overlay(EditorUi& ui);        // labels, hints and status over the canvas
-void process_canvas_input(EditorUi& ui);       // drawing, pan, zoom from ui.events
+void draw_canvas_overlay(EditorUi& ui);                // labels, hints and status over the canvas
+void process_canvas_input(EditorUi& ui);               // drawing, pan, zoom from ui.events
 void build_canvas_scene(EditorUi& ui, DrawList& out);  // the world-space picture for GlRenderer
 void draw_timeline_panel(EditorUi& ui, const Rect& area);
 void draw_inspector_panel(EditorUi& ui);
