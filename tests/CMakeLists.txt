@@ -84,5 +84,11 @@ if(Python3_FOUND AND TARGET doodle)
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/character_corpus.py --n 300 --seed 1
                    --doodle $<TARGET_FILE:doodle> --out ${PROJECT_BINARY_DIR}/outside_character_failures
                    --min-correct 88 --max-mislabelled 0.5)
-  set_tests_properties(outside_motion_corpus outside_character_corpus PROPERTIES TIMEOUT 600 LABELS outside)
+  # Corpus B (a second generator, independent of the first): every input profile, scribbles.
+  # The floors are what seed 3 held when they were set (session 9: 98.6 %, 96.1 %, 1 of 36).
+  add_test(NAME outside_doodle_corpus_b
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/doodle_corpus_b.py --n 180 --seed 3
+                   --doodle $<TARGET_FILE:doodle> --min-correct 98.5 --min-doodles 96.0 --max-scribbles-named 1)
+  set_tests_properties(outside_motion_corpus outside_character_corpus outside_doodle_corpus_b
+                       PROPERTIES TIMEOUT 600 LABELS outside)
 endif()

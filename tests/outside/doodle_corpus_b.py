@@ -1043,6 +1043,12 @@ def main():
     ap.add_argument("--write", default=None)
     ap.add_argument("--save-failures", default=None)
     ap.add_argument("--timeout", type=float, default=60)
+    ap.add_argument("--min-correct", type=float, default=0.0, metavar="PCT",
+                    help="exit 1 when fewer motions than this percentage come out right, over all profiles (a ctest floor)")
+    ap.add_argument("--min-doodles", type=float, default=0.0, metavar="PCT",
+                    help="exit 1 when fewer doodles than this percentage come out entirely right")
+    ap.add_argument("--max-scribbles-named", type=int, default=None, metavar="N",
+                    help="exit 1 when more scribbles than this are named as motions")
     args = ap.parse_args()
     profiles = PROFILES if args.profile is None else (
         [p for p in PROFILES if p.startswith("mouse")] if args.profile == "mouse" else [args.profile])
@@ -1176,7 +1182,22 @@ def main():
         print("\nerrors (%d):" % len(errors))
         for name, e in errors[:20]:
             print("  %s: %s" % (name, e))
-    return 0
+    # The floors: what this corpus held when they were set, which may only rise.
+    motions_right = 100.0 * tot["right"] / tot["length"] if tot["length"] else 0.0
+    doodles_right = 100.0 * tot["doodles_right"] / tot["doodles"] if tot["doodles"] else 0.0
+    below = []
+    if motions_right < args.min_correct:
+        below.append("motions right %.1f%% < floor %.1f%%" % (motions_right, args.min_correct))
+    if doodles_right < args.min_doodles:
+        below.append("doodles entirely right %.1f%% < floor %.1f%%" % (doodles_right, args.min_doodles))
+    if args.max_scribbles_named is not None and tot["scribbles_named"] > args.max_scribbles_named:
+        below.append("scribbles named %d > most %d" % (tot["scribbles_named"], args.max_scribbles_named))
+    floors_set = args.min_correct > 0 or args.min_doodles > 0 or args.max_scribbles_named is not None
+    if errors and floors_set:
+        below.append("%d doodles gave no answer" % len(errors))
+    for line in below:
+        print("FLOOR: " + line, file=sys.stderr)
+    return 1 if below else 0
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 // The Figure 1(c) example seen from its scene camera: the proxies are drawn where the camera sees
 // them, the character stands where it was placed, and a headless render shows the building on the
 // sky. The picture is written to <build>/test_output/render/scene_view.ppm for looking at.
+#include <doodle/gl_renderer.hpp>
 #include <doodle/scene_view.hpp>
 #include <gtest/gtest.h>
 
