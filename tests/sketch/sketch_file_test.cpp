@@ -189,6 +189,11 @@ TEST(SketchFile, AKeyGivenTwiceIsRefusedWithItsPlace) {
             "extra[1].b: key given twice in one object");
   EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"preset":"human","preset":"mechbot"}})"),
             "character.preset: key given twice in one object");
+  // Far into a long array of objects (a unknown key may hold anything), still found where it is.
+  std::string many = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0]]],"extra":[)";
+  for (int i = 0; i < 200000; ++i) many += R"({"a":1},)";
+  many += R"({"a":1,"a":2}]})";
+  EXPECT_EQ(error_of(many), "extra[200000].a: key given twice in one object");
 }
 
 TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {

@@ -1,5 +1,5 @@
-// parse_json_text: nlohmann's parser with a callback that tracks the JSON place of each key, so a
-// duplicate is reported where it is; the nesting scan runs first so deep input never recurses.
+// parse_json_text: nlohmann's DOM builder fed by its SAX parser, tracking the JSON place of each key
+// so a duplicate is reported where it is; the nesting scan runs first so deep input never recurses.
 #include <doodle/json_text.hpp>
 
 #include <algorithm>
@@ -55,42 +55,72 @@ std::string place_of(const std::vector<Frame>& stack, const std::string& last_ke
   return place + (place.empty() ? "" : ".") + last_key;
 }
 
+// nlohmann's DOM builder fed through SAX events, with the place of each key tracked so that a
+// duplicate is reported where it is. (Its parser with a callback would do the tracking too, but
+// at every object's end it scans the enclosing array for a discarded element: an array of n
+// objects, `"extra": [{}, {}, ...]`, cost n^2, minutes for a few megabytes.)
+class PlaceTrackingSax {
+ public:
+  explicit PlaceTrackingSax(json& root) : dom_(root, true) {}
+  const std::string& duplicate() const { return duplicate_; }
+
+  bool null() { return element(dom_.null()); }
+  bool boolean(bool value) { return element(dom_.boolean(value)); }
+  bool number_integer(json::number_integer_t value) { return element(dom_.number_integer(value)); }
+  bool number_unsigned(json::number_unsigned_t value) { return element(dom_.number_unsigned(value)); }
+  bool number_float(json::number_float_t value, const json::string_t& text) {
+    return element(dom_.number_float(value, text));
+  }
+  bool string(json::string_t& value) { return element(dom_.string(value)); }
+  bool binary(json::binary_t& value) { return element(dom_.binary(value)); }
+  bool start_object(std::size_t size) {
+    stack_.emplace_back();
+    return dom_.start_object(size);
+  }
+  bool key(json::string_t& name) {
+    Frame& frame = stack_.back();
+    frame.key = name;
+    if (!frame.keys.insert(frame.key).second && duplicate_.empty()) duplicate_ = place_of(stack_, frame.key);
+    return dom_.key(name);
+  }
+  bool end_object() { return close(dom_.end_object()); }
+  bool start_array(std::size_t size) {
+    stack_.emplace_back();
+    stack_.back().array = true;
+    return dom_.start_array(size);
+  }
+  bool end_array() { return close(dom_.end_array()); }
+  template <class Exception>
+  bool parse_error(std::size_t position, const std::string& last_token, const Exception& error) {
+    return dom_.parse_error(position, last_token, error);  // throws it: caught by parse_json_text
+  }
+
+ private:
+  bool element(bool ok) {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return ok;
+  }
+  bool close(bool ok) {
+    stack_.pop_back();
+    return element(ok);
+  }
+  nlohmann::detail::json_sax_dom_parser<json> dom_;
+  std::vector<Frame> stack_;
+  std::string duplicate_;
+};
+
 }  // namespace
 
 Result<json> parse_json_text(std::string_view text, int max_depth) {
   if (int depth = max_nesting(text); depth > max_depth)
     return make_error("", "nested " + std::to_string(depth) + " levels deep (at most " + std::to_string(max_depth) +
                               ")");
-  std::vector<Frame> stack;
-  std::string duplicate;
-  auto next_element = [&] {
-    if (!stack.empty() && stack.back().array) ++stack.back().index;
-  };
-  json::parser_callback_t track = [&](int, json::parse_event_t event, json& parsed) {
-    switch (event) {
-      case json::parse_event_t::object_start: stack.emplace_back(); break;
-      case json::parse_event_t::array_start:
-        stack.emplace_back();
-        stack.back().array = true;
-        break;
-      case json::parse_event_t::key: {
-        Frame& frame = stack.back();
-        frame.key = parsed.get<std::string>();
-        if (!frame.keys.insert(frame.key).second && duplicate.empty()) duplicate = place_of(stack, frame.key);
-        break;
-      }
-      case json::parse_event_t::object_end:
-      case json::parse_event_t::array_end:
-        stack.pop_back();
-        next_element();
-        break;
-      case json::parse_event_t::value: next_element(); break;
-    }
-    return true;
-  };
   json root;
+  std::string duplicate;
   try {
-    root = json::parse(text.begin(), text.end(), track);
+    PlaceTrackingSax sax(root);
+    json::sax_parse(text.begin(), text.end(), &sax);
+    duplicate = sax.duplicate();
   } catch (const json::parse_error& error) {
     std::string message = error.what();
     if (auto pos = message.find("parse error"); pos != std::string::npos) message = message.substr(pos);
