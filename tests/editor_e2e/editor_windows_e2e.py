@@ -265,6 +265,10 @@ def plugin_crash(home):
         # then an arc 2.8 m high, which the plugin crashes on.
         stroke(arc(0.0, 0.6, 0.2))
         stroke(arc(0.6, 1.2, 0.2))
+        # Both steps in the document before the arc that crashes (each has its 21 points at least):
+        # what the crash copy must hold is what the editor had, not what xdotool had sent.
+        held = d.stats_where(lambda s: s.get("motion_points", 0) >= 42)
+        check(held is not None, f"D holds both steps before the crashing arc ({(held or {}).get('motion_points')} points)")
         stroke(arc(1.2, 2.6, 2.8, n=30))
         died = wait_until(lambda: not d.running(), WAIT_TIMEOUT, poke=wiggle)
         d.kill()
@@ -276,7 +280,9 @@ def plugin_crash(home):
         check("the unsaved drawing was kept in" in log, "D says where it kept the unsaved drawing")
         offered, motion = restart_and_restore("E", sketch)
         check(offered is not None, "E offers the drawing D had when the plugin crashed")
-        check(len(motion) == 2, f"restored and saved, it holds both steps drawn before the crash ({len(motion)} strokes)")
+        spans = [(round(min(p[0] for p in st), 2), round(max(p[0] for p in st), 2), len(st)) for st in motion if st]
+        check(len(motion) == 2, f"restored and saved, it holds both steps drawn before the crash ({len(motion)} strokes: "
+                                f"x from, x to, points {spans})")
     finally:
         e2e.ENV = saved_env
 
