@@ -186,9 +186,8 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
     for (char& c : word_storage) c = c == 'e' ? 'f' : c == 'f' ? 'e' : c;
   gesture.word = word_storage.c_str();
 
-  std::vector<const RegisteredMotion*> computed;
-  const std::vector<const RegisteredMotion*>& candidates =
-      cache ? cache->for_word(vocabulary, word_storage) : (computed = matching_motions(vocabulary, word_storage));
+  CandidateCache uncached;  // identify_word alone: nothing to remember the word for
+  const std::vector<const RegisteredMotion*>& candidates = (cache ? *cache : uncached).for_word(vocabulary, word_storage);
 
   Motion motion;
   motion.t0 = gesture.t0;

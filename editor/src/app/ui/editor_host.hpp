@@ -67,6 +67,9 @@ void zoom_canvas(EditorUi& ui, double factor);
 void undo(EditorUi& ui);
 void redo(EditorUi& ui);
 void follow(EditorUi& ui);  // "Follow the character": keeps it in view
+// Begins an undecorated ImGui window that fills `area` and stays behind the others (the toolbar,
+// the column of panels); the caller ends it.
+void begin_fixed_window(const char* name, const Rect& area);
 
 // --- one file each ---------------------------------------------------------------------------
 void draw_prompts(EditorHost& app);   // prompts.cpp: unsaved changes, open, save as, export, recovery, plugins

@@ -2,6 +2,7 @@
 // when unsaved changes would go), recent files, exports, undo and redo, the canvas camera.
 #define GLFW_INCLUDE_NONE
 #include <GLFW/glfw3.h>
+#include <imgui.h>
 #include <algorithm>
 #include <filesystem>
 
@@ -131,6 +132,14 @@ void follow(EditorUi& ui) {
   double offset = pose.hip.x - ui.camera.center.x;
   if (offset > half * 0.6) ui.camera.center.x = pose.hip.x - half * 0.6;
   if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
+}
+
+void begin_fixed_window(const char* name, const Rect& area) {
+  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
+  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
+  ImGui::Begin(name, nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                   ImGuiWindowFlags_NoSavedSettings);
 }
 
 }  // namespace doodle::editor

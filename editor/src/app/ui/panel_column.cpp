@@ -8,11 +8,7 @@ namespace doodle::editor {
 
 void draw_right_column(EditorHost& app, const Rect& area) {
   EditorUi& ui = app.ui;
-  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
-  ImGui::Begin("##panels", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                   ImGuiWindowFlags_NoSavedSettings);
+  begin_fixed_window("##panels", area);
   int mode = int(ui.document.mode());
   if (mode != app.last_right_tab_mode) {  // character mode brings the character panel forward
     if (app.last_right_tab_mode >= 0) ui.right_tab_request = ui.document.mode() == EditMode::character ? 1 : 0;

@@ -11,11 +11,7 @@ namespace doodle::editor {
 void draw_toolbar(EditorHost& app, const Rect& area) {
   EditorUi& ui = app.ui;
   Document& document = ui.document;
-  ImGui::SetNextWindowPos(ImVec2(area.x, area.y));
-  ImGui::SetNextWindowSize(ImVec2(area.w, area.h));
-  ImGui::Begin("##toolbar", nullptr,
-               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoBringToFrontOnFocus |
-                   ImGuiWindowFlags_NoSavedSettings);
+  begin_fixed_window("##toolbar", area);
   auto mode_button = [&](const char* label, EditMode mode, const char* tip) {
     bool active = document.mode() == mode;
     if (active) ImGui::PushStyleColor(ImGuiCol_Button, ImVec4(0.26f, 0.59f, 0.98f, 1.0f));
@@ -42,18 +38,17 @@ void draw_toolbar(EditorHost& app, const Rect& area) {
   ImGui::SameLine();
   ImGui::TextDisabled("|");
   ImGui::SameLine();
-  ImGui::BeginDisabled(!document.can_undo());
-  if (ImGui::Button("Undo")) undo(ui);
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Ctrl+Z  %s", document.undo_label().c_str());
-  ImGui::SameLine();
-  ImGui::BeginDisabled(!document.can_redo());
-  if (ImGui::Button("Redo")) redo(ui);
-  ImGui::EndDisabled();
-  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
-    ImGui::SetTooltip("Ctrl+Shift+Z  %s", document.redo_label().c_str());
-  ImGui::SameLine();
+  // Undo and Redo stay in place when there is nothing to do, their tooltips saying what they would.
+  auto history_button = [&](const char* label, bool enabled, void (*action)(EditorUi&), const char* shortcut,
+                            const std::string& what) {
+    ImGui::BeginDisabled(!enabled);
+    if (ImGui::Button(label)) action(ui);
+    ImGui::EndDisabled();
+    if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) ImGui::SetTooltip("%s  %s", shortcut, what.c_str());
+    ImGui::SameLine();
+  };
+  history_button("Undo", document.can_undo(), &undo, "Ctrl+Z", document.undo_label());
+  history_button("Redo", document.can_redo(), &redo, "Ctrl+Shift+Z", document.redo_label());
   if (ImGui::Button("Clear motion")) document.apply(edit::ClearMotion{});
   tooltip("Ctrl+Backspace: keep the character, draw the motion again");
   ImGui::SameLine();
