@@ -4,7 +4,11 @@
 #include <doodle/recognizer.hpp>
 #include <doodle/thresholds.hpp>
 
+#include "word_path.hpp"
+
 #include <algorithm>
+#include <array>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -27,18 +31,46 @@ namespace {
 
 // Threshold look-up for plugins, by name, over the scaled thresholds of this recognition.
 // Plugins name thresholds with string literals, so the names' addresses repeat: they are
-// remembered, and a look-up is a short scan of pointers rather than a string search.
+// remembered in a small table hashed on the address, and a look-up is a probe or two rather
+// than a string search (a scan of the addresses seen was a fiftieth of the recognition time).
 struct ThresholdView {
   std::map<std::string, double, std::less<>> values;
-  mutable std::vector<std::pair<const char*, const double*>> seen;  // name address -> value (null: none)
+  struct Seen {
+    const char* name = nullptr;
+    const double* value = nullptr;  // null: no such threshold
+  };
+  mutable std::vector<Seen> seen = std::vector<Seen>(64);  // a power of two, at most half full
+  mutable size_t seen_count = 0;
+
+  static size_t slot_of(const char* name, size_t slots) {
+    return size_t((reinterpret_cast<uintptr_t>(name) >> 3) * 0x9E3779B97F4A7C15ull) & (slots - 1);
+  }
+  void remember(const char* name, const double* value) const {
+    if (2 * (seen_count + 1) > seen.size()) {
+      std::vector<Seen> old(seen.size() * 2);
+      old.swap(seen);
+      for (const Seen& s : old)
+        if (s.name) place(s);
+    }
+    place({name, value});
+    ++seen_count;
+  }
+  void place(Seen entry) const {
+    for (size_t i = slot_of(entry.name, seen.size());; i = (i + 1) & (seen.size() - 1))
+      if (!seen[i].name) {
+        seen[i] = entry;
+        return;
+      }
+  }
   static double get(const void* context, const char* name, double fallback) {
     if (!name) return fallback;
     const auto* view = static_cast<const ThresholdView*>(context);
-    for (const auto& [address, value] : view->seen)
-      if (address == name) return value ? *value : fallback;
+    const size_t mask = view->seen.size() - 1;
+    for (size_t i = slot_of(name, view->seen.size()); view->seen[i].name; i = (i + 1) & mask)
+      if (view->seen[i].name == name) return view->seen[i].value ? *view->seen[i].value : fallback;
     auto it = view->values.find(std::string_view(name));
     const double* value = it == view->values.end() ? nullptr : &it->second;
-    view->seen.emplace_back(name, value);
+    view->remember(name, value);
     return value ? *value : fallback;
   }
 };
@@ -52,16 +84,23 @@ ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThreshold
   return view;
 }
 
+// A number as the reasons show it: three significant digits, as printf's %.3g (and an ostream
+// at precision 3) writes it, without the ostream (formatting was a twentieth of recognition).
+std::string format_number(double value) {
+  char text[32];
+  auto written = std::to_chars(text, text + sizeof text, value, std::chars_format::general, 3);
+  return std::string(text, written.ptr);
+}
+
 std::string format_reason(const doodle_gesture& g, const RecognitionThresholds& th) {
-  std::ostringstream out;
-  out.precision(3);
-  out << "height " << g.height << (g.height > th.h_walk ? " > " : " <= ") << "h_walk " << th.h_walk
-      << ", length " << g.length << (g.length > th.d_maxstep ? " > " : " <= ") << "d_maxstep " << th.d_maxstep
-      << ", alpha " << g.alpha << ", from y " << g.start_y << " to " << g.end_y << ", loops " << g.loops << " (" << g.clockwise_loops << " clockwise)"
-      << ", dips " << g.dips << ", corners " << g.corners << ", sharp corners " << g.sharp_corners
-      << ", turning runs " << g.turning_runs << " (" << g.turning << " turns)"
-      << (g.feet_together ? ", feet together" : ", feet apart");
-  return out.str();
+  auto n = format_number;
+  auto i = [](int value) { return std::to_string(value); };
+  return "height " + n(g.height) + (g.height > th.h_walk ? " > " : " <= ") + "h_walk " + n(th.h_walk) + ", length " +
+         n(g.length) + (g.length > th.d_maxstep ? " > " : " <= ") + "d_maxstep " + n(th.d_maxstep) + ", alpha " +
+         n(g.alpha) + ", from y " + n(g.start_y) + " to " + n(g.end_y) + ", loops " + i(g.loops) + " (" +
+         i(g.clockwise_loops) + " clockwise), dips " + i(g.dips) + ", corners " + i(g.corners) + ", sharp corners " +
+         i(g.sharp_corners) + ", turning runs " + i(g.turning_runs) + " (" + n(g.turning) + " turns)" +
+         (g.feet_together ? ", feet together" : ", feet apart");
 }
 
 // What the host hands a plugin to fill: pre-filled from the gesture, with its struct_size.
@@ -133,13 +172,6 @@ doodle_gesture crossed(doodle_gesture g, const Probe& probe) {
     case Probe::turning_runs: g.turning_runs = int(std::max(0.0, std::round(beyond))); break;
   }
   return g;
-}
-
-std::string format_number(double value) {
-  std::ostringstream out;
-  out.precision(3);
-  out << value;
-  return out.str();
 }
 
 // The motions whose expressions match the whole word, in the order they are asked: by priority,
@@ -473,6 +505,19 @@ struct StreamingRecognizer::State {
   };
   mutable RestScan rest_scan;
 
+  // The divider walks of the words measured lately: the open word is measured at each live
+  // reading and at its commit, and a reading may measure the word before it too.
+  std::array<WordPathCache, 2> path_caches;
+  size_t path_cache_next = 0;
+  WordPathCache* path_cache_for(size_t first_point) {
+    for (WordPathCache& cache : path_caches)
+      if (cache.first == first_point) return &cache;
+    WordPathCache* taken = &path_caches[path_cache_next];
+    path_cache_next = (path_cache_next + 1) % path_caches.size();
+    *taken = WordPathCache{};
+    return taken;
+  }
+
   double rest_after(const Token& token, bool* still) const {
     const auto& points = tokenizer.points();
     if (rest_scan.token_last != token.last) rest_scan = {token.last, token.last + 1};
@@ -538,7 +583,8 @@ struct StreamingRecognizer::State {
     word.last_token = last;
     for (size_t i = word_first; i <= last; ++i) word.symbols.push_back(tokens[i].symbol);
     word.pause_after = pause_after;
-    doodle_gesture gesture = measure_word(word, tokens, tokenizer.points(), thresholds);
+    doodle_gesture gesture =
+        measure_word_cached(word, tokens, tokenizer.points(), thresholds, path_cache_for(tokens[word_first].first));
     gesture.feet_together = feet_together ? 1 : 0;
     gesture.previous = previous.c_str();
     WordTrace trace;
@@ -688,7 +734,8 @@ struct StreamingRecognizer::State {
       word.first_token = first;
       word.last_token = i;
       for (size_t k = first; k <= i; ++k) word.symbols.push_back(word_tokens[k].symbol);
-      doodle_gesture gesture = measure_word(word, word_tokens, points, thresholds);
+      doodle_gesture gesture =
+          measure_word_cached(word, word_tokens, points, thresholds, path_cache_for(word_tokens[first].first));
       gesture.feet_together = together ? 1 : 0;
       gesture.previous = before.c_str();
       Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, &candidate_cache, false);

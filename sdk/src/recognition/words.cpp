@@ -2,6 +2,8 @@
 // and what identification needs to know about it (apex, alpha, loops and their turning, dips).
 #include <doodle/recognizer.hpp>
 
+#include "word_path.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -134,34 +136,48 @@ void for_each_resampled(std::span<const TimedPoint> points, size_t first, size_t
 
 // The path walked with dividers: points `spacing` apart in straight line, each on the path, so
 // that a pen resting with jitter (a tangle of tiny steps within a millimetre or two) adds nothing,
-// while evenly spaced points still follow every turn larger than the spacing.
-std::vector<Vec2> divider_path(std::span<const TimedPoint> points, size_t first, size_t last, double spacing) {
-  std::vector<Vec2> path;
-  if (first > last) return path;
-  Vec2 at = points[first].position();
-  path.push_back(at);
+// while evenly spaced points still follow every turn larger than the spacing. One step takes in
+// points[i] (the edge from points[i - 1]); the walk is prefix-stable, so a word measured again
+// as it grows goes on from where it stood (WordPathCache).
+void divider_step(std::span<const TimedPoint> points, size_t i, double spacing, Vec2& at, std::vector<Vec2>& path) {
   const double r2 = spacing * spacing;
-  for (size_t i = first + 1; i <= last; ++i) {
-    Vec2 p = points[i].position();
-    // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
-    // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
-    Vec2 a = points[i - 1].position();
-    if (double edge = glm::length(p - a); edge > spacing * kMaxVisitsPerEdge) {
-      for (double k = 1; k <= kMaxVisitsPerEdge; ++k) path.push_back(a + (p - a) * (k / kMaxVisitsPerEdge));
-      at = p;
-      continue;
-    }
-    while (glm::dot(p - at, p - at) >= r2) {
-      Vec2 d = p - a, f = a - at;
-      double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
-      double disc = qb * qb - 4 * qa * qc;
-      double u = qa > 0 && disc >= 0 ? (-qb + std::sqrt(disc)) / (2 * qa) : 1.0;
-      at = a + d * std::clamp(u, 0.0, 1.0);
-      path.push_back(at);
-      a = at;
-    }
+  Vec2 p = points[i].position();
+  // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
+  // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
+  Vec2 a = points[i - 1].position();
+  if (double edge = glm::length(p - a); edge > spacing * kMaxVisitsPerEdge) {
+    for (double k = 1; k <= kMaxVisitsPerEdge; ++k) path.push_back(a + (p - a) * (k / kMaxVisitsPerEdge));
+    at = p;
+    return;
   }
-  return path;
+  while (glm::dot(p - at, p - at) >= r2) {
+    Vec2 d = p - a, f = a - at;
+    double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
+    double disc = qb * qb - 4 * qa * qc;
+    double u = qa > 0 && disc >= 0 ? (-qb + std::sqrt(disc)) / (2 * qa) : 1.0;
+    at = a + d * std::clamp(u, 0.0, 1.0);
+    path.push_back(at);
+    a = at;
+  }
+}
+
+// The divider path of points[first..last] (first <= last), from the cache when it has one.
+std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t first, size_t last, double spacing,
+                                   WordPathCache& cache) {
+  if (cache.first != first || cache.spacing != spacing || cache.walked < first) {
+    cache = WordPathCache{};
+    cache.first = cache.walked = first;
+    cache.spacing = spacing;
+    cache.at = points[first].position();
+    cache.path.push_back(cache.at);
+    cache.path_after.push_back(1);
+  }
+  for (size_t i = cache.walked + 1; i <= last; ++i) {
+    divider_step(points, i, spacing, cache.at, cache.path);
+    cache.path_after.push_back(cache.path.size());
+  }
+  cache.walked = std::max(cache.walked, last);
+  return std::span<const Vec2>(cache.path.data(), cache.path_after[last - first]);
 }
 
 // The apex of points[first..last]: the highest point, moved within the stretch around it that
@@ -257,67 +273,104 @@ double wrap_angle(double a) {
 // chord twice that long, so that tremor and pixel steps do not turn it; a run is a stretch where
 // it keeps turning one way, counted once it has turned turning_run_deg (a hysteresis: wobbles
 // smaller than that do not end it).
-// `top_corner` is set to the height of the highest sharp corner's sharpest point (or -inf: none).
-void measure_structure(const std::vector<Vec2>& path, const RecognitionThresholds& structure, doodle_gesture& g,
-                       double& top_corner) {
-  top_corner = -INFINITY;
-  const size_t k = std::max<size_t>(1, size_t(std::lround(structure.sharp_turn_reach / structure.structure_spacing)));
-  if (path.size() < 2 * k + 1) return;
-  const double cos_sharp = std::cos(structure.sharp_turn_deg * kPi / 180), hysteresis = structure.turning_run_deg * kPi / 180;
-  // At each point, the cosine of the turn between the chords before and after it.
-  const double cos_half = std::cos(structure.sharp_turn_deg * kPi / 360);
-  std::vector<double> cosine(path.size(), 1.0);
-  for (size_t i = k; i + k < path.size(); ++i) {
-    Vec2 in = path[i] - path[i - k], out = path[i + k] - path[i];
-    double norms = std::sqrt(glm::dot(in, in) * glm::dot(out, out));
-    cosine[i] = norms > 0 ? glm::dot(in, out) / norms : 1.0;
-  }
+// Both passes step along the path; a step depends on the path's end only within 2k points of it,
+// so the cache keeps their state from a little before the end, and a longer measure goes on.
+struct StructureParams {
+  size_t k;
+  double cos_sharp, cos_half, cos_one_side, hysteresis;
+};
+
+// The corner pass's steps up to `until`, on a path of `size` points.
+void corner_steps(std::span<const Vec2> path, const std::vector<double>& cosine, const StructureParams& q,
+                  WordPathCache::Scan& s, size_t until, size_t size) {
+  const size_t k = q.k;
   // A corner has sides that run nearly straight (turning less than half as much) up to it: a loop
   // so tight that it turns as much within the reach keeps turning on both sides. A turn of
   // sharp_turn_one_side_deg or more needs one straight side only (a U-turn of hatching has a short
   // side before the next corner).
-  const double cos_one_side = std::cos(structure.sharp_turn_one_side_deg * kPi / 180);
   auto straight_sides = [&](size_t i) {
-    bool before = i < 2 * k || cosine[i - k] >= cos_half, after = i + 2 * k >= path.size() || cosine[i + k] >= cos_half;
-    return cosine[i] <= cos_one_side ? before || after : before && after;
+    bool before = i < 2 * k || cosine[i - k] >= q.cos_half, after = i + 2 * k >= size || cosine[i + k] >= q.cos_half;
+    return cosine[i] <= q.cos_one_side ? before || after : before && after;
   };
-  bool in_corner = false;
-  size_t sharpest = 0;
-  for (size_t i = k; i + k < path.size(); ++i) {
-    bool corner = cosine[i] <= cos_sharp && straight_sides(i);
-    if (corner && !in_corner) {
-      ++g.sharp_corners;
-      sharpest = i;
+  for (; s.corner_next < until; ++s.corner_next) {
+    size_t i = s.corner_next;
+    bool corner = cosine[i] <= q.cos_sharp && straight_sides(i);
+    if (corner && !s.in_corner) {
+      ++s.sharp_corners;
+      s.sharpest = i;
     }
-    if (corner && cosine[i] < cosine[sharpest]) sharpest = i;
-    if (!corner && in_corner) top_corner = std::max(top_corner, path[sharpest].y);
-    in_corner = corner;
+    if (corner && cosine[i] < cosine[s.sharpest]) s.sharpest = i;
+    if (!corner && s.in_corner) s.top_corner = std::max(s.top_corner, path[s.sharpest].y);
+    s.in_corner = corner;
   }
-  if (in_corner) top_corner = std::max(top_corner, path[sharpest].y);
-  // The tangent's angle, unwrapped, relative to the first chord; its extremes with hysteresis.
-  double tangent = 0, extreme = 0, low = 0, high = 0, turning = 0;
-  int direction = 0;  // of the current run: +1 counter-clockwise, -1 clockwise, 0 none yet
-  Vec2 before = path[2 * k] - path[0];
-  for (size_t i = 1; i + 2 * k < path.size(); ++i) {
-    Vec2 chord = path[i + 2 * k] - path[i];
-    double step = fast_atan2(before.x * chord.y - before.y * chord.x, glm::dot(before, chord));
-    before = chord;
-    tangent += step;
-    turning += std::abs(step);
-    if (direction == 0) {
-      low = std::min(low, tangent);
-      high = std::max(high, tangent);
-      if (tangent - low >= hysteresis) direction = 1, extreme = tangent, g.turning_runs = 1;
-      else if (high - tangent >= hysteresis) direction = -1, extreme = tangent, g.turning_runs = 1;
-    } else if (direction * (tangent - extreme) > 0) {
-      extreme = tangent;
-    } else if (direction * (extreme - tangent) >= hysteresis) {
-      direction = -direction;
-      extreme = tangent;
-      ++g.turning_runs;
+}
+
+// The tangent pass's steps up to `until`: the tangent's angle, unwrapped, relative to the first
+// chord; its extremes with hysteresis.
+void tangent_steps(std::span<const Vec2> path, const StructureParams& q, WordPathCache::Scan& s, size_t until) {
+  const size_t span = 2 * q.k;
+  for (; s.tangent_next < until; ++s.tangent_next) {
+    size_t i = s.tangent_next;
+    Vec2 chord = path[i + span] - path[i];
+    double step = fast_atan2(s.before.x * chord.y - s.before.y * chord.x, glm::dot(s.before, chord));
+    s.before = chord;
+    s.tangent += step;
+    s.turning += std::abs(step);
+    if (s.direction == 0) {  // of the current run: +1 counter-clockwise, -1 clockwise, 0 none yet
+      s.low = std::min(s.low, s.tangent);
+      s.high = std::max(s.high, s.tangent);
+      if (s.tangent - s.low >= q.hysteresis) s.direction = 1, s.extreme = s.tangent, s.turning_runs = 1;
+      else if (s.high - s.tangent >= q.hysteresis) s.direction = -1, s.extreme = s.tangent, s.turning_runs = 1;
+    } else if (s.direction * (s.tangent - s.extreme) > 0) {
+      s.extreme = s.tangent;
+    } else if (s.direction * (s.extreme - s.tangent) >= q.hysteresis) {
+      s.direction = -s.direction;
+      s.extreme = s.tangent;
+      ++s.turning_runs;
     }
   }
-  g.turning = turning / (2 * kPi);
+}
+
+// `top_corner` is set to the height of the highest sharp corner's sharpest point (or -inf: none).
+// `path` is a prefix of cache.path (or the whole of it).
+void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& structure, doodle_gesture& g,
+                       double& top_corner, WordPathCache& cache) {
+  top_corner = -INFINITY;
+  const size_t k = std::max<size_t>(1, size_t(std::lround(structure.sharp_turn_reach / structure.structure_spacing)));
+  const size_t size = path.size();
+  if (size < 2 * k + 1) return;
+  const StructureParams q{k, std::cos(structure.sharp_turn_deg * kPi / 180), std::cos(structure.sharp_turn_deg * kPi / 360),
+                          std::cos(structure.sharp_turn_one_side_deg * kPi / 180), structure.turning_run_deg * kPi / 180};
+  // At each point, the cosine of the turn between the chords before and after it.
+  std::vector<double>& cosine = cache.cosine;
+  if (cosine.size() < k) cosine.assign(k, 1.0);
+  for (size_t i = cosine.size(); i + k < size; ++i) {
+    Vec2 in = path[i] - path[i - k], out = path[i + k] - path[i];
+    double norms = std::sqrt(glm::dot(in, in) * glm::dot(out, out));
+    cosine.push_back(norms > 0 ? glm::dot(in, out) / norms : 1.0);
+  }
+  // Steps before `stable` are the same on any longer path: the cached state goes on from there,
+  // if it has not passed it (a measure ending earlier than the last), and is moved up to a
+  // little before it.
+  const size_t stable = size - 2 * k;
+  WordPathCache::Scan s = cache.scan;
+  if (!s.started || s.corner_next > stable || s.tangent_next > stable) {
+    s = WordPathCache::Scan{};
+    s.started = true;
+    s.corner_next = k;
+    s.top_corner = -INFINITY;
+    s.before = path[2 * k] - path[0];
+  }
+  const size_t keep = stable > WordPathCache::kStructureSlack ? stable - WordPathCache::kStructureSlack : 0;
+  corner_steps(path, cosine, q, s, keep, size);
+  tangent_steps(path, q, s, keep);
+  cache.scan = s;
+  corner_steps(path, cosine, q, s, size - k, size);
+  tangent_steps(path, q, s, stable);
+  top_corner = s.in_corner ? std::max(s.top_corner, path[s.sharpest].y) : s.top_corner;
+  g.sharp_corners = s.sharp_corners;
+  g.turning_runs = s.turning_runs;
+  g.turning = s.turning / (2 * kPi);
 }
 
 }  // namespace
@@ -365,6 +418,11 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
 
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
                             std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
+  return measure_word_cached(word, tokens, points, thresholds, nullptr);
+}
+
+doodle_gesture measure_word_cached(const Word& word, std::span<const Token> tokens, std::span<const TimedPoint> points,
+                                   const RecognitionThresholds& thresholds, WordPathCache* cache) {
   doodle_gesture g{};
   g.struct_size = sizeof(doodle_gesture);
   const Token& first = tokens[word.first_token];
@@ -454,7 +512,9 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
   g.dips = std::max(0, minima - g.loops);
 
   double top_corner;
-  measure_structure(divider_path(points, p0, p1, thresholds.structure_spacing), thresholds, g, top_corner);
+  WordPathCache afresh;
+  WordPathCache& kept = cache ? *cache : afresh;
+  measure_structure(divider_path(points, p0, p1, thresholds.structure_spacing, kept), thresholds, g, top_corner, kept);
   // A shaky hand's V turns sharply at its top, but tremor moves the vertical turn where its
   // tokens split away from it (or bows both sides): a sharp corner at the top counts as the
   // junction's, when no junction was counted.

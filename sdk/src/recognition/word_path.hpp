@@ -1,0 +1,50 @@
+// What measuring a word keeps between calls: a word is measured again and again as it grows
+// (each live reading, then its commit), and the costly passes over its points are prefix-stable.
+// Internal to the recognition stage.
+#pragma once
+#include <doodle/recognizer.hpp>
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace doodle {
+
+// The divider walk of a word's points from one start, extended as points arrive, and the state
+// of the structure pass over it, kept a little behind the walk's end: a later measure of the same
+// word (up to a point at most kStructureSlack divider steps earlier, or any later one) goes on
+// from there instead of starting over, and gives the same numbers to the bit.
+// Valid only while the points it was given are appended to, never changed: the streaming
+// recognizer's points.
+class WordPathCache {
+ public:
+  // The state of the structure pass (measure_structure in words.cpp) after its first steps.
+  struct Scan {
+    size_t corner_next = 0;  // next divider point of the corner pass
+    bool in_corner = false;
+    size_t sharpest = 0;
+    int sharp_corners = 0;
+    double top_corner = 0;
+    size_t tangent_next = 1;  // next divider point of the tangent pass
+    Vec2 before{0, 0};
+    double tangent = 0, extreme = 0, low = 0, high = 0, turning = 0;
+    int direction = 0, turning_runs = 0;
+    bool started = false;
+  };
+  static constexpr size_t kStructureSlack = 48;
+
+  size_t first = SIZE_MAX;  // the word's first point
+  size_t walked = 0;        // the last point the walk has taken in
+  double spacing = 0;
+  Vec2 at{0, 0};                   // where the dividers stand
+  std::vector<Vec2> path;          // the divider points so far
+  std::vector<size_t> path_after;  // path.size() once points[first + j] was taken in
+  std::vector<double> cosine;      // the structure pass's turn cosines, as far as the path allows
+  Scan scan;                       // the structure pass's state, kStructureSlack behind
+};
+
+// measure_word with the costly passes kept in `cache` (null: computed afresh).
+doodle_gesture measure_word_cached(const Word& word, std::span<const Token> tokens, std::span<const TimedPoint> points,
+                                   const RecognitionThresholds& thresholds, WordPathCache* cache);
+
+}  // namespace doodle
