@@ -16,7 +16,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <deque>
 #include <limits>
 #include <optional>
 #include <set>
@@ -151,7 +150,10 @@ struct StreamingTokenizer::State {
   // The window's samples whose speed no later sample in it exceeds, in order (a monotone queue):
   // the front is the window's fastest. A scan of the window made a doodle whose points share one
   // time (every sample in every window) quadratic.
-  std::deque<size_t> fastest;
+  // Kept in a vector from `fastest_head` on (a deque's bookkeeping was a sixteenth of the
+  // tokenizer's time); the dropped front is erased in bulk.
+  std::vector<size_t> fastest;
+  size_t fastest_head = 0;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
   std::vector<Side> before_sides, after_sides;  // scratch
 
@@ -314,11 +316,15 @@ struct StreamingTokenizer::State {
     for (; max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window; ++max_window_hi) {
       double v = speed[max_window_hi];
       if (std::isnan(v)) continue;  // as std::max would skip it
-      while (!fastest.empty() && speed[fastest.back()] <= v) fastest.pop_back();
+      while (fastest.size() > fastest_head && speed[fastest.back()] <= v) fastest.pop_back();
       fastest.push_back(max_window_hi);
     }
-    while (!fastest.empty() && fastest.front() < max_window_lo) fastest.pop_front();
-    double best = fastest.empty() ? 0.0 : std::max(0.0, speed[fastest.front()]);
+    while (fastest.size() > fastest_head && fastest[fastest_head] < max_window_lo) ++fastest_head;
+    if (fastest_head >= 1024 && 2 * fastest_head >= fastest.size()) {
+      fastest.erase(fastest.begin(), fastest.begin() + static_cast<std::ptrdiff_t>(fastest_head));
+      fastest_head = 0;
+    }
+    double best = fastest.size() == fastest_head ? 0.0 : std::max(0.0, speed[fastest[fastest_head]]);
     return speed[k] <= th.corner_speed_fraction * best;
   }
 
@@ -390,7 +396,8 @@ struct StreamingTokenizer::State {
   // curve) that is a candidate and the sharpest within d_max. Sharpness, the costly part, is
   // computed only for slow samples and the neighbours they are compared with.
   void run_corners() {
-    if (sharpness.size() < samples.size()) sharpness.resize(samples.size(), kUnknown);
+    // Grown ahead of the samples: a resize at every point was a fiftieth of the tokenizer's time.
+    if (sharpness.size() < samples.size()) sharpness.resize(samples.size() + 256, kUnknown);
     const double dmax2 = th.corner_max_distance * th.corner_max_distance;
     while (corners_done < samples.size()) {
       size_t k = corners_done;
