@@ -66,11 +66,17 @@ inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_i
 // An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a
 // corner (a hand rarely draws both perfectly straight, and tremor or a coarse mouse can bow
 // both: the top's shape decides). A smooth arc has no corner at its top, so walks and jumps are
-// not taken.
-constexpr const char* kInvertedVExpression = "[aefg][befg]";
-inline bool is_inverted_v(const doodle_gesture* g) {
+// not taken. A V flatter than angle_rule_deg has sides that came out horizontal ('h'): it is one
+// where they meet above the ground (a shuffle's strokes stay within ground_tolerance of it).
+constexpr const char* kInvertedVExpression = "[aefgh][befgh]";
+inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
   int straight = 0;
-  for (const char* c = g->word; c && *c; ++c) straight += (*c == 'e' || *c == 'f' || *c == 'g' || *c == 'h');
+  bool flat_side = false;
+  for (const char* c = g->word; c && *c; ++c) {
+    straight += (*c == 'e' || *c == 'f' || *c == 'g' || *c == 'h');
+    flat_side |= *c == 'h';
+  }
+  if (flat_side && g->height <= threshold(t, "ground_tolerance", 0.08)) return false;
   return straight == 2 || g->corners >= 1;
 }
 

@@ -214,6 +214,44 @@ TEST(MeasureWord, AFlatTopCoversMuchOfTheGestureAndABroadRoundTopIsNotFlat) {
   }
 }
 
+// A flat top tokenized as its own 'h' strokes is flat when the run of them is flat_top_fraction
+// of the length; the top pixel row of a round leap drawn with a mouse (6.6 mm pixels, the
+// editor's default zoom) comes out as a short 'h' of its own and is no flat top: such leaps read
+// as butterflies in the recorded corpus.
+TEST(MeasureWord, OnlyALongRunOfFlatTokensAtTheTopIsAFlatTop) {
+  RecognitionThresholds th;
+  const double pixel = 3.4 / 512;
+  auto snapped = [&](double v) { return std::round(v / pixel) * pixel; };
+  // Rise to the first point of the top row, along the row, fall: three tokens a h b.
+  auto tokens_at_top_row = [](const std::vector<TimedPoint>& points) {
+    size_t top_first = 0, top_last = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+      if (points[i].y > points[top_first].y) top_first = top_last = i;
+      else if (points[i].y == points[top_first].y && top_last + 1 == i) top_last = i;
+    std::vector<Token> tokens{curved_token(points, 0, top_first), curved_token(points, top_first, top_last),
+                              curved_token(points, top_last, points.size() - 1)};
+    tokens[1].symbol = 'h';
+    return tokens;
+  };
+  auto leap = sample([&](double s) -> Vec2 {
+    Vec2 p = arc(s, 1.31, 0.75);
+    return {snapped(p.x), snapped(p.y)};
+  }, 40, 0.75);
+  auto leap_tokens = tokens_at_top_row(leap);
+  ASSERT_GE(leap_tokens[1].last, leap_tokens[1].first + 1) << "the top row has two points or more";
+  EXPECT_EQ(measure_word(whole_word(leap_tokens), leap_tokens, leap, th).flat_top, 0)
+      << "a round leap whose top pixel row is a token of its own";
+  // A butterfly's top, 0.7 m of 1.6 m, drawn as its own straight stroke.
+  auto butterfly = sample([](double s) -> Vec2 {
+    double x = s * 1.6;
+    if (x < 0.45) return {x, std::sin(kPi / 2 * x / 0.45)};
+    if (x < 1.15) return {x, 1.0};
+    return {x, std::cos(kPi / 2 * (x - 1.15) / 0.45)};
+  }, 160, 1.5);
+  auto butterfly_tokens = tokens_at_top_row(butterfly);
+  EXPECT_EQ(measure_word(whole_word(butterfly_tokens), butterfly_tokens, butterfly, th).flat_top, 1);
+}
+
 TEST(MeasureWord, ADipIsNotALoop) {
   RecognitionThresholds th;
   auto points = sample([](double s) {
@@ -484,6 +522,16 @@ TEST_F(Identification, StraightGestures) {
   EXPECT_EQ(identify("gg", up_down), "tuck_jump");
   EXPECT_EQ(identify("h", arc_gesture(0.5, 0.0, 0.5)), "shuffle");
   EXPECT_EQ(identify("h", arc_gesture(1.5, 0.0, 0.5)), "slide");
+}
+
+// An inverted V flatter than angle_rule_deg (sides at 24 degrees: 0.78 m long, 0.18 m high) has
+// horizontal sides ('hh'), and the recorded corpus drew it so: it is a stiff walk, not a shuffle
+// 18 cm above the ground. Two horizontal strokes that stay near the ground are still a shuffle.
+TEST_F(Identification, AFlatInvertedVIsAStiffWalkAndAFlatStrokeAlongTheGroundIsAShuffle) {
+  EXPECT_EQ(identify("hh", arc_gesture(0.78, 0.18, 0.5)), "stiff_walk");
+  EXPECT_EQ(identify("hf", arc_gesture(0.6, 0.2, 0.4)), "stiff_walk");
+  EXPECT_EQ(identify("hh", arc_gesture(0.6, 0.02, 0.5)), "shuffle");
+  EXPECT_EQ(identify("hh", arc_gesture(1.4, 0.03, 0.5)), "slide");
 }
 
 // An inverted V whose sides both bow (a shaky hand, a coarse mouse), so that both tokens come out

@@ -451,6 +451,10 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
   // turning of either sense (neither backtracks nor turning tell a loop there).
   if (std::abs(farthest) >= thresholds.in_place_max)
     g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back).loops;
+  // A flat top drawn as its own strokes: a run of 'h' tokens inside the word, high up, as long as
+  // the smooth rule below asks (flat_top_fraction of the length). One pixel row of a mouse at
+  // the top of a round arc comes out as a short 'h' of its own: 5 cm of a 1.3 m leap is no top.
+  double flat_run_from = NAN;
   for (size_t i = word.first_token; i <= word.last_token; ++i) {
     const Token& t = tokens[i];
     if (!t.curved()) ++g.straight_tokens;
@@ -469,9 +473,14 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
       bool could_be_v = one_straight || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds));
       if ((one_straight && kept_or_sharp) || (could_be_v && concentrated_corner(points, p0, p1, t, u, thresholds))) ++g.corners;
     }
-    if (t.symbol == 'h' && i != word.first_token && i != word.last_token &&
-        std::min(t.start.y, t.end.y) > 0.5 * g.height)
-      g.flat_top = 1;
+    bool high_flat = t.symbol == 'h' && i != word.first_token && i != word.last_token &&
+                     std::min(t.start.y, t.end.y) > 0.5 * g.height;
+    if (!high_flat) {
+      flat_run_from = NAN;
+      continue;
+    }
+    if (std::isnan(flat_run_from)) flat_run_from = t.start.x;
+    if (std::abs(t.end.x - flat_run_from) >= thresholds.flat_top_fraction * g.length) g.flat_top = 1;
   }
   // A flat top drawn smoothly has no 'h' token of its own: the longest stretch of x that the pen
   // covers within flat_top_band of the height below the top (and over the jump line) also tells
