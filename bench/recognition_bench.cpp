@@ -92,6 +92,24 @@ void BM_RecognizeStreamingPerPoint(benchmark::State& state) {
 }
 BENCHMARK(BM_RecognizeStreamingPerPoint)->Arg(10'000)->Arg(100'000)->Unit(benchmark::kMillisecond);
 
+// One word of n points: a zigzag travelling through the air, never touching the ground (a
+// hostile sketch, or a child's scribble). Judging where a word ends used to rescan the word from
+// its first point at every token: 20k / 40k / 80k points took 0.5 / 1.9 / 8 s. Linear now.
+void BM_RecognizeOneLongWord(benchmark::State& state) {
+  auto vocabulary = human();
+  MotionPoints zigzag;
+  const int n = int(state.range(0));
+  const double heights[] = {0.3, 0.35, 0.4, 0.7, 0.65, 0.6};
+  for (int i = 0; i < n; ++i) zigzag.points.push_back({0.005 * i, heights[i % 6], 0.01 * i});
+  zigzag.stroke_starts = {0};
+  for (auto _ : state) {
+    Recognition r = recognize(zigzag, *vocabulary, vocabulary->thresholds);
+    benchmark::DoNotOptimize(r.motions.data());
+  }
+  state.SetItemsProcessed(int64_t(state.iterations() * n));
+}
+BENCHMARK(BM_RecognizeOneLongWord)->Arg(20'000)->Arg(80'000)->Unit(benchmark::kMillisecond);
+
 void BM_TokenRegexMatch(benchmark::State& state) {
   auto regex = TokenRegex::compile("a(ba)+b");
   std::string word = "abababab";

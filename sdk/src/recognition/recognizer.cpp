@@ -505,18 +505,26 @@ struct StreamingRecognizer::State {
   };
   mutable RestScan rest_scan;
 
-  // The divider walks of the words measured lately: the open word is measured at each live
-  // reading and at its commit, and a reading may measure the word before it too.
-  std::array<WordPathCache, 2> path_caches;
-  size_t path_cache_next = 0;
-  WordPathCache* path_cache_for(size_t first_point) {
-    for (WordPathCache& cache : path_caches)
-      if (cache.first == first_point) return &cache;
-    WordPathCache* taken = &path_caches[path_cache_next];
-    path_cache_next = (path_cache_next + 1) % path_caches.size();
-    *taken = WordPathCache{};
-    return taken;
-  }
+  // Per-word caches of the words looked at lately, by their first point, the oldest replaced:
+  // the open word is measured and judged at each live reading and at its commit, and a reading
+  // looks at the words after it too.
+  template <class Cache>
+  struct RecentWords {
+    std::array<Cache, 2> caches;
+    size_t next = 0;
+    Cache* for_word(size_t first_point) {
+      for (Cache& cache : caches)
+        if (cache.first == first_point) return &cache;
+      Cache* taken = &caches[next];
+      next = (next + 1) % caches.size();
+      *taken = Cache{};
+      return taken;
+    }
+  };
+  RecentWords<WordPathCache> path_caches;  // divider walks (measure_word)
+  RecentWords<WordEndCache> end_caches;    // scans for where words end (word_ends_after)
+  WordPathCache* path_cache_for(size_t first_point) { return path_caches.for_word(first_point); }
+  WordEndCache* end_cache_for(size_t first_point) { return end_caches.for_word(first_point); }
 
   double rest_after(const Token& token, bool* still) const {
     const auto& points = tokenizer.points();
@@ -627,8 +635,20 @@ struct StreamingRecognizer::State {
     commit(std::move(stand), std::move(trace), std::min(known, now()));
   }
 
-  // Every token of first..last stays along the ground (stays_along_ground).
-  bool along_ground(size_t first, size_t last) const { return along_ground_in(tokenizer.final_tokens(), first, last); }
+  // Every token of first..last stays along the ground (stays_along_ground), asked for a word's
+  // first token and each later one in turn: the run is scanned once, not once per token.
+  struct GroundRun {
+    size_t first = SIZE_MAX;  // the word's first token
+    size_t scanned = 0;       // tokens first..scanned-1 are looked at
+    size_t breaks = SIZE_MAX; // the first of them that leaves the ground, if any
+    bool along(const std::vector<Token>& tokens, size_t word_first, size_t last, const RecognitionThresholds& th) {
+      if (first != word_first) *this = GroundRun{word_first, word_first, SIZE_MAX};
+      for (; scanned <= last && breaks == SIZE_MAX; ++scanned)
+        if (!stays_along_ground(tokens[scanned], th)) breaks = scanned;
+      return breaks > last;
+    }
+  };
+  GroundRun word_run;
   bool along_ground_in(const std::vector<Token>& tokens, size_t first, size_t last) const {
     for (size_t k = first; k <= last; ++k)
       if (!stays_along_ground(tokens[k], thresholds)) return false;
@@ -652,15 +672,17 @@ struct StreamingRecognizer::State {
       bool on_ground = tokens[i].end.y <= thresholds.ground_tolerance;
       if (judged_token != i) {
         judged_token = i;
-        judged_ends = word_ends_after(tokens, i, word_first, points, thresholds);
+        judged_ends =
+            word_ends_after_cached(tokens, i, word_first, points, thresholds, end_cache_for(tokens[word_first].first));
       }
       bool ends = judged_ends || (on_ground && rest >= thresholds.word_pause);
       // A stroke along the ground goes on while the next token stays on the ground too: the
       // tokenizer may cut one shuffle in two (where it sinks or levels off), and a shuffle is
       // ended by a pause, a lift or the next gesture, not by its own pieces.
-      if (ends && !tokens[i].pen_up_after && rest < thresholds.word_pause && along_ground(word_first, i)) {
+      if (ends && !tokens[i].pen_up_after && rest < thresholds.word_pause &&
+          word_run.along(tokens, word_first, i, thresholds)) {
         if (!has_next && !finished) return;  // wait for the next token
-        if (has_next && along_ground(i + 1, i + 1)) {
+        if (has_next && along_ground_in(tokens, i + 1, i + 1)) {
           ++next_token;
           continue;
         }
@@ -710,14 +732,17 @@ struct StreamingRecognizer::State {
     std::string before = previous;
     bool any = false;
     size_t first = 0;
+    GroundRun run;  // along_ground_in(word_tokens, first, i), kept as i moves on
     for (size_t i = 0; i < word_tokens.size(); ++i) {
-      if (!word_ends_after(word_tokens, i, first, points, thresholds)) continue;
+      if (!word_ends_after_cached(word_tokens, i, first, points, thresholds, end_cache_for(word_tokens[first].first)))
+        continue;
       // A stroke along the ground goes on while the next one does, and the last one may yet go
       // on, unless the pen has come to rest at its end (a shuffle ended by a pause is read as
       // the pause begins, not once it is word_pause long).
       bool last = i + 1 == word_tokens.size();
       bool resting = last && word_tokens[i].pause_after >= thresholds.tokenizer.pause_min_time;
-      if (along_ground_in(word_tokens, first, i) && ((last && !resting) || (!last && along_ground_in(word_tokens, i + 1, i + 1))))
+      if (run.along(word_tokens, first, i, thresholds) &&
+          ((last && !resting) || (!last && along_ground_in(word_tokens, i + 1, i + 1))))
         continue;
       // A word read before keeps its reading (only its end moves on): the one the pen is ending
       // now is the news, and identifying is most of a reading's cost.

@@ -5,6 +5,8 @@
 #include <doodle/recognizer.hpp>
 
 #include <cstddef>
+#include <map>
+#include <utility>
 #include <span>
 #include <vector>
 
@@ -42,6 +44,44 @@ class WordPathCache {
   std::vector<double> cosine;      // the structure pass's turn cosines, as far as the path allows
   Scan scan;                       // the structure pass's state, kStructureSlack behind
 };
+
+// The loop scan of a word's points (words.cpp, scan_loops) after some point: each run in which
+// the pen travels back against the word's direction.
+struct LoopScanState {
+  double x0 = 0, furthest = 0, run_max = 0, run_min = 0;
+  size_t run_max_at = 0;
+  bool backward = false, counted = false;
+  int loops = 0;
+  bool inside = false;
+  size_t loop_start = 0;
+};
+
+// What judging a word's end keeps between its tokens (word_ends_after asks at every token, and
+// each live reading asks again for all of the open word's): the scans from the word's first
+// point, at each point they were asked up to (the farthest travel, the apex, the loop scan
+// either way), so that a word of n points costs n, not n per token. Same validity as
+// WordPathCache: the points are only appended to.
+class WordEndCache {
+ public:
+  struct Prefix {
+    size_t at = 0;          // the last point scanned
+    double farthest = 0;    // farthest travel in x from the first point, signed
+    double apex = 0;        // highest y
+    LoopScanState forward;  // the loop scan for a word travelling +x, and -x
+    LoopScanState backward;
+  };
+  size_t first = SIZE_MAX;
+  std::vector<Prefix> prefixes;  // by `at`, increasing
+  // Crossing tests (crosses_back) this word may still spend, and the answers given, by the
+  // loop's start and the span's end: a ground tangle inside a loop asks at every token.
+  double crossing_budget = 0;
+  std::map<std::pair<size_t, size_t>, bool> crossings;
+};
+
+// word_ends_after with its scans kept in `cache` (null: computed afresh).
+bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t word_first,
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
+                            WordEndCache* cache);
 
 // measure_word with the costly passes kept in `cache` (null: computed afresh).
 doodle_gesture measure_word_cached(const Word& word, std::span<const Token> tokens, std::span<const TimedPoint> points,

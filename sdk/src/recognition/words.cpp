@@ -26,52 +26,55 @@ int travel_direction(double farthest) { return farthest < 0 ? -1 : 1; }
 // than `min_backtrack`, heading back while it does so (the backtrack is at least `heading_back`
 // of the chord from the farthest point: a curl, not a stroke retraced up and down with some
 // drift), is one loop (a figure of eight has two). `inside` when the span ends before the pen has
-// passed its farthest point again since the last loop.
-struct LoopScan {
-  int loops = 0;
-  bool inside = false;
-  size_t loop_start = 0;  // where the last loop's backward run began (its farthest point)
-};
-LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
-                    double min_backtrack, double heading_back) {
-  double x0 = points[first].x, furthest = 0;
-  double run_max = 0, run_min = 0;  // extremes of the current forward / backward run
-  size_t run_max_at = first;
-  bool backward = false, counted = false;
-  LoopScan scan;
-  for (size_t i = first; i <= last; ++i) {
-    double u = direction * (points[i].x - x0);
-    if (!backward) {
-      if (u >= run_max) run_max = u, run_max_at = i;
-      if (run_max - u > min_backtrack) {
-        backward = true;
-        counted = false;
-        run_min = u;
-      }
-    } else {
-      run_min = std::min(run_min, u);
-      if (u - run_min > min_backtrack) {
-        backward = false;
-        run_max = u;
-        run_max_at = i;
-        continue;
-      }
+// passed its farthest point again since the last loop; `loop_start` is where the last loop's
+// backward run began (its farthest point). One step per point, so that a word's scan can be kept
+// and extended (WordEndCache).
+LoopScanState start_loop_scan(std::span<const TimedPoint> points, size_t first) {
+  LoopScanState scan;
+  scan.x0 = points[first].x;
+  scan.run_max_at = first;
+  return scan;
+}
+
+void loop_step(LoopScanState& s, std::span<const TimedPoint> points, size_t i, int direction, double min_backtrack,
+               double heading_back) {
+  double u = direction * (points[i].x - s.x0);
+  if (!s.backward) {
+    if (u >= s.run_max) s.run_max = u, s.run_max_at = i;
+    if (s.run_max - u > min_backtrack) {
+      s.backward = true;
+      s.counted = false;
+      s.run_min = u;
     }
-    if (backward && !counted) {
-      double back = run_max - u;
-      double chord = glm::length(points[i].position() - points[run_max_at].position());
-      if (back > min_backtrack && back >= heading_back * chord) {
-        counted = true;
-        ++scan.loops;
-        scan.inside = true;
-        scan.loop_start = run_max_at;
-      }
-    }
-    if (u >= furthest) {
-      furthest = u;
-      scan.inside = backward && counted;
+  } else {
+    s.run_min = std::min(s.run_min, u);
+    if (u - s.run_min > min_backtrack) {
+      s.backward = false;
+      s.run_max = u;
+      s.run_max_at = i;
+      return;
     }
   }
+  if (s.backward && !s.counted) {
+    double back = s.run_max - u;
+    double chord = glm::length(points[i].position() - points[s.run_max_at].position());
+    if (back > min_backtrack && back >= heading_back * chord) {
+      s.counted = true;
+      ++s.loops;
+      s.inside = true;
+      s.loop_start = s.run_max_at;
+    }
+  }
+  if (u >= s.furthest) {
+    s.furthest = u;
+    s.inside = s.backward && s.counted;
+  }
+}
+
+LoopScanState scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
+                         double min_backtrack, double heading_back) {
+  LoopScanState scan = start_loop_scan(points, first);
+  for (size_t i = first; i <= last; ++i) loop_step(scan, points, i, direction, min_backtrack, heading_back);
   return scan;
 }
 
@@ -79,6 +82,8 @@ LoopScan scan_loops(std::span<const TimedPoint> points, size_t first, size_t las
 // it reaches forward past the landing is closed where the pen crosses its own way in. The cost
 // is the product of the two parts' lengths, so a part too long for that is judged not closed.
 constexpr double kMaxCrossingTests = 4e6;
+// A word's crossing tests over all its tokens and readings (WordEndCache): sixteen whole ones.
+constexpr double kWordCrossingBudget = 16 * kMaxCrossingTests;
 bool crosses_back(std::span<const TimedPoint> points, size_t first, size_t from, size_t last) {
   if (from <= first + 1 || last <= from + 1 || double(from - first) * double(last - from) > kMaxCrossingTests) return false;
   auto cross = [](Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; };
@@ -95,8 +100,12 @@ bool crosses_back(std::span<const TimedPoint> points, size_t first, size_t from,
 
 // True when the pen, at the end of the span, is travelling against the word's direction over
 // the last `distance` metres: the bottom of a loop drawn under, never the end of a step.
+// A pen held within `distance` of the end for more than kMaxHeadingBackWalk points (20 s at
+// 200 Hz) is judged not heading back: the walk back is asked at every token.
+constexpr size_t kMaxHeadingBackWalk = 4096;
 bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last, int direction, double distance) {
   Vec2 end = points[last].position();
+  if (last - first > kMaxHeadingBackWalk) first = last - kMaxHeadingBackWalk;
   for (size_t i = last; i-- > first;) {
     Vec2 d = end - points[i].position();
     if (glm::length(d) >= distance) return direction * d.x < -0.5 * glm::length(d);
@@ -373,6 +382,58 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
   g.turning = s.turning / (2 * kPi);
 }
 
+// The word's scans from `first` up to `last` (farthest travel, apex, the loop scan either way),
+// from the cached prefix that ends nearest before it; a prefix past all the others is kept.
+WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoint> points, size_t first, size_t last,
+                                   const RecognitionThresholds& th) {
+  const double backtrack = th.loop_min_backtrack, heading = th.loop_heading_back;
+  if (cache.first != first || cache.prefixes.empty()) {
+    cache = WordEndCache{};
+    cache.first = first;
+    cache.crossing_budget = kWordCrossingBudget;
+    WordEndCache::Prefix start;
+    start.at = first;
+    start.apex = points[first].y;
+    start.forward = start_loop_scan(points, first);
+    start.backward = start_loop_scan(points, first);
+    loop_step(start.forward, points, first, +1, backtrack, heading);
+    loop_step(start.backward, points, first, -1, backtrack, heading);
+    cache.prefixes.push_back(start);
+  }
+  auto after = std::upper_bound(cache.prefixes.begin(), cache.prefixes.end(), last,
+                                [](size_t at, const WordEndCache::Prefix& p) { return at < p.at; });
+  WordEndCache::Prefix p = *std::prev(after);  // prefixes[0] is at `first` <= last
+  if (p.at == last) return p;
+  const double x0 = points[first].x;
+  for (size_t i = p.at + 1; i <= last; ++i) {
+    double dx = points[i].x - x0;
+    if (std::abs(dx) > std::abs(p.farthest)) p.farthest = dx;
+    p.apex = std::max(p.apex, points[i].y);
+    loop_step(p.forward, points, i, +1, backtrack, heading);
+    loop_step(p.backward, points, i, -1, backtrack, heading);
+  }
+  p.at = last;
+  if (last > cache.prefixes.back().at) cache.prefixes.push_back(p);
+  return p;
+}
+
+// crosses_back, answered once per span and within the word's budget of crossing tests: a word
+// past it is judged not closed (a tangle on the ground inside a loop asks at every token).
+bool crosses_back_within(WordEndCache& cache, std::span<const TimedPoint> points, size_t first, size_t from,
+                         size_t last) {
+  const auto key = std::make_pair(from, last);
+  if (auto known = cache.crossings.find(key); known != cache.crossings.end()) return known->second;
+  // crosses_back itself gives up (not closed) beyond kMaxCrossingTests, at no cost.
+  double cost = from > first && last > from ? double(from - first) * double(last - from) : 0;
+  bool crossed = false;
+  if (cost > kMaxCrossingTests || cost <= cache.crossing_budget) {
+    if (cost <= kMaxCrossingTests) cache.crossing_budget -= cost;
+    crossed = crosses_back(points, first, from, last);
+  }
+  cache.crossings.emplace(key, crossed);
+  return crossed;
+}
+
 }  // namespace
 
 bool stays_along_ground(const Token& token, const RecognitionThresholds& thresholds) {
@@ -382,6 +443,12 @@ bool stays_along_ground(const Token& token, const RecognitionThresholds& thresho
 
 bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
                      std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
+  return word_ends_after_cached(tokens, index, word_first, points, thresholds, nullptr);
+}
+
+bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t word_first,
+                            std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
+                            WordEndCache* cache) {
   const Token& token = tokens[index];
   bool on_ground = token.end.y <= thresholds.ground_tolerance;
   if (token.pen_up_after) return true;
@@ -396,7 +463,10 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   bool falling = token.end.y < token.start.y;
   if (!falling && !along_ground) return false;
   size_t first_point = tokens[word_first].first;
-  double farthest = farthest_travel(points, first_point, token.last);
+  WordEndCache afresh;
+  WordEndCache& kept = cache ? *cache : afresh;
+  const WordEndCache::Prefix prefix = scanned_up_to(kept, points, first_point, token.last, thresholds);
+  double farthest = prefix.farthest;
   int direction = travel_direction(farthest);
   // The bottom of a loop is not the end of the word, however low it is drawn; a loop is left
   // when the pen passes its farthest point again, or on the ground once it has crossed its own
@@ -404,14 +474,13 @@ bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_fi
   // has stayed in place has no way to travel back against: a stroke up and down drifts sideways
   // by a few centimetres, and its fall is not a loop drawn under.
   if (std::abs(farthest) >= thresholds.in_place_max) {
-    LoopScan loops =
-        scan_loops(points, first_point, token.last, direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back);
-    if (loops.inside && !(on_ground && crosses_back(points, first_point, loops.loop_start, token.last))) return false;
+    const LoopScanState& loops = direction > 0 ? prefix.forward : prefix.backward;
+    if (loops.inside && !(on_ground && crosses_back_within(kept, points, first_point, loops.loop_start, token.last)))
+      return false;
     if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   }
   if (on_ground) return true;  // a token along the ground is on it
-  double apex = -INFINITY;
-  for (size_t i = first_point; i <= token.last; ++i) apex = std::max(apex, points[i].y);
+  double apex = prefix.apex;
   double fraction = thresholds.low_dip_fraction;
   return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk;
 }
