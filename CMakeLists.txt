@@ -49,6 +49,7 @@ find_package(PkgConfig REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(TinyGLTF REQUIRED)
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of approved plugin modules
 find_package(glfw3 3.3)
 pkg_check_modules(IMGUI IMPORTED_TARGET imgui)
 

@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 packages=(cmake g++ pkg-config ninja-build libglm-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
           libglfw3-dev libimgui-dev libtinygltf-dev libstb-dev libegl-dev libgles-dev
-          libgl1-mesa-dev ffmpeg xvfb xdotool imagemagick clang-format)
+          libgl1-mesa-dev libssl-dev ffmpeg xvfb xdotool imagemagick clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -20,6 +20,7 @@ when Xvfb, xdotool or import are missing.
 usage: tests/editor_e2e/editor_windows_e2e.py [BUILD_DIR] [OUT_DIR]
 """
 import glob
+import hashlib
 import json
 import os
 import shutil
@@ -246,9 +247,11 @@ def plugin_crash(home):
         json.dump({"plugins": ["locomotion", "jumps", "flips", "fragile"]}, f)
     # Approved as the editor's "Trust and load" would (sdk/src/vocabulary/plugin_approval.cpp).
     info = os.stat(fragile)
+    with open(fragile, "rb") as module:
+        digest = hashlib.sha256(module.read()).hexdigest()
     os.makedirs(os.path.join(home, ".config/doodle"), exist_ok=True)
     with open(os.path.join(home, ".config/doodle/approved-plugins.json"), "w") as f:
-        json.dump({"approved": [{"path": fragile, "size": info.st_size, "mtime_ns": info.st_mtime_ns}]}, f)
+        json.dump({"approved": [{"path": os.path.realpath(fragile), "size": info.st_size, "sha256": digest}]}, f)
     sketch = os.path.join(OUT, "windows_plugin_crash.json")
     with open(sketch, "w") as f:
         json.dump({"format": "motion-doodle", "version": 1, "vocabulary": "mine", "character": {"preset": "human"},

@@ -143,6 +143,21 @@ TEST_F(Trust, AnApprovedPluginLoadsUntilItsFileChanges) {
   EXPECT_FALSE(plugin_is_approved(module));
   ASSERT_TRUE(approve_plugin(module));
   EXPECT_TRUE(plugin_is_approved(module));
+
+  // Other code of the same size with the old modification time put back: asked again too.
+  auto when = fs::last_write_time(module);
+  auto size = fs::file_size(module);
+  {
+    std::fstream file(module, std::ios::in | std::ios::out | std::ios::binary);
+    file.seekp(static_cast<std::streamoff>(size / 2));
+    char byte = 0;
+    file.read(&byte, 1);
+    file.seekp(static_cast<std::streamoff>(size / 2));
+    file.put(static_cast<char>(byte ^ 0x5a));
+  }
+  fs::last_write_time(module, when);
+  ASSERT_EQ(fs::file_size(module), size);
+  EXPECT_FALSE(plugin_is_approved(module)) << "a same-size swap with its old time restored";
 }
 
 TEST_F(Trust, ThePolicyLoadsAnUnapprovedPluginOnlyWhenAsked) {

@@ -1,9 +1,13 @@
 // The user's plugin approvals (approved-plugins.json in the config folder): a module is approved
-// as the file it was when approved (canonical path, size, modification time), so replacing an
-// approved module with other code asks again.
+// as the file it was when approved (canonical path, size and the SHA-256 of its bytes), so
+// replacing an approved module with other code asks again, whatever its size and times say (a
+// probe replaced one with code of the same size and put its old modification time back).
 #include <doodle/files.hpp>
 #include <doodle/vocabulary.hpp>
 
+#include <openssl/evp.h>
+
+#include <array>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,15 +27,39 @@ fs::path approvals_file() {
   return {};
 }
 
+// The SHA-256 of a file's bytes in hex, or empty when it cannot be read.
+std::string sha256_of_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {};
+  EVP_MD_CTX* context = EVP_MD_CTX_new();
+  if (!context) return {};
+  bool ok = EVP_DigestInit_ex(context, EVP_sha256(), nullptr) == 1;
+  std::array<char, 1 << 16> buffer;
+  while (ok && in) {
+    in.read(buffer.data(), buffer.size());
+    if (in.gcount() > 0) ok = EVP_DigestUpdate(context, buffer.data(), static_cast<size_t>(in.gcount())) == 1;
+  }
+  ok = ok && in.eof();
+  std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
+  unsigned int length = 0;
+  ok = ok && EVP_DigestFinal_ex(context, digest.data(), &length) == 1;
+  EVP_MD_CTX_free(context);
+  if (!ok) return {};
+  static const char* hex = "0123456789abcdef";
+  std::string text;
+  for (unsigned int i = 0; i < length; ++i) text += {hex[digest[i] >> 4], hex[digest[i] & 15]};
+  return text;
+}
+
 // The identity of a module file as approved: empty when it cannot be read.
 json module_identity(const std::string& module_path) {
   std::error_code error;
   fs::path canonical = fs::canonical(module_path, error);
   struct stat info {};
   if (error || ::stat(canonical.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return json();
-  return {{"path", canonical.string()},
-          {"size", static_cast<long long>(info.st_size)},
-          {"mtime_ns", static_cast<long long>(info.st_mtim.tv_sec) * 1'000'000'000LL + info.st_mtim.tv_nsec}};
+  std::string digest = sha256_of_file(canonical);
+  if (digest.empty()) return json();
+  return {{"path", canonical.string()}, {"size", static_cast<long long>(info.st_size)}, {"sha256", digest}};
 }
 
 json read_approvals() {
