@@ -89,6 +89,13 @@ if(Python3_FOUND AND TARGET doodle)
   add_test(NAME outside_doodle_corpus_b
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/doodle_corpus_b.py --n 180 --seed 3
                    --doodle $<TARGET_FILE:doodle> --min-correct 98.5 --min-doodles 96.0 --max-scribbles-named 1)
-  set_tests_properties(outside_motion_corpus outside_character_corpus outside_doodle_corpus_b
+  # The recorded corpus: 100 doodles drawn with the mouse into the editor under Xvfb, kept as the
+  # editor saved them with their input logs (tests/fixtures/recorded; record_corpus.py record).
+  # The floors are what it held when they were set (session 10: 99.3 %, 96.0 %).
+  add_test(NAME outside_recorded_corpus
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/record_corpus.py score
+                   ${PROJECT_SOURCE_DIR}/tests/fixtures/recorded --doodle $<TARGET_FILE:doodle>
+                   --min-correct 99.0 --min-doodles 95.0)
+  set_tests_properties(outside_motion_corpus outside_character_corpus outside_doodle_corpus_b outside_recorded_corpus
                        PROPERTIES TIMEOUT 600 LABELS outside)
 endif()
