@@ -66,17 +66,28 @@ inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_i
 // An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a
 // corner (a hand rarely draws both perfectly straight, and tremor or a coarse mouse can bow
 // both: the top's shape decides). A smooth arc has no corner at its top, so walks and jumps are
-// not taken. A V flatter than angle_rule_deg has sides that came out horizontal ('h'): it is one
-// where they meet above the ground (a shuffle's strokes stay within ground_tolerance of it).
-constexpr const char* kInvertedVExpression = "[aefgh][befgh]";
+// not taken. Two more shapes come from real hands, each still needing its corner at the top:
+// - a V flatter than angle_rule_deg, whose sides came out horizontal ('h'), risen above
+//   ground_tolerance (a shuffle's strokes stay within it); without a corner it must be balanced
+//   (a tip-toe's long low fall comes out an 'h' too, after a steep rise: 'eh');
+// - a side drawn as two straight strokes (a hesitation on the way up splits it): rising straight
+//   strokes, then falling ones, with no dip between (a zigzag's straight strokes dip).
+constexpr const char* kInvertedVExpression = "[aefgh][befgh]|[eg]+[fg]+";
 inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
-  int straight = 0;
+  int straight = 0, count = 0;
   bool flat_side = false;
-  for (const char* c = g->word; c && *c; ++c) {
+  for (const char* c = g->word; c && *c; ++c, ++count) {
     straight += (*c == 'e' || *c == 'f' || *c == 'g' || *c == 'h');
     flat_side |= *c == 'h';
   }
-  if (flat_side && g->height <= threshold(t, "ground_tolerance", 0.08)) return false;
+  if (flat_side) {
+    if (g->height <= threshold(t, "ground_tolerance", 0.08)) return false;
+    // Two straight sides meet at a corner even where it turns less than corner_turn_deg; only an
+    // early or late top is a step's round one.
+    bool balanced = g->alpha >= threshold(t, "tiptoe_alpha", 0.35) && g->alpha <= threshold(t, "stomp_alpha", 0.65);
+    return g->corners >= 1 || (count == 2 && straight == 2 && balanced);
+  }
+  if (count > 2) return straight == count && g->corners >= 1 && g->dips == 0;  // a zigzag dips
   return straight == 2 || g->corners >= 1;
 }
 
@@ -107,7 +118,9 @@ inline bool is_along_ground(const doodle_gesture* g, const doodle_thresholds* t)
   bool all_h = true;
   int count = 0;
   for (const char* c = g->word; c && *c; ++c, ++count) all_h &= *c == 'h';
-  if (all_h) return true;
+  // Horizontal strokes are along the ground while they stay near it: two of them that rise
+  // higher and come back down are a flat bump or V, not a shuffle.
+  if (all_h) return g->height <= threshold(t, "ground_tolerance", 0.08);
   if (count == 1) return g->height <= threshold(t, "ground_tolerance", 0.08);
   return g->height <= threshold(t, "step_min_height", 0.03);
 }

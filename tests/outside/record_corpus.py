@@ -84,7 +84,9 @@ def plan_gesture(rng, kind, x0, direction):
         points = skewed_arc(rng, 0, length, height, alpha, 18)
         seconds = rng.uniform(0.45, 0.8)
     elif kind == "stiff_walk":
-        length, height = rng.uniform(0.4, 0.8), rng.uniform(0.15, 0.3)
+        # Sides at 30 to 60 degrees: the top turns 60 to 120 degrees, a corner beyond doubt.
+        length = rng.uniform(0.4, 0.8)
+        height = min(0.32, 0.5 * length * math.tan(math.radians(rng.uniform(30, 60))))
         half = 8
         points = [(length * 0.5 * i / half, height * i / half) for i in range(half + 1)]
         points += [(length * (0.5 + 0.5 * i / half), height * (1 - i / half)) for i in range(1, half + 1)]

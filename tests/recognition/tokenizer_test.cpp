@@ -530,7 +530,7 @@ TEST(RecognitionBounds, AnEdgeOfAThousandKilometresIsMeasuredLikeAnyOther) {
   const auto& vocabulary = test::human_vocabulary();
   ASSERT_TRUE(vocabulary) << vocabulary.error().text();
   MotionPoints motion;
-  motion.points = {{-1e6, 0, 0}, {1e6, 0.1, 1}, {-1e6, 0, 2}, {1e6, 0.1, 3}};
+  motion.points = {{-1e6, 0, 0}, {1e6, 0.05, 1}, {-1e6, 0, 2}, {1e6, 0.05, 3}};
   motion.stroke_starts = {0};
   Recognition recognition = recognize(motion, **vocabulary, (*vocabulary)->thresholds);
   ASSERT_FALSE(recognition.motions.empty());

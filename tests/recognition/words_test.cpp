@@ -524,14 +524,25 @@ TEST_F(Identification, StraightGestures) {
   EXPECT_EQ(identify("h", arc_gesture(1.5, 0.0, 0.5)), "slide");
 }
 
-// An inverted V flatter than angle_rule_deg (sides at 24 degrees: 0.78 m long, 0.18 m high) has
-// horizontal sides ('hh'), and the recorded corpus drew it so: it is a stiff walk, not a shuffle
-// 18 cm above the ground. Two horizontal strokes that stay near the ground are still a shuffle.
-TEST_F(Identification, AFlatInvertedVIsAStiffWalkAndAFlatStrokeAlongTheGroundIsAShuffle) {
-  EXPECT_EQ(identify("hh", arc_gesture(0.78, 0.18, 0.5)), "stiff_walk");
-  EXPECT_EQ(identify("hf", arc_gesture(0.6, 0.2, 0.4)), "stiff_walk");
+// An inverted V flatter than angle_rule_deg (sides at 27 degrees: 0.6 m long, 0.15 m high) has
+// horizontal sides ('hh'), and the recorded corpus drew it so: with its corner at the top it is a
+// stiff walk, not a shuffle 15 cm above the ground. A tip-toe whose long low fall came out
+// horizontal ('eh') has a round top: no V. Two horizontal strokes that stay near the ground are
+// still a shuffle; a V whose rising side a hesitation split in two ('eef') is a V.
+TEST_F(Identification, FlatAndSplitInvertedVsAreStiffWalksAndAFlatStrokeAlongTheGroundIsAShuffle) {
+  doodle_gesture flat_vee = arc_gesture(0.6, 0.15, 0.5);
+  flat_vee.corners = 1;
+  EXPECT_EQ(identify("hh", flat_vee), "stiff_walk");
+  EXPECT_EQ(identify("hf", flat_vee), "stiff_walk");
+  EXPECT_NE(identify("eh", arc_gesture(0.75, 0.1, 0.17)), "stiff_walk") << "a tip-toe's round top";
   EXPECT_EQ(identify("hh", arc_gesture(0.6, 0.02, 0.5)), "shuffle");
   EXPECT_EQ(identify("hh", arc_gesture(1.4, 0.03, 0.5)), "slide");
+  doodle_gesture split_vee = arc_gesture(0.55, 0.25, 0.5);
+  split_vee.corners = 1;
+  EXPECT_EQ(identify("eef", split_vee), "stiff_walk");
+  EXPECT_EQ(identify("eff", split_vee), "stiff_walk");
+  split_vee.corners = 0;
+  EXPECT_NE(identify("eef", split_vee), "stiff_walk") << "no corner at the top";
 }
 
 // An inverted V whose sides both bow (a shaky hand, a coarse mouse), so that both tokens come out
