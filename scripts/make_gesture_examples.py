@@ -149,8 +149,31 @@ EXAMPLES = [
 ]
 
 
-def recognized(strokes):
-    sketch = {"format": "motion-doodle", "version": 1, "character": {"preset": "human"}, "motion": strokes}
+# The mech-bot's gaits take the drawings of the human motions they stand in for
+# (plugins/mechbot); the motions its vocabulary does without (it leaves them out, or does not
+# load their plugin) have no drawing on its sheet.
+MECHBOT_GAITS = {
+    "tiptoe": ("skitter", "a low arc whose apex comes early: quick, low steps on the balls of the feet"),
+    "stomp_walk": ("march", "a low arc whose apex comes late: a heavy step that settles"),
+    "stomp_in_place": ("quake_stomp", "straight up and back down, below the jump line: a stomp that shakes the frame"),
+    "tuck_jump": ("spring_jump", "straight up over the jump line and back down: crouch deep, spring"),
+    "hop": ("thruster_hop", "a tall inverted V over the jump line: both feet off on the thrusters"),
+}
+
+
+def examples_for(vocabulary_dir):
+    """(motion, caption, draw) of one vocabulary: the human's, or the mech-bot's with its gaits."""
+    name = os.path.basename(os.path.normpath(vocabulary_dir))
+    shown = subprocess.run([DOODLE, "vocab", "show", name, "--json"], capture_output=True, text=True, check=True)
+    motions = {m["name"] for m in json.loads(shown.stdout)["motions"]}
+    gaits = MECHBOT_GAITS if name == "mechbot" else {}
+    examples = [gaits[m] + (draw,) if m in gaits else (m, caption, draw) for m, caption, draw in EXAMPLES]
+    return [e for e in examples if e[0] in motions]
+
+
+def recognized(strokes, vocabulary="human"):
+    sketch = {"format": "motion-doodle", "version": 1, "vocabulary": vocabulary,
+              "character": {"preset": vocabulary}, "motion": strokes}
     with tempfile.NamedTemporaryFile("w", suffix=".json", delete=False) as f:
         json.dump(sketch, f)
         path = f.name
@@ -164,17 +187,20 @@ def recognized(strokes):
 
 def main():
     dirs = sys.argv[1:] or [os.path.join(ROOT, "vocabularies", v) for v in ("human", "mechbot")]
-    gestures, failed = [], False
-    for motion, caption, draw in EXAMPLES:
-        strokes = draw()
-        types, tokens = recognized(strokes)
-        if motion not in types:
-            print(f"make_gesture_examples: {motion} is recognized as {types} (tokens {tokens})", file=sys.stderr)
-            failed = True
-        gestures.append({"motion": motion, "caption": caption, "strokes": strokes})
+    sheets, failed = [], False
+    for d in dirs:
+        gestures = []
+        for motion, caption, draw in examples_for(d):
+            strokes = draw()
+            types, tokens = recognized(strokes, os.path.basename(os.path.normpath(d)))
+            if motion not in types:
+                print(f"make_gesture_examples: {motion} is recognized as {types} (tokens {tokens})", file=sys.stderr)
+                failed = True
+            gestures.append({"motion": motion, "caption": caption, "strokes": strokes})
+        sheets.append((d, gestures))
     if failed:
         sys.exit(1)
-    for d in dirs:
+    for d, gestures in sheets:
         path = os.path.join(d, "gestures.json")
         with open(path + ".tmp", "w") as f:
             f.write('{"gestures": [\n')

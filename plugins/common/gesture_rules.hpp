@@ -115,6 +115,30 @@ inline bool is_along_ground(const doodle_gesture* g, const doodle_thresholds* t)
 inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }
 inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha", 0.65); }
 
+// The drawings more than one motion family takes, each in one place: the human's vocabulary reads
+// them as tip-toe, stomp walk, hop, tuck jump and stomp in place, the mech-bot's as its own gaits
+// (plugins/mechbot), so a drawing means the same gesture in both.
+// A low arc whose apex comes early (alpha < tiptoe_alpha).
+inline bool is_early_apex_step(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
+}
+// A low arc whose apex comes late (alpha > stomp_alpha).
+inline bool is_late_apex_step(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
+}
+// A tall inverted V: two straight strokes meeting at a corner over the jump line, travelling.
+inline bool is_tall_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
+  return is_airborne(g, t) && !is_in_place(g, t) && g->loops == 0 && is_inverted_v(g, t);
+}
+// Straight up and back down in place, below the jump line (low) or over it (high); claims the
+// word in place.
+inline bool is_up_down_in_place(const doodle_gesture* g, const doodle_thresholds* t, bool high,
+                                doodle_identification* out) {
+  if (!is_in_place(g, t) || (g->height > threshold(t, "h_walk", 0.40)) != high || !is_up_down(g, t, out)) return false;
+  out->in_place = 1;
+  return true;
+}
+
 // Describes one motion for registration; keeps every plugin's table short.
 inline doodle_motion_desc motion(const char* name, const char* expression, int has_backward, int priority,
                                  doodle_identify_fn identify, const char* summary) {

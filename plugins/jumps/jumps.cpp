@@ -12,12 +12,10 @@ int leap(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_iden
   return is_arc(g, t, out) && is_airborne(g, t) && !g->feet_together;
 }
 int hop(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_airborne(g, t) && !is_in_place(g, t) && g->loops == 0 && is_inverted_v(g, t);
+  return is_tall_inverted_v(g, t);
 }
 int tuck_jump(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_in_place(g, t) || g->height <= threshold(t, "h_walk", 0.40) || !is_up_down(g, t, out)) return 0;
-  out->in_place = 1;
-  return 1;
+  return is_up_down_in_place(g, t, /*high=*/true, out);
 }
 
 int init(const doodle_host* host) {

@@ -9,10 +9,10 @@ int walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_iden
   return is_arc(g, t, out) && is_low_step(g, t) && g->alpha >= tiptoe_alpha(t) && g->alpha <= stomp_alpha(t);
 }
 int tiptoe(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
+  return is_early_apex_step(g, t, out);
 }
 int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
+  return is_late_apex_step(g, t, out);
 }
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
   return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g, t);
@@ -39,9 +39,7 @@ int slide(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_ide
   return 1;
 }
 int stomp_in_place(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_in_place(g, t) || g->height > threshold(t, "h_walk", 0.40) || !is_up_down(g, t, out)) return 0;
-  out->in_place = 1;
-  return 1;
+  return is_up_down_in_place(g, t, /*high=*/false, out);
 }
 
 int init(const doodle_host* host) {

@@ -47,13 +47,16 @@ struct DrawingSpeed {
 constexpr DrawingSpeed kSpeeds[] = {{"quick", 0.55}, {"normal", 1.0}, {"slow", 1.8}};
 
 const std::set<std::string> kFlightTypes = {"tuck_jump", "hop", "jump", "leap", "front_flip", "back_flip",
-                                            "flip_twist", "butterfly", "front_handspring"};
+                                            "flip_twist", "butterfly", "front_handspring", "thruster_hop",
+                                            "spring_jump"};
 // Motions after which both feet are at the end of the gesture (the others: at least one).
 const std::set<std::string> kBothFeetLand = {"tuck_jump", "hop", "jump", "leap", "front_flip", "back_flip",
-                                             "flip_twist", "butterfly", "front_handspring"};
+                                             "flip_twist", "butterfly", "front_handspring", "thruster_hop",
+                                             "spring_jump"};
 const std::set<std::string> kNoLanding = {"stand", "unknown"};
 const std::set<std::string> kBackward = {"walk", "tiptoe", "stomp_walk", "stiff_walk", "moonwalk", "shuffle", "slide",
-                                         "hop", "jump", "leap", "front_flip", "back_flip", "front_handspring"};
+                                         "hop", "jump", "leap", "front_flip", "back_flip", "front_handspring",
+                                         "march", "skitter", "thruster_hop"};
 // Programs that fill time between motions rather than animate one.
 const std::set<std::string> kFillers = {"hold"};
 
@@ -254,7 +257,8 @@ std::vector<TestCharacter> test_characters() {
 
 // The motions of a vocabulary's programs, one recipe each, drawn at a speed (and backwards when
 // asked), double flips too; a leap comes after a walking step. Every program but the fillers has
-// a recipe.
+// a recipe; recipes of motions the vocabulary has no program for (the mech-bot's gaits in the
+// human's) are skipped.
 struct Drawn {
   std::vector<Motion> motions;
   size_t reported = 0;  // the first motion that is the one measured
@@ -271,6 +275,7 @@ std::vector<Drawn> every_motion_drawn(const NamedSkeleton& character, const nloh
   recipes.push_back({"back_flip", 1.0, 1.5, 2.2, 0.5, 2});
   std::vector<Drawn> drawn;
   for (MotionRecipe recipe : recipes) {
+    if (!programs.contains(recipe.type)) continue;
     without_recipe.erase(recipe.type);
     recipe.duration *= speed.factor;
     for (bool backward : {false, true}) {
@@ -291,17 +296,23 @@ std::vector<Drawn> every_motion_drawn(const NamedSkeleton& character, const nloh
   return drawn;
 }
 
-// A doodle that has every kind of motion follow another (a double front flip among them), with
-// some pauses between gestures.
-std::vector<Motion> mixed_motions(const NamedSkeleton& character, const DrawingSpeed& speed) {
+// A doodle that has every kind of motion of the vocabulary follow another (a double front flip
+// among them), with some pauses between gestures: the human's, or the mech-bot's with its own gaits.
+std::vector<Motion> mixed_motions(const NamedSkeleton& character, const DrawingSpeed& speed,
+                                  const std::string& vocabulary) {
   const double scale = character.skeleton.leg_length / kPresetLegLength;
   const double com = center_of_mass(character.skeleton, reference_pose(character.skeleton)).y;
-  const char* order[] = {"walk", "walk", "jump", "walk", "leap", "front_flip", "stand", "back_flip", "moonwalk",
-                         "moonwalk", "shuffle", "slide", "stomp_in_place", "hop", "tiptoe", "stomp_walk", "tuck_jump",
-                         "butterfly", "walk", "stiff_walk", "front_handspring", "unknown", "flip_twist", "walk"};
+  const std::vector<const char*> human = {
+      "walk", "walk", "jump", "walk", "leap", "front_flip", "stand", "back_flip", "moonwalk", "moonwalk", "shuffle",
+      "slide", "stomp_in_place", "hop", "tiptoe", "stomp_walk", "tuck_jump", "butterfly", "walk", "stiff_walk",
+      "front_handspring", "unknown", "flip_twist", "walk"};
+  const std::vector<const char*> mechbot = {
+      "walk", "march", "march", "jump", "walk", "leap", "front_flip", "stand", "skitter", "skitter", "back_flip",
+      "moonwalk", "shuffle", "slide", "quake_stomp", "thruster_hop", "march", "spring_jump", "skitter",
+      "thruster_hop", "walk", "stiff_walk", "unknown", "quake_stomp", "walk"};
   std::vector<Motion> motions;
   double x = 0, t = 0.25;
-  for (const char* type : order) {
+  for (const char* type : vocabulary == "mechbot" ? mechbot : human) {
     for (MotionRecipe recipe : motion_recipes())
       if (recipe.type == type) {
         if (std::string(type) == "front_flip") recipe = {"front_flip", 1.2, 1.5, 2.2, 0.5, 2};  // two loops: taller, longer
@@ -355,7 +366,8 @@ void every_motion_alone(const TestCharacter& character, const DrawingSpeed& spee
 
 void mixed_sequence(const TestCharacter& character, const DrawingSpeed& speed) {
   print_header();
-  run_sequence(character, vocabulary_programs(character.vocabulary), speed, mixed_motions(character.named, speed), 0, 0.6);
+  run_sequence(character, vocabulary_programs(character.vocabulary), speed,
+               mixed_motions(character.named, speed, character.vocabulary), 0, 0.6);
 }
 
 // The preset characters as character inference builds them from vocabularies/<name>/character.json.

@@ -21,6 +21,18 @@ TEST(Programs, EveryMotionTypeHasAValidProgram) {
   for (const Diagnostic& problem : validate_programs(programs)) ADD_FAILURE() << problem.text();
 }
 
+TEST(Programs, TheMechbotsGaitsHaveValidProgramsOfTheirOwn) {
+  json programs = vocabulary_programs("mechbot");
+  for (const char* gait : {"march", "skitter", "quake_stomp", "thruster_hop", "spring_jump"}) {
+    ASSERT_TRUE(programs.contains(gait)) << gait;
+    for (const Diagnostic& problem : validate_programs(json{{gait, programs[gait]}})) ADD_FAILURE() << problem.text();
+    EXPECT_EQ(programs[gait].dump().find("shoulder"), std::string::npos) << gait << ": the mech-bot has no arms";
+    EXPECT_EQ(programs[gait].dump().find("elbow"), std::string::npos) << gait << ": the mech-bot has no arms";
+  }
+  for (const char* borrowed : {"walk", "jump", "front_flip", "stand", "hold"})
+    EXPECT_TRUE(programs.contains(borrowed)) << borrowed << " comes from the human's programs";
+}
+
 std::string first_problem(json program, const std::string& name = "walk") {
   auto problems = validate_programs(json{{name, std::move(program)}});
   return problems.empty() ? "" : problems.front().text();

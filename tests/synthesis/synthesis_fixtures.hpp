@@ -14,18 +14,21 @@
 
 namespace doodle::test {
 
-// The programs of a bundled vocabulary (the folder its vocabulary.json names, *.json by file
-// stem), as the vocabulary loader hands them over.
+// The programs of a bundled vocabulary (the folder or folders its vocabulary.json names, *.json
+// by file stem, the first folder holding a program giving it), as the vocabulary loader hands
+// them over.
 inline nlohmann::json vocabulary_programs(const std::string& vocabulary) {
   const std::filesystem::path folder = source_path("vocabularies/" + vocabulary);
   std::ifstream description(folder / "vocabulary.json");
-  const std::string programs_folder = nlohmann::json::parse(description).value("programs", std::string("programs"));
+  nlohmann::json folders = nlohmann::json::parse(description).value("programs", nlohmann::json("programs"));
+  if (folders.is_string()) folders = nlohmann::json::array({folders});
   nlohmann::json programs = nlohmann::json::object();
-  for (const auto& entry : std::filesystem::directory_iterator(folder / programs_folder)) {
-    if (entry.path().extension() != ".json") continue;
-    std::ifstream in(entry.path());
-    programs[entry.path().stem().string()] = nlohmann::json::parse(in);
-  }
+  for (const auto& programs_folder : folders)
+    for (const auto& entry : std::filesystem::directory_iterator(folder / programs_folder.get<std::string>())) {
+      if (entry.path().extension() != ".json" || programs.contains(entry.path().stem().string())) continue;
+      std::ifstream in(entry.path());
+      programs[entry.path().stem().string()] = nlohmann::json::parse(in);
+    }
   return programs;
 }
 inline nlohmann::json human_programs() { return vocabulary_programs("human"); }
@@ -69,6 +72,12 @@ inline std::vector<MotionRecipe> motion_recipes() {
       {"flip_twist", 1.0, 1.2, 1.90, 0.5, 2},  {"butterfly", 1.0, 1.0, 1.50, 0.5, 0},
       {"front_handspring", 1.2, 1.0, 1.60, 0.5, 1}, {"stand", 0.0, 0.8, 0.0, 0.5, 0},
       {"unknown", 0.0, 0.5, 0.0, 0.5, 0},
+      // The mech-bot's gaits (vocabularies/mechbot), drawn as the human motions whose drawing
+      // they take: march as stomp_walk, skitter as tiptoe, quake_stomp as stomp_in_place,
+      // thruster_hop as hop, spring_jump as tuck_jump.
+      {"march", 0.5, 0.6, 0.25, 0.75, 0},      {"skitter", 0.4, 0.45, 0.10, 0.25, 0},
+      {"quake_stomp", 0.0, 0.6, 0.30, 0.5, 0}, {"thruster_hop", 0.5, 0.8, 1.30, 0.5, 0},
+      {"spring_jump", 0.0, 1.0, 1.50, 0.5, 0},
   };
 }
 
@@ -78,7 +87,8 @@ inline Motion motion_from(const MotionRecipe& r, double x0, double t0, double sc
   double distance = r.distance * scale * (backward ? -1 : 1);
   double height = r.height > 0.6 ? standing_com + (r.height - kPresetStandingCom) * scale : r.height * scale;
   Motion m = make_motion(r.type, x0, x0 + distance, t0, t0 + r.duration, height, r.alpha, r.rotations);
-  if (r.type == "stand" || r.type == "unknown" || r.type == "stomp_in_place" || r.type == "tuck_jump")
+  if (r.type == "stand" || r.type == "unknown" || r.type == "stomp_in_place" || r.type == "tuck_jump" ||
+      r.type == "quake_stomp" || r.type == "spring_jump")
     m.direction = Direction::none;
   return m;
 }

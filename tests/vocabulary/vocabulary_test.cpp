@@ -82,12 +82,28 @@ TEST(Vocabulary, HumanHasEighteenMotionsThirtyOneWithBackwardVariants) {
   EXPECT_DOUBLE_EQ(human->threshold_values.at("stand_pause"), 0.5);
 }
 
-TEST(Vocabulary, MechbotIsAFiveLinkCharacterWithTheSameMotions) {
+TEST(Vocabulary, MechbotHasItsOwnGaitsAndTheHumanMotionsItCanDo) {
   auto mechbot = load("mechbot");
   ASSERT_TRUE(mechbot);
+  EXPECT_TRUE(mechbot->errors.empty()) << all_errors(*mechbot);
   EXPECT_EQ(mechbot->kind, CharacterKind::mechbot);
-  EXPECT_TRUE(has_motion(*mechbot, "front_flip"));
-  EXPECT_TRUE(has_motion(*mechbot, "shuffle"));
+  for (const char* gait : {"march", "skitter", "quake_stomp", "thruster_hop", "spring_jump"}) {
+    auto m = std::find_if(mechbot->motions.begin(), mechbot->motions.end(), [&](auto& m) { return m->name == gait; });
+    ASSERT_NE(m, mechbot->motions.end()) << gait;
+    EXPECT_EQ((*m)->plugin, "mechbot") << gait;
+    ASSERT_TRUE(mechbot->programs.contains(gait)) << gait;
+    EXPECT_NE(mechbot->programs[gait].value("summary", "").find("mech-bot"), std::string::npos)
+        << gait << ": its own program, not a borrowed one";
+  }
+  for (const char* kept : {"walk", "stiff_walk", "moonwalk", "shuffle", "slide", "jump", "leap", "front_flip",
+                           "back_flip", "stand"})
+    EXPECT_TRUE(has_motion(*mechbot, kept)) << kept;
+  // Their drawings are the gaits' (tip-toe, stomp walk, stomp in place, hop, tuck jump), or they
+  // need arms (the twist, the butterfly, the handspring).
+  for (const char* gone : {"tiptoe", "stomp_walk", "stomp_in_place", "hop", "tuck_jump", "flip_twist", "butterfly",
+                           "front_handspring"})
+    EXPECT_FALSE(has_motion(*mechbot, gone)) << gone;
+  EXPECT_TRUE(mechbot->programs.contains("hold")) << "the filler comes from the human's programs";
 }
 
 TEST(Vocabulary, UnknownNameSaysWhatExists) {
@@ -231,6 +247,54 @@ TEST(VocabularyData, BrokenProgramFilesAreListed) {
   EXPECT_NE(v->errors[0].where.find("walk.json"), std::string::npos);
   EXPECT_TRUE(v->programs.contains("jump"));
   EXPECT_FALSE(v->programs.contains("walk"));
+}
+
+TEST(VocabularyData, LeftOutMotionsAreGoneAndOnesNoPluginHasAreNamed) {
+  TempVocabulary temp(R"({"plugins": ["locomotion"], "leave_out": ["tiptoe", "tiptoo", 3, "stand"]})");
+  auto v = load_with_test_plugins(temp);
+  ASSERT_TRUE(v);
+  std::string errors = all_errors(*v);
+  std::string file = (temp.dir / "vocabulary.json").string();
+  EXPECT_EQ(v->errors.size(), 3u) << errors;
+  EXPECT_NE(errors.find(file + ": leave_out[1]: 'tiptoo' is no motion of the vocabulary's plugins"), std::string::npos)
+      << errors;
+  EXPECT_NE(errors.find(file + ": leave_out[2]: 3 is not a motion name"), std::string::npos) << errors;
+  EXPECT_NE(errors.find(file + ": leave_out[3]: 'stand' is no motion"), std::string::npos) << errors;
+  EXPECT_FALSE(has_motion(*v, "tiptoe"));
+  EXPECT_TRUE(has_motion(*v, "walk"));
+  EXPECT_TRUE(has_motion(*v, "stand"));
+  // The human's tip-toe drawing is not read as the motion left out.
+  auto human = load("human");
+  ASSERT_TRUE(human);
+  auto example = std::find_if(human->gesture_examples.begin(), human->gesture_examples.end(),
+                              [](const GestureExample& e) { return e.motion == "tiptoe"; });
+  ASSERT_NE(example, human->gesture_examples.end());
+  const MotionPoints points = flatten_motion(example->strokes);
+  ASSERT_EQ(recognize(points, *human, human->thresholds).motions.at(0).type, "tiptoe");
+  Recognition r = recognize(points, *v, v->thresholds);
+  ASSERT_FALSE(r.motions.empty());
+  for (const auto& m : r.motions) EXPECT_NE(m.type, "tiptoe");
+}
+
+TEST(VocabularyData, ProgramsComeFromEachFolderListedTheFirstHoldingOneGivingIt) {
+  TempVocabulary temp(R"({"plugins": []})");
+  const std::string sibling = temp.dir.filename().string() + "-lender";
+  const fs::path lender = temp.dir.parent_path() / sibling;
+  fs::create_directories(lender / "programs");
+  std::ofstream(temp.dir / "programs" / "walk.json") << R"({"summary": "own", "stages": []})";
+  std::ofstream(lender / "programs" / "walk.json") << R"({"summary": "borrowed", "stages": []})";
+  std::ofstream(lender / "programs" / "jump.json") << R"({"summary": "borrowed", "stages": []})";
+  std::ofstream(temp.dir / "vocabulary.json")
+      << R"({"plugins": [], "programs": ["programs", "../)" << sibling << R"(/programs", "/etc", 5]})";
+  auto v = load_with_test_plugins(temp);
+  fs::remove_all(lender);
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->programs["walk"].value("summary", ""), "own");
+  EXPECT_EQ(v->programs["jump"].value("summary", ""), "borrowed");
+  std::string errors = all_errors(*v);
+  EXPECT_EQ(v->errors.size(), 2u) << errors;
+  EXPECT_NE(errors.find("programs[2]: \"/etc\" is not a folder name"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("programs[3]: \"5\" is not a folder name"), std::string::npos) << errors;
 }
 
 TEST(Thresholds, EveryNamedThresholdRoundTripsThroughTheTable) {

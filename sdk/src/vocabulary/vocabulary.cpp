@@ -132,6 +132,7 @@ void load_thresholds(Vocabulary& vocabulary, const json& thresholds, const std::
   }
 }
 
+// Loads the programs of one folder; a program already loaded from an earlier folder is kept.
 void load_programs(Vocabulary& vocabulary, const fs::path& dir) {
   std::error_code error;
   if (!fs::is_directory(dir, error)) {
@@ -148,7 +149,8 @@ void load_programs(Vocabulary& vocabulary, const fs::path& dir) {
       vocabulary.errors.push_back(program.error());
       continue;
     }
-    vocabulary.programs[file.stem().string()] = std::move(program.value());
+    if (!vocabulary.programs.contains(file.stem().string()))
+      vocabulary.programs[file.stem().string()] = std::move(program.value());
   }
 }
 
@@ -192,6 +194,33 @@ void load_gesture_examples(Vocabulary& vocabulary, const fs::path& file, bool na
     if (item.contains("caption") && item["caption"].is_string()) example.caption = item["caption"].get<std::string>();
     example.strokes = std::move(strokes.value());
     vocabulary.gesture_examples.push_back(std::move(example));
+  }
+}
+
+// "leave_out": motions of the listed plugins this vocabulary does without (the mech-bot's gaits
+// take the drawings of some human motions, and it has no arms for others). A name no plugin
+// registered is an error with its place; the others still go.
+void leave_out_motions(Vocabulary& vocabulary, const json& root, const std::string& file) {
+  if (!root.contains("leave_out")) return;
+  const json& names = root["leave_out"];
+  if (!names.is_array()) {
+    vocabulary.errors.push_back(make_error(file, "leave_out: must be a list of motion names"));
+    return;
+  }
+  for (size_t i = 0; i < names.size(); ++i) {
+    std::string where = file + ": leave_out[" + std::to_string(i) + "]";
+    if (!names[i].is_string()) {
+      vocabulary.errors.push_back(make_error(where, names[i].dump() + " is not a motion name"));
+      continue;
+    }
+    const std::string name = names[i].get<std::string>();
+    auto& motions = vocabulary.motions;
+    auto found = std::find_if(motions.begin(), motions.end(), [&](const auto& m) { return m->name == name; });
+    if (found == motions.end() || (*found)->plugin == "builtin") {
+      vocabulary.errors.push_back(make_error(where, "'" + name + "' is no motion of the vocabulary's plugins"));
+      continue;
+    }
+    motions.erase(found);
   }
 }
 
@@ -255,9 +284,22 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
     vocabulary->plugin_names.push_back(name);
     load_named_plugin(*vocabulary, name, file.string(), policy, taken);
   }
-  std::string programs = text_field("programs", "programs");
-  if (is_plain_file_name(programs) || is_sibling_programs(programs)) load_programs(*vocabulary, dir / programs);
-  else vocabulary->errors.push_back(make_error(file.string(), "programs: \"" + programs + "\" is not a folder name in the vocabulary's folder (or ../NAME/programs)"));
+  leave_out_motions(*vocabulary, *root, file.string());
+  // "programs": one folder, or a list of them, the first to hold a program giving it (a
+  // vocabulary's own programs before those it borrows from a sibling).
+  json folders = root->contains("programs") ? (*root)["programs"] : json("programs");
+  if (folders.is_string()) folders = json::array({folders});
+  if (!folders.is_array() || folders.empty()) {
+    vocabulary->errors.push_back(make_error(file.string(), "programs: must be a folder name or a list of them"));
+    folders = json::array({"programs"});
+  }
+  const bool listed = root->contains("programs") && (*root)["programs"].is_array();
+  for (size_t i = 0; i < folders.size(); ++i) {
+    std::string where = listed ? "programs[" + std::to_string(i) + "]" : "programs";
+    std::string programs = folders[i].is_string() ? folders[i].get<std::string>() : folders[i].dump();
+    if (folders[i].is_string() && (is_plain_file_name(programs) || is_sibling_programs(programs))) load_programs(*vocabulary, dir / programs);
+    else vocabulary->errors.push_back(make_error(file.string(), where + ": \"" + programs + "\" is not a folder name in the vocabulary's folder (or ../NAME/programs)"));
+  }
   bool gestures_named = root->contains("gestures") && (*root)["gestures"].is_string();
   std::string gestures = gestures_named ? (*root)["gestures"].get<std::string>() : "gestures.json";
   if (is_plain_file_name(gestures)) load_gesture_examples(*vocabulary, dir / gestures, gestures_named);

@@ -1,0 +1,1 @@
+doodle_plugin(mechbot mechbot.cpp)
