@@ -4,7 +4,8 @@ sketch (docs/motion/mechbot/GAIT.json, its gesture sheet drawing from vocabulari
 gestures.json, steps three times in a row, the flights drawn taller for the 1.4 m mech-bot (the
 sheet's are a human's: its centre of mass would barely rise), then the pen held), an onion still
 (`doodle render GAIT.json --onion 9 --size 640x300 -o GAIT.png`) and a strip of eight frames from
-take-off to the end of the gait (GAIT_strip.png, ImageMagick's convert +append).
+take-off to the end of the gait (GAIT_strip.png, ImageMagick's convert +append; the camera
+follows the gaits that travel and fits the doodle of those done in place).
 
 usage: scripts/make_mechbot_figures.py   (after a build; writes into docs/motion/mechbot)
 """
@@ -18,6 +19,7 @@ DOODLE = os.path.join(ROOT, "build", "bin", "doodle")
 OUT = os.path.join(ROOT, "docs", "motion", "mechbot")
 REPEAT = {"march": 3, "skitter": 3, "quake_stomp": 2, "thruster_hop": 1, "spring_jump": 1}
 TALLER = {"thruster_hop": 1.6, "spring_jump": 1.4}
+IN_PLACE = {"quake_stomp", "spring_jump"}
 FPS, FRAMES = 30, 8
 
 
@@ -51,7 +53,8 @@ def main():
         subprocess.run([DOODLE, "render", path, "--onion", "9", "--size", "640x300", "-o",
                         os.path.join(OUT, gait + ".png")], check=True)
         with tempfile.TemporaryDirectory() as frames:
-            subprocess.run([DOODLE, "render", path, "--fps", str(FPS), "--size", "200x300", "--camera", "follow",
+            subprocess.run([DOODLE, "render", path, "--fps", str(FPS), "--size", "200x300", "--camera",
+                            "fit" if gait in IN_PLACE else "follow",
                             "-o", frames + "/"], check=True)
             picked = [os.path.join(frames, "frame_%04d.png" % round(k * end * FPS / (FRAMES - 1)))
                       for k in range(FRAMES)]
