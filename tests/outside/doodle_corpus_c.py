@@ -112,19 +112,25 @@ def arc_stats(pts):
     return h, L, alpha, flat
 
 
-def apex_round(pts, reach, max_deg=45.0):
-    """The top is round, not a corner: the chords `reach` before and after the apex differ by
-    less than max_deg (a corner or a spike turns far more within a few centimetres)."""
-    i = max(range(len(pts)), key=lambda k: pts[k][1])
-    def walk(step):
-        j, s = i, 0.0
-        while 0 < j < len(pts) - 1 and s < reach:
-            s += math.hypot(pts[j + step][0] - pts[j][0], pts[j + step][1] - pts[j][1])
-            j += step
-        return pts[j]
-    a, b = walk(-1), walk(1)
-    a1 = math.atan2(pts[i][1] - a[1], pts[i][0] - a[0]); a2 = math.atan2(b[1] - pts[i][1], b[0] - pts[i][0])
-    return abs(math.degrees((a2 - a1 + math.pi) % (2 * math.pi) - math.pi)) < max_deg
+def apex_round(pts, reach, max_deg=40.0, above=0.5):
+    """The top is round, not a corner: wherever the pen is above `above` of the height, the
+    chords `reach` before and after a point differ by less than max_deg (a corner, or a top so
+    tight that it turns like one, turns far more within a few centimetres)."""
+    import bisect
+    h = max(p[1] for p in pts)
+    S = [0.0]
+    for a, b in zip(pts, pts[1:]):
+        S.append(S[-1] + math.hypot(b[0] - a[0], b[1] - a[1]))
+    for i in range(0, len(pts), 2):
+        if pts[i][1] < above * h or S[i] < reach or S[i] > S[-1] - reach:
+            continue
+        j = bisect.bisect_left(S, S[i] - reach)
+        k = bisect.bisect_left(S, S[i] + reach)
+        a1 = math.atan2(pts[i][1] - pts[j][1], pts[i][0] - pts[j][0])
+        a2 = math.atan2(pts[k][1] - pts[i][1], pts[k][0] - pts[i][0])
+        if abs(math.degrees((a2 - a1 + math.pi) % (2 * math.pi) - math.pi)) >= max_deg:
+            return False
+    return True
 
 
 def apex_clear(pts, kind):
@@ -279,7 +285,7 @@ def make_gesture(rng, kind, rot=1, d=1):
             rh, rL, ra, flat = arc_stats(pts)
             lo, hi = {"walk": (0.39, 0.60), "tiptoe": (0.0, 0.315), "stomp_walk": (0.715, 1.0)}[kind]
             if not (0.10 <= rh < 0.36 and 0.18 < rL < 0.9 and lo <= ra <= hi and apex_clear(pts, kind)
-                    and apex_round(pts, 0.025)):
+                    and apex_round(pts, 0.03, 40.0)):
                 continue
             info = {"family": fam, "L": round(rL, 3), "h": round(rh, 3), "alpha": round(ra, 3)}
             apex = max(range(len(pts)), key=lambda k: pts[k][1])
@@ -299,7 +305,7 @@ def make_gesture(rng, kind, rot=1, d=1):
             fam = rng.choice(ARC_FAMILIES)
             pts = arc_shape(rng, L, h, alpha, fam)
             rh, rL, ra, flat = arc_stats(pts)
-            if not ((rh > 0.45 or rL > 1.12) and flat < 0.3 and apex_round(pts, 0.05)):   # a round top: not flat, not pointed
+            if not ((rh > 0.45 or rL > 1.12) and flat < 0.3 and apex_round(pts, 0.05, 45.0)):   # a round top: not flat, not pointed
                 continue
             info = {"family": fam, "L": round(rL, 3), "h": round(rh, 3), "alpha": round(ra, 3),
                     "flat_top": round(flat, 3)}
@@ -502,7 +508,7 @@ def plan(rng):
     return seq
 
 
-def build_doodle(rng, profile):
+def build_doodle(rng, profile, hesitation=0.25):
     """Returns strokes [[(x, y, t)]] (clean, before the input profile), the expected gestures
     and annotations for the plot."""
     seq = plan(rng)
@@ -569,7 +575,7 @@ def build_doodle(rng, profile):
         dur = rng.uniform(*DURATIONS[kind]) * (1.5 if rot == 2 else 1.0) * slow
         T = time_pieces(rng, pts, pieces, dur, t)
         # mid-air hesitation
-        if kind not in ("shuffle", "slide") and rng.random() < 0.25:
+        if kind not in ("shuffle", "slide") and rng.random() < hesitation:
             i = rng.randint(n // 5, 4 * n // 5)
             if pts[i][1] > 0.06:
                 hz = rng.uniform(0.04, 0.15)
@@ -822,11 +828,14 @@ def plot(path, motion, expected, got):
 
 
 # ----------------------------------------------------------------------------- running
-def make_case(seed, profile, i, scribble_frac):
+def make_case(seed, profile, i, scribble_frac, hesitation=0.25):
     rng = random.Random("corpusc-%d-%s-%d" % (seed, profile, i))
     zoom = ZOOMS[i % 3] if profile.startswith("mouse") else 0.0
     scribble = rng.random() < scribble_frac
-    strokes, expected = (build_scribble_doodle if scribble else build_doodle)(rng, profile)
+    if scribble:
+        strokes, expected = build_scribble_doodle(rng, profile)
+    else:
+        strokes, expected = build_doodle(rng, profile, hesitation)
     motion = apply_profile(rng, strokes, profile, zoom or 0.002)
     name = "%s_s%d_%03d" % (profile, seed, i)
     return {"name": name, "profile": profile, "zoom": zoom, "scribble": scribble,
@@ -858,10 +867,12 @@ def main():
     ap.add_argument("--save-failures", default=None)
     ap.add_argument("--scribbles", type=float, default=0.15)
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--hesitation", type=float, default=0.25,
+                    help="chance that a gesture has a mid-air hesitation (the pen stops 0.04-0.15 s); 0 for none")
     ap.add_argument("--json-summary", default=None)
     a = ap.parse_args()
     profiles = PROFILES if a.profile == "all" else tuple(a.profile.split(","))
-    cases = [make_case(a.seed, p, i, a.scribbles) for p in profiles for i in range(a.n)]
+    cases = [make_case(a.seed, p, i, a.scribbles, a.hesitation) for p in profiles for i in range(a.n)]
     tmpdir = tempfile.mkdtemp(prefix="corpusc_")
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         results = list(ex.map(lambda c: run_case(a.doodle, tmpdir, c), cases))
@@ -919,7 +930,7 @@ def main():
                 plot(base + ".png", case["sketch"]["motion"], case["expected"], got)
             except Exception as exn:  # a plot must not stop the evaluation
                 print("plot failed for", case["name"], exn, file=sys.stderr)
-    print("corpus C, seed %d, n %d per profile, binary %s" % (a.seed, a.n, a.doodle))
+    print("corpus C, seed %d, n %d per profile, hesitation %g, binary %s" % (a.seed, a.n, a.hesitation, a.doodle))
     print("%-16s %8s %14s %8s %16s %12s %6s" % ("profile", "doodles", "motions right", "extra", "doodles right", "scribbles->motion", "rc!=0"))
     tot = {"doodles": 0, "right": 0, "exp": 0, "ok": 0, "extra": 0, "scribbles": 0, "scrib_named": 0, "errors": 0}
     for prof in sorted(stats):
