@@ -273,7 +273,7 @@ def add_loops(rng, base, sense, n_rot):
 def make_gesture(rng, kind, rot=1, d=1):
     """Clean shape (local +x frame), pieces for timing, and the parameters drawn. Retries until the
     shape is unambiguous under the contract's rules."""
-    for _ in range(400):
+    for _ in range(5000):
         info = {}
         if kind in ("walk", "tiptoe", "stomp_walk"):
             L = rng.uniform(0.2, 0.9)
@@ -844,12 +844,47 @@ def make_case(seed, profile, i, scribble_frac, hesitation=0.25):
             "expected": expected}
 
 
+RUN_ENV = None
+EXTRA_ARGS = []
+
+
+def setup_env(a):
+    """The binary loads its vocabulary and plugins at run time (from the build tree unless told
+    otherwise): with --plugin-path/--vocabulary-path they come from folders that nobody rebuilds
+    while the evaluation runs."""
+    global RUN_ENV, EXTRA_ARGS
+    RUN_ENV = dict(os.environ)
+    if a.plugin_path:
+        RUN_ENV["DOODLE_PLUGIN_PATH"] = a.plugin_path
+        EXTRA_ARGS = ["--allow-plugins"]
+    if a.vocabulary_path:
+        RUN_ENV["DOODLE_VOCABULARY_PATH"] = a.vocabulary_path
+
+
+def loaded_fingerprint(binary):
+    import hashlib
+    p = subprocess.run([binary, "vocab", "show", "human", "--json"] + EXTRA_ARGS, capture_output=True,
+                       text=True, env=RUN_ENV)
+    try:
+        d = json.loads(p.stdout)
+    except ValueError:
+        return {"error": p.stderr.strip()}
+    files = {}
+    for f in d.get("plugin_files", []) + [binary]:
+        try:
+            files[f] = hashlib.sha256(open(f, "rb").read()).hexdigest()[:16]
+        except OSError as ex:
+            files[f] = str(ex)
+    return {"vocabulary": d.get("path"), "motions": len(d.get("motions", [])), "errors": d.get("errors"), "files": files}
+
+
 def run_case(binary, tmpdir, case):
     path = os.path.join(tmpdir, case["name"] + ".json")
     with open(path, "w") as f:
         json.dump(case["sketch"], f)
     try:
-        p = subprocess.run([binary, "recognize", "--json", path], capture_output=True, text=True, timeout=60)
+        p = subprocess.run([binary, "recognize", "--json"] + EXTRA_ARGS + [path], capture_output=True, text=True,
+                           timeout=60, env=RUN_ENV)
         out = json.loads(p.stdout) if p.stdout.strip() else {}
         rc = p.returncode
     except (subprocess.TimeoutExpired, ValueError) as ex:
@@ -870,13 +905,22 @@ def main():
     ap.add_argument("--hesitation", type=float, default=0.25,
                     help="chance that a gesture has a mid-air hesitation (the pen stops 0.04-0.15 s); 0 for none")
     ap.add_argument("--json-summary", default=None)
+    ap.add_argument("--plugin-path", default=None, help="DOODLE_PLUGIN_PATH for the binary (adds --allow-plugins)")
+    ap.add_argument("--vocabulary-path", default=None, help="DOODLE_VOCABULARY_PATH for the binary")
     a = ap.parse_args()
     profiles = PROFILES if a.profile == "all" else tuple(a.profile.split(","))
     cases = [make_case(a.seed, p, i, a.scribbles, a.hesitation) for p in profiles for i in range(a.n)]
+    setup_env(a)
+    fp0 = loaded_fingerprint(a.doodle)
+    if fp0.get("motions", 0) < 12 or fp0.get("errors"):
+        sys.exit("doodle_corpus_c: the binary does not load the human vocabulary cleanly: %s" % fp0)
     tmpdir = tempfile.mkdtemp(prefix="corpusc_")
     with concurrent.futures.ThreadPoolExecutor(max_workers=a.jobs) as ex:
         results = list(ex.map(lambda c: run_case(a.doodle, tmpdir, c), cases))
     os.rmdir(tmpdir)
+    fp1 = loaded_fingerprint(a.doodle)
+    if fp1 != fp0:
+        print("WARNING: what the binary loads changed during the run (plugins rebuilt?): %s -> %s" % (fp0, fp1))
     if a.save_failures:
         os.makedirs(a.save_failures, exist_ok=True)
     stats = {}
@@ -931,6 +975,8 @@ def main():
             except Exception as exn:  # a plot must not stop the evaluation
                 print("plot failed for", case["name"], exn, file=sys.stderr)
     print("corpus C, seed %d, n %d per profile, hesitation %g, binary %s" % (a.seed, a.n, a.hesitation, a.doodle))
+    print("loaded: vocabulary %s, %d motions, %s" % (fp0.get("vocabulary"), fp0.get("motions", 0),
+                                                     ", ".join("%s %s" % (os.path.basename(k), v) for k, v in fp0.get("files", {}).items())))
     print("%-16s %8s %14s %8s %16s %12s %6s" % ("profile", "doodles", "motions right", "extra", "doodles right", "scribbles->motion", "rc!=0"))
     tot = {"doodles": 0, "right": 0, "exp": 0, "ok": 0, "extra": 0, "scribbles": 0, "scrib_named": 0, "errors": 0}
     for prof in sorted(stats):
