@@ -384,12 +384,13 @@ def make_gesture(rng, kind, rot=1, d=1):
 # ----------------------------------------------------------------------------- scribbles
 def make_scribble(rng, kind, x0):
     if kind == "air_zigzag":
-        y = rng.uniform(0.7, 1.3); x = x0
-        pts = [(x, y)]
+        # alternating high and low corners with steep sides, so every corner is sharp (a random
+        # walk of corners can come out as a plain arc, which is no scribble)
+        x = x0
+        pts = [(x, rng.uniform(0.5, 0.8))]
         for k in range(rng.randint(6, 13)):
-            x += rng.uniform(-0.08, 0.25)
-            y = rng.uniform(0.5, 1.5)
-            pts.append((x, y))
+            x += rng.uniform(-0.08, 0.12)
+            pts.append((x, rng.uniform(1.0, 1.5) if k % 2 == 0 else rng.uniform(0.5, 0.8)))
         return pts
     if kind == "ground_zigzag":
         pts = [(x0, 0.0)]; x = x0
