@@ -896,7 +896,7 @@ def run_case(binary, tmpdir, case):
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    ap.add_argument("--doodle", default="/tmp/doodle_c")
+    ap.add_argument("--doodle", default=os.path.join(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))), "build", "bin", "doodle"))
     ap.add_argument("--n", type=int, default=100)
     ap.add_argument("--seed", type=int, default=1)
     ap.add_argument("--profile", default="all", help="|".join(PROFILES) + " or all")
@@ -908,6 +908,12 @@ def main():
     ap.add_argument("--json-summary", default=None)
     ap.add_argument("--plugin-path", default=None, help="DOODLE_PLUGIN_PATH for the binary (adds --allow-plugins)")
     ap.add_argument("--vocabulary-path", default=None, help="DOODLE_VOCABULARY_PATH for the binary")
+    ap.add_argument("--min-correct", type=float, default=None, metavar="PCT",
+                    help="exit 1 when fewer motions than this percentage come out right, over all profiles")
+    ap.add_argument("--min-doodles", type=float, default=None, metavar="PCT",
+                    help="exit 1 when fewer doodles than this percentage come out entirely right")
+    ap.add_argument("--max-scribbles-named", type=int, default=None, metavar="N",
+                    help="exit 1 when more scribbles than this are named as motions")
     a = ap.parse_args()
     profiles = PROFILES if a.profile == "all" else tuple(a.profile.split(","))
     cases = [make_case(a.seed, p, i, a.scribbles, a.hesitation) for p in profiles for i in range(a.n)]
@@ -1000,7 +1006,18 @@ def main():
         with open(a.json_summary, "w") as f:
             json.dump({"stats": stats, "confusion": [[e, g, c] for (e, g), c in confusion.items()],
                        "scribbles": [[e, g, c] for (e, g), c in scrib_named.items()]}, f, indent=1)
+    failed = []
+    correct, whole = 100.0 * tot["ok"] / max(1, tot["exp"]), 100.0 * tot["right"] / max(1, tot["doodles"])
+    if a.min_correct is not None and correct < a.min_correct:
+        failed.append("%.1f %% of motions right < floor %.1f %%" % (correct, a.min_correct))
+    if a.min_doodles is not None and whole < a.min_doodles:
+        failed.append("%.1f %% of doodles entirely right < floor %.1f %%" % (whole, a.min_doodles))
+    if a.max_scribbles_named is not None and tot["scrib_named"] > a.max_scribbles_named:
+        failed.append("%d scribbles named as motions > %d" % (tot["scrib_named"], a.max_scribbles_named))
+    for message in failed:
+        print("FAIL: " + message)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())
