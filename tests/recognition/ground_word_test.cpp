@@ -42,4 +42,28 @@ TEST_F(GroundWords, AVeryLowStepBeforeAShuffleIsStillAStep) {
 }
 
 }  // namespace
+// A touch of the pen after a lift (a 2 cm slide along the ground in 50 ms, as a hook at pen-down
+// makes: 0.5 to 2 cm in corpus C) is a tick, not a shuffle; a short real shuffle drawn the same
+// way is one.
+TEST_F(GroundWords, ATouchOfThePenIsATickAndAShortShuffleIsAShuffle) {
+  for (double length : {0.02, 0.25}) {
+    motion = {};
+    t = 0;
+    motion.stroke_starts = {0};
+    draw([](double s) { return Vec2(0.5 * s, 0.2 * 4 * s * (1 - s)); }, 0.5);
+    t += 0.3;  // the pen lifted
+    motion.stroke_starts.push_back(motion.points.size());
+    motion.points.push_back({0.8, 0.01, t});
+    t += 1.0 / 120;
+    draw([=](double s) { return Vec2(0.8 + length * s, 0.01 * (1 - s)); }, length < 0.1 ? 0.05 : 0.4);
+    Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
+    ASSERT_FALSE(r.motions.empty());
+    EXPECT_EQ(r.motions.front().type, "walk");
+    if (length < 0.1)
+      EXPECT_EQ(r.motions.size(), 1u) << "a tick read as " << r.motions.back().type;
+    else
+      EXPECT_EQ(r.motions.back().type, "shuffle");
+  }
+}
+
 }  // namespace doodle

@@ -598,12 +598,17 @@ struct StreamingRecognizer::State {
     WordTrace trace;
     Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, &trace, &candidate_cache);
     word_open = false;
-    // A lone short token that fits nothing is a tick of the pen (touching down before a lift, a
-    // slip), not a gesture: it is left out rather than reported as unknown.
-    if (motion.type == "unknown" && word.first_token == last && tokens[last].arc_length < thresholds.min_gesture_length)
-      return;
+    if (is_tick(motion, word, tokens)) return;
     double at = commit_time_of(motion);
     commit(std::move(motion), std::move(trace), at);
+  }
+
+  // A lone short token that fits nothing, or only a shuffle (the ground stroke a hook at pen-down
+  // or pen-up makes: 0.5 to 2 cm in corpus C), is a tick of the pen, not a gesture: it is left out
+  // rather than reported.
+  bool is_tick(const Motion& motion, const Word& word, std::span<const Token> tokens) const {
+    return (motion.type == "unknown" || motion.type == "shuffle") && word.first_token == word.last_token &&
+           tokens[word.last_token].arc_length < thresholds.min_gesture_length;
   }
 
   // A stand is known once the pen has been held for stand_pause (and the word before it is):
@@ -765,7 +770,7 @@ struct StreamingRecognizer::State {
       gesture.previous = before.c_str();
       Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, &candidate_cache, false);
       first = i + 1;
-      if (motion.type == "unknown") continue;
+      if (motion.type == "unknown" || is_tick(motion, word, word_tokens)) continue;
       together = feet_together_after(motion.type);
       before = motion.type;
       any = true;
