@@ -1,5 +1,7 @@
 // Sketch file reader and writer: round trips, located errors, and survival on hostile input.
 #include <doodle/files.hpp>
+#include <doodle/json_text.hpp>
+#include <doodle/printable_text.hpp>
 #include <doodle/sketch.hpp>
 #include <gtest/gtest.h>
 
@@ -214,6 +216,23 @@ TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
   fs::remove_all(dir);
   auto missing_folder = write_file_atomically((dir / "gone/x.json").string(), "new");
   EXPECT_FALSE(missing_folder);
+}
+
+TEST(JsonText, ADumpOfBytesThatAreNotUtf8IsValidUtf8) {
+  nlohmann::json value = {{"message", std::string("walk\xff\xfe.json: bad")}};
+  std::string text;
+  ASSERT_NO_THROW(text = dump_json(value));
+  EXPECT_EQ(text, "{\"message\":\"walk\xef\xbf\xbd\xef\xbf\xbd.json: bad\"}");
+  EXPECT_TRUE(nlohmann::json::accept(text));
+}
+
+TEST(PrintableText, ControlCharactersAndBytesThatAreNotUtf8AreEscaped) {
+  EXPECT_EQ(printable_line("walk.json: ok"), "walk.json: ok");
+  EXPECT_EQ(printable_line("d\xc3\xa9j\xc3\xa0 \xe2\x86\x92 \xf0\x9f\x98\x80"), "d\xc3\xa9j\xc3\xa0 \xe2\x86\x92 \xf0\x9f\x98\x80");
+  EXPECT_EQ(printable_line(std::string("a\nb\tc\rd") + std::string(1, '\0') + "e\x1b[31m\x7f"),
+            "a\\nb\\tc\\rd\\x00e\\x1b[31m\\x7f");
+  EXPECT_EQ(printable_line("\xff\xc3(\xe2\x82\xc0\x80\xed\xa0\x80"), "\\xff\\xc3(\\xe2\\x82\\xc0\\x80\\xed\\xa0\\x80");
+  EXPECT_EQ(printable_line("\xc2\x85next"), "\\u0085next");
 }
 
 TEST(SketchFile, RejectsNonFiniteAndHugeValues) {

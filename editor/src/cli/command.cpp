@@ -1,6 +1,9 @@
 // Command registry and the error reporting shared by every subcommand.
 #include "cli/command.hpp"
 
+#include <doodle/printable_text.hpp>
+#include <doodle/json_text.hpp>
+
 #include <iostream>
 #include <nlohmann/json.hpp>
 
@@ -23,16 +26,18 @@ CommandRegistrar::CommandRegistrar(Command command) {
 
 int report_error(const Args& args, const std::string& file, const std::string& message) {
   std::string line = file.empty() ? message : file + ": " + message;
-  std::cerr << "doodle: error: " << line << "\n";
+  print_diagnostic("error: " + line);
   if (args.has("--json")) {
     nlohmann::json error = {{"error", {{"message", line}}}};
-    std::cout << error.dump(2) << "\n";
+    std::cout << dump_json(error, 2) << "\n";
   }
   return kExitBadInput;
 }
 
+void print_diagnostic(const std::string& line) { std::cerr << "doodle: " << printable_line(line) << "\n"; }
+
 int report_usage(const std::string& command, const std::string& message) {
-  std::cerr << "doodle: " << message << "\n";
+  print_diagnostic(message);
   auto& registry = command_registry();
   auto it = registry.find(command);
   if (it != registry.end())

@@ -45,6 +45,9 @@ struct CommandRegistrar {
 // Reports an input error per docs/contract.md: one line on stderr, and with --json an error object on
 // stdout. Returns kExitBadInput.
 int report_error(const Args& args, const std::string& file, const std::string& message);
+// Prints "doodle: LINE" on stderr as one line: control characters and bytes that are not UTF-8 (from
+// a file name, a vocabulary, a plugin) are escaped (printable_line). Every diagnostic goes through it.
+void print_diagnostic(const std::string& line);
 // A usage error: message and the command's usage on stderr; returns kExitUsage.
 int report_usage(const std::string& command, const std::string& message);
 

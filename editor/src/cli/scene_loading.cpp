@@ -46,13 +46,13 @@ PluginPolicy plugin_policy(const Args& args) {
 }
 
 void print_plugin_messages(const Vocabulary& vocabulary) {
-  for (const auto& message : vocabulary.plugin_messages) std::cerr << "doodle: " << message.line() << "\n";
+  for (const auto& message : vocabulary.plugin_messages) print_diagnostic(message.line());
 }
 
 void warn_vocabulary_problems(const Vocabulary& vocabulary) {
   // A plugin's messages first: they were logged before, and often explain, its refusal.
   print_plugin_messages(vocabulary);
-  for (const auto& problem : vocabulary.errors) std::cerr << "doodle: warning: " << problem.text() << "\n";
+  for (const auto& problem : vocabulary.errors) print_diagnostic("warning: " + problem.text());
 }
 
 std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,

@@ -1,6 +1,8 @@
 // `doodle bake --json FILE [--fps N]`: the animation's world-space joint positions frame by frame
 // (replay timing), the schema of docs/contract.md; without --json a short summary per motion.
 // A sketch drawn over a scene gives the same schema with [x, y, z] (docs/scene.md).
+#include <doodle/json_text.hpp>
+
 #include <iomanip>
 #include <iostream>
 
@@ -44,7 +46,7 @@ int bake_in_scene(const Args& args, const std::string& path, const SketchFile& s
                                                  animated->animated.scene.vocabulary->scene_thresholds);
   if (!args.has("--json"))
     return print_summary(frames, animated->animated.recognition.motions, fps, animation.duration(), ", in the scene");
-  std::cout << placed_bake_to_json(animation, frames, fps).dump() << "\n";
+  std::cout << dump_json(placed_bake_to_json(animation, frames, fps)) << "\n";
   return kExitOk;
 }
 
@@ -63,7 +65,7 @@ int run(const Args& args) {
   std::vector<BakedFrame> frames = bake(animation, *fps);
   if (auto finite = check_frames_finite(frames); !finite) return report_error(args, *path, finite.error().text());
   if (!args.has("--json")) return print_summary(frames, animated->recognition.motions, *fps, animation.duration(), "");
-  std::cout << bake_to_json(animation, frames, *fps).dump() << "\n";
+  std::cout << dump_json(bake_to_json(animation, frames, *fps)) << "\n";
   return kExitOk;
 }
 

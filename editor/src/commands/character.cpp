@@ -1,4 +1,6 @@
 // `doodle character --json FILE`: infers the skeleton of the file's character (paper section 3).
+#include <doodle/json_text.hpp>
+
 #include <iostream>
 
 #include "cli/scene_loading.hpp"
@@ -16,7 +18,7 @@ int run(const Args& args) {
   if (!scene) return code;
   nlohmann::json out = skeleton_to_json(scene->skeleton);
   if (args.has("--json")) {
-    std::cout << out.dump(2) << "\n";
+    std::cout << dump_json(out, 2) << "\n";
   } else {
     std::cout << "kind: " << out["kind"].get<std::string>() << "\n";
     for (const auto& link : out["links"])

@@ -1,4 +1,6 @@
 // `doodle recognize --json FILE`: tokenizes, parses and identifies FILE's motion sketch.
+#include <doodle/json_text.hpp>
+
 #include <iomanip>
 #include <iostream>
 
@@ -19,7 +21,7 @@ int recognize_in_scene(const Args& args, const std::string& path, const SketchFi
   add_scene_to_recognition_json(out, recognition.motions, animated->doodle, animated->placement,
                                 animated->animated.animation.start_time());
   if (args.has("--json")) {
-    std::cout << out.dump(2) << "\n";
+    std::cout << dump_json(out, 2) << "\n";
     return kExitOk;
   }
   auto print = [](const nlohmann::json& p) { std::cout << p[0].get<double>() << ", " << p[1].get<double>() << ", " << p[2].get<double>(); };
@@ -50,7 +52,7 @@ int run(const Args& args) {
   // that does not load is `bake`'s error to report, not recognition's.
   if (auto animation = animate_recognition(*scene, recognition)) add_playback_notes(out, *animation);
   if (args.has("--json")) {
-    std::cout << out.dump(2) << "\n";
+    std::cout << dump_json(out, 2) << "\n";
     return kExitOk;
   }
   std::string word;

@@ -6,6 +6,7 @@
 #include <doodle/synthesis.hpp>
 #include <doodle/thresholds.hpp>
 #include <doodle/files.hpp>
+#include <doodle/json_text.hpp>
 #include <doodle/vocabulary.hpp>
 
 #include <filesystem>
@@ -57,7 +58,7 @@ nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
 int list(const Args& args) {
   auto names = list_vocabularies();
   if (args.has("--json")) {
-    std::cout << nlohmann::json(names).dump(2) << "\n";
+    std::cout << dump_json(nlohmann::json(names), 2) << "\n";
     return kExitOk;
   }
   for (const auto& name : names) std::cout << name << "\n";
@@ -71,7 +72,7 @@ int show(const Args& args) {
   const Vocabulary& v = **vocabulary;
   print_plugin_messages(v);
   if (args.has("--json")) {
-    std::cout << vocabulary_json(v).dump(2) << "\n";
+    std::cout << dump_json(vocabulary_json(v), 2) << "\n";
   } else {
     std::cout << v.name << " (" << v.path << "), character " << v.character_preset << "\n\nmotions:\n";
     for (const auto& motion : v.motions)

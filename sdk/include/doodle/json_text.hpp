@@ -13,4 +13,9 @@ namespace doodle {
 // "character.preset: key given twice"). The Diagnostic has no file: callers prefix it.
 Result<nlohmann::json> parse_json_text(std::string_view text, int max_depth = 64);
 
+// `value` as JSON text (indent as nlohmann's dump: -1 compact), always valid UTF-8: a string with
+// bytes that are not UTF-8 (a file name, a message quoting one) has them replaced by U+FFFD
+// rather than making the dump throw. Every JSON that doodle prints or writes goes through it.
+std::string dump_json(const nlohmann::json& value, int indent = -1);
+
 }  // namespace doodle

@@ -255,7 +255,7 @@ Result<Scene> parse_scene(std::string_view text, const SceneLimits& limits) {
   if (!root.contains("format") || root["format"] != "doodle-scene") return make_error("format", "must be \"doodle-scene\"");
   if (!root.contains("version")) return make_error("version", "missing (this reader reads version 1)");
   if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
-    return make_error("version", "unsupported version " + root["version"].dump() + " (this reader reads 1)");
+    return make_error("version", "unsupported version " + dump_json(root["version"]) + " (this reader reads 1)");
   Reader reader{limits};
   Scene scene;
   auto camera = reader.camera(root);

@@ -136,4 +136,8 @@ Result<json> parse_json_text(std::string_view text, int max_depth) {
   return root;
 }
 
+std::string dump_json(const json& value, int indent) {
+  return value.dump(indent, ' ', false, json::error_handler_t::replace);
+}
+
 }  // namespace doodle

@@ -169,13 +169,13 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
     return make_error("format", "must be \"motion-doodle\"");
   if (!root.contains("version")) return make_error("version", "missing (this reader reads version 1)");
   if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
-    return make_error("version", "unsupported version " + root["version"].dump() + " (this reader reads 1)");
+    return make_error("version", "unsupported version " + dump_json(root["version"]) + " (this reader reads 1)");
 
   SketchFile sketch;
   if (root.contains("vocabulary")) {
     if (!root["vocabulary"].is_string()) return make_error("vocabulary", "must be a vocabulary name");
     if (!is_valid_name(root["vocabulary"].get<std::string>()))
-      return make_error("vocabulary", root["vocabulary"].dump() +
+      return make_error("vocabulary", dump_json(root["vocabulary"]) +
                                           " is not a vocabulary name (letters, digits, '_' and '-'): a sketch "
                                           "names its vocabulary, it never gives a path");
     sketch.vocabulary = root["vocabulary"].get<std::string>();
@@ -252,7 +252,7 @@ std::string write_sketch(const SketchFile& sketch) {
   root["motion"] = std::move(motion);
   if (!sketch.scene.empty()) root["scene"] = sketch.scene;
   for (auto& [key, value] : sketch.extra_top.items()) root[key] = value;
-  return root.dump() + "\n";
+  return dump_json(root) + "\n";
 }
 
 Result<bool> save_sketch_file(const std::string& path, const SketchFile& sketch) {

@@ -2,6 +2,7 @@
 // place; a program that loads is guaranteed to be playable (timing sums, stance at both ends).
 #include "synthesis/program.hpp"
 
+#include <doodle/json_text.hpp>
 #include <doodle/number_range.hpp>
 
 #include <cmath>
@@ -103,7 +104,7 @@ std::optional<Diagnostic> parse_feet(ProgramSpec& program, const json& feet, con
       if (lift.is_string() && lift.get<std::string>() == "motion") foot.lift_from_motion = true;
       else if (auto fraction = read_number(lift, kLiftRange, at + ".lift")) foot.lift_fraction = *fraction;
       else return make_error(at + ".lift", "expected \"motion\" or a number in " + kLiftRange.text() + " (" +
-                                               lift.dump() + ")");
+                                               dump_json(lift) + ")");
     }
   }
   return std::nullopt;
@@ -208,7 +209,7 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
     else if (auto count = read_number(turns, kTurnsRange, where + ".rotation.turns"); count && turns.is_number_integer())
       program.turns = int(*count);
     else return make_error(where + ".rotation.turns", "expected \"motion\" or a whole number in " + kTurnsRange.text() +
-                                                          " (" + turns.dump() + ")");
+                                                          " (" + dump_json(turns) + ")");
     std::string direction = rotation.value("direction", std::string("front"));
     if (direction == "front") program.turn_sign = 1;
     else if (direction == "back") program.turn_sign = -1;

@@ -5,6 +5,7 @@
 #include "vocabulary/plugin_host.hpp"
 
 #include <doodle/plugin_calls.hpp>
+#include <doodle/printable_text.hpp>
 
 #include <dlfcn.h>
 
@@ -102,7 +103,7 @@ void add_message(LoadedPlugin& plugin, PluginMessage::Severity severity, const c
   PluginMessage message{plugin.name, plugin.path, severity, one_line(text)};
   std::lock_guard lock(plugin.mutex);
   if (!plugin.loading) {
-    std::fprintf(stderr, "doodle: %s\n", message.line().c_str());
+    std::fprintf(stderr, "doodle: %s\n", printable_line(message.line()).c_str());
     return;
   }
   auto& kept = plugin.loading->messages;
@@ -116,7 +117,8 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   LoadedPlugin& plugin = plugin_of(host_data);
   std::lock_guard lock(plugin.mutex);
   if (!plugin.loading) {
-    std::fprintf(stderr, "doodle: %s: register_motion after init returned: refused\n", plugin.path.c_str());
+    std::fprintf(stderr, "doodle: %s: register_motion after init returned: refused\n",
+                 printable_line(plugin.path).c_str());
     return 1;
   }
   Registration& reg = *plugin.loading;

@@ -178,7 +178,7 @@ void load_gesture_examples(Vocabulary& vocabulary, const fs::path& file, bool na
       continue;
     }
     if (!is_valid_name(item["motion"].get<std::string>())) {
-      vocabulary.errors.push_back(make_error(file.string(), where + ".motion: " + item["motion"].dump() +
+      vocabulary.errors.push_back(make_error(file.string(), where + ".motion: " + dump_json(item["motion"]) +
                                                                 " is not a motion name (letters, digits, '_' and '-')"));
       continue;
     }
@@ -248,7 +248,7 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
   if (!plugins.is_array()) vocabulary->errors.push_back(make_error(file.string(), "plugins: must be an array of names"));
   for (const auto& plugin : plugins.is_array() ? plugins : json::array()) {
     if (!plugin.is_string()) {
-      vocabulary->errors.push_back(make_error(file.string(), "plugins: " + plugin.dump() + " is not a name"));
+      vocabulary->errors.push_back(make_error(file.string(), "plugins: " + dump_json(plugin) + " is not a name"));
       continue;
     }
     std::string name = plugin.get<std::string>();
@@ -299,7 +299,7 @@ Result<CharacterSketch> load_preset_character(const Vocabulary& vocabulary, cons
   }
   auto root = read_json_file(file);
   if (!root) return root.error();
-  std::string text = json{{"format", "motion-doodle"}, {"version", 1}, {"character", *root}}.dump();
+  std::string text = dump_json(json{{"format", "motion-doodle"}, {"version", 1}, {"character", *root}});
   auto sketch = parse_sketch(text);
   if (!sketch) return make_error(file.string(), sketch.error().text());
   return sketch->character;

@@ -1,0 +1,99 @@
+// What `doodle` prints, as a script or a terminal sees it: output that could not be written is an
+// error (exit 1), never an empty success; JSON on stdout is valid UTF-8 whatever bytes a file name
+// holds; a diagnostic on stderr stays one line; running out of memory is a message, not an abort.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <sys/stat.h>
+#include <vector>
+
+#include "test_support.hpp"
+
+namespace doodle::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string shell_quoted(const std::string& text) { return "'" + text + "'"; }
+
+const char* kSketch = R"({"format": "motion-doodle", "version": 1, "character": {"preset": "human"},
+  "motion": [[[0, 0, 0], [0.3, 0.2, 0.3], [0.6, 0, 0.6], [0.9, 0.2, 0.9], [1.2, 0, 1.2]]]})";
+
+class CliOutput : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_TRUE(fs::exists(doodle_executable())) << "build the doodle target";
+    dir_ = scratch_folder("cli-output");
+    sketch_ = (dir_ / "walk.json").string();
+    std::ofstream(sketch_) << kSketch;
+  }
+  void TearDown() override {
+    std::error_code error;
+    fs::remove_all(dir_, error);
+  }
+  // `doodle ARGUMENTS` run by the shell (for its redirections); stderr in *err.
+  int doodle(const std::string& arguments, std::string* out, std::string* err) {
+    return run_command(shell_quoted(doodle_executable()) + " " + arguments, out, err);
+  }
+  // The commands that print to stdout, each with what it needs.
+  std::vector<std::string> printing_commands() const {
+    return {"bake --json " + shell_quoted(sketch_),
+            "recognize --json " + shell_quoted(sketch_),
+            "character --json " + shell_quoted(sketch_),
+            "vocab show human --json",
+            "vocab list",
+            "vocab list --json",
+            "recognize " + shell_quoted(sketch_),
+            "--version"};
+  }
+  // Each printing command with stdout redirected so: exit 1, and stderr says why.
+  void expect_every_printing_command_fails(const std::string& redirect, const std::string& why) {
+    for (const std::string& command : printing_commands()) {
+      std::string out, err;
+      EXPECT_EQ(doodle(command + " " + redirect, &out, &err), 1) << command << ": " << err;
+      EXPECT_NE(err.find("doodle: error: cannot write the output: " + why), std::string::npos)
+          << command << ": " << err;
+    }
+  }
+  fs::path dir_;
+  std::string sketch_;
+};
+
+// An error whose message quotes bytes that are not UTF-8 (a file name, the parser's last token)
+// is still a JSON object on stdout, not an "internal error" with no JSON.
+TEST_F(CliOutput, JsonOutputIsValidUtf8WhateverBytesTheInputHas) {
+  std::string bad_name = (dir_ / "\xff\xfe.json").string();
+  std::ofstream(bad_name) << "{";
+  std::string bad_bytes = (dir_ / "bytes.json").string();
+  std::ofstream(bad_bytes) << R"({"format":"motion-doodle","version":1,"character":{"preset":"hum)"
+                           << "\xff\xfe"
+                           << R"("},"motion":[]})";
+  for (const std::string& file : {bad_name, bad_bytes}) {
+    std::string out, err;
+    EXPECT_EQ(doodle("recognize --json " + shell_quoted(file), &out, &err), 1) << err;
+    EXPECT_EQ(err.find("internal error"), std::string::npos) << err;
+    nlohmann::json error;
+    ASSERT_NO_THROW(error = nlohmann::json::parse(out)) << out;
+    EXPECT_TRUE(error["error"]["message"].is_string()) << out;
+  }
+}
+
+// A newline or a control character in a file name does not split the message or reach the
+// terminal raw: the error is one line, with the character escaped.
+TEST_F(CliOutput, AnErrorIsOneLineWhateverTheFileNameHolds) {
+  std::string name = (dir_ / "two\nlines\x1b[31m\xff.json").string();
+  std::ofstream(name) << "{";
+  std::string out, err;
+  EXPECT_EQ(doodle("recognize " + shell_quoted(name), &out, &err), 1) << err;
+  ASSERT_FALSE(err.empty());
+  EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
+  EXPECT_EQ(err.find('\x1b'), std::string::npos) << err;
+  EXPECT_NE(err.find("two\\nlines\\x1b[31m\\xff.json"), std::string::npos) << err;
+}
+
+}  // namespace
+}  // namespace doodle::test
