@@ -2,7 +2,15 @@
 // argument it opens the editor (or, with no display, says how to render headless).
 #include <doodle/plugin_calls.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <new>
+#include <streambuf>
 #include <string>
 
 #include "cli/command.hpp"
@@ -69,11 +77,76 @@ bool parse_args(const Command& command, int argc, char** argv, Args& args, std::
   return true;
 }
 
-}  // namespace
+// stdout as doodle writes it: buffered writes to descriptor 1 that keep why output was lost, so
+// that the error can say it ("No space left on device"; stdio forgets once its buffer is dropped).
+// A stdout that was closed (`doodle ... >&-`) loses everything written to it.
+class StdoutBuffer : public std::streambuf {
+ public:
+  explicit StdoutBuffer(bool closed) : closed_(closed), error_(closed ? EBADF : 0) {
+    setp(buffer_, buffer_ + sizeof buffer_);
+  }
+  bool lost() const { return lost_; }
+  std::string why() const { return closed_ ? "stdout is closed" : std::strerror(error_); }
 
-int main(int argc, char** argv) {
-  // A plugin that crashes after its trial run is named, with the call that was running.
-  doodle::install_crash_report();
+ protected:
+  int_type overflow(int_type c) override {
+    if (sync() != 0) return traits_type::eof();
+    if (!traits_type::eq_int_type(c, traits_type::eof())) {
+      *pptr() = traits_type::to_char_type(c);
+      pbump(1);
+    }
+    return traits_type::not_eof(c);
+  }
+  int sync() override {
+    const char* data = pbase();
+    size_t left = size_t(pptr() - pbase());
+    while (left > 0 && error_ == 0) {
+      ssize_t n = ::write(STDOUT_FILENO, data, left);
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0)
+        error_ = n < 0 ? errno : EIO;
+      else
+        data += n, left -= size_t(n);
+    }
+    lost_ |= left > 0;
+    setp(buffer_, buffer_ + sizeof buffer_);
+    return lost_ ? -1 : 0;
+  }
+
+ private:
+  bool closed_, lost_ = false;
+  int error_;
+  char buffer_[1 << 16];
+};
+
+// Puts /dev/null on whichever of stdin, stdout and stderr is closed, so that no file doodle opens
+// (a sketch being saved, a render's temporary) takes descriptor 1 and receives the output. True
+// when stdout was closed.
+bool hold_standard_descriptors() {
+  bool stdout_closed = false;
+  for (int fd = 0; fd <= 2; ++fd) {
+    if (::fcntl(fd, F_GETFD) != -1 || errno != EBADF) continue;
+    int held = ::open("/dev/null", fd == 0 ? O_RDONLY : O_WRONLY);
+    if (held >= 0 && held != fd) {
+      ::dup2(held, fd);
+      ::close(held);
+    }
+    stdout_closed |= fd == 1;
+  }
+  return stdout_closed;
+}
+
+// What a command printed must have reached stdout: a write that failed (a full disk, a closed
+// stdout) turns a success into exit 1, said on stderr, instead of an empty output and exit 0.
+int finish_output(int status, const StdoutBuffer& output) {
+  std::cout.flush();
+  if (!output.lost() || status != kExitOk) return status;  // a failed command has said what went wrong
+  print_diagnostic("error: cannot write the output: " + output.why());
+  return kExitBadInput;
+}
+
+// The command named by argv[1], run with its arguments parsed into `args`.
+int dispatch(int argc, char** argv, Args& args) {
   std::string name = argc > 1 ? argv[1] : "edit";
   if (name == "--help" || name == "-h" || name == "help") {
     print_help();
@@ -92,16 +165,39 @@ int main(int argc, char** argv) {
     }
     return report_usage("", "unknown command '" + name + "'");
   }
-  Args args;
   std::string problem;
   if (!parse_args(it->second, argc, argv, args, problem)) return report_usage(name, problem);
   if (args.has("--help") || args.has("-h")) {
     std::cout << "usage: doodle " << it->second.usage << "\n" << it->second.summary << "\n";
     return kExitOk;
   }
+  return it->second.run(args);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool stdout_closed = hold_standard_descriptors();  // first, before anything opens a file
+  // A plugin that crashes after its trial run is named, with the call that was running.
+  doodle::install_crash_report();
+  // Never freed: cout is flushed once more after main returns, and by exit() from anywhere.
+  auto* output = new StdoutBuffer(stdout_closed);
+  std::cout.rdbuf(output);
+  if (::isatty(STDOUT_FILENO)) std::cout << std::unitbuf;  // a terminal sees each line as it comes
+  Args args;
+  int status = kExitBadInput;
   try {
-    return it->second.run(args);
+    status = dispatch(argc, argv, args);
+  } catch (const std::bad_alloc&) {
+    // What was allocated is released by now; should the report itself not fit, a fixed line does.
+    try {
+      status = report_error(args, "", "out of memory");
+    } catch (...) {
+      std::fputs("doodle: error: out of memory\n", stderr);
+      status = kExitBadInput;
+    }
   } catch (const std::exception& error) {
-    return report_error(args, "", std::string("internal error: ") + error.what());
+    status = report_error(args, "", std::string("internal error: ") + error.what());
   }
+  return finish_output(status, *output);
 }

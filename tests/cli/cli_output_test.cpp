@@ -63,6 +63,21 @@ class CliOutput : public ::testing::Test {
   std::string sketch_;
 };
 
+TEST_F(CliOutput, AFullDiskUnderStdoutIsExitOneAndSaysSo) {
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full here";
+  expect_every_printing_command_fails(">/dev/full", "No space left on device");
+}
+
+TEST_F(CliOutput, AClosedStdoutIsExitOneAndSaysSo) { expect_every_printing_command_fails(">&-", "stdout is closed"); }
+
+TEST_F(CliOutput, TheSameCommandsWithAWorkingStdoutStillSucceed) {
+  for (const std::string& command : printing_commands()) {
+    std::string out, err;
+    EXPECT_EQ(doodle(command, &out, &err), 0) << command << ": " << err;
+    EXPECT_FALSE(out.empty()) << command;
+  }
+}
+
 // An error whose message quotes bytes that are not UTF-8 (a file name, the parser's last token)
 // is still a JSON object on stdout, not an "internal error" with no JSON.
 TEST_F(CliOutput, JsonOutputIsValidUtf8WhateverBytesTheInputHas) {
@@ -93,6 +108,21 @@ TEST_F(CliOutput, AnErrorIsOneLineWhateverTheFileNameHolds) {
   EXPECT_EQ(err.find('\n'), err.size() - 1) << err;
   EXPECT_EQ(err.find('\x1b'), std::string::npos) << err;
   EXPECT_NE(err.find("two\\nlines\\x1b[31m\\xff.json"), std::string::npos) << err;
+}
+
+// Out of memory is a message and exit 1, not an abort or an "internal error: std::bad_alloc": an
+// hour of standing still baked at 1000 frames a second does not fit in 400 MB.
+TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
+  std::string pause = (dir_ / "pause.json").string();
+  std::ofstream(pause) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+    "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
+  std::string out, err;
+  int status = run_command(
+      "ulimit -v 400000; " + shell_quoted(doodle_executable()) + " bake --json " + shell_quoted(pause) + " --fps 1000",
+      &out, &err);
+  EXPECT_EQ(status, 1) << err;
+  EXPECT_NE(err.find("doodle: error: out of memory"), std::string::npos) << err;
+  EXPECT_NE(out.find("out of memory"), std::string::npos) << "--json says it on stdout too";
 }
 
 }  // namespace
