@@ -181,5 +181,25 @@ TEST_F(RenderCli, AGifHasTheBakedFrames) {
   EXPECT_EQ(std::stoul(probe(video, "nb_read_frames")), expected);
 }
 
+// ffmpeg reads an output name as a URL ("a:b.gif" is protocol "a", "file:sub/x.gif" is sub/x.gif) or,
+// from '-', as an option; for doodle OUT is a file name whatever it holds, and no partial is left.
+TEST_F(RenderCli, AVideoNameThatLooksLikeAUrlOrAnOptionIsJustAFileName) {
+  if (!have("ffmpeg") || !have("ffprobe")) DOODLE_SKIP_WITHOUT_TOOL("ffmpeg/ffprobe not installed");
+  REQUIRE_PIPELINE(10, expected);
+  fs::create_directories(dir_ / "file:sub");
+  fs::create_directories(dir_ / "sub");  // where ffmpeg would write "file:sub/x.gif"
+  for (const std::string name : {"a:b.gif", "file:sub/x.gif", "-y.gif"}) {
+    std::string out, err;
+    EXPECT_EQ(run_command("cd " + shell_quoted(dir_.string()) + " && " + shell_quoted(doodle_executable()) +
+                              " render walk.json -o " + shell_quoted(name) + " --fps 10 --size 160x90",
+                          &out, &err),
+              0)
+        << name << ": " << err;
+    EXPECT_EQ(std::stoul("0" + probe((dir_ / name).string(), "nb_read_frames")), expected) << name;
+  }
+  for (const auto& entry : fs::recursive_directory_iterator(dir_))
+    EXPECT_EQ(entry.path().filename().string().find(".partial"), std::string::npos) << entry.path();
+}
+
 }  // namespace
 }  // namespace doodle

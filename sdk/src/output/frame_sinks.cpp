@@ -55,7 +55,13 @@ class VideoSink : public FrameSink {
                                                   int width, int height, double fps) {
     std::unique_ptr<VideoSink> sink(new VideoSink());
     sink->out_ = out;
-    sink->partial_ = out + ".partial" + unique_suffix();
+    // ffmpeg reads a name as a URL ("a:b.gif" names protocol "a", "file:sub/x.gif" is sub/x.gif)
+    // or, from '-', as an option: it is given the partial as "file:" and an absolute path, so the
+    // file it writes is the one renamed or removed here, whatever OUT is called.
+    std::error_code error;
+    fs::path absolute = fs::absolute(out, error);
+    if (error) return make_error(out, "cannot find the output's folder: " + error.message());
+    sink->partial_ = absolute.string() + ".partial" + unique_suffix();
     sink->ffprobe_ = find_on_path("ffprobe");
     char log_name[] = "/tmp/doodle-ffmpeg-XXXXXX";
     int log_fd = mkstemp(log_name);
@@ -79,7 +85,7 @@ class VideoSink : public FrameSink {
                               "-loop", "0", "-f", "gif"})
         argv.push_back(arg);
     }
-    argv.push_back(sink->partial_);
+    argv.push_back("file:" + sink->partial_);
     auto program = FedProgram::start(argv, sink->log_path_);
     if (!program) {
       sink->abandon();
@@ -153,7 +159,7 @@ class VideoSink : public FrameSink {
     if (ffprobe_.empty()) return "";  // ffmpeg without ffprobe: the exit status and the size must do
     std::string packets;
     int status = run_program({ffprobe_, "-v", "error", "-select_streams", "v:0", "-count_packets", "-show_entries",
-                              "stream=nb_read_packets", "-of", "csv=p=0", partial_},
+                              "stream=nb_read_packets", "-of", "csv=p=0", "file:" + partial_},
                              false, [&](const std::string& line) { packets += line; });
     long counted = std::strtol(packets.c_str(), nullptr, 10);
     if (status != 0 || counted != long(frames_written_))
