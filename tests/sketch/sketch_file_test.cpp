@@ -218,6 +218,17 @@ TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
   EXPECT_FALSE(missing_folder);
 }
 
+// nlohmann stops at a NUL byte as at the end of the input: what follows it would be ignored.
+TEST(SketchFile, ANulByteIsRefusedWithItsLineAndColumn) {
+  std::string text = "{\"format\":\"motion-doodle\",\"version\":1,\"character\":{\"preset\":\"human\"}}";
+  EXPECT_EQ(error_of(text), "(no error)");
+  size_t column = text.size() + 1;
+  EXPECT_EQ(error_of(text + std::string(1, '\0') + "garbage"),
+            "invalid JSON at line 1, column " + std::to_string(column) + ": a NUL byte");
+  EXPECT_EQ(error_of("{\n  \"format\": \"motion-doodle\"" + std::string(1, '\0') + "}"),
+            "invalid JSON at line 2, column 28: a NUL byte");
+}
+
 TEST(JsonText, ADumpOfBytesThatAreNotUtf8IsValidUtf8) {
   nlohmann::json value = {{"message", std::string("walk\xff\xfe.json: bad")}};
   std::string text;

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "test_support.hpp"
@@ -174,6 +175,26 @@ TEST_F(Trust, DataFilesNameFilesInsideTheirFolderOnly) {
   ASSERT_TRUE(w) << w.error().text();
   EXPECT_TRUE((*w)->gesture_examples.empty());
   EXPECT_NE(all_errors(**w).find("gestures[0].motion: \"../../escape\" is not a motion name"), std::string::npos)
+      << all_errors(**w);
+}
+
+// A vocabulary's JSON is read as a sketch file is: a NUL byte does not end it (what follows would
+// be ignored), and a file larger than a sketch may be is refused before it is read.
+TEST_F(Trust, AVocabularyFileWithANulByteOrTooLargeIsRefused) {
+  fs::path dir = make_vocabulary(root, "nul", R"({"plugins": [], "thresholds": {}})");
+  std::ofstream(dir / "vocabulary.json", std::ios::binary) << R"({"plugins": []})" << '\0' << "garbage";
+  auto v = load_vocabulary_directory(dir.string());
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().text().find("vocabulary.json: invalid JSON at line 1, column 16: a NUL byte"), std::string::npos)
+      << v.error().text();
+
+  fs::path big = make_vocabulary(root, "big", R"({"plugins": []})");
+  std::ofstream(big / "gestures.json") << "{";
+  fs::resize_file(big / "gestures.json", 300u << 20);  // sparse: nothing is written
+  auto w = load_vocabulary_directory(big.string());
+  ASSERT_TRUE(w) << w.error().text();
+  EXPECT_TRUE((*w)->gesture_examples.empty());
+  EXPECT_NE(all_errors(**w).find("gestures.json: file too large (314572800 bytes)"), std::string::npos)
       << all_errors(**w);
 }
 

@@ -11,6 +11,8 @@ namespace doodle {
 
 // The parsed document, or what is wrong and where ("invalid JSON at line 3, column 7 (...)",
 // "character.preset: key given twice"). The Diagnostic has no file: callers prefix it.
+// A NUL byte anywhere is refused ("invalid JSON at line 1, column 90: a NUL byte"): nlohmann would
+// take it for the end of the input and ignore whatever follows.
 Result<nlohmann::json> parse_json_text(std::string_view text, int max_depth = 64);
 
 // `value` as JSON text (indent as nlohmann's dump: -1 compact), always valid UTF-8: a string with

@@ -112,6 +112,8 @@ class PlaceTrackingSax {
 }  // namespace
 
 Result<json> parse_json_text(std::string_view text, int max_depth) {
+  if (size_t nul = text.find('\0'); nul != std::string_view::npos)
+    return make_error("", "invalid JSON at " + line_and_column(text, nul) + ": a NUL byte");
   if (int depth = max_nesting(text); depth > max_depth)
     return make_error("", "nested " + std::to_string(depth) + " levels deep (at most " + std::to_string(max_depth) +
                               ")");

@@ -1,5 +1,6 @@
 // Loads a vocabulary directory: vocabulary.json (plugins, thresholds, preset, programs folder),
 // the plugins it names and its keyframe programs. What fails is listed, the rest still loads.
+#include <doodle/files.hpp>
 #include <doodle/json_text.hpp>
 #include <doodle/number_range.hpp>
 #include <doodle/thresholds.hpp>
@@ -21,14 +22,12 @@ using nlohmann::json;
 // A leg length far outside a character's scales every jump line to nothing or to the sky.
 constexpr NumberRange kPresetLegLengthRange{0.05, 10, "m"};
 
+// A vocabulary's JSON files are bounded as a sketch file is (a hostile gestures.json of 300 MB
+// would otherwise be read whole), and a folder, a pipe or a device is refused unopened.
 Result<json> read_json_file(const fs::path& path) {
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) return make_error(path.string(), "cannot open file (not a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error(path.string(), "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  auto parsed = parse_json_text(text.str());
+  auto text = read_text_file(path.string(), SketchLimits{}.max_bytes, "JSON file");
+  if (!text) return text.error();
+  auto parsed = parse_json_text(*text);
   if (!parsed) return make_error(path.string(), parsed.error().text());
   return parsed;
 }
