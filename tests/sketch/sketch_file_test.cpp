@@ -218,6 +218,21 @@ TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
   EXPECT_FALSE(missing_folder);
 }
 
+TEST(AtomicWriter, AReplacedFileKeepsItsPermissions) {
+  namespace fs = std::filesystem;
+  fs::path dir = test::scratch_folder("atomic-mode");
+  std::string path = (dir / "private.glb").string();
+  ASSERT_TRUE(write_file_atomically(path, "old"));
+  struct stat info {};
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0644u) << "a new file";
+  ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+  ASSERT_TRUE(write_file_atomically(path, "new"));
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0600u) << "replacing a private file must not make it readable by others";
+  fs::remove_all(dir);
+}
+
 // nlohmann stops at a NUL byte as at the end of the input: what follows it would be ignored.
 TEST(SketchFile, ANulByteIsRefusedWithItsLineAndColumn) {
   std::string text = "{\"format\":\"motion-doodle\",\"version\":1,\"character\":{\"preset\":\"human\"}}";

@@ -11,7 +11,7 @@ namespace doodle {
 // Writes `bytes` to a temporary with a unique name in the target's folder, fsyncs it, renames it
 // over `path` and fsyncs the folder. On any failure (full disk, read-only folder, a directory in
 // the way) the temporary is removed, an earlier file at `path` is untouched, and the error says
-// what failed.
+// what failed. A file that is replaced keeps its permission bits.
 Result<bool> write_file_atomically(const std::string& path, std::string_view bytes);
 
 // The bytes of a regular file of at most max_bytes; a folder, a pipe or a device is refused

@@ -27,7 +27,10 @@ Result<bool> write_file_atomically(const std::string& path, std::string_view byt
   name.push_back('\0');
   int fd = ::mkstemp(name.data());
   if (fd < 0) return make_error(path, std::string("cannot write: ") + std::strerror(errno));
-  ::fchmod(fd, 0644);
+  // A file that is replaced keeps its permissions (a private 0600 export stays private); a new
+  // one gets 0644.
+  struct stat existing {};
+  ::fchmod(fd, ::stat(path.c_str(), &existing) == 0 ? existing.st_mode & 07777 : 0644);
   auto fail = [&](const char* what, int code) -> Result<bool> {
     ::unlink(name.data());
     return make_error(path, std::string("cannot write (") + what + "): " + std::strerror(code));
