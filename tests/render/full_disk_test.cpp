@@ -70,6 +70,29 @@ TEST_P(FullDisk, FailsWithExit1AndKeepsTheEarlierOutput) {
   EXPECT_EQ(run.listing.find(".tmp"), std::string::npos) << "a temporary was left:\n" << run.listing;
 }
 
+// `vocab sheet` writes one picture per gesture (about 90 KB for the human): on a 64 KiB disk it
+// fails and leaves neither a partial folder nor a staging one.
+TEST(FullDiskSheet, AGestureSheetThatDoesNotFitLeavesNoFolder) {
+  fs::path disk = fs::temp_directory_path() / ("doodle-full-disk-sheet-" + std::to_string(::getpid()));
+  fs::create_directories(disk);
+  std::string script = "mount -t tmpfs -o size=64k tmpfs " + disk.string() + " || exit 99; cd " + disk.string() +
+                       " && { " + test::doodle_executable() + " vocab sheet human -o " + disk.string() +
+                       "/sheet >/dev/null; echo \"exit=$?\"; ls -A; }";
+  fs::path script_file = disk.string() + ".sh";
+  std::ofstream(script_file) << script << "\n";
+  std::string out, err;
+  int code = test::run_command("unshare -rm sh " + script_file.string(), &out, &err);
+  fs::remove_all(disk);
+  fs::remove(script_file);
+  if (code == 99 || out.find("exit=") == std::string::npos) {
+    if (test::tools_required()) FAIL() << "cannot mount a tmpfs with unshare: " << err;
+    GTEST_SKIP() << "cannot mount a tmpfs with unshare here: " << err;
+  }
+  EXPECT_NE(out.find("exit=1"), std::string::npos) << out << err;
+  EXPECT_NE(err.find("doodle: error: "), std::string::npos) << err;
+  EXPECT_EQ(out.find("sheet"), std::string::npos) << "a partial sheet or its staging folder was left:\n" << out;
+}
+
 INSTANTIATE_TEST_SUITE_P(EveryOutput, FullDisk, ::testing::Values("out.mp4", "out.gif", "frames", "out.glb", "out.gltf", "out.bvh"),
                          [](const auto& info) {
                            std::string name = info.param;

@@ -198,6 +198,19 @@ TEST_F(Trust, AVocabularyFileWithANulByteOrTooLargeIsRefused) {
       << all_errors(**w);
 }
 
+// A vocabulary.json that is a FIFO is listed, and loading it says what it is (and does not block).
+TEST_F(Trust, AVocabularyWhoseFileIsAPipeIsNamedAsSuch) {
+  fs::path dir = root / "data/doodle/vocabularies/piped";
+  fs::create_directories(dir / "programs");
+  ASSERT_EQ(::mkfifo((dir / "vocabulary.json").c_str(), 0600), 0);
+  auto names = list_vocabularies();
+  EXPECT_NE(std::find(names.begin(), names.end(), "piped"), names.end());
+  auto v = load_vocabulary("piped");
+  ASSERT_FALSE(v);
+  EXPECT_NE(v.error().text().find("piped/vocabulary.json: is not a regular file"), std::string::npos)
+      << v.error().text();
+}
+
 // The whole attack from the command line: a sketch that names a path, and a working directory
 // that holds a human/ vocabulary with a hostile plugin.
 TEST_F(Trust, TheCommandLineRunsNoCodeFromTheSketchOrTheWorkingDirectory) {

@@ -9,6 +9,12 @@
 #include <doodle/json_text.hpp>
 #include <doodle/vocabulary.hpp>
 
+#include <stdlib.h>
+#include <sys/stat.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -99,23 +105,54 @@ int sheet(const Args& args) {
   print_plugin_messages(v);
   if (v.gesture_examples.empty()) return report_error(args, v.path, "this vocabulary has no gestures.json examples");
   namespace fs = std::filesystem;
-  fs::path dir = args.get("-o");
+  fs::path dir = fs::path(args.get("-o")).lexically_normal();
+  if (dir.filename().empty()) dir = dir.parent_path();
   std::error_code error;
-  fs::create_directories(dir, error);
-  if (error) return report_error(args, dir.string(), "cannot create the folder: " + error.message());
+  if (fs::exists(dir, error) && !fs::is_directory(dir, error))
+    return report_error(args, dir.string(), "is a file, not a folder for the pictures");
+  fs::path parent = dir.parent_path().empty() ? fs::path(".") : dir.parent_path();
+  fs::create_directories(parent, error);
+  if (error) return report_error(args, parent.string(), "cannot create the folder: " + error.message());
+  // The pictures are written into a staging folder beside DIR and moved in once all are written:
+  // a full disk leaves no partial sheet behind, and an earlier one as it was.
+  std::string pattern = (parent / ("." + dir.filename().string() + ".partial-XXXXXX")).string();
+  std::vector<char> staging_name(pattern.begin(), pattern.end());
+  staging_name.push_back('\0');
+  if (!::mkdtemp(staging_name.data()))
+    return report_error(args, dir.string(), std::string("cannot create a staging folder beside it: ") + std::strerror(errno));
+  fs::path staging = staging_name.data();
+  ::chmod(staging.c_str(), 0755);  // it may become DIR itself
+  auto fail = [&](const std::string& file, const std::string& message) {
+    std::error_code ignored;
+    fs::remove_all(staging, ignored);
+    return report_error(args, file, message);
+  };
+  std::vector<std::string> lines, names;
   for (const GestureExample& example : v.gesture_examples) {
     GesturePicture picture = picture_of_gesture(example, v, width, height);
     std::string svg = draw_list_svg(picture.list, picture.camera, width, height, float(height) / 260.0f, picture.labels);
     // The loader refuses names that are not names; checked again here, where one becomes a file.
-    if (!is_valid_name(example.motion)) return report_error(args, v.path, "gesture '" + example.motion + "' is not a name");
-    fs::path file = dir / (example.motion + ".svg");
-    if (auto written = write_file_atomically(file.string(), svg); !written)
-      return report_error(args, "", "cannot write the picture: " + written.error().text());
+    if (!is_valid_name(example.motion)) return fail(v.path, "gesture '" + example.motion + "' is not a name");
+    std::string name = example.motion + ".svg";
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+    if (auto written = write_file_atomically((staging / name).string(), svg); !written)
+      return fail("", "cannot write the picture: " + written.error().text());
     bool shown = false;
     for (const Motion& m : picture.recognition.motions) shown |= m.type == example.motion;
-    std::cout << file.string() << (shown ? "" : "   (warning: the example is not recognized as " + example.motion + ")")
-              << "\n";
+    lines.push_back((dir / name).string() +
+                    (shown ? "" : "   (warning: the example is not recognized as " + example.motion + ")"));
   }
+  if (!fs::exists(dir, error)) {
+    fs::rename(staging, dir, error);
+    if (error) return fail(dir.string(), "cannot move the pictures into place: " + error.message());
+  } else {
+    for (const std::string& name : names) {
+      fs::rename(staging / name, dir / name, error);
+      if (error) return fail((dir / name).string(), "cannot move the picture into place: " + error.message());
+    }
+    fs::remove_all(staging, error);
+  }
+  for (const std::string& line : lines) std::cout << line << "\n";
   return kExitOk;
 }
 

@@ -39,7 +39,9 @@ fs::path resolve_vocabulary_dir(const std::string& name) {
   std::error_code error;
   for (const auto& dir : vocabulary_search_path()) {
     fs::path candidate = fs::path(dir) / name;
-    if (fs::is_regular_file(candidate / "vocabulary.json", error)) return candidate;
+    // Found as `vocab list` finds it: a vocabulary.json that is a pipe or a device is this
+    // vocabulary, refused by its reader ("not a regular file"), not "no such vocabulary".
+    if (fs::exists(candidate / "vocabulary.json", error)) return candidate;
   }
   return {};
 }
