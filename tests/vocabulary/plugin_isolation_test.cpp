@@ -44,6 +44,15 @@ class PluginIsolation : public ::testing::Test {
   fs::path vocabulary_with(const std::string& hostile) {
     return user.add_vocabulary("mine", R"({"plugins": ["locomotion", ")" + hostile + R"("]})");
   }
+  // Runs `recognize --allow-plugins` on a walking step, then an arc 4 m high (which `fragile`, after
+  // passing its trial, crashes on): the exit status, and stdout and stderr in `output`.
+  int recognize_crashing_sketch(std::string& output) {
+    fs::path sketch = user.root / "sketch.json";
+    std::ofstream(sketch) << R"({"format": "motion-doodle", "version": 1, "vocabulary": "mine",
+      "character": {"preset": "human"}, "motion": )" +
+                                 json_of({arc(0, 0.6, 0.2, 0), arc(0.6, 2.6, 4.0, 0.36)}) + "}";
+    return test::run_argv({test::doodle_executable(), "recognize", "--allow-plugins", sketch.string()}, &output, true);
+  }
   test::ScratchUser user{"isolation"};
 };
 
@@ -95,15 +104,28 @@ TEST_F(PluginIsolation, ABundledPluginPassesItsTrialRun) {
   EXPECT_EQ((*v)->plugin_paths.size(), (*v)->plugin_names.size());
 }
 
+// The crash report is written by a signal handler, which escapes nothing: a newline in the plugin
+// folder's name must already be escaped in the label it writes, so the report stays one line.
+TEST_F(PluginIsolation, ACrashReportStaysOneLineWhateverThePluginFolderIsCalled) {
+  vocabulary_with("fragile");
+  fs::path odd = user.root / "odd\nfolder";
+  fs::create_directories(odd);
+  fs::copy_file(test::binary_path("test-plugins/fragile.so"), odd / "fragile.so");
+  ::setenv("DOODLE_PLUGIN_PATH", odd.c_str(), 1);
+  std::string output;
+  int code = recognize_crashing_sketch(output);
+  ::setenv("DOODLE_PLUGIN_PATH", test::binary_path("test-plugins").c_str(), 1);
+  EXPECT_NE(code, 0) << output;
+  EXPECT_NE(output.find("odd\\nfolder/fragile.so) crashed with SIGSEGV in identify of motion 'fragile'"),
+            std::string::npos)
+      << output;
+  EXPECT_EQ(output.find("odd\nfolder"), std::string::npos) << output;
+}
+
 TEST_F(PluginIsolation, APluginThatCrashesAfterItsTrialIsNamedByTheCommandLine) {
   vocabulary_with("fragile");
-  // A walking step, then an arc 4 m high: `fragile` passes its trial and crashes on the arc.
-  fs::path sketch = user.root / "sketch.json";
-  std::ofstream(sketch) << R"({"format": "motion-doodle", "version": 1, "vocabulary": "mine",
-      "character": {"preset": "human"}, "motion": )" +
-                               json_of({arc(0, 0.6, 0.2, 0), arc(0.6, 2.6, 4.0, 0.36)}) + "}";
   std::string output;
-  int code = test::run_argv({test::doodle_executable(), "recognize", "--allow-plugins", sketch.string()}, &output, true);
+  int code = recognize_crashing_sketch(output);
   EXPECT_NE(code, 0) << output;
   std::string module = test::binary_path("test-plugins/fragile.so");
   EXPECT_NE(output.find("doodle: error: plugin 'fragile' (" + module +
@@ -111,6 +133,7 @@ TEST_F(PluginIsolation, APluginThatCrashesAfterItsTrialIsNamedByTheCommandLine) 
             std::string::npos)
       << output;
   // Without the arc it crashes on, the same vocabulary recognizes the step.
+  fs::path sketch = user.root / "sketch.json";
   std::ofstream(sketch) << R"({"format": "motion-doodle", "version": 1, "vocabulary": "mine",
       "character": {"preset": "human"}, "motion": )" + json_of({arc(0, 0.6, 0.2, 0)}) + "}";
   code = test::run_argv({test::doodle_executable(), "recognize", "--json", "--allow-plugins", sketch.string()}, &output);

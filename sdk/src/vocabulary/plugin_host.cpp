@@ -48,9 +48,10 @@ struct GuardedMotion {
 }  // namespace
 
 // "plugin 'x' (/path/x.so)": how crash reports and trial refusals name a plugin, by the name the
-// vocabulary gives it (its file's stem) and its module.
+// vocabulary gives it (its file's stem) and its module. Printable already (a newline in a plugin
+// folder's name stays escaped): the crash handler writes it as it is, without escaping anything.
 std::string plugin_label(const std::string& path) {
-  return "plugin '" + fs::path(path).stem().string() + "' (" + path + ")";
+  return printable_line("plugin '" + fs::path(path).stem().string() + "' (" + path + ")");
 }
 
 // Owns the doodle_host handed to the plugin (its address is what the plugin may keep until deinit
