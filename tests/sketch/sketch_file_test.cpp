@@ -1,5 +1,7 @@
 // Sketch file reader and writer: round trips, located errors, and survival on hostile input.
 #include <doodle/files.hpp>
+#include <doodle/json_text.hpp>
+#include <doodle/printable_text.hpp>
 #include <doodle/sketch.hpp>
 #include <gtest/gtest.h>
 
@@ -214,6 +216,49 @@ TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
   fs::remove_all(dir);
   auto missing_folder = write_file_atomically((dir / "gone/x.json").string(), "new");
   EXPECT_FALSE(missing_folder);
+}
+
+TEST(AtomicWriter, AReplacedFileKeepsItsPermissions) {
+  namespace fs = std::filesystem;
+  fs::path dir = test::scratch_folder("atomic-mode");
+  std::string path = (dir / "private.glb").string();
+  ASSERT_TRUE(write_file_atomically(path, "old"));
+  struct stat info {};
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0644u) << "a new file";
+  ASSERT_EQ(::chmod(path.c_str(), 0600), 0);
+  ASSERT_TRUE(write_file_atomically(path, "new"));
+  ASSERT_EQ(::stat(path.c_str(), &info), 0);
+  EXPECT_EQ(info.st_mode & 07777, 0600u) << "replacing a private file must not make it readable by others";
+  fs::remove_all(dir);
+}
+
+// nlohmann stops at a NUL byte as at the end of the input: what follows it would be ignored.
+TEST(SketchFile, ANulByteIsRefusedWithItsLineAndColumn) {
+  std::string text = "{\"format\":\"motion-doodle\",\"version\":1,\"character\":{\"preset\":\"human\"}}";
+  EXPECT_EQ(error_of(text), "(no error)");
+  size_t column = text.size() + 1;
+  EXPECT_EQ(error_of(text + std::string(1, '\0') + "garbage"),
+            "invalid JSON at line 1, column " + std::to_string(column) + ": a NUL byte");
+  EXPECT_EQ(error_of("{\n  \"format\": \"motion-doodle\"" + std::string(1, '\0') + "}"),
+            "invalid JSON at line 2, column 28: a NUL byte");
+}
+
+TEST(JsonText, ADumpOfBytesThatAreNotUtf8IsValidUtf8) {
+  nlohmann::json value = {{"message", std::string("walk\xff\xfe.json: bad")}};
+  std::string text;
+  ASSERT_NO_THROW(text = dump_json(value));
+  EXPECT_EQ(text, "{\"message\":\"walk\xef\xbf\xbd\xef\xbf\xbd.json: bad\"}");
+  EXPECT_TRUE(nlohmann::json::accept(text));
+}
+
+TEST(PrintableText, ControlCharactersAndBytesThatAreNotUtf8AreEscaped) {
+  EXPECT_EQ(printable_line("walk.json: ok"), "walk.json: ok");
+  EXPECT_EQ(printable_line("d\xc3\xa9j\xc3\xa0 \xe2\x86\x92 \xf0\x9f\x98\x80"), "d\xc3\xa9j\xc3\xa0 \xe2\x86\x92 \xf0\x9f\x98\x80");
+  EXPECT_EQ(printable_line(std::string("a\nb\tc\rd") + std::string(1, '\0') + "e\x1b[31m\x7f"),
+            "a\\nb\\tc\\rd\\x00e\\x1b[31m\\x7f");
+  EXPECT_EQ(printable_line("\xff\xc3(\xe2\x82\xc0\x80\xed\xa0\x80"), "\\xff\\xc3(\\xe2\\x82\\xc0\\x80\\xed\\xa0\\x80");
+  EXPECT_EQ(printable_line("\xc2\x85next"), "\\u0085next");
 }
 
 TEST(SketchFile, RejectsNonFiniteAndHugeValues) {

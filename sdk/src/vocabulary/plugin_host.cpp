@@ -5,6 +5,7 @@
 #include "vocabulary/plugin_host.hpp"
 
 #include <doodle/plugin_calls.hpp>
+#include <doodle/printable_text.hpp>
 
 #include <dlfcn.h>
 
@@ -47,9 +48,10 @@ struct GuardedMotion {
 }  // namespace
 
 // "plugin 'x' (/path/x.so)": how crash reports and trial refusals name a plugin, by the name the
-// vocabulary gives it (its file's stem) and its module.
+// vocabulary gives it (its file's stem) and its module. Printable already (a newline in a plugin
+// folder's name stays escaped): the crash handler writes it as it is, without escaping anything.
 std::string plugin_label(const std::string& path) {
-  return "plugin '" + fs::path(path).stem().string() + "' (" + path + ")";
+  return printable_line("plugin '" + fs::path(path).stem().string() + "' (" + path + ")");
 }
 
 // Owns the doodle_host handed to the plugin (its address is what the plugin may keep until deinit
@@ -102,7 +104,7 @@ void add_message(LoadedPlugin& plugin, PluginMessage::Severity severity, const c
   PluginMessage message{plugin.name, plugin.path, severity, one_line(text)};
   std::lock_guard lock(plugin.mutex);
   if (!plugin.loading) {
-    std::fprintf(stderr, "doodle: %s\n", message.line().c_str());
+    std::fprintf(stderr, "doodle: %s\n", printable_line(message.line()).c_str());
     return;
   }
   auto& kept = plugin.loading->messages;
@@ -116,7 +118,8 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   LoadedPlugin& plugin = plugin_of(host_data);
   std::lock_guard lock(plugin.mutex);
   if (!plugin.loading) {
-    std::fprintf(stderr, "doodle: %s: register_motion after init returned: refused\n", plugin.path.c_str());
+    std::fprintf(stderr, "doodle: %s: register_motion after init returned: refused\n",
+                 printable_line(plugin.path).c_str());
     return 1;
   }
   Registration& reg = *plugin.loading;

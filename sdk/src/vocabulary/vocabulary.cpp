@@ -1,5 +1,6 @@
 // Loads a vocabulary directory: vocabulary.json (plugins, thresholds, preset, programs folder),
 // the plugins it names and its keyframe programs. What fails is listed, the rest still loads.
+#include <doodle/files.hpp>
 #include <doodle/json_text.hpp>
 #include <doodle/number_range.hpp>
 #include <doodle/thresholds.hpp>
@@ -21,14 +22,12 @@ using nlohmann::json;
 // A leg length far outside a character's scales every jump line to nothing or to the sky.
 constexpr NumberRange kPresetLegLengthRange{0.05, 10, "m"};
 
+// A vocabulary's JSON files are bounded as a sketch file is (a hostile gestures.json of 300 MB
+// would otherwise be read whole), and a folder, a pipe or a device is refused unopened.
 Result<json> read_json_file(const fs::path& path) {
-  std::error_code error;
-  if (!fs::is_regular_file(path, error)) return make_error(path.string(), "cannot open file (not a regular file)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error(path.string(), "cannot open file");
-  std::stringstream text;
-  text << in.rdbuf();
-  auto parsed = parse_json_text(text.str());
+  auto text = read_text_file(path.string(), SketchLimits{}.max_bytes, "JSON file");
+  if (!text) return text.error();
+  auto parsed = parse_json_text(*text);
   if (!parsed) return make_error(path.string(), parsed.error().text());
   return parsed;
 }
@@ -40,7 +39,9 @@ fs::path resolve_vocabulary_dir(const std::string& name) {
   std::error_code error;
   for (const auto& dir : vocabulary_search_path()) {
     fs::path candidate = fs::path(dir) / name;
-    if (fs::is_regular_file(candidate / "vocabulary.json", error)) return candidate;
+    // Found as `vocab list` finds it: a vocabulary.json that is a pipe or a device is this
+    // vocabulary, refused by its reader ("not a regular file"), not "no such vocabulary".
+    if (fs::exists(candidate / "vocabulary.json", error)) return candidate;
   }
   return {};
 }
@@ -180,7 +181,7 @@ void load_gesture_examples(Vocabulary& vocabulary, const fs::path& file, bool na
       continue;
     }
     if (!is_valid_name(item["motion"].get<std::string>())) {
-      vocabulary.errors.push_back(make_error(file.string(), where + ".motion: " + item["motion"].dump() +
+      vocabulary.errors.push_back(make_error(file.string(), where + ".motion: " + dump_json(item["motion"]) +
                                                                 " is not a motion name (letters, digits, '_' and '-')"));
       continue;
     }
@@ -277,7 +278,7 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
   if (!plugins.is_array()) vocabulary->errors.push_back(make_error(file.string(), "plugins: must be an array of names"));
   for (const auto& plugin : plugins.is_array() ? plugins : json::array()) {
     if (!plugin.is_string()) {
-      vocabulary->errors.push_back(make_error(file.string(), "plugins: " + plugin.dump() + " is not a name"));
+      vocabulary->errors.push_back(make_error(file.string(), "plugins: " + dump_json(plugin) + " is not a name"));
       continue;
     }
     std::string name = plugin.get<std::string>();
@@ -341,7 +342,7 @@ Result<CharacterSketch> load_preset_character(const Vocabulary& vocabulary, cons
   }
   auto root = read_json_file(file);
   if (!root) return root.error();
-  std::string text = json{{"format", "motion-doodle"}, {"version", 1}, {"character", *root}}.dump();
+  std::string text = dump_json(json{{"format", "motion-doodle"}, {"version", 1}, {"character", *root}});
   auto sketch = parse_sketch(text);
   if (!sketch) return make_error(file.string(), sketch.error().text());
   return sketch->character;
