@@ -3,6 +3,7 @@
 // replacing an approved module with other code asks again, whatever its size and times say (a
 // probe replaced one with code of the same size and put its old modification time back).
 #include <doodle/files.hpp>
+#include <doodle/json_text.hpp>
 #include <doodle/vocabulary.hpp>
 
 #include <openssl/evp.h>
@@ -97,7 +98,7 @@ Result<bool> approve_plugin(const std::string& module_path) {
   std::error_code error;
   fs::create_directories(file.parent_path(), error);
   if (error) return make_error(file.parent_path().string(), "cannot create: " + error.message());
-  return write_file_atomically(file.string(), json{{"approved", approved}}.dump(2) + "\n");
+  return write_file_atomically(file.string(), dump_json(json{{"approved", approved}}, 2) + "\n");
 }
 
 }  // namespace doodle
