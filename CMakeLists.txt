@@ -57,6 +57,8 @@ add_subdirectory(plugins)
 add_subdirectory(editor)
 install(DIRECTORY vocabularies/ DESTINATION ${DOODLE_INSTALL_DATA_DIR}/vocabularies)
 install(DIRECTORY examples/ DESTINATION ${DOODLE_INSTALL_DATA_DIR}/examples)
+# The documentation, for the editor's Help > Documentation to point at.
+install(DIRECTORY docs/ DESTINATION ${DOODLE_INSTALL_DATA_DIR}/docs)
 
 if(DOODLE_TESTS)
   enable_testing()

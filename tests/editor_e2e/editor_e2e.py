@@ -380,6 +380,11 @@ def main():
     home = tempfile.mkdtemp(prefix="doodle-e2e-home-")
     ENV = dict(os.environ, HOME=home)
     ENV.pop("XDG_DATA_HOME", None)
+    ENV.pop("XDG_CONFIG_HOME", None)
+    # A user who has seen the getting-started guide (the first run opens it over the canvas).
+    os.makedirs(os.path.join(home, ".config/doodle"), exist_ok=True)
+    with open(os.path.join(home, ".config/doodle/editor.json"), "w") as f:
+        json.dump({"guide_seen": True}, f)
     xvfb, display = start_xvfb()
     if xvfb is None:
         return skip(f"Xvfb could not start ({display}); its log: {tail(os.path.join(OUT, 'xvfb.log'))}")

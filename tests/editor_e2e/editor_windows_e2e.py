@@ -390,22 +390,40 @@ def export_in_process():
     editor.kill()
 
 
-def main():
+def run_window_tests(name, tests, guide_seen=True):
+    """Runs tests(home) on an Xvfb of its own with a temporary HOME (the first run's guide already
+    seen unless guide_seen is False), and the verdict; SKIP without Xvfb, xdotool or import."""
     for tool in ("Xvfb", "xdotool", "import"):
         if not shutil.which(tool):
             return e2e.skip(f"{tool} is not installed (apt-get install xvfb xdotool imagemagick)")
     if not os.access(DOODLE, os.X_OK):
         return e2e.skip(f"{DOODLE} is not built")
     os.makedirs(OUT, exist_ok=True)
-    home = tempfile.mkdtemp(prefix="doodle-windows-home-")
+    home = tempfile.mkdtemp(prefix=f"doodle-{name}-home-")
     e2e.ENV = dict(os.environ, HOME=home)
     e2e.ENV.pop("XDG_DATA_HOME", None)
+    e2e.ENV.pop("XDG_CONFIG_HOME", None)
+    if guide_seen:  # a user who has seen the getting-started guide (the first run opens it over the canvas)
+        os.makedirs(os.path.join(home, ".config/doodle"), exist_ok=True)
+        with open(os.path.join(home, ".config/doodle/editor.json"), "w") as f:
+            json.dump({"guide_seen": True}, f)
     xvfb, display = e2e.start_xvfb()
     if xvfb is None:
         return e2e.skip(f"Xvfb could not start ({display}); its log: {tail(os.path.join(OUT, 'xvfb.log'))}")
     e2e.ENV["DISPLAY"] = display
     started = time.time()
     try:
+        tests(home)
+    finally:
+        xvfb.terminate()
+        xvfb.wait()
+        shutil.rmtree(home, ignore_errors=True)
+    print(f"{name} tests took {time.time() - started:.1f} s")
+    return e2e.verdict()
+
+
+def main():
+    def tests(home):
         (long_path, long_points), (days_path, days_points) = long_doodles()
         print(f"400-step doodle: {os.path.getsize(long_path) / 1024:.0f} KB, {long_points} points", flush=True)
         open_draw_and_quit("400_steps", long_path, long_points)
@@ -414,12 +432,7 @@ def main():
         plugin_crash(home)
         taps()
         export_in_process()
-    finally:
-        xvfb.terminate()
-        xvfb.wait()
-        shutil.rmtree(home, ignore_errors=True)
-    print(f"window tests took {time.time() - started:.1f} s")
-    return e2e.verdict()
+    return run_window_tests("window", tests)
 
 
 if __name__ == "__main__":

@@ -98,12 +98,13 @@ bool valid_stroke(const TimedStroke& stroke, std::string* problem) {
   return true;
 }
 
-// The character as strokes: a preset becomes an empty sketched character first.
-void make_sketched(CharacterSketch& character) {
-  if (!character.preset.empty()) {
-    character.preset.clear();
-    character.strokes.clear();
-  }
+// The character as strokes: a preset becomes its own link strokes (`preset_links`), so that a
+// stroke drawn on it is an annotation; without them (the preset could not be loaded) the
+// sketch starts empty.
+void make_sketched(CharacterSketch& character, const std::vector<TimedStroke>& preset_links) {
+  if (character.preset.empty()) return;
+  character.preset.clear();
+  character.strokes = preset_links;
 }
 
 }  // namespace
@@ -127,7 +128,7 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
   }
   if (auto* c = std::get_if<edit::AddCharacterStroke>(&command)) {
     if (!valid_stroke(c->stroke, problem)) return false;
-    make_sketched(sketch.character);
+    make_sketched(sketch.character, c->preset_links);
     sketch.character.strokes.push_back(c->stroke);
     sketch.character.strokes_have_time = true;
     return true;
@@ -192,6 +193,11 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
     }
     bool changed = sketch.vocabulary != c->name;
     sketch.vocabulary = c->name;
+    if (c->use_preset && !c->preset.empty() && sketch.character.preset != c->preset) {
+      sketch.character = CharacterSketch{};
+      sketch.character.preset = c->preset;
+      return true;
+    }
     if (!sketch.character.preset.empty() && !c->preset.empty() && sketch.character.preset != c->preset) {
       sketch.character.preset = c->preset;
       changed = true;

@@ -31,15 +31,27 @@ DocumentContent from_file(SketchFile sketch, std::vector<Diagnostic>* problems =
 // ---------------------------------------------------------------------------------------------
 namespace edit {
 struct AddMotionStroke { TimedStroke stroke; };     // appended to the doodle (t already sketch time)
-struct AddCharacterStroke { TimedStroke stroke; };  // a link, or an annotation after the links
+// A link, or an annotation after the links. Drawn on a preset character, it is an annotation of
+// the preset: the preset becomes its own link strokes (`preset_links`, which the Document fills
+// in) with this stroke after them, bound to the nearest link as the paper does. A new character
+// is started only by RedrawCharacter.
+struct AddCharacterStroke {
+  TimedStroke stroke;
+  std::vector<TimedStroke> preset_links = {};
+};
 struct ClearMotion {};
 struct RedrawCharacter {};                          // forget the character: draw the links anew
 struct UsePresetCharacter { std::string preset; };  // "" = the vocabulary's own preset
 struct SetThreshold { std::string name; double value = 0; };
 struct ResetThresholds {};                          // drop every override
 // A preset character follows the vocabulary: `preset` is the new vocabulary's preset (the
-// Document fills it in); empty keeps the character as it is.
-struct SetVocabulary { std::string name; std::string preset; };
+// Document fills it in); empty keeps the character as it is. use_preset: a sketched character is
+// replaced by that preset in the same step (a human's strokes do not make a mech-bot).
+struct SetVocabulary {
+  std::string name;
+  std::string preset;
+  bool use_preset = false;
+};
 struct RemoveLastCharacterStroke {};
 // One stroke of a sketched character drawn again in its place (index from 0), so that the links
 // keep their order and the annotations stay annotations.

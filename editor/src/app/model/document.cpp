@@ -1,6 +1,8 @@
 // The document model: edits with undo/redo, files, drawing with live recognition, playback.
 #include "app/model/document.hpp"
 
+#include "app/model/file_browser.hpp"
+
 #include <doodle/files.hpp>
 
 #include <doodle/thresholds.hpp>
@@ -60,6 +62,12 @@ bool Document::apply(const EditCommand& original, bool merge) {
     }
     if (c->preset.empty()) c->preset = vocabulary.value()->character_preset;
   }
+  // A stroke on a preset is an annotation of it: the preset's own strokes go into the sketch first.
+  if (auto* c = std::get_if<edit::AddCharacterStroke>(&command);
+      c && !content_.sketch.character.preset.empty() && c->preset_links.empty() && scene_.vocabulary) {
+    if (auto preset = load_preset_character(*scene_.vocabulary, content_.sketch.character.preset))
+      c->preset_links = preset.value().strokes;
+  }
   DocumentContent next = content_;
   std::string problem;
   if (!apply_to(next, command, &problem)) {
@@ -91,6 +99,22 @@ bool Document::apply(const EditCommand& original, bool merge) {
   return true;
 }
 
+std::string Document::vocabulary_switch_warning(const std::string& name) {
+  const CharacterSketch& character = content_.sketch.character;
+  if (!character.preset.empty() || character.strokes.empty() || name == content_.sketch.vocabulary) return "";
+  auto next = library_.get(name);
+  if (!next || !scene_.vocabulary || next.value()->kind == scene_.vocabulary->kind) return "";
+  CharacterKind from = scene_.vocabulary->kind, to = next.value()->kind;
+  auto links = [](CharacterKind kind) {
+    return kind == CharacterKind::human ? std::string("head, torso, upper and lower arm, upper and lower leg, foot")
+                                        : std::string("head, torso, upper leg, lower leg, foot");
+  };
+  return "Your character was drawn as a " + std::string(to_string(from)) + " (" + std::to_string(link_count(from)) +
+         " links). A " + to_string(to) + " is drawn with " + std::to_string(link_count(to)) + " links (" + links(to) +
+         "), so these strokes will not make one. Use the " + next.value()->character_preset +
+         " preset, or keep the strokes and redraw the character after switching.";
+}
+
 void Document::set_content(DocumentContent content, uint64_t id, Stage from) {
   pen_cancel();
   stroke_to_redraw_ = -1;
@@ -118,7 +142,8 @@ bool Document::undo() { return step_history(undo_, redo_); }
 bool Document::redo() { return step_history(redo_, undo_); }
 
 std::string Document::display_name() const {
-  return path_.empty() ? "untitled" : fs::path(path_).filename().string();
+  if (!path_.empty()) return fs::path(path_).filename().string();
+  return copied_from_.empty() ? "untitled" : "untitled (copy of " + copied_from_ + ")";
 }
 
 std::string Document::title() const { return display_name() + (dirty() ? "*" : "") + " - doodle"; }
@@ -127,6 +152,7 @@ void Document::new_document() {
   undo_.clear();
   redo_.clear();
   path_.clear();
+  copied_from_.clear();
   state_id_ = saved_id_ = next_id_++;
   selected_motion_ = -1;
   playback = Playback{};
@@ -147,7 +173,9 @@ bool Document::open(const std::string& path) {
   }
   undo_.clear();
   redo_.clear();
-  path_ = path;
+  bool example = is_bundled_example(path);
+  path_ = example ? "" : path;
+  copied_from_ = example ? fs::path(path).filename().string() : "";
   state_id_ = saved_id_ = next_id_++;
   selected_motion_ = -1;
   playback = Playback{};
@@ -157,6 +185,7 @@ bool Document::open(const std::string& path) {
   set_content(from_file(std::move(sketch.value()), &problems), state_id_, Stage::vocabulary);
   for (const auto& problem : problems) log.warning(path + ": " + problem.text());
   mode_ = scene_.character.skeleton ? EditMode::motion : EditMode::character;
+  if (example) log.info("opened a copy of the example " + path + ": saving asks where to keep it");
   log.info("opened " + path + ": " + std::to_string(content_.sketch.motion.size()) + " motion strokes, " +
            std::to_string(scene_.recognition.motions.size()) + " motions; " + scene_.character.status);
   return true;
@@ -171,6 +200,12 @@ bool Document::save() {
 }
 
 bool Document::save_as(const std::string& path) {
+  if (is_bundled_example(path)) {
+    last_error_ = path + ": is in the bundled examples (" + bundled_data_dir("examples") +
+                  "); save your copy in a folder of your own";
+    log.error("could not save: " + last_error_);
+    return false;
+  }
   auto saved = save_sketch_file(path, to_file(content_));
   if (!saved) {
     last_error_ = path + ": " + saved.error().text();
@@ -178,6 +213,7 @@ bool Document::save_as(const std::string& path) {
     return false;
   }
   path_ = path;
+  copied_from_.clear();
   saved_id_ = state_id_;
   log.info("saved " + path);
   return true;
@@ -187,6 +223,7 @@ void Document::restore(DocumentContent content, const std::string& original_path
   undo_.clear();
   redo_.clear();
   path_ = original_path;
+  copied_from_.clear();
   saved_id_ = next_id_++;  // never equal to the restored state: it is unsaved
   selected_motion_ = -1;
   playback = Playback{};

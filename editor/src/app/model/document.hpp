@@ -43,10 +43,13 @@ class Document {
 
   // --- Files --------------------------------------------------------------------------------
   const std::string& path() const { return path_; }
-  std::string display_name() const;  // file name, or "untitled"
+  std::string display_name() const;  // file name, "untitled", or "untitled (copy of walk.json)"
   std::string title() const;         // "walk.json* - doodle" ('*': unsaved changes)
   void new_document();               // default content, empty history, not dirty
-  bool open(const std::string& path);  // false (and a log entry) when it cannot be read
+  // False (and a log entry) when it cannot be read. A bundled example (is_bundled_example) opens
+  // as an untitled copy: Save asks where, and nothing is written into the install.
+  bool open(const std::string& path);
+  const std::string& copied_from() const { return copied_from_; }  // the example's file name, or 
   bool save();                         // to path(); false without one or on failure
   // Names a file that does not exist yet: the first save() writes it.
   void set_path(const std::string& path) { path_ = path; }
@@ -63,6 +66,10 @@ class Document {
   // drops the overrides, which are now its own values.
   bool save_thresholds_to_vocabulary();
   double threshold_value(const std::string& name) const;  // effective value (override or vocabulary)
+  // What switching to vocabulary `name` would do to a sketched character drawn for another kind
+  // (a human's 7 links do not make a mech-bot), for the prompt before the switch; "" when the
+  // character survives it (a preset follows the vocabulary).
+  std::string vocabulary_switch_warning(const std::string& name);
 
   // --- Drawing ------------------------------------------------------------------------------
   EditMode mode() const { return mode_; }
@@ -128,6 +135,7 @@ class Document {
   std::vector<Snapshot> undo_, redo_;
   uint64_t state_id_ = 1, saved_id_ = 1, next_id_ = 2;
   std::string path_;
+  std::string copied_from_;
   std::string last_error_;
   EditMode mode_ = EditMode::motion;
   LiveDrawing live_;

@@ -21,6 +21,13 @@ ExportJobs::~ExportJobs() {
 }
 
 void ExportJobs::start(ExportKind kind, SketchFile sketch, const std::string& source, const std::string& out_path) {
+  RenderSettings settings = render_settings;
+  settings.fps = kind == ExportKind::video ? render_settings.fps : kExportFps;
+  start(kind, std::move(sketch), source, out_path, settings);
+}
+
+void ExportJobs::start(ExportKind kind, SketchFile sketch, const std::string& source, const std::string& out_path,
+                       const RenderSettings& settings) {
   std::lock_guard lock(mutex_);
   // Threads of exports that ended are joined here, so that a long session keeps none of them.
   for (auto it = jobs_.begin(); it != jobs_.end();) {
@@ -32,8 +39,9 @@ void ExportJobs::start(ExportKind kind, SketchFile sketch, const std::string& so
     }
   }
   Job& job = jobs_.emplace_back();
-  job.thread = std::thread([this, &job, kind, sketch = std::move(sketch), source, out_path,
-                            settings = render_settings] { run(job, kind, sketch, source, out_path, settings); });
+  job.thread = std::thread([this, &job, kind, sketch = std::move(sketch), source, out_path, settings] {
+    run(job, kind, sketch, source, out_path, settings);
+  });
 }
 
 void ExportJobs::run(Job& job, ExportKind kind, const SketchFile& sketch, const std::string& source,
@@ -55,7 +63,7 @@ void ExportJobs::run(Job& job, ExportKind kind, const SketchFile& sketch, const 
   if (scene) {
     written = kind == ExportKind::video
                   ? render_animation(*scene, source, out_path, settings, control)
-                  : export_animation_file(scene->animation, source, out_path, kExportFps, control);
+                  : export_animation_file(scene->animation, source, out_path, settings.fps, control);
   }
   outcome.ok = written.ok();
   outcome.cancelled = !written.ok() && job.cancel.load();

@@ -47,6 +47,10 @@ class ExportJobs {
   // Starts exporting `sketch` (the document as it is now; `source` names it in errors) to
   // out_path, with the settings `doodle render` and `doodle export` use by default. Returns at once.
   void start(ExportKind kind, SketchFile sketch, const std::string& source, const std::string& out_path);
+  // The same with the Export dialog's frame rate and size: `settings` for a render, settings.fps
+  // for an animation file's samples.
+  void start(ExportKind kind, SketchFile sketch, const std::string& source, const std::string& out_path,
+             const RenderSettings& settings);
   ExportStatus status() const;
   // The outcomes of the exports that ended since the last call, in the order they ended.
   std::vector<ExportOutcome> take_outcomes();

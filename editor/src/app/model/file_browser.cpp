@@ -2,6 +2,7 @@
 #include "app/model/file_browser.hpp"
 
 #include <doodle/files.hpp>
+#include <doodle/vocabulary.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -183,6 +184,31 @@ std::vector<std::string> add_recent(std::vector<std::string> recent, const std::
   recent.insert(recent.begin(), absolute);
   if (recent.size() > limit) recent.resize(limit);
   return recent;
+}
+
+bool is_inside_folder(const std::string& path, const std::string& folder) {
+  if (path.empty() || folder.empty()) return false;
+  std::error_code error;
+  fs::path file = fs::weakly_canonical(fs::absolute(path, error), error);
+  fs::path dir = fs::weakly_canonical(fs::absolute(folder, error), error);
+  if (error) return false;
+  if (dir.filename().empty()) dir = dir.parent_path();  // "/a/b/": its last element is ""
+  auto [dir_end, file_at] = std::mismatch(dir.begin(), dir.end(), file.begin(), file.end());
+  return dir_end == dir.end() && file_at != file.end();
+}
+
+bool is_bundled_example(const std::string& path) {
+  std::string examples = bundled_data_dir("examples");
+  return !examples.empty() && is_inside_folder(path, examples);
+}
+
+std::string user_documents_folder() {
+  std::error_code error;
+  if (const char* home = std::getenv("HOME"); home && fs::path(home).is_absolute()) {
+    if (fs::is_directory(fs::path(home) / "Documents", error)) return (fs::path(home) / "Documents").string();
+    if (fs::is_directory(home, error)) return home;
+  }
+  return fs::current_path(error).string();
 }
 
 std::vector<std::string> read_recent_files(const std::string& list_file) {

@@ -78,6 +78,15 @@ class FileBrowser {
   double last_press_time_ = 0;
 };
 
+// Whether `path` lies inside `folder` (both made absolute and lexically normal; symbolic links
+// in the folder's path are followed).
+bool is_inside_folder(const std::string& path, const std::string& folder);
+// A sketch of the bundled examples (the install's, or the source tree's): opened as a copy, never
+// written to.
+bool is_bundled_example(const std::string& path);
+// Where a user's new files go by default: ~/Documents when it is there, else ~, else the working folder.
+std::string user_documents_folder();
+
 // Recent files, most recent first, without duplicates, at most `limit`.
 std::vector<std::string> add_recent(std::vector<std::string> recent, const std::string& path, size_t limit = 10);
 // The list kept in `list_file` (a JSON array of paths); empty when missing or unreadable.

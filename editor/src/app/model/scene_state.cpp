@@ -124,7 +124,9 @@ void infer_character(SceneState& state, const DocumentContent& content) {
     size_t annotations = stages.strokes.size() - n;
     stages.status = std::string(stages.from_preset ? "The preset " : "Your ") + kind_name + " is ready" +
                     (annotations ? " (" + std::to_string(annotations) + " annotation" + (annotations == 1 ? ")" : "s)") : "") +
-                    (stages.from_preset ? "." : ". Draw annotations (eyes, a hat) or switch to Motion.");
+                    (stages.from_preset ? ". Strokes drawn on it in Character mode are annotations (eyes, a hat) bound to"
+                                          " the nearest link; Redraw character (Ctrl+R) draws a new one."
+                                        : ". Draw annotations (eyes, a hat) or switch to Motion.");
   } else {
     // Strokes counted from 1, and the advice names the strokes the failure is about rather than
     // the last one drawn: the culprit of "a second torso" may be stroke 4 of 7.

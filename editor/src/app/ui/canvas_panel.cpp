@@ -246,10 +246,8 @@ void draw_canvas_overlay(EditorUi& ui) {
     // Hints and status along the top of the canvas.
     const char* mode_text = document.drawing() ? "Motion: drawing..." : "Motion mode";
     draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), mode_text);
-    if (!scene.character.skeleton) {
-      add_wrapped_text(draw, ui, ui.canvas.y + 28, IM_COL32(200, 60, 40, 255),
-                       ("No character yet: " + scene.character.status).c_str());
-    } else if (scene.motion.points.empty() && !document.drawing()) {
+    // Without a character, draw_canvas_message says why, with the buttons that fix it.
+    if (scene.character.skeleton && scene.motion.points.empty() && !document.drawing()) {
       const char* hint = "Draw a motion from the character's feet: low arcs walk, high arcs jump, a loop at the top flips,"
                          " holding the pen still stands.";
       ImVec2 size = ImGui::CalcTextSize(hint);
@@ -260,8 +258,8 @@ void draw_canvas_overlay(EditorUi& ui) {
     std::snprintf(text, sizeof text, "Character mode: %d of %d links drawn", character.links_drawn(), character.links_needed);
     draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), text);
     float y = ui.canvas.y + 28;
-    y += add_wrapped_text(draw, ui, y, character.failed ? IM_COL32(200, 40, 40, 255) : IM_COL32(40, 110, 60, 255),
-                          character.status.c_str());
+    if (!character.failed) y += add_wrapped_text(draw, ui, y, IM_COL32(40, 110, 60, 255), character.status.c_str());
+    else y += ui.canvas_message_height;  // draw_canvas_message says it, with its buttons
     if (int redraw = document.stroke_to_redraw(); redraw >= 0) {
       std::snprintf(text, sizeof text, "Draw stroke %d again: it takes the place of the highlighted one.", redraw + 1);
       add_wrapped_text(draw, ui, y + 4, IM_COL32(150, 100, 0, 255), text);
@@ -293,6 +291,48 @@ void draw_canvas_overlay(EditorUi& ui) {
     }
   }
   draw->PopClipRect();
+}
+
+void draw_canvas_message(EditorUi& ui) {
+  Document& document = ui.document;
+  const CharacterStages& character = document.scene().character;
+  bool motion = document.mode() == EditMode::motion;
+  ui.canvas_message_height = 0;
+  ui.canvas_message.clear();
+  if (document.drawing() || (motion ? character.skeleton.has_value() : !character.failed)) return;
+  // A window of its own over the canvas's top: the message wraps at the canvas's width, and the
+  // fix is offered where the message is, not on another tab.
+  ImGui::SetNextWindowPos(ImVec2(ui.canvas.x + 6, ui.canvas.y + 26));
+  ImGui::SetNextWindowSize(ImVec2(std::max(120.0f, ui.canvas.w - 12), 0));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("##canvas_message", nullptr,
+               ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoSavedSettings |
+                   ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoFocusOnAppearing);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.78f, 0.16f, 0.1f, 1));
+  std::string text = (motion ? "No character yet: " : "") + character.status;
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+  note_widget(ui, "canvas.message");
+  ui.canvas_message = text;
+  const std::string& vocabulary = document.content().sketch.vocabulary;
+  std::string preset = document.scene().vocabulary ? document.scene().vocabulary->character_preset : vocabulary;
+  std::string use_preset = "Use the " + preset + " preset";
+  if (ImGui::Button(use_preset.c_str())) document.apply(edit::UsePresetCharacter{""});
+  note_widget(ui, "canvas.use_preset");
+  ImGui::SameLine();
+  if (ImGui::Button("Redraw character")) document.apply(edit::RedrawCharacter{});
+  note_widget(ui, "canvas.redraw_character");
+  if (character.culprits.size() == 1 && !character.from_preset) {
+    ImGui::SameLine();
+    std::string redraw = "Redraw stroke " + std::to_string(character.culprits[0] + 1);
+    if (ImGui::Button(redraw.c_str())) document.redraw_character_stroke(character.culprits[0]);
+  }
+  if (motion) {
+    ImGui::SameLine();
+    if (ImGui::Button("Character mode (C)")) document.set_mode(EditMode::character);
+  }
+  ui.canvas_message_height = ImGui::GetWindowHeight() + 4;
+  ImGui::End();
 }
 
 void process_canvas_input(EditorUi& ui) {

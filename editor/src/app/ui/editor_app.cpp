@@ -85,6 +85,12 @@ void start_session(EditorHost& app, const EditorOptions& options) {
   ui.autosaver = std::make_unique<Autosaver>(default_session_files());
   ui.recent_list_file = ui.autosaver->files().recent_files();
   ui.recent_files = read_recent_files(ui.recent_list_file);
+  // The editor's settings; the first run opens the getting-started guide.
+  ui.settings_file = default_editor_settings_file();
+  std::string settings_problem;
+  ui.settings = read_editor_settings(ui.settings_file, &settings_problem);
+  if (!settings_problem.empty()) document.log.error(settings_problem);
+  ui.show_guide = !ui.settings.guide_seen;
   if (const char* stats = std::getenv("DOODLE_EDITOR_STATS")) app.stats_path = stats;
   document.log.info("doodle editor: " + std::string(reinterpret_cast<const char*>(glGetString(GL_RENDERER))));
   if (!options.file.empty()) {
@@ -171,17 +177,22 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
     ImGui_ImplGlfw_NewFrame();
     feed_imgui_input(app, io);
     ImGui::NewFrame();
+    ui.widgets.clear();
     float width = io.DisplaySize.x, height = io.DisplaySize.y;
-    float menu_h = ImGui::GetFrameHeight(), tool_h = ImGui::GetFrameHeightWithSpacing() + 12;
+    float menu_h = ImGui::GetFrameHeight(), tool_h = ImGui::GetFrameHeightWithSpacing() * float(app.toolbar_rows) + 12;
     float right_w = std::min(400.0f, width * 0.34f), timeline_h = std::min(150.0f, height * 0.25f);
     Rect toolbar{0, menu_h, width, tool_h};
     Rect right{width - right_w, menu_h + tool_h, right_w, height - menu_h - tool_h};
     Rect timeline{0, height - timeline_h, width - right_w, timeline_h};
     ui.canvas = Rect{0, menu_h + tool_h, width - right_w, std::max(10.0f, height - menu_h - tool_h - timeline_h)};
-    if (!app.camera_placed) {
-      place_camera(ui);
+    if (!app.camera_placed || ui.fit_pending) {
+      fit_to_view(ui);
       app.camera_placed = true;
+      ui.fit_pending = false;
+    } else if (ui.canvas.w != app.canvas_w || ui.canvas.h != app.canvas_h) {
+      ui.camera = resized_view(ui.camera, app.canvas_w, app.canvas_h, ui.canvas.w, ui.canvas.h);
     }
+    app.canvas_w = ui.canvas.w, app.canvas_h = ui.canvas.h;
 
     handle_shortcuts(app);
     const bool was_drawing = ui.drawing;
@@ -203,6 +214,8 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
     draw_right_column(app, right);
     draw_timeline_panel(ui, timeline);
     draw_gesture_sheet(ui);
+    draw_canvas_message(ui);
+    draw_help_windows(app);
     if (ui.show_demo) ImGui::ShowDemoWindow(&ui.show_demo);
     draw_prompts(app);
     app.popup_enter = app.popup_escape = false;

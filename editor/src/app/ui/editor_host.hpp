@@ -24,6 +24,8 @@ struct EditorHost {
   double last_stats_write = 0;
   int last_right_tab_mode = -1;
   bool camera_placed = false;
+  double canvas_w = 0, canvas_h = 0;  // the canvas's size at the last frame: a resize keeps the ground in view
+  int toolbar_rows = 1;               // the toolbar wraps onto more rows in a narrow window
   // Enter / Escape pressed while a prompt is open: its default button / Cancel. From the frame's
   // key presses (imgui_state.presses), so that a text field has had the characters typed before.
   bool popup_enter = false, popup_escape = false;
@@ -58,11 +60,16 @@ void start_save_dialog(EditorUi& ui);
 void continue_pending(EditorHost& app);               // runs what waited for unsaved changes
 void guarded(EditorHost& app, PendingAction action);  // asks first when there are unsaved changes
 void save_or_ask(EditorHost& app);
-// The document's path with another extension ("untitled" in the working folder without one).
+// The document's path with another extension ("untitled" in the working folder without one; a
+// copy of an example under its own name in the user's documents folder).
 std::string suggested_path(const Document& document, const std::string& extension);
-void request_export(EditorUi& ui, ExportKind kind, const std::string& extension);  // opens the prompt
-void start_export(EditorUi& ui);  // the prompt's Export: runs it in the background
-void place_camera(EditorUi& ui);
+// Opens the Export prompt with the document's remembered settings (its defaults the first time),
+// in `format`, or the remembered one when none is given (Ctrl+E).
+void request_export(EditorUi& ui, std::optional<ExportFormat> format);
+void start_export(EditorUi& ui);   // the prompt's Export: runs it in the background, remembers the settings
+void save_settings(EditorUi& ui);  // the editor's settings to their file (the log says why not)
+void place_camera(EditorUi& ui);   // Home: the default view
+void fit_to_view(EditorUi& ui);    // F: the doodle and the character, start and end
 void zoom_canvas(EditorUi& ui, double factor);
 void undo(EditorUi& ui);
 void redo(EditorUi& ui);
@@ -72,8 +79,9 @@ void follow(EditorUi& ui);  // "Follow the character": keeps it in view
 void begin_fixed_window(const char* name, const Rect& area);
 
 // --- one file each ---------------------------------------------------------------------------
-void draw_prompts(EditorHost& app);   // prompts.cpp: unsaved changes, open, save as, export, recovery, plugins
-void draw_menu_bar(EditorHost& app);  // menu_bar.cpp
+void draw_prompts(EditorHost& app);       // prompts.cpp: unsaved changes, open, save as, export, recovery, plugins
+void draw_menu_bar(EditorHost& app);      // menu_bar.cpp
+void draw_help_windows(EditorHost& app);  // help_windows.cpp: the guide, the shortcuts, the docs
 void draw_toolbar(EditorHost& app, const Rect& area);       // toolbar.cpp
 void handle_shortcuts(EditorHost& app);                     // shortcuts.cpp
 void draw_right_column(EditorHost& app, const Rect& area);  // panel_column.cpp: the tabs of panels

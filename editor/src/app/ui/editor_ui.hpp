@@ -4,6 +4,7 @@
 #include <doodle/render.hpp>
 
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -11,9 +12,11 @@
 
 #include "app/model/autosave.hpp"
 #include "app/model/document.hpp"
+#include "app/model/editor_settings.hpp"
 #include "app/model/export_job.hpp"
 #include "app/model/file_browser.hpp"
 #include "app/model/performance_stats.hpp"
+#include "app/model/view_fit.hpp"
 
 struct ImVec2;
 
@@ -50,7 +53,8 @@ struct EditorUi {
   bool show_skeleton = false;
   bool show_onion_skin = false;  // ghost poses along the motion, as `doodle render --onion` draws them
   int onion_ghosts = 8;
-  bool follow_character = false;
+  bool follow_character = true;  // while playing (Play, Replay): the view follows the character
+  bool fit_pending = false;      // a document was opened: Fit at the next frame, once the canvas is laid out
   bool show_axes = true, show_boxes = false, show_joints = true, show_character_skeleton = true;
   std::vector<PointerEvent> events;  // filled by the GLFW callbacks, drained by the canvas
   bool panning = false;
@@ -60,6 +64,9 @@ struct EditorUi {
 
   // Windows and prompts
   bool show_gesture_sheet = false;
+  // Help (help_windows.cpp): the getting-started guide and its page, the shortcuts, the docs' place.
+  bool show_guide = false, show_shortcuts = false, show_documentation = false;
+  int guide_page = 0;
   bool show_demo = false;
   PendingAction pending = PendingAction::none;
   std::string pending_path;
@@ -68,12 +75,14 @@ struct EditorUi {
   // Plugin modules the user was asked about this session (answered "not now" or approved): a
   // vocabulary that needs an unapproved plugin asks once, never on every frame.
   std::vector<std::string> plugins_asked;
-  FileBrowser browser;                         // the Open and Save-as prompts
-  std::string confirm_replace;                 // Save as: the existing file waiting for "Replace"
-  std::vector<std::string> recent_files;       // most recent first
-  std::string recent_list_file;                // where they are kept ("" : not kept)
-  ExportKind export_kind = ExportKind::video;  // the Export prompt's
-  std::string export_path;
+  FileBrowser browser;                            // the Open and Save-as prompts
+  std::string confirm_replace;                    // Save as: the existing file waiting for "Replace"
+  std::vector<std::string> recent_files;          // most recent first
+  std::string recent_list_file;                   // where they are kept ("" : not kept)
+  ExportSettings export_settings;                 // the Export prompt's
+  std::optional<ExportSettings> untitled_export;  // an untitled document's, for this session
+  EditorSettings settings;                        // kept between sessions (editor_settings.hpp)
+  std::string settings_file;                      // where ("" : not kept)
   std::optional<Recovery> recovery;
   bool quit = false;
   int right_tab_request = -1;  // select a tab of the right column next frame
@@ -81,11 +90,27 @@ struct EditorUi {
   double export_started = 0;  // glfwGetTime() when the first of the running exports began
   std::string export_error;   // the last export's failure, shown in the toolbar until the next starts
 
+  // The vocabulary panel's switch that waits for the user (the prompt says what it does to a
+  // sketched character first): the vocabulary and what the prompt says.
+  std::string switch_vocabulary, switch_warning;
+  bool request_vocabulary_switch = false;
+
+  // Where the widgets a test clicks are this frame (the canvas message's buttons, the prompts'
+  // fields), by name, for the stats file: the window tests find them there, not by guessing pixels.
+  std::map<std::string, Rect> widgets;
+  std::string canvas_message;       // the character problem the canvas shows with its fixes ("" if none)
+  float canvas_message_height = 0;  // its window's height, for the lines under it
+
   PerformanceStats stats;
 };
 
+// Remembers the last item's rectangle in ui.widgets under `name`.
+void note_widget(EditorUi& ui, const std::string& name);
+
 // --- Panels: each draws from the document and changes it only through commands --------------
-void draw_canvas_overlay(EditorUi& ui);                // labels, hints and status over the canvas
+void draw_canvas_overlay(EditorUi& ui);  // labels, hints and status over the canvas
+// A character problem on the canvas, wrapped, with the buttons that fix it (Use preset, Redraw).
+void draw_canvas_message(EditorUi& ui);
 void process_canvas_input(EditorUi& ui);               // drawing, pan, zoom from ui.events
 void build_canvas_scene(EditorUi& ui, DrawList& out);  // the world-space picture for GlRenderer
 void draw_timeline_panel(EditorUi& ui, const Rect& area);

@@ -22,7 +22,9 @@ void request_quit(EditorHost& app) {
 }
 
 std::string suggested_path(const Document& document, const std::string& extension) {
-  fs::path base = document.path().empty() ? fs::current_path() / "untitled.json" : fs::path(document.path());
+  fs::path base = !document.path().empty()          ? fs::path(document.path())
+                  : !document.copied_from().empty() ? fs::path(user_documents_folder()) / document.copied_from()
+                                                    : fs::current_path() / "untitled.json";
   base.replace_extension(extension);
   return base.string();
 }
@@ -35,6 +37,7 @@ void remember_recent(EditorUi& ui, const std::string& path) {
 bool open_file(EditorUi& ui, const std::string& path) {
   if (!ui.document.open(path)) return false;
   remember_recent(ui, path);
+  ui.fit_pending = true;  // the doodle and the character, start and end, in view
   return true;
 }
 
@@ -88,26 +91,62 @@ void save_or_ask(EditorHost& app) {
     remember_recent(app.ui, app.ui.document.path());
 }
 
-void request_export(EditorUi& ui, ExportKind kind, const std::string& extension) {
-  ui.export_kind = kind;
-  ui.export_path = suggested_path(ui.document, extension);
+namespace {
+// The key the document's export settings are remembered under: its absolute path ("" untitled).
+std::string export_key(const Document& document) {
+  std::error_code error;
+  return document.path().empty() ? "" : fs::absolute(document.path(), error).lexically_normal().string();
+}
+}  // namespace
+
+void request_export(EditorUi& ui, std::optional<ExportFormat> format) {
+  std::string key = export_key(ui.document);
+  const ExportSettings* remembered =
+      key.empty() ? (ui.untitled_export ? &*ui.untitled_export : nullptr) : ui.settings.export_settings_of(key);
+  if (remembered) {
+    ui.export_settings = *remembered;
+    if (format) set_export_format(ui.export_settings, *format);
+  } else {
+    ui.export_settings =
+        default_export_settings(ui.document.path(), format.value_or(ExportFormat::mp4), user_documents_folder());
+  }
   ui.request_export_dialog = true;
 }
 
-void start_export(EditorUi& ui) {
-  const char* what = ui.export_kind == ExportKind::video ? "render" : "export";
-  ui.document.log.info(std::string("export: ") + what + " to " + ui.export_path);
-  if (ui.exports->status().running == 0) ui.export_started = glfwGetTime();
-  ui.export_error.clear();
-  ui.exports->start(ui.export_kind, to_file(ui.document.content()), ui.document.display_name(), ui.export_path);
+void save_settings(EditorUi& ui) {
+  std::string problem;
+  if (!ui.settings_file.empty() && !write_editor_settings(ui.settings_file, ui.settings, &problem))
+    ui.document.log.error("could not keep the editor's settings: " + problem);
 }
 
-void place_camera(EditorUi& ui) {
-  // The character near the left edge, the ground a little above the bottom, 3.4 m of height in view.
-  double ppm = std::max(40.0, ui.canvas.h / 3.4);
-  ui.camera.pixels_per_metre = ppm;
-  ui.camera.center = {ui.canvas.w * 0.5 / ppm - 0.9, ui.canvas.h * 0.5 / ppm - 0.35};
+void start_export(EditorUi& ui) {
+  const ExportSettings& chosen = ui.export_settings;
+  const ExportFormatInfo& format = export_format_info(chosen.format);
+  std::string out = export_output_path(chosen);
+  const char* what = format.kind == ExportKind::video ? "render" : "export";
+  ui.document.log.info(std::string("export: ") + what + " to " + out + " at " + std::to_string(chosen.fps) + " fps" +
+                       (format.kind == ExportKind::video
+                            ? ", " + std::to_string(chosen.width) + " x " + std::to_string(chosen.height)
+                            : std::string()));
+  if (ui.exports->status().running == 0) ui.export_started = glfwGetTime();
+  ui.export_error.clear();
+  RenderSettings settings = ui.exports->render_settings;
+  settings.fps = chosen.fps;
+  settings.width = chosen.width;
+  settings.height = chosen.height;
+  ui.exports->start(format.kind, to_file(ui.document.content()), ui.document.display_name(), out, settings);
+  // Remembered for this document: the next Export starts from these.
+  if (std::string key = export_key(ui.document); key.empty()) {
+    ui.untitled_export = chosen;
+  } else {
+    ui.settings.remember_export(key, chosen);
+    save_settings(ui);
+  }
 }
+
+void place_camera(EditorUi& ui) { ui.camera = default_view(ui.canvas.w, ui.canvas.h); }
+
+void fit_to_view(EditorUi& ui) { ui.camera = fit_view(content_bounds(ui.document.scene()), ui.canvas.w, ui.canvas.h); }
 
 // Zooms about the middle of the canvas (the wheel zooms about the pointer).
 void zoom_canvas(EditorUi& ui, double factor) {
@@ -125,13 +164,19 @@ void redo(EditorUi& ui) {
 }
 
 void follow(EditorUi& ui) {
-  if (!ui.follow_character || ui.document.drawing() || !ui.document.animating()) return;
+  // Only while playing: between the strokes of a drawing the canvas stays put under the pen.
+  if (!ui.follow_character || ui.document.drawing() || !ui.document.playback.playing) return;
   Pose pose;
   if (!ui.document.current_pose(pose)) return;
   double half = ui.canvas.w * 0.5 / ui.camera.pixels_per_metre;
   double offset = pose.hip.x - ui.camera.center.x;
   if (offset > half * 0.6) ui.camera.center.x = pose.hip.x - half * 0.6;
   if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
+}
+
+void note_widget(EditorUi& ui, const std::string& name) {
+  ImVec2 min = ImGui::GetItemRectMin(), max = ImGui::GetItemRectMax();
+  ui.widgets[name] = Rect{min.x, min.y, max.x - min.x, max.y - min.y};
 }
 
 void begin_fixed_window(const char* name, const Rect& area) {

@@ -13,7 +13,10 @@ void draw_menu_bar(EditorHost& app) {
   if (!ImGui::BeginMainMenuBar()) return;
   // A menu of the bar: Escape closes it (ImGui's keyboard navigation, which would, is off).
   auto begin_menu = [&app](const char* name) {
-    if (!ImGui::BeginMenu(name)) return false;
+    if (!ImGui::BeginMenu(name)) {
+      note_widget(app.ui, std::string("menu.") + name);  // where its title is, while it is closed
+      return false;
+    }
     app.open_menu = name;
     if (app.popup_escape) ImGui::CloseCurrentPopup();
     return true;
@@ -39,10 +42,14 @@ void draw_menu_bar(EditorHost& app) {
     if (ImGui::MenuItem("Save", "Ctrl+S")) save_or_ask(app);
     if (ImGui::MenuItem("Save As...", "Ctrl+Shift+S")) start_save_dialog(ui);
     if (ImGui::BeginMenu("Export")) {
-      if (ImGui::MenuItem("Video (.mp4)...")) request_export(ui, ExportKind::video, ".mp4");
-      if (ImGui::MenuItem("GIF (.gif)...")) request_export(ui, ExportKind::video, ".gif");
-      if (ImGui::MenuItem("glTF (.glb)...")) request_export(ui, ExportKind::animation_file, ".glb");
-      if (ImGui::MenuItem("BVH (.bvh)...")) request_export(ui, ExportKind::animation_file, ".bvh");
+      // The first four rows as they always were (the window tests find them there).
+      for (ExportFormat format : {ExportFormat::mp4, ExportFormat::gif, ExportFormat::glb, ExportFormat::bvh,
+                                  ExportFormat::gltf, ExportFormat::png_frames}) {
+        std::string label = std::string(export_format_info(format).label) + "...";
+        if (ImGui::MenuItem(label.c_str())) request_export(ui, format);
+      }
+      ImGui::Separator();
+      if (ImGui::MenuItem("Export again...", "Ctrl+E")) request_export(ui, std::nullopt);
       ImGui::EndMenu();
     }
     ImGui::Separator();
@@ -84,12 +91,23 @@ void draw_menu_bar(EditorHost& app) {
     ImGui::MenuItem("Gesture names", nullptr, &ui.show_gesture_names);
     ImGui::MenuItem("Skeleton", nullptr, &ui.show_skeleton);
     ImGui::MenuItem("Onion skin", "O", &ui.show_onion_skin);
-    ImGui::MenuItem("Follow the character", nullptr, &ui.follow_character);
+    ImGui::MenuItem("Follow the character while playing", nullptr, &ui.follow_character);
+    if (ImGui::MenuItem("Fit the doodle and character", "F")) fit_to_view(ui);
     if (ImGui::MenuItem("Zoom in", "+")) zoom_canvas(ui, 1.25);
     if (ImGui::MenuItem("Zoom out", "-")) zoom_canvas(ui, 1 / 1.25);
     if (ImGui::MenuItem("Reset view", "Home")) place_camera(ui);
     // A developer's aid, not a user's: only with DOODLE_IMGUI_DEMO set.
     if (std::getenv("DOODLE_IMGUI_DEMO")) ImGui::MenuItem("ImGui demo", nullptr, &ui.show_demo);
+    ImGui::EndMenu();
+  }
+  if (begin_menu("Help")) {
+    if (ImGui::MenuItem("Getting started", "F1")) {
+      ui.show_guide = true;
+      ui.guide_page = 0;
+    }
+    ImGui::MenuItem("Gesture sheet", "G", &ui.show_gesture_sheet);
+    ImGui::MenuItem("Keyboard shortcuts", nullptr, &ui.show_shortcuts);
+    ImGui::MenuItem("Documentation", nullptr, &ui.show_documentation);
     ImGui::EndMenu();
   }
   ImGui::EndMainMenuBar();

@@ -12,6 +12,96 @@ namespace doodle::editor {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// The Export prompt's body: format, file name, folder, frame rate and size (a render's), the file
+// it writes, and why it cannot yet; Export (Enter) runs it, Cancel (Escape) does not.
+void draw_export_dialog(EditorHost& app) {
+  EditorUi& ui = app.ui;
+  ExportSettings& settings = ui.export_settings;
+  const float label_w = ImGui::GetFontSize() * 7, field_w = ImGui::GetFontSize() * 26;
+  auto label = [&](const char* text) {
+    ImGui::AlignTextToFramePadding();
+    ImGui::TextUnformatted(text);
+    ImGui::SameLine(label_w);
+    ImGui::SetNextItemWidth(field_w);
+  };
+  ImGui::TextDisabled("The animation as Play shows it (replay timing), from %s.", ui.document.display_name().c_str());
+  label("Format");
+  if (ImGui::BeginCombo("##format", export_format_info(settings.format).label)) {
+    for (const ExportFormatInfo& info : export_formats()) {
+      if (ImGui::Selectable(info.label, info.format == settings.format)) set_export_format(settings, info.format);
+      note_widget(ui, std::string("export.format.") + info.id);
+    }
+    ImGui::EndCombo();
+  }
+  note_widget(ui, "export.format");
+  label(settings.format == ExportFormat::png_frames ? "Folder name" : "File name");
+  ImGui::InputText("##name", &settings.name);
+  note_widget(ui, "export.name");
+  label("In folder");
+  ImGui::InputText("##folder", &settings.folder);
+  note_widget(ui, "export.folder");
+  ImGui::Dummy(ImVec2(label_w - ImGui::GetStyle().ItemSpacing.x, 0));
+  ImGui::SameLine();
+  std::error_code error;
+  if (!ui.document.path().empty() && ImGui::SmallButton("the sketch's folder"))
+    settings.folder = fs::absolute(ui.document.path(), error).parent_path().string();
+  ImGui::SameLine();
+  if (ImGui::SmallButton("Documents")) settings.folder = user_documents_folder();
+  label("Frame rate");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::InputInt("##fps", &settings.fps, 0);
+  note_widget(ui, "export.fps");
+  ImGui::SameLine();
+  ImGui::TextUnformatted("frames a second");
+  settings.fps = std::clamp(settings.fps, kExportMinFps, kExportMaxFps);
+  bool video = export_format_info(settings.format).kind == ExportKind::video;
+  ImGui::BeginDisabled(!video);
+  label("Size");
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::InputInt("##width", &settings.width, 0);
+  note_widget(ui, "export.width");
+  ImGui::SameLine();
+  ImGui::TextUnformatted("x");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+  ImGui::InputInt("##height", &settings.height, 0);
+  note_widget(ui, "export.height");
+  for (auto [w, h] : {std::pair{640, 360}, {1280, 720}, {1920, 1080}}) {
+    ImGui::SameLine();
+    std::string preset = std::to_string(h) + "p";
+    if (ImGui::SmallButton(preset.c_str())) settings.width = w, settings.height = h;
+  }
+  ImGui::EndDisabled();
+  if (!video) ImGui::TextDisabled("(glTF and BVH have no size: they hold the skeleton's motion)");
+
+  ImGui::Separator();
+  std::string problem = export_settings_problem(settings);
+  std::string out = export_output_path(settings);
+  ImGui::PushTextWrapPos(label_w + field_w);
+  if (!problem.empty()) {
+    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", problem.c_str());
+  } else {
+    ImGui::Text("Writes %s", out.c_str());
+    if (fs::exists(out, error))
+      ImGui::TextColored(ImVec4(0.75f, 0.45f, 0.0f, 1), "It replaces the %s there now (once the export is complete).",
+                         fs::is_directory(out, error) ? "frames" : "file");
+  }
+  ImGui::PopTextWrapPos();
+  ImGui::BeginDisabled(!problem.empty());
+  if ((ImGui::Button("Export", ImVec2(110, 0)) || app.popup_enter) && problem.empty()) {
+    start_export(ui);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndDisabled();
+  note_widget(ui, "export.export");
+  ImGui::SameLine();
+  if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) ImGui::CloseCurrentPopup();
+}
+
+}  // namespace
+
 void draw_prompts(EditorHost& app) {
   EditorUi& ui = app.ui;
   app.open_prompt.clear();
@@ -39,6 +129,7 @@ void draw_prompts(EditorHost& app) {
       // The work now lives in this editor, whose own autosave takes it over at the next frame.
       if (ui.recovery) {
         document.restore(ui.recovery->content, ui.recovery->original_path);
+        ui.fit_pending = true;
         discard_recovery(*ui.recovery);
       }
       ui.recovery.reset();
@@ -167,18 +258,35 @@ void draw_prompts(EditorHost& app) {
     ImGui::EndPopup();
   }
 
+  open_popup(ui.request_vocabulary_switch, "Switch vocabulary?");
+  if (ImGui::BeginPopupModal("Switch vocabulary?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    app.open_prompt = "Switch vocabulary?";
+    ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32);
+    ImGui::TextUnformatted(ui.switch_warning.c_str());
+    ImGui::PopTextWrapPos();
+    std::string preset = ui.switch_vocabulary;
+    if (auto next = document.library().get(ui.switch_vocabulary)) preset = next.value()->character_preset;
+    std::string use_preset = "Switch and use the " + preset + " preset";
+    if (ImGui::Button(use_preset.c_str()) || app.popup_enter) {
+      document.apply(edit::SetVocabulary{ui.switch_vocabulary, "", true});
+      ImGui::CloseCurrentPopup();
+    }
+    note_widget(ui, "switch.use_preset");
+    ImGui::SameLine();
+    if (ImGui::Button("Switch, keep my strokes")) {
+      document.apply(edit::SetVocabulary{ui.switch_vocabulary, ""});
+      ImGui::CloseCurrentPopup();
+    }
+    note_widget(ui, "switch.keep_strokes");
+    ImGui::SameLine();
+    if (ImGui::Button("Cancel") || app.popup_escape) ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+  }
+
   open_popup(ui.request_export_dialog, "Export");
   if (ImGui::BeginPopupModal("Export", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     app.open_prompt = "Export";
-    ImGui::Text("%s the animation (replay timing) to", ui.export_kind == ExportKind::video ? "Render" : "Export");
-    ImGui::SetNextItemWidth(560);
-    bool enter = ImGui::InputText("##out", &ui.export_path, ImGuiInputTextFlags_EnterReturnsTrue);
-    if (ImGui::Button("Export", ImVec2(110, 0)) || enter || app.popup_enter) {
-      start_export(ui);
-      ImGui::CloseCurrentPopup();
-    }
-    ImGui::SameLine();
-    if (ImGui::Button("Cancel", ImVec2(110, 0)) || app.popup_escape) ImGui::CloseCurrentPopup();
+    draw_export_dialog(app);
     ImGui::EndPopup();
   }
 }

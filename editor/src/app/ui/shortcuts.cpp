@@ -33,6 +33,7 @@ void handle_shortcuts(EditorHost& app) {
         case GLFW_KEY_BACKSPACE: document.apply(edit::ClearMotion{}); break;
         case GLFW_KEY_Q: request_quit(app); break;
         case GLFW_KEY_R: document.apply(edit::RedrawCharacter{}); break;
+        case GLFW_KEY_E: request_export(ui, std::nullopt); break;
         default: break;
       }
       continue;
@@ -46,6 +47,11 @@ void handle_shortcuts(EditorHost& app) {
       case GLFW_KEY_G: ui.show_gesture_sheet = !ui.show_gesture_sheet; break;
       case GLFW_KEY_O: ui.show_onion_skin = !ui.show_onion_skin; break;
       case GLFW_KEY_HOME: place_camera(ui); break;
+      case GLFW_KEY_F: fit_to_view(ui); break;
+      case GLFW_KEY_F1:
+        ui.show_guide = !ui.show_guide;
+        ui.guide_page = 0;
+        break;
       case GLFW_KEY_LEFT_BRACKET: document.playback.slower(); break;
       case GLFW_KEY_RIGHT_BRACKET: document.playback.faster(); break;
       case GLFW_KEY_BACKSLASH: document.playback.speed = 1.0; break;

@@ -23,6 +23,29 @@ void write_stats(EditorHost& app) {
   // File > Export: how many run now, and the last one's outcome ("" before any ended).
   out["exports_running"] = app.ui.exports ? app.ui.exports->status().running : 0;
   out["last_export"] = app.last_export;
+  // The canvas's rectangle (window pixels) and the part of the world it shows, the message it
+  // shows about the character, and where the widgets tests click are.
+  const Rect& canvas = app.ui.canvas;
+  out["canvas"] = {canvas.x, canvas.y, canvas.w, canvas.h};
+  Bounds view = app.ui.camera.visible(int(canvas.w), int(canvas.h));
+  out["view"] = {{"min", {view.min.x, view.min.y}}, {"max", {view.max.x, view.max.y}}};
+  out["canvas_message"] = app.ui.canvas_message;
+  nlohmann::json widgets = nlohmann::json::object();
+  for (const auto& [name, rect] : app.ui.widgets) widgets[name] = {rect.x, rect.y, rect.w, rect.h};
+  out["widgets"] = widgets;
+  out["toolbar_rows"] = app.toolbar_rows;
+  // Help's windows that are open, and the guide's page (from 0).
+  nlohmann::json help = nlohmann::json::array();
+  if (app.ui.show_guide) help.push_back("guide");
+  if (app.ui.show_shortcuts) help.push_back("shortcuts");
+  if (app.ui.show_documentation) help.push_back("documentation");
+  out["help"] = help;
+  out["guide_page"] = app.ui.guide_page;
+  // The Export prompt's settings, and the document's name as the title has it.
+  out["export_settings"] = export_settings_to_json(app.ui.export_settings);
+  out["document_name"] = app.ui.document.display_name();
+  out["document_path"] = app.ui.document.path();
+  out["vocabulary"] = app.ui.document.content().sketch.vocabulary;
   if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
   app.stats_writer->post(out.dump(2) + "\n");
 }

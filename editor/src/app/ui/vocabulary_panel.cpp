@@ -15,7 +15,18 @@ void draw_vocabulary_panel(EditorUi& ui) {
   ImGui::TextUnformatted("Vocabulary:");
   for (const auto& name : document.library().available()) {
     ImGui::SameLine();
-    if (ImGui::RadioButton(name.c_str(), name == current) && name != current) document.apply(edit::SetVocabulary{name, ""});
+    if (ImGui::RadioButton(name.c_str(), name == current) && name != current) {
+      // A sketched character that the new vocabulary cannot read: say so first, offer its preset.
+      std::string warning = document.vocabulary_switch_warning(name);
+      if (warning.empty()) {
+        document.apply(edit::SetVocabulary{name, ""});
+      } else {
+        ui.switch_vocabulary = name;
+        ui.switch_warning = warning;
+        ui.request_vocabulary_switch = true;
+      }
+    }
+    note_widget(ui, "vocabulary." + name);
   }
   if (ImGui::Button("Reload vocabularies and plugins")) {
     ui.autosaver->save_now(document);  // a rebuilt plugin is new code: the work is on disk first
