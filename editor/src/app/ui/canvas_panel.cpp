@@ -9,6 +9,7 @@
 #include <cstring>
 #include <limits>
 
+#include "app/model/label_layout.hpp"
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
@@ -69,6 +70,11 @@ std::pair<size_t, size_t> motion_points(const Motion& motion, std::span<const To
 Pose g_pose;  // reused so that an animating frame does not allocate
 std::vector<Pose> g_ghosts;
 std::vector<Vec2> g_scratch;
+// The canvas's labels as laid out this frame (label_layout.hpp), reused frame to frame.
+std::vector<LabelBox> g_labels, g_placed;
+std::vector<bool> g_moved;
+std::vector<ImVec2> g_label_anchors;
+std::vector<std::string> g_label_texts;
 
 void add_points_path(DrawList& out, std::span<const TimedPoint> points, size_t first, size_t end, Rgba color,
                      float width, DrawRole role, float dash = 0, float gap = 0) {
@@ -225,22 +231,35 @@ void draw_canvas_overlay(EditorUi& ui) {
       }
     }
     if (ui.show_gesture_names) {
+      // Laid out first (label_layout.hpp), so that close gestures' names never cover each other;
+      // one moved off its apex gets a leader line to it.
+      g_labels.clear();
+      g_label_texts.resize(shown.motions.size());
+      g_label_anchors.clear();
       for (size_t i = 0; i < shown.motions.size(); ++i) {
         const Motion& motion = shown.motions[i];
-        bool unknown = motion.type == "unknown";
         Vec2 anchor = motion.type == "stand" ? Vec2{motion.start.x, 0.15} : motion.apex;
         ImVec2 p = world_to_window(ui, anchor);
         if (motion.rotations > 1) std::snprintf(text, sizeof text, "%s x%d", motion.type.c_str(), motion.rotations);
-        else std::snprintf(text, sizeof text, "%s%s", unknown ? "? " : "", motion.type.c_str());
+        else std::snprintf(text, sizeof text, "%s%s", motion.type == "unknown" ? "? " : "", motion.type.c_str());
         if (motion.direction == Direction::backward) std::snprintf(text + std::strlen(text), sizeof text - std::strlen(text), " (back)");
+        g_label_texts[i] = text;
         ImVec2 size = ImGui::CalcTextSize(text);
-        ImVec2 at(p.x - size.x * 0.5f, p.y - size.y - 22);
+        g_labels.push_back({p.x - size.x * 0.5f - 4, p.y - size.y - 24, size.x + 8, size.y + 4});
+        g_label_anchors.push_back(p);
+      }
+      layout_labels(g_labels, 2, g_placed, g_moved);
+      for (size_t i = 0; i < shown.motions.size(); ++i) {
+        const Motion& motion = shown.motions[i];
+        const LabelBox& box = g_placed[i];
         bool selected = !shown.live && int(i) == document.selected_motion();
-        ImU32 color = unknown ? IM_COL32(214, 40, 40, 255) : motion_color(motion.type);
-        draw->AddRectFilled(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2),
+        ImU32 color = motion.type == "unknown" ? IM_COL32(214, 40, 40, 255) : motion_color(motion.type);
+        if (g_moved[i])
+          draw->AddLine(g_label_anchors[i], ImVec2(box.x + box.w * 0.5f, box.y + box.h), color, 1.0f);
+        draw->AddRectFilled(ImVec2(box.x, box.y), ImVec2(box.x + box.w, box.y + box.h),
                             selected ? IM_COL32(242, 193, 78, 235) : IM_COL32(255, 255, 255, 215), 4.0f);
-        draw->AddRect(ImVec2(at.x - 4, at.y - 2), ImVec2(at.x + size.x + 4, at.y + size.y + 2), color, 4.0f, 0, 1.5f);
-        draw->AddText(at, color, text);
+        draw->AddRect(ImVec2(box.x, box.y), ImVec2(box.x + box.w, box.y + box.h), color, 4.0f, 0, 1.5f);
+        draw->AddText(ImVec2(box.x + 4, box.y + 2), color, g_label_texts[i].c_str());
       }
     }
     // Hints and status along the top of the canvas.
@@ -274,13 +293,24 @@ void draw_canvas_overlay(EditorUi& ui) {
       draw->AddRect(ImVec2(p.x + 6, p.y - 2), ImVec2(p.x + size.x + 12, p.y + size.y + 2), IM_COL32(214, 40, 40, 255), 3);
       draw->AddText(ImVec2(p.x + 9, p.y), IM_COL32(180, 30, 30, 255), text);
     }
-    // Labels on the links once known.
+    // Labels on the links once known: beside each link (right of its outline, so that what is
+    // drawn on it stays visible), laid out so that none covers another, with a leader line to it.
+    g_labels.clear();
+    g_label_anchors.clear();
     for (size_t i = 0; i < character.labels.size() && i < character.axes.size(); ++i) {
       ImVec2 p = world_to_window(ui, character.axes[i].mean);
-      const char* label = to_string(character.labels[i]);
-      ImVec2 size = ImGui::CalcTextSize(label);
-      draw->AddRectFilled(ImVec2(p.x - 3, p.y - 2), ImVec2(p.x + size.x + 3, p.y + size.y + 2), IM_COL32(255, 255, 255, 200), 3);
-      draw->AddText(p, IM_COL32(150, 30, 30, 255), label);
+      float right = p.x;
+      for (const Vec2& point : character.strokes[i]) right = std::max(right, world_to_window(ui, point).x);
+      ImVec2 size = ImGui::CalcTextSize(to_string(character.labels[i]));
+      g_labels.push_back({right + 8, p.y - size.y * 0.5f - 2, size.x + 6, size.y + 4});
+      g_label_anchors.push_back(p);
+    }
+    layout_labels(g_labels, 2, g_placed, g_moved);
+    for (size_t i = 0; i < g_placed.size(); ++i) {
+      const LabelBox& box = g_placed[i];
+      draw->AddLine(g_label_anchors[i], ImVec2(box.x, box.y + box.h * 0.5f), IM_COL32(150, 30, 30, 160), 1.0f);
+      draw->AddRectFilled(ImVec2(box.x, box.y), ImVec2(box.x + box.w, box.y + box.h), IM_COL32(255, 255, 255, 215), 3);
+      draw->AddText(ImVec2(box.x + 3, box.y + 2), IM_COL32(150, 30, 30, 255), to_string(character.labels[i]));
     }
     if (character.labels.empty()) {
       for (size_t i = 0; i < character.axes.size(); ++i) {
