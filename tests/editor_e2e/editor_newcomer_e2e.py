@@ -45,8 +45,19 @@ def stats_of(editor):
 
 
 def widget(editor, name):
-    """The widget's rectangle [x, y, w, h] once the editor's stats name it, or None."""
-    stats = editor.stats_where(lambda s: name in s.get("widgets", {}))
+    """The widget's rectangle [x, y, w, h] once the editor's stats name it at the same place in
+    two writes some frames apart (a window that has just appeared may still move), or None."""
+    seen = {}
+
+    def settled(stats):
+        rect, frames = stats.get("widgets", {}).get(name), stats.get("frames", 0)
+        if rect is None:
+            return False
+        if seen.get("rect") != rect:
+            seen.update(rect=rect, frames=frames)
+            return False
+        return frames > seen["frames"] + 2
+    stats = editor.stats_where(settled)
     return stats["widgets"][name] if stats else None
 
 
@@ -72,6 +83,8 @@ def quit_cleanly(editor, name):
     status = editor.quit()
     check(status == 0, f"{name}: Ctrl+Q quits cleanly (status {status})")
     editor.kill()
+    if status != 0:  # killed: its autosave would be offered to the next check's editor, and stop it
+        shutil.rmtree(os.path.join(e2e.ENV["HOME"], ".local/share/doodle/autosave"), ignore_errors=True)
 
 
 def settings_file(home):
@@ -99,7 +112,9 @@ def first_run_guide(home):
     check(editor.stats_where(lambda s: s.get("guide_page") == 1) is not None, "guide: Next shows step 2, the doodle")
     e2e.shot("newcomer_guide_2.png")
     tap_widget(editor, "guide.next")
-    check(editor.stats_where(lambda s: s.get("guide_page") == 2) is not None, "guide: and step 3, tuning a gesture")
+    # Step 3 has no Next, and its Start drawing stands where Next stood: the frame that shows it.
+    check(editor.stats_where(lambda s: s.get("guide_page") == 2 and "guide.next" not in s.get("widgets", {})) is not None,
+          "guide: and step 3, tuning a gesture")
     e2e.shot("newcomer_guide_3.png")
     tap_widget(editor, "guide.close")
     check(editor.stats_where(lambda s: s.get("help") == []) is not None, "guide: Start drawing closes it")
@@ -218,7 +233,7 @@ def fit_and_resize():
     editor = start("fit", sketch)
     if editor is None:
         return
-    fitted = editor.stats_where(lambda s: s.get("frames", 0) > 0 and "view" in s)
+    fitted = editor.stats_where(lambda s: s.get("frames", 0) > 5 and "view" in s)  # the tab bar laid out too
     check(fitted is not None and view_covers(fitted, -0.3, 8.4, 1.7),
           f"fit: the doodle (0 to 8.4 m) and the character are in view on open ({fitted and fitted.get('view')})")
     e2e.shot("newcomer_fit_on_open.png")

@@ -47,6 +47,10 @@ Camera2D fit_view(const Bounds& content, double width, double height) {
   Bounds with_ground = content;
   with_ground.add(Vec2{content.min.x, 0});
   Camera2D camera = fit_camera(with_ground, int(width), int(height));
+  // Zoomed out for the width, the height has room to spare: the ground near the bottom, as in the
+  // default view, rather than in the middle.
+  double half_height = 0.5 * height / camera.pixels_per_metre;
+  camera.center.y = std::min(with_ground.min.y, 0.0) - 0.1 * height / camera.pixels_per_metre + half_height;
   if (camera.pixels_per_metre > fallback.pixels_per_metre) {  // a small doodle far off: no closer than the default
     camera.pixels_per_metre = fallback.pixels_per_metre;
     camera.center.y = fallback.center.y;

@@ -172,8 +172,9 @@ void draw_guide(EditorHost& app) {
   ImGui::SetNextWindowSize(ImVec2(600, 0), ImGuiCond_Appearing);
   if (ImGui::Begin("Getting started###guide", &ui.show_guide,
                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoCollapse)) {
-    int& page = ui.guide_page;
-    page = std::clamp(page, 0, 2);
+    // A click turns the page from the next frame on, so that a frame's buttons are its page's.
+    const int page = std::clamp(ui.guide_page, 0, 2);
+    int turn_to = page;
     ImGui::TextDisabled("Step %d of 3", page + 1);
     ImGui::SameLine();
     ImGui::TextUnformatted(kGuideTitles[page]);
@@ -181,11 +182,11 @@ void draw_guide(EditorHost& app) {
     ImGui::TextWrapped("%s", kGuideTexts[page]);
     ImGui::Separator();
     ImGui::BeginDisabled(page == 0);
-    if (ImGui::Button("Back", ImVec2(90, 0))) --page;
+    if (ImGui::Button("Back", ImVec2(90, 0))) turn_to = page - 1;
     ImGui::EndDisabled();
     ImGui::SameLine();
     if (page < 2) {
-      if (ImGui::Button("Next", ImVec2(90, 0))) ++page;
+      if (ImGui::Button("Next", ImVec2(90, 0))) turn_to = page + 1;
       note_widget(ui, "guide.next");
       ImGui::SameLine();
     }
@@ -193,6 +194,7 @@ void draw_guide(EditorHost& app) {
     note_widget(ui, "guide.close");
     ImGui::SameLine();
     ImGui::TextDisabled("F1 opens it again; Help has the rest.");
+    ui.guide_page = turn_to;
   }
   ImGui::End();
   // The first run's guide is shown once: closing it is remembered in the editor's settings.
