@@ -77,5 +77,29 @@ TEST(ViewFit, AGroundPannedAwayComesBackOnResize) {
   EXPECT_TRUE(ground_in_view(resized_view(up, kW, kH, 600, 300), 600, 300));
 }
 
+// Playing the long doodle with Follow on: the character stays in view to its end, and the view
+// does not move while the character is in its middle.
+TEST(ViewFit, FollowingKeepsThePlayingCharacterInView) {
+  Document document;
+  document.apply(edit::AddMotionStroke{steps(12, 0.7)});
+  ASSERT_TRUE(document.scene().animation);
+  Camera2D camera = default_view(kW, kH);
+  const Camera2D start = camera;
+  document.replay();
+  Pose pose;
+  bool left_the_start_view = false;
+  while (document.tick(1.0 / 60, 0)) {
+    ASSERT_TRUE(document.current_pose(pose));
+    camera = followed_view(camera, pose.hip.x, kW);
+    Bounds shown = camera.visible(int(kW), int(kH));
+    EXPECT_GT(pose.hip.x, shown.min.x + 0.5) << "t " << document.playback.time;
+    EXPECT_LT(pose.hip.x, shown.max.x - 0.5) << "t " << document.playback.time;
+    if (pose.hip.x > start.visible(int(kW), int(kH)).max.x) left_the_start_view = true;
+  }
+  EXPECT_TRUE(left_the_start_view) << "the test needs a character that walks out of the first view";
+  Camera2D still = followed_view(start, start.center.x + 0.1, kW);
+  EXPECT_EQ(still.center.x, start.center.x) << "no jitter while the character is near the middle";
+}
+
 }  // namespace
 }  // namespace doodle::editor

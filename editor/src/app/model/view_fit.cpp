@@ -59,6 +59,15 @@ Camera2D fit_view(const Bounds& content, double width, double height) {
   return camera;
 }
 
+Camera2D followed_view(const Camera2D& camera, double hip_x, double width) {
+  Camera2D out = camera;
+  double reach = 0.6 * width * 0.5 / camera.pixels_per_metre;
+  double offset = hip_x - camera.center.x;
+  if (offset > reach) out.center.x = hip_x - reach;
+  if (offset < -reach) out.center.x = hip_x + reach;
+  return out;
+}
+
 bool ground_in_view(const Camera2D& camera, double width, double height) {
   Bounds shown = camera.visible(int(width), int(height));
   return shown.min.y < 0 && shown.max.y > 0;

@@ -27,6 +27,10 @@ Camera2D fit_view(const Bounds& content, double width, double height);
 // stays where it was; a ground that was out of view is brought back near the bottom.
 Camera2D resized_view(const Camera2D& camera, double old_width, double old_height, double width, double height);
 
+// Playing with Follow on: the view moves sideways only when the character's hip (at hip_x) leaves
+// the middle 60 % of the canvas, so that it stays in view without the picture jittering.
+Camera2D followed_view(const Camera2D& camera, double hip_x, double width);
+
 // Whether the ground line (y = 0) is inside the view.
 bool ground_in_view(const Camera2D& camera, double width, double height);
 

@@ -168,10 +168,7 @@ void follow(EditorUi& ui) {
   if (!ui.follow_character || ui.document.drawing() || !ui.document.playback.playing) return;
   Pose pose;
   if (!ui.document.current_pose(pose)) return;
-  double half = ui.canvas.w * 0.5 / ui.camera.pixels_per_metre;
-  double offset = pose.hip.x - ui.camera.center.x;
-  if (offset > half * 0.6) ui.camera.center.x = pose.hip.x - half * 0.6;
-  if (offset < -half * 0.6) ui.camera.center.x = pose.hip.x + half * 0.6;
+  ui.camera = followed_view(ui.camera, pose.hip.x, ui.canvas.w);
 }
 
 void note_widget(EditorUi& ui, const std::string& name) {
