@@ -1,5 +1,6 @@
 // The document model: edits with undo/redo, files, drawing with live recognition, playback.
 #include "app/model/document.hpp"
+#include <doodle/json_text.hpp>
 
 #include "app/model/file_browser.hpp"
 
@@ -270,7 +271,7 @@ Result<bool> write_vocabulary_thresholds(const std::string& vocabulary_dir, cons
   if (!thresholds.is_object()) thresholds = nlohmann::json::object();
   for (const auto& [name, value] : values) thresholds[name] = value;
   // The one atomic writer: a unique temporary (two editors saving at once do not collide), fsynced.
-  if (auto written = write_file_atomically(file.string(), root.dump(2) + "\n"); !written) return written.error();
+  if (auto written = write_file_atomically(file.string(), dump_json(root, 2) + "\n"); !written) return written.error();
   return true;
 }
 

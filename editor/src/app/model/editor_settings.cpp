@@ -1,5 +1,6 @@
 // The editor's settings file: the first-run guide, the Export dialog's settings per document.
 #include "app/model/editor_settings.hpp"
+#include <doodle/json_text.hpp>
 
 #include <doodle/files.hpp>
 
@@ -81,7 +82,7 @@ bool write_editor_settings(const std::string& file, const EditorSettings& settin
     root["exports"].push_back({{"document", document}, {"export", export_settings_to_json(exported)}});
   std::error_code error;
   if (fs::path(file).has_parent_path()) fs::create_directories(fs::path(file).parent_path(), error);
-  auto written = write_file_atomically(file, root.dump(2) + "\n");
+  auto written = write_file_atomically(file, dump_json(root, 2) + "\n");
   if (!written && problem) *problem = written.error().text();
   return bool(written);
 }

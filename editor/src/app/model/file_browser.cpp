@@ -1,5 +1,6 @@
 // Folder listings, typed paths and recent files for the Open and Save-as dialogs.
 #include "app/model/file_browser.hpp"
+#include <doodle/json_text.hpp>
 
 #include <doodle/files.hpp>
 #include <doodle/vocabulary.hpp>
@@ -226,7 +227,7 @@ bool write_recent_files(const std::string& list_file, const std::vector<std::str
   std::error_code error;
   fs::path file = list_file;
   if (file.has_parent_path()) fs::create_directories(file.parent_path(), error);
-  return bool(write_file_atomically(file.string(), nlohmann::json(recent).dump(2) + "\n"));
+  return bool(write_file_atomically(file.string(), dump_json(nlohmann::json(recent), 2) + "\n"));
 }
 
 }  // namespace doodle::editor

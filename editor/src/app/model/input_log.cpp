@@ -1,5 +1,6 @@
 // Writing, reading and replaying the editor's input log.
 #include "app/model/input_log.hpp"
+#include <doodle/json_text.hpp>
 
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -37,7 +38,7 @@ std::string write_input_log(const std::vector<InputEvent>& events) {
   for (const InputEvent& event : events) {
     nlohmann::json line = {{"e", to_string(event.kind)}, {"t", event.wall}};
     if (has_position(event.kind)) line["x"] = event.world.x, line["y"] = event.world.y;
-    out += line.dump() + "\n";
+    out += dump_json(line) + "\n";
   }
   return out;
 }

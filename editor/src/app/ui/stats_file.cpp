@@ -1,6 +1,7 @@
 // The stats file (DOODLE_EDITOR_STATS): the model's performance figures and what the window shows
 // (tab, menu, prompt, file browser), for the tests that drive the window and for benchmarks.
 #include "app/ui/editor_host.hpp"
+#include <doodle/json_text.hpp>
 
 namespace doodle::editor {
 
@@ -47,7 +48,7 @@ void write_stats(EditorHost& app) {
   out["document_path"] = app.ui.document.path();
   out["vocabulary"] = app.ui.document.content().sketch.vocabulary;
   if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
-  app.stats_writer->post(out.dump(2) + "\n");
+  app.stats_writer->post(dump_json(out, 2) + "\n");
 }
 
 }  // namespace doodle::editor
