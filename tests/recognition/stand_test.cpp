@@ -130,4 +130,32 @@ TEST_F(Stands, APenHeldByATremblingHandIsHolding) {
 }
 
 }  // namespace
+// A mouse held perfectly still sends no events at all: the rest is only a time gap before the
+// next point, a pixel away (corpus C: 75 stands missed, and ground strokes merged across such
+// rests). It is a stand when the gap is longer than stand_pause, and the step after it starts
+// where the pen moved, not where it stopped. Tokens still index the points as given.
+TEST_F(Stands, AMouseThatSendsNothingWhileHeldIsHolding) {
+  for (double held : {0.8, 0.25}) {
+    SCOPED_TRACE(testing::Message() << held << " s held");
+    Drawing d;
+    d.pixel = 0.005;
+    d.rate = 60;
+    d.step(0.0, 0.5, 0.15, 0.6);
+    double rest_from = d.t;
+    d.t += held;  // nothing at all while the mouse rests
+    d.step(0.5, 1.0, 0.15, 0.6);
+    Recognition r = recognize(d.motion, *vocabulary, vocabulary->thresholds);
+    std::vector<std::string> types;
+    for (const Motion& m : r.motions) types.push_back(m.type);
+    if (held < 0.5) {
+      EXPECT_EQ(joined(types), "walk walk");
+      continue;
+    }
+    ASSERT_EQ(joined(types), "walk stand walk");
+    EXPECT_GT(r.motions[2].t0, rest_from + held - 0.1) << "the step starts when the mouse moves";
+    for (const Token& token : r.tokens) EXPECT_LT(token.last, d.motion.points.size());
+    EXPECT_EQ(r.tokens.back().last, d.motion.points.size() - 1);
+  }
+}
+
 }  // namespace doodle

@@ -90,7 +90,13 @@ class StreamingTokenizer {
   std::vector<Token> provisional_tokens() const;
   // Sketch time up to which everything is final.
   double final_time() const;
+  // The points it tokenizes: the input, and where a mouse rested (a gap in time closed by a
+  // small move) a point held at the rest until just before the move. Tokens index these;
+  // input_index gives the input point a tokenizer point stands for, in_input_indices a token's
+  // indices into the input (what `recognize --json` reports and a view of the input draws).
   const std::vector<TimedPoint>& points() const;
+  size_t input_index(size_t point) const;
+  Token in_input_indices(Token token) const;
 
  private:
   struct State;

@@ -878,7 +878,9 @@ void StreamingRecognizer::finish() {
   s.tokenizer.finish();
   s.finished = true;
   s.advance();
-  s.result.tokens = s.tokenizer.final_tokens();
+  // Reported with indices into the points as given (the tokenizer may hold a resting mouse).
+  s.result.tokens.clear();
+  for (const Token& token : s.tokenizer.final_tokens()) s.result.tokens.push_back(s.tokenizer.in_input_indices(token));
 }
 
 const Recognition& StreamingRecognizer::result() const { return state_->result; }

@@ -122,6 +122,7 @@ struct StreamingTokenizer::State {
     std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
     std::vector<size_t> stroke_first;         // first point of each stroke
     std::vector<size_t> stroke_first_sample;  // first sample of each stroke
+    std::vector<size_t> held;  // the points this tokenizer put in where a mouse rested (see add_point)
   };
   std::shared_ptr<Input> input = std::make_shared<Input>();
   std::vector<TimedPoint>& points = input->points;
@@ -208,6 +209,9 @@ struct StreamingTokenizer::State {
     samples.push_back({x, y, t, arc, orig, static_cast<uint32_t>(stroke_count() - 1)});
   }
 
+  // How long before the first move after a rest the held point is put (a 60 Hz mouse's frame).
+  static constexpr double kHeldLead = 1.0 / 60;
+
   void add_point(TimedPoint p, bool pen_down) {
     if (!points.empty()) {
       const TimedPoint& prev = points.back();
@@ -217,6 +221,24 @@ struct StreamingTokenizer::State {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) p.x = p.y = 0;
       if (!std::isfinite(p.t)) p.t = 0;
     }
+    // A mouse sends nothing while it rests: its rest shows only as a time gap before the next
+    // point, a pixel or two away. A pen that samples on sends the rest as points. So a gap of
+    // pause_min_time or more, closed by a move within pause_radius, is the pen held where it was
+    // until just before it moved: that point is put in (Input::held), and pauses, stands and
+    // the timing of the next gesture come out as for a pen that sampled its rest.
+    if (!points.empty() && !pen_down) {
+      const TimedPoint prev = points.back();
+      double dx = p.x - prev.x, dy = p.y - prev.y, moved2 = dx * dx + dy * dy;
+      double gap = p.t - prev.t;
+      if (gap >= th.pause_min_time && moved2 > 0 && moved2 <= th.pause_radius * th.pause_radius) {
+        input->held.push_back(points.size());
+        take_point({prev.x, prev.y, p.t - std::min(0.5 * gap, kHeldLead)}, false);
+      }
+    }
+    take_point(p, pen_down);
+  }
+
+  void take_point(TimedPoint p, bool pen_down) {
     bool new_stroke = points.empty() || pen_down;
     if (new_stroke && !points.empty()) close_stroke(p.t - points.back().t, true);
     size_t i = points.size();
@@ -544,9 +566,16 @@ struct StreamingTokenizer::State {
       double r2 = th.pause_radius * th.pause_radius;
       int budget = th.pause_max_points;
       for (size_t j = i + 1; j <= last && budget-- > 0; ++j) {
-        if (points[j].t > until) { still = true; break; }
         Vec2 d = pos(j) - p;
-        if (d.x * d.x + d.y * d.y > r2) break;
+        bool within = d.x * d.x + d.y * d.y <= r2;
+        if (points[j].t > until) {
+          still = true;
+          // A point held where a mouse rested (add_point) is the rest's end: the pause lasts
+          // until it, and the next stroke begins there.
+          if (within && std::binary_search(input->held.begin(), input->held.end(), j)) window_end = j;
+          break;
+        }
+        if (!within) break;
         window_end = j;
       }
       if (still) {
@@ -815,6 +844,19 @@ void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
 void StreamingTokenizer::finish() { state_->finish(); }
 
 const std::vector<Token>& StreamingTokenizer::final_tokens() const { return state_->tokens.value; }
+
+size_t StreamingTokenizer::input_index(size_t point) const {
+  const auto& held = state_->input->held;
+  // A held point stands for the input point before it: both are where the pen rested.
+  return point - static_cast<size_t>(std::upper_bound(held.begin(), held.end(), point) - held.begin());
+}
+
+Token StreamingTokenizer::in_input_indices(Token token) const {
+  token.first = input_index(token.first);
+  token.last = input_index(token.last);
+  token.apex = input_index(token.apex);
+  return token;
+}
 
 std::vector<Token> StreamingTokenizer::provisional_tokens() const {
   if (state_->finished) return {};

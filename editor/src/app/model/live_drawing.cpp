@@ -74,6 +74,7 @@ const std::vector<Token>& LiveDrawing::tokens() const {
     tokens_ = tokenizer_->final_tokens();
     auto tail = tokenizer_->provisional_tokens();
     tokens_.insert(tokens_.end(), tail.begin(), tail.end());
+    for (Token& token : tokens_) token = tokenizer_->in_input_indices(token);  // into points_
   }
   tokens_stale_ = false;
   return tokens_;
