@@ -265,13 +265,21 @@ def plugin_crash(home):
             d.kill()
             return
         # Two walking steps within the autosave interval (the second is only in the crash copy),
-        # then an arc 2.8 m high, which the plugin crashes on.
-        stroke(arc(0.0, 0.6, 0.2))
-        stroke(arc(0.6, 1.2, 0.2))
-        # Both steps in the document before the arc that crashes (each has its 21 points at least):
-        # what the crash copy must hold is what the editor had, not what xdotool had sent.
-        held = d.stats_where(lambda s: s.get("motion_points", 0) >= 42)
-        check(held is not None, f"D holds both steps before the crashing arc ({(held or {}).get('motion_points')} points)")
+        # then an arc 2.8 m high, which the plugin crashes on. Each step is drawn once the editor
+        # draws frames, and again if a loaded machine kept it from reaching the editor.
+        d.stats_where(lambda s: s.get("frames", 0) > 0)
+        held = None
+        for step in (arc(0.0, 0.6, 0.2), arc(0.6, 1.2, 0.2)):
+            before = (held or {}).get("motion_points", 0)
+            for _ in range(2):
+                stroke(step)
+                held = d.stats_where(lambda s: s.get("motion_points", 0) >= before + len(step), timeout=20) or held
+                if held and held["motion_points"] >= before + len(step):
+                    break
+        # Both steps in the document before the arc that crashes: what the crash copy must hold is
+        # what the editor had, not what xdotool had sent.
+        held_points = (held or {}).get("motion_points", 0)
+        check(held_points >= 2 * 21, f"D holds both steps before the crashing arc ({held_points} points)")
         stroke(arc(1.2, 2.6, 2.8, n=30))
         died = wait_until(lambda: not d.running(), WAIT_TIMEOUT, poke=wiggle)
         d.kill()
@@ -284,8 +292,9 @@ def plugin_crash(home):
         offered, motion = restart_and_restore("E", sketch)
         check(offered is not None, "E offers the drawing D had when the plugin crashed")
         spans = [(round(min(p[0] for p in st), 2), round(max(p[0] for p in st), 2), len(st)) for st in motion if st]
-        check(len(motion) == 2, f"restored and saved, it holds both steps drawn before the crash ({len(motion)} strokes: "
-                                f"x from, x to, points {spans})")
+        check(len(motion) >= 2 and sum(len(st) for st in motion) == held_points,
+              f"restored and saved, it holds the {held_points} points of the steps drawn before the crash "
+              f"({len(motion)} strokes: x from, x to, points {spans})")
     finally:
         e2e.ENV = saved_env
 
