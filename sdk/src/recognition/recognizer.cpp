@@ -592,7 +592,8 @@ struct StreamingRecognizer::State {
     for (size_t i = word_first; i <= last; ++i) word.symbols.push_back(tokens[i].symbol);
     word.pause_after = pause_after;
     doodle_gesture gesture =
-        measure_word_cached(word, tokens, tokenizer.points(), thresholds, path_cache_for(tokens[word_first].first));
+        measure_word_cached(word, tokens, tokenizer.points(), thresholds, path_cache_for(tokens[word_first].first),
+                            end_cache_for(tokens[word_first].first));
     gesture.feet_together = feet_together ? 1 : 0;
     gesture.previous = previous.c_str();
     WordTrace trace;
@@ -765,7 +766,8 @@ struct StreamingRecognizer::State {
       word.last_token = i;
       for (size_t k = first; k <= i; ++k) word.symbols.push_back(word_tokens[k].symbol);
       doodle_gesture gesture =
-          measure_word_cached(word, word_tokens, points, thresholds, path_cache_for(word_tokens[first].first));
+          measure_word_cached(word, word_tokens, points, thresholds, path_cache_for(word_tokens[first].first),
+                              end_cache_for(word_tokens[first].first));
       gesture.feet_together = together ? 1 : 0;
       gesture.previous = before.c_str();
       Motion motion = identify_with_view(word, gesture, *vocabulary, thresholds, view, nullptr, &candidate_cache, false);

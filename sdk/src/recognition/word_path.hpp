@@ -66,7 +66,7 @@ class WordEndCache {
   struct Prefix {
     size_t at = 0;          // the last point scanned
     double farthest = 0;    // farthest travel in x from the first point, signed
-    double apex = 0;        // highest y
+    size_t top = 0;         // the first highest point
     LoopScanState forward;  // the loop scan for a word travelling +x, and -x
     LoopScanState backward;
   };
@@ -83,8 +83,9 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
                             std::span<const TimedPoint> points, const RecognitionThresholds& thresholds,
                             WordEndCache* cache);
 
-// measure_word with the costly passes kept in `cache` (null: computed afresh).
+// measure_word with the costly passes kept in `cache` and the scans from the word's start shared
+// with word_ends_after_cached in `ends` (either null: computed afresh).
 doodle_gesture measure_word_cached(const Word& word, std::span<const Token> tokens, std::span<const TimedPoint> points,
-                                   const RecognitionThresholds& thresholds, WordPathCache* cache);
+                                   const RecognitionThresholds& thresholds, WordPathCache* cache, WordEndCache* ends);
 
 }  // namespace doodle

@@ -10,14 +10,6 @@
 namespace doodle {
 namespace {
 
-// The farthest the word has gone in x from its start, signed: +x or -x.
-double farthest_travel(std::span<const TimedPoint> points, size_t first, size_t last) {
-  double x0 = points[first].x, farthest = 0;
-  for (size_t i = first; i <= last; ++i)
-    if (std::abs(points[i].x - x0) > std::abs(farthest)) farthest = points[i].x - x0;
-  return farthest;
-}
-
 // +1 when the word travels towards +x, -1 towards -x: the sign at the farthest x reached so far
 // (so a loop that curls back does not flip it).
 int travel_direction(double farthest) { return farthest < 0 ? -1 : 1; }
@@ -69,13 +61,6 @@ void loop_step(LoopScanState& s, std::span<const TimedPoint> points, size_t i, i
     s.furthest = u;
     s.inside = s.backward && s.counted;
   }
-}
-
-LoopScanState scan_loops(std::span<const TimedPoint> points, size_t first, size_t last, int direction,
-                         double min_backtrack, double heading_back) {
-  LoopScanState scan = start_loop_scan(points, first);
-  for (size_t i = first; i <= last; ++i) loop_step(scan, points, i, direction, min_backtrack, heading_back);
-  return scan;
 }
 
 // Whether the path after points[from] crosses the path before it: a loop drawn so large that
@@ -189,7 +174,7 @@ std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t fi
   return std::span<const Vec2>(cache.path.data(), cache.path_after[last - first]);
 }
 
-// The apex of points[first..last]: the highest point, moved within the stretch around it that
+// The apex of points[first..last]: the highest point (`top`, the first of them), moved within the stretch around it that
 // stays within `band` of its height. A low arc drawn with a mouse tops out in a plateau of equal
 // pixel rows, and its first point would put the apex early. Where in the stretch: an arc whose
 // rise and fall are the same curve stretched to different lengths (an early or late apex)
@@ -199,10 +184,7 @@ struct Apex {
   size_t top;   // the highest point (its height is the word's)
   size_t apex;  // where the apex is placed
 };
-Apex highest_point(std::span<const TimedPoint> points, size_t first, size_t last, double band) {
-  size_t top = first;
-  for (size_t i = first; i <= last; ++i)
-    if (points[i].y > points[top].y) top = i;
+Apex highest_point(std::span<const TimedPoint> points, size_t first, size_t last, size_t top, double band) {
   double floor = points[top].y - band;
   size_t a = top, b = top;
   while (a > first && points[a - 1].y >= floor) --a;
@@ -382,7 +364,8 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
   g.turning = s.turning / (2 * kPi);
 }
 
-// The word's scans from `first` up to `last` (farthest travel, apex, the loop scan either way),
+// The word's scans from `first` up to `last` (its farthest travel in x, signed; its first highest
+// point; the loop scan either way),
 // from the cached prefix that ends nearest before it; a prefix past all the others is kept.
 WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoint> points, size_t first, size_t last,
                                    const RecognitionThresholds& th) {
@@ -393,7 +376,7 @@ WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoi
     cache.crossing_budget = kWordCrossingBudget;
     WordEndCache::Prefix start;
     start.at = first;
-    start.apex = points[first].y;
+    start.top = first;
     start.forward = start_loop_scan(points, first);
     start.backward = start_loop_scan(points, first);
     loop_step(start.forward, points, first, +1, backtrack, heading);
@@ -408,7 +391,7 @@ WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoi
   for (size_t i = p.at + 1; i <= last; ++i) {
     double dx = points[i].x - x0;
     if (std::abs(dx) > std::abs(p.farthest)) p.farthest = dx;
-    p.apex = std::max(p.apex, points[i].y);
+    if (points[i].y > points[p.top].y) p.top = i;
     loop_step(p.forward, points, i, +1, backtrack, heading);
     loop_step(p.backward, points, i, -1, backtrack, heading);
   }
@@ -480,18 +463,18 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
     if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   }
   if (on_ground) return true;  // a token along the ground is on it
-  double apex = prefix.apex;
+  double apex = points[prefix.top].y;
   double fraction = thresholds.low_dip_fraction;
   return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk;
 }
 
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
                             std::span<const TimedPoint> points, const RecognitionThresholds& thresholds) {
-  return measure_word_cached(word, tokens, points, thresholds, nullptr);
+  return measure_word_cached(word, tokens, points, thresholds, nullptr, nullptr);
 }
 
 doodle_gesture measure_word_cached(const Word& word, std::span<const Token> tokens, std::span<const TimedPoint> points,
-                                   const RecognitionThresholds& thresholds, WordPathCache* cache) {
+                                   const RecognitionThresholds& thresholds, WordPathCache* cache, WordEndCache* ends) {
   doodle_gesture g{};
   g.struct_size = sizeof(doodle_gesture);
   const Token& first = tokens[word.first_token];
@@ -503,14 +486,17 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
   g.start_y = points[p0].y;
   g.end_x = points[p1].x;
   g.end_y = points[p1].y;
-  Apex apex = highest_point(points, p0, p1, thresholds.apex_band);
+  // The scans from the word's first point that judging its end made (or afresh).
+  WordEndCache afresh_ends;
+  const WordEndCache::Prefix prefix = scanned_up_to(ends ? *ends : afresh_ends, points, p0, p1, thresholds);
+  Apex apex = highest_point(points, p0, p1, prefix.top, thresholds.apex_band);
   g.apex_x = points[apex.apex].x;
   g.apex_y = points[apex.top].y;  // the height is that of the highest point itself
   g.t_apex = points[apex.apex].t;
   g.height = std::max(0.0, g.apex_y);
   double dx = g.end_x - g.start_x;
   g.length = std::abs(dx);
-  const double farthest = farthest_travel(points, p0, p1);
+  const double farthest = prefix.farthest;
   g.direction = travel_direction(farthest);
   g.alpha = g.length > 1e-6 ? (g.apex_x - g.start_x) / dx : 0.5;
   g.pause_after = word.pause_after;
@@ -519,7 +505,7 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
   // sideways by a few centimetres, back and forth, and a tremor's hesitation at its top adds
   // turning of either sense (neither backtracks nor turning tell a loop there).
   if (std::abs(farthest) >= thresholds.in_place_max)
-    g.loops = scan_loops(points, p0, p1, g.direction, thresholds.loop_min_backtrack, thresholds.loop_heading_back).loops;
+    g.loops = (g.direction > 0 ? prefix.forward : prefix.backward).loops;
   // A flat top drawn as its own strokes: a run of 'h' tokens inside the word, high up, as long as
   // the smooth rule below asks (flat_top_fraction of the length). One pixel row of a mouse at
   // the top of a round arc comes out as a short 'h' of its own: 5 cm of a 1.3 m leap is no top.
