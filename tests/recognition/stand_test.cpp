@@ -54,6 +54,15 @@ struct Drawing {
       add({p.x + amplitude * std::sin(phase), p.y + amplitude * (1 - std::cos(phase))});
     }
   }
+  // A stroke along the ground from x0 to x1 at a steady speed: it starts fast, at full speed
+  // from its first event.
+  void slide(double x0, double x1, double seconds) {
+    int n = int(seconds * rate);
+    for (int i = 1; i <= n; ++i) {
+      t += 1 / rate;
+      add({x0 + (x1 - x0) * i / n, 0.0});
+    }
+  }
   // A walking step from x0 to x1 (an arc of the given height), slow at both ends.
   void step(double x0, double x1, double height, double seconds) {
     int n = int(seconds * rate);
@@ -129,6 +138,19 @@ TEST_F(Stands, APenHeldByATremblingHandIsHolding) {
     }
 }
 
+// A 60 Hz mouse on a zoomed-out canvas (5 mm pixels), and the motions a recognition names.
+Drawing coarse_mouse() {
+  Drawing d;
+  d.pixel = 0.005;
+  d.rate = 60;
+  return d;
+}
+std::string motions_of(const Recognition& r) {
+  std::vector<std::string> types;
+  for (const Motion& m : r.motions) types.push_back(m.type);
+  return joined(types);
+}
+
 }  // namespace
 // A mouse held perfectly still sends no events at all: the rest is only a time gap before the
 // next point, a pixel away (corpus C: 75 stands missed, and ground strokes merged across such
@@ -137,24 +159,63 @@ TEST_F(Stands, APenHeldByATremblingHandIsHolding) {
 TEST_F(Stands, AMouseThatSendsNothingWhileHeldIsHolding) {
   for (double held : {0.8, 0.25}) {
     SCOPED_TRACE(testing::Message() << held << " s held");
-    Drawing d;
-    d.pixel = 0.005;
-    d.rate = 60;
+    Drawing d = coarse_mouse();
     d.step(0.0, 0.5, 0.15, 0.6);
     double rest_from = d.t;
     d.t += held;  // nothing at all while the mouse rests
     d.step(0.5, 1.0, 0.15, 0.6);
     Recognition r = recognize(d.motion, *vocabulary, vocabulary->thresholds);
-    std::vector<std::string> types;
-    for (const Motion& m : r.motions) types.push_back(m.type);
     if (held < 0.5) {
-      EXPECT_EQ(joined(types), "walk walk");
+      EXPECT_EQ(motions_of(r), "walk walk");
       continue;
     }
-    ASSERT_EQ(joined(types), "walk stand walk");
+    ASSERT_EQ(motions_of(r), "walk stand walk");
     EXPECT_GT(r.motions[2].t0, rest_from + held - 0.1) << "the step starts when the mouse moves";
     for (const Token& token : r.tokens) EXPECT_LT(token.last, d.motion.points.size());
     EXPECT_EQ(r.tokens.back().last, d.motion.points.size() - 1);
+  }
+}
+
+// ... and so it is when the mouse sets off fast: its first event after the rest is 2.5 cm away
+// (a slide at 1.5 m/s on a 60 Hz mouse), beyond pause_radius, and the rest is still the gap
+// before it (corpus C: stands after landings, and a shuffle and a slide merged into one).
+TEST_F(Stands, AMouseThatSetsOffFastAfterARestWasHolding) {
+  for (double held : {0.8, 0.3}) {
+    SCOPED_TRACE(testing::Message() << held << " s held");
+    Drawing d = coarse_mouse();
+    d.shuffle(0.0, 0.3, 0.6);
+    double rest_from = d.t;
+    d.t += held;
+    d.slide(0.3, 1.8, 1.0);
+    Recognition r = recognize(d.motion, *vocabulary, vocabulary->thresholds);
+    EXPECT_EQ(motions_of(r), held > 0.5 ? "shuffle stand slide" : "shuffle slide");
+    EXPECT_GT(r.motions.back().t0, rest_from + held - 0.1) << "the slide starts when the mouse moves";
+    EXPECT_EQ(r.tokens.back().last, d.motion.points.size() - 1);
+  }
+}
+
+// A gap is no rest where the pen went on moving through it: a pen whose samples dropped out
+// for 0.8 s at 1.5 m/s, and events held up and then delivered together (a busy machine).
+TEST_F(Stands, AGapThePenMovedThroughIsNoRest) {
+  {
+    Drawing dropout;
+    dropout.rate = 120;
+    dropout.slide(0.0, 1.5, 1.0);
+    dropout.t += 0.8;
+    dropout.slide(2.7, 4.2, 1.0);
+    EXPECT_EQ(joined(types_of(dropout)), "slide");
+  }
+  {
+    Drawing burst;
+    burst.rate = 60;
+    burst.slide(0.0, 1.5, 1.0);
+    double held_up = burst.t;
+    burst.slide(1.5, 3.0, 1.0);
+    // The events of the 0.8 s after held_up arrive at its end, a microsecond apart.
+    size_t k = 0;
+    for (TimedPoint& p : burst.motion.points)
+      if (p.t > held_up && p.t <= held_up + 0.8) p.t = held_up + 0.8 + 1e-6 * double(k++);
+    EXPECT_EQ(joined(types_of(burst)), "slide");
   }
 }
 

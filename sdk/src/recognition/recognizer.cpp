@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string_view>
 #include <unordered_map>
@@ -412,6 +413,7 @@ struct StreamingRecognizer::State {
   // The smallest move seen between two points: a mouse on a zoomed-out canvas moves by whole
   // pixels of several millimetres, and a held pen jitters by one.
   double input_quantum = std::numeric_limits<double>::infinity();
+  std::optional<TimedPoint> previous_input;  // the last point given (the tokenizer may hold it back)
 
   State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
       : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer), view(make_view(*vocabulary, th)) {}
@@ -449,19 +451,28 @@ struct StreamingRecognizer::State {
     // A shaky hand's tremor moves a held pen by a centimetre within hold_window, and most of a
     // rest is holding: where the median move exceeds the hold radius, the pen is followed by its
     // position averaged over tremor_window, in which tremor cancels out while the slow end of a
-    // stroke still moves on.
-    std::vector<double> moves;
+    // stroke still moves on. The median is over the rest's time, not its points: a mouse sends
+    // nothing while held, so a rest of a second may be one point between the moving ones.
+    std::vector<std::pair<double, double>> moves;  // (move within hold_window, seconds it stands for)
+    double seconds = 0;
     for (size_t j = token.last, k = token.last; j < end; ++j) {
       k = std::max(k, j);
       while (k + 1 < end && points[k].t < points[j].t + window) ++k;
-      moves.push_back(moved2(k, j));
+      double lasts = j + 1 < points.size() ? points[j + 1].t - points[j].t : 0.0;
+      moves.emplace_back(moved2(k, j), lasts);
+      seconds += lasts;
     }
     if (!moves.empty()) {
-      auto middle = moves.begin() + static_cast<std::ptrdiff_t>(moves.size() / 2);
-      std::nth_element(moves.begin(), middle, moves.end());
+      std::sort(moves.begin(), moves.end());
+      double median = moves.back().first, so_far = 0;
+      for (const auto& [move, lasts] : moves)
+        if ((so_far += lasts) >= 0.5 * seconds) {
+          median = move;
+          break;
+        }
       // Averaged over the stroke, not only the rest: the slow end of the stroke before moves on.
       size_t stroke_first = *std::prev(std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last));
-      if (*middle > r2)
+      if (median > r2)
         average_over(points, token.last, end, stroke_first, lifted ? end : points.size(), 0.5 * thresholds.tremor_window, at);
     }
     size_t first = end;
@@ -864,12 +875,16 @@ void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
   State& s = *state_;
   if (s.finished) return;
   const auto& points = s.tokenizer.points();
-  if (!points.empty() && !pen_down) {
-    double step = std::max(std::abs(point.x - points.back().x), std::abs(point.y - points.back().y));
+  if (s.previous_input && !pen_down) {
+    double step = std::max(std::abs(point.x - s.previous_input->x), std::abs(point.y - s.previous_input->y));
     if (step > 0 && std::isfinite(step)) s.input_quantum = std::min(s.input_quantum, step);
   }
-  if (pen_down || points.empty()) s.stroke_starts.push_back(points.size());
+  bool starts_stroke = pen_down || !s.previous_input;
+  s.previous_input = point;
   s.tokenizer.add_point(point, pen_down);
+  // The tokenizer may hold a point back (after a gap) and take it first: a new stroke's first
+  // point is the last one taken.
+  if (starts_stroke) s.stroke_starts.push_back(points.size() - 1);
   s.advance();
   s.after_point();
 }

@@ -211,31 +211,85 @@ struct StreamingTokenizer::State {
 
   // How long before the first move after a rest the held point is put (a 60 Hz mouse's frame).
   static constexpr double kHeldLead = 1.0 / 60;
+  // A move across a gap longer than pause_radius was still a rest when the pen went on at the
+  // pace of its first move: the gap is at least kRestGapSteps times the next step's time, and
+  // the move at most kRestMoveSteps next steps long. A mouse that starts fast (a slide at 60 Hz
+  // and 5 mm a pixel moves 2-3 cm a frame) passes; a sparsely sampled stroke (gaps as long as
+  // its steps) and a pen that went on moving through a gap in its samples (the move as long as
+  // the gap's time at its pace) do not; nor do events held up and then delivered in a burst
+  // (the next step comes within kBurstFraction of the input's usual time between events).
+  static constexpr double kRestGapSteps = 4;
+  static constexpr double kRestMoveSteps = 2;
+  static constexpr double kBurstFraction = 0.5;
+  // The point after such a gap, held back until the one after it shows whether the pen rested.
+  std::optional<TimedPoint> after_gap;
+  // The input's time between events within strokes, gaps of pause_min_time or more left out.
+  double paced_seconds = 0;
+  size_t paced_steps = 0;
 
   void add_point(TimedPoint p, bool pen_down) {
-    if (!points.empty()) {
-      const TimedPoint& prev = points.back();
-      if (!std::isfinite(p.x) || !std::isfinite(p.y)) { p.x = prev.x; p.y = prev.y; }
-      if (!(p.t >= prev.t)) p.t = prev.t;  // time never goes backwards (NaN included)
+    const TimedPoint* before = after_gap ? &*after_gap : points.empty() ? nullptr : &points.back();
+    if (before) {
+      if (!std::isfinite(p.x) || !std::isfinite(p.y)) { p.x = before->x; p.y = before->y; }
+      if (!(p.t >= before->t)) p.t = before->t;  // time never goes backwards (NaN included)
     } else {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) p.x = p.y = 0;
       if (!std::isfinite(p.t)) p.t = 0;
     }
+    if (before && !pen_down && p.t - before->t < th.pause_min_time) {
+      paced_seconds += p.t - before->t;
+      ++paced_steps;
+    }
+    if (after_gap) {
+      TimedPoint moved = *after_gap;
+      after_gap.reset();
+      if (!pen_down && rested_before(moved, p)) take_held_point(moved);
+      take_point(moved, false);
+    }
     // A mouse sends nothing while it rests: its rest shows only as a time gap before the next
     // point, a pixel or two away. A pen that samples on sends the rest as points. So a gap of
-    // pause_min_time or more, closed by a move within pause_radius, is the pen held where it was
-    // until just before it moved: that point is put in (Input::held), and pauses, stands and
-    // the timing of the next gesture come out as for a pen that sampled its rest.
+    // pause_min_time or more, closed by a move within pause_radius (or by a longer one at the
+    // pace the pen then goes on at: rested_before), is the pen held where it was until just
+    // before it moved: that point is put in (Input::held), and pauses, stands and the timing of
+    // the next gesture come out as for a pen that sampled its rest.
     if (!points.empty() && !pen_down) {
       const TimedPoint prev = points.back();
       double dx = p.x - prev.x, dy = p.y - prev.y, moved2 = dx * dx + dy * dy;
-      double gap = p.t - prev.t;
-      if (gap >= th.pause_min_time && moved2 > 0 && moved2 <= th.pause_radius * th.pause_radius) {
-        input->held.push_back(points.size());
-        take_point({prev.x, prev.y, p.t - std::min(0.5 * gap, kHeldLead)}, false);
+      if (p.t - prev.t >= th.pause_min_time && moved2 > 0) {
+        if (moved2 > th.pause_radius * th.pause_radius) {
+          after_gap = p;
+          return;
+        }
+        take_held_point(p);
       }
     }
     take_point(p, pen_down);
+  }
+
+  // The pen rested at the last point taken until just before `moved`, the first point after a
+  // gap: it then went on to `next` at the pace of that first move, in events about as far apart
+  // in time as the input's usual (kRestGapSteps, kRestMoveSteps, kBurstFraction).
+  bool rested_before(const TimedPoint& moved, const TimedPoint& next) const {
+    const TimedPoint& prev = points.back();
+    double step_time = next.t - moved.t;
+    double move = glm::length(moved.position() - prev.position()), step = glm::length(next.position() - moved.position());
+    bool burst = paced_steps > 0 && step_time < kBurstFraction * paced_seconds / double(paced_steps);
+    return step_time > 0 && !burst && moved.t - prev.t >= kRestGapSteps * step_time && move <= kRestMoveSteps * step;
+  }
+
+  // The point held where the pen rested (the last point taken), just before it moved to `moved`.
+  void take_held_point(const TimedPoint& moved) {
+    const TimedPoint prev = points.back();
+    input->held.push_back(points.size());
+    take_point({prev.x, prev.y, moved.t - std::min(0.5 * (moved.t - prev.t), kHeldLead)}, false);
+  }
+
+  // The point held back after a gap is taken as it is: the sketch ended, or the pen lifted.
+  void take_point_after_gap() {
+    if (!after_gap) return;
+    TimedPoint moved = *after_gap;
+    after_gap.reset();
+    take_point(moved, false);
   }
 
   void take_point(TimedPoint p, bool pen_down) {
@@ -841,7 +895,12 @@ void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
   state_->add_point(point, pen_down);
 }
 
-void StreamingTokenizer::finish() { state_->finish(); }
+void StreamingTokenizer::finish() {
+  if (state_->finished) return;
+  // Only here: a fork (provisional_tokens) shares the input and must not add to it.
+  state_->take_point_after_gap();
+  state_->finish();
+}
 
 const std::vector<Token>& StreamingTokenizer::final_tokens() const { return state_->tokens.value; }
 
