@@ -57,10 +57,20 @@ constexpr const char* kArcExpression = "[aegh]+[bfgh]+";
 // the word's geometry (doodle_gesture::loops, dips), not by its tokens, because a loop drawn
 // above the path ("l") gives "ab" while one hanging below gives "abab".
 constexpr const char* kCurlExpression = "[aegh]+([bfgh]+[aegh]+)*[bfgh]+";
+// How high the word rises above its ends: above the higher of them, counted from at most
+// step_min_height over the ground. A stroke along the ground that starts where a landing left
+// the pen two centimetres up (or ends so) is no step, though its highest point is over
+// step_min_height; a step begun well above the ground still rises over it.
+inline double rise_above_ends(const doodle_gesture* g, const doodle_thresholds* t) {
+  double end = g->start_y > g->end_y ? g->start_y : g->end_y;
+  double most = threshold(t, "step_min_height", 0.03);
+  return g->height - (end < 0 ? 0 : end > most ? most : end);
+}
 inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out = nullptr) {
   bool curved = false;
   for (const char* c = g->word; c && *c; ++c) curved |= (*c == 'a' || *c == 'b');
-  return curved && g->loops == 0 && g->height > threshold(t, "step_min_height", 0.03) && has_arc_structure(g, t, out);
+  return curved && g->loops == 0 && rise_above_ends(g, t) > threshold(t, "step_min_height", 0.03) &&
+         has_arc_structure(g, t, out);
 }
 
 // An inverted V (stiff walk, hop): two straight strokes, or a rise and a fall meeting at a
@@ -122,7 +132,7 @@ inline bool is_along_ground(const doodle_gesture* g, const doodle_thresholds* t)
   // higher and come back down are a flat bump or V, not a shuffle.
   if (all_h) return g->height <= threshold(t, "ground_tolerance", 0.08);
   if (count == 1) return g->height <= threshold(t, "ground_tolerance", 0.08);
-  return g->height <= threshold(t, "step_min_height", 0.03);
+  return rise_above_ends(g, t) <= threshold(t, "step_min_height", 0.03);
 }
 
 inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }

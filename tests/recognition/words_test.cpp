@@ -545,6 +545,20 @@ TEST_F(Identification, FlatAndSplitInvertedVsAreStiffWalksAndAFlatStrokeAlongThe
   EXPECT_NE(identify("eef", split_vee), "stiff_walk") << "no corner at the top";
 }
 
+// A landing often leaves the pen a couple of centimetres up: a ground stroke drawn on from there
+// ("ah", "bh": a wobble, then flat) whose highest point is just over step_min_height rises
+// less than that above its start, and is a shuffle, not a stomp or nothing (corpus C: 11 of 35
+// failed doodles). A step rising over step_min_height above a raised start is still a step.
+TEST_F(Identification, AGroundStrokeFromARaisedStartIsAShuffleAndAStepFromThereIsAStep) {
+  doodle_gesture shuffle = arc_gesture(0.3, 0.033, 0.1);
+  shuffle.start_y = 0.022;
+  for (const char* word : {"ah", "bh", "ab"}) EXPECT_EQ(identify(word, shuffle), "shuffle") << word;
+  doodle_gesture step = arc_gesture(0.5, 0.08, 0.5);
+  step.start_y = 0.05;  // rising 5 cm over step_min_height above a start counted at most that high
+  EXPECT_EQ(identify("ab", step), "walk");
+  EXPECT_EQ(identify("ab", arc_gesture(0.5, 0.04, 0.5)), "walk") << "a low step from the ground";
+}
+
 // An inverted V whose sides both bow (a shaky hand, a coarse mouse), so that both tokens come out
 // curved: the top's shape, a sharp turn within a short stretch, makes it a corner and the word a
 // stiff walk. A rounded step of the same size (its apex in the middle or early) stays a walk or
