@@ -95,7 +95,7 @@ if(Python3_FOUND AND TARGET doodle)
   add_test(NAME outside_recorded_corpus
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/record_corpus.py score
                    ${PROJECT_SOURCE_DIR}/tests/fixtures/recorded --doodle $<TARGET_FILE:doodle>
-                   --min-correct 99.5 --min-doodles 97.5)
+                   --min-correct 99.5 --min-doodles 98.5)
   # Corpus C (a third generator, written from the contract alone without reading A or B, with
   # event-driven mice and mid-air hesitations): floors from seed 5 (session 10: 96.8 %, 86.5 %, 0 of 49; session 11: 98.0 %, 92.0 %).
   add_test(NAME outside_doodle_corpus_c

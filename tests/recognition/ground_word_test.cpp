@@ -42,6 +42,48 @@ TEST_F(GroundWords, AVeryLowStepBeforeAShuffleIsStillAStep) {
 }
 
 }  // namespace
+// A landing often leaves the pen a couple of centimetres up: the shuffle drawn on from there
+// wobbles 1 cm over its start, its highest point 3.2 cm up (over step_min_height), and is still
+// a shuffle, not a stomp or nothing (corpus C: 11 of 35 failed doodles). A step begun as high
+// still rises over step_min_height above its start, and is a step.
+TEST_F(GroundWords, AShuffleFromWhereALandingLeftThePenIsAShuffle) {
+  for (double rise : {0.0, 0.06}) {
+    SCOPED_TRACE(testing::Message() << "rising " << rise << " m over the start");
+    motion = {};
+    t = 0;
+    motion.stroke_starts = {0};
+    draw([](double s) { return Vec2(0.5 * s, 0.25 * 4 * s * (1 - s) + 0.022 * s); }, 0.5);
+    draw([=](double s) { return Vec2(0.5 + 0.3 * s, 0.022 * (1 - s) + (0.02 + rise) * std::sin(kPi * s)); }, 0.5);
+    Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
+    ASSERT_EQ(r.motions.size(), 2u);
+    EXPECT_EQ(r.motions.front().type, "walk");
+    EXPECT_EQ(r.motions.back().type, rise > 0 ? "walk" : "shuffle");
+  }
+}
+
+// A hand that hesitates low in a step's fall (0.13 s, 10 cm up) and then goes on down has drawn
+// one step, not a step ending in mid-air and an unknown stroke after it (corpus C); two steps
+// with the pen kept that low between them are still two.
+TEST_F(GroundWords, AHesitationLowInAFallIsNoDip) {
+  for (bool rises_again : {false, true}) {
+    SCOPED_TRACE(rises_again ? "a dip between two steps" : "a hesitation in the fall");
+    motion = {};
+    t = 0;
+    motion.stroke_starts = {0};
+    draw([](double s) { return Vec2(0.5 * s, 0.25 * std::sin(kPi * s) + 0.1 * s); }, 0.5);
+    Vec2 held = motion.points.back().position();
+    draw([=](double) { return held; }, 0.13);
+    if (rises_again)
+      draw([=](double s) { return Vec2(held.x + 0.5 * s, held.y * (1 - s) + 0.25 * std::sin(kPi * s)); }, 0.5);
+    else
+      draw([=](double s) { return Vec2(held.x + 0.2 * s, held.y * (1 - s)); }, 0.25);
+    Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
+    std::string types;
+    for (const Motion& m : r.motions) types += (types.empty() ? "" : " ") + m.type;
+    EXPECT_EQ(types, rises_again ? "walk walk" : "walk");
+  }
+}
+
 // A touch of the pen after a lift (a 2 cm slide along the ground in 50 ms, as a hook at pen-down
 // makes: 0.5 to 2 cm in corpus C) is a tick, not a shuffle; a short real shuffle drawn the same
 // way is one.

@@ -98,6 +98,21 @@ bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last,
   return false;
 }
 
+// True when the pen, after points[last], goes on down: the first point it reaches `distance`
+// from there lies below, heading down by kFallingOnSlope or more. A hand that hesitates low in a
+// fall (corpus C: 0.1 to 0.15 s, 10 cm up) ends a token there, but no dip between two gestures:
+// after a dip the pen rises. Looks at the points known so far, at most kMaxHeadingBackWalk.
+constexpr double kFallingOnSlope = 0.25;  // the sine of 15 degrees: a tip-toe's long low fall is as flat
+bool falls_on_after(std::span<const TimedPoint> points, size_t last, double distance) {
+  Vec2 end = points[last].position();
+  for (size_t i = last + 1; i < points.size() && i - last <= kMaxHeadingBackWalk; ++i) {
+    Vec2 d = points[i].position() - end;
+    double length = glm::length(d);
+    if (length >= distance) return d.y < -kFallingOnSlope * length;
+  }
+  return false;
+}
+
 // Visits points every `spacing` metres along the path (its first point, then by arc length, and
 // its last point unless one fell within a quarter spacing of it), so that turning and tangents do
 // not depend on the input rate. Positions are interpolated within each input edge: no square
@@ -465,7 +480,8 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
   if (on_ground) return true;  // a token along the ground is on it
   double apex = points[prefix.top].y;
   double fraction = thresholds.low_dip_fraction;
-  return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk;
+  return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk &&
+         !falls_on_after(points, token.last, thresholds.tokenizer.pause_radius);
 }
 
 doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
