@@ -98,6 +98,8 @@ bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last,
   return false;
 }
 
+constexpr double kGroundDriftSlope = 0.025;  // the tangent of 1.4 degrees
+
 // True when the pen, after points[last], goes on down: the first point it reaches `distance`
 // from there lies below, heading down by kFallingOnSlope or more. A hand that hesitates low in a
 // fall (corpus C: 0.1 to 0.15 s, 10 cm up) ends a token there, but no dip between two gestures:
@@ -454,7 +456,13 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
   if (on_ground && token.pause_after >= thresholds.word_pause) return true;
   // A flat stroke on the ground ends the word (a shuffle or slide), but not one rising as much
   // as a step is high: that is the first half of a very low arc, drawn nearly flat.
-  if (token.symbol == 'h') return on_ground && token.end.y - token.start.y < thresholds.step_min_height;
+  // A long one that rises that much only by drifting (at under kGroundDriftSlope: a slide of
+  // 1.8 m drawn 3 cm uphill) is still along the ground: the first half of the lowest arc, 3 cm
+  // high and 1.2 m long, rises at 3 degrees.
+  if (token.symbol == 'h') {
+    double rise = token.end.y - token.start.y, run = std::abs(token.end.x - token.start.x);
+    return on_ground && (rise < thresholds.step_min_height || rise < kGroundDriftSlope * run);
+  }
   // So does a stroke that stays along the ground however a trembling hand curved it ('a' or
   // 'b'), unless it is the bottom of a loop (below).
   bool along_ground = stays_along_ground(token, thresholds);
