@@ -27,6 +27,8 @@ foreach(stage sketch character recognition vocabulary synthesis render export ou
 endforeach()
 # The export tests read the glTF model as tinygltf holds it, the export stage's own header.
 target_include_directories(export_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
+# The sketch tests hold the reader's fast path to the DOM reader (sketch/plain_sketch.hpp).
+target_include_directories(sketch_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
 # The render tests read the PNGs `doodle render` writes (stb_image).
 target_link_libraries(render_tests PRIVATE stb)
 # tests/vocabulary/install_test installs this build and builds a plugin project against it with

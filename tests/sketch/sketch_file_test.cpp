@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "sketch/plain_sketch.hpp"
 #include "test_support.hpp"
 
 namespace doodle {
@@ -356,6 +357,93 @@ TEST(SketchFileFuzz, RandomMutationsNeverCrash) {
   }
   EXPECT_GT(runs, 1000u);
   std::printf("fuzz: %zu mutated files, %zu accepted\n", runs, accepted);
+}
+
+// The reader reads plain motion points by hand and everything else with the DOM; whatever the
+// text, the result must be the one the DOM reader alone gives: the same sketch or the same message.
+void expect_read_as_by_the_dom(const std::string& text, const SketchLimits& limits = {}) {
+  auto fast = parse_sketch(text, limits);
+  auto dom = detail::parse_sketch_with_dom(text, limits);
+  ASSERT_EQ(bool(fast), bool(dom)) << text.substr(0, 400) << "\n"
+                                   << (fast ? dom.error().text() : fast.error().text());
+  if (fast) {
+    EXPECT_EQ(*fast, *dom) << text.substr(0, 400);
+    for (size_t i = 0; i < fast->motion.size(); ++i)
+      for (size_t k = 0; k < fast->motion[i].size(); ++k)  // == takes -0.0 for 0: the bits must agree
+        ASSERT_EQ(std::signbit(fast->motion[i][k].x), std::signbit(dom->motion[i][k].x)) << text.substr(0, 400);
+  } else {
+    EXPECT_EQ(fast.error().text(), dom.error().text());
+  }
+}
+
+std::string sketch_with_motion(const std::string& motion, const std::string& more = "") {
+  return R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":)" + motion + more + "}";
+}
+
+TEST(SketchFile, NumbersInAnyJsonSpellingReadAsTheDomReadsThem) {
+  for (const char* x : {"0", "-0", "-0.0", "1", "-12", "0.5", "1e-3", "1E+2", "-2.5e-1", "123456789012345678",
+                        "0.1000000000000000055511151231257827", "4.9406564584124654e-324", "1e-400",
+                        "999999.99999999999", "1000000.0000000001", "2.2250738585072011e-308", "1e0", "00", "01",
+                        "1.", ".5", "+1", "-", "1e", "1e+", "0x10", "Infinity", "1234567890123456789012"})
+    expect_read_as_by_the_dom(sketch_with_motion(std::string("[[[") + x + ",0,0],[0," + x + ",1]]]"));
+  auto rng = test::seeded_rng(977);
+  std::uniform_real_distribution<double> value(-1.2e6, 1.2e6);
+  std::uniform_int_distribution<int> digits(1, 17);
+  for (int i = 0; i < 2000; ++i) {
+    char number[64];
+    std::snprintf(number, sizeof number, i % 2 ? "%.*g" : "%.*e", digits(rng), value(rng) * std::pow(10.0, -(i % 9)));
+    expect_read_as_by_the_dom(sketch_with_motion(std::string("[[[") + number + ",0,0]]]"));
+  }
+}
+
+TEST(SketchFile, AnyLayoutAroundTheMotionReadsAsTheDomReadsIt) {
+  const std::string cases[] = {
+      sketch_with_motion(" [ [ [ 0 , 0 , 0 ] ,\n\t[ 1 , 1 , 1 ] ] , [ ] , [[2,2,2]] ] "),
+      sketch_with_motion("[]", R"(,"editor":{"zoom":2,"list":[1,"]",{"a":"}"}]},"author":"d\u00e9j\u00e0 \"x\"")"),
+      R"({"motion":[[[0,0,0]]],"character":{"strokes":[[[0,0],[1,1,2]]]},"version":1,"format":"motion-doodle"})",
+      R"( {"format":"motion-doodle","version":1,"character":{"preset":"human"}} )",
+      R"({"form\u0061t":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0]]]})",
+      sketch_with_motion("[[[0,0,0]]]", R"(,"motion":[])"),
+      sketch_with_motion("[[[0,0,0]]]", R"(,"x":1,"x":2)"),
+      sketch_with_motion("[[[0,0,0]]]", ",\"x\":\"\xff\""),
+      sketch_with_motion("[[[0,0,0]]]", ",\"\xc3\xa9\":1"),
+      sketch_with_motion("[[[0,0,0]]]", ",\"x\":" + std::string(63, '[') + std::string(63, ']')),  // 64 deep in all
+      sketch_with_motion("[[[0,0,0]]]", ",\"x\":" + std::string(64, '[') + std::string(64, ']')),  // 65: too deep
+      sketch_with_motion("[[[0,0,0]]]", ",\"scene\":\"s.json\""),
+      sketch_with_motion("[[[0,0,1]],[[0,0,0.5]]]"),
+      sketch_with_motion("[[[0,0,NaN]]]"),
+      sketch_with_motion("[[[0,1e300,0]]]"),
+      sketch_with_motion("[[[0,0]]]"),
+      sketch_with_motion("[[[0,0,0,0]]]"),
+      sketch_with_motion("[[[0,0,0]]"),
+      sketch_with_motion("[[[0,0,0]]]", "}"),
+      sketch_with_motion("[[[0,0,0]]]") + " x",
+      sketch_with_motion("[[[0,0,0]]]") + std::string(1, '\0'),
+  };
+  for (const auto& text : cases) expect_read_as_by_the_dom(text);
+  SketchLimits tight;
+  tight.max_points = 2;
+  expect_read_as_by_the_dom(R"({"format":"motion-doodle","version":1,"character":{"strokes":[[[0,0]]]},
+                               "motion":[[[0,0,0],[1,1,1]]]})",
+                            tight);
+  tight.max_depth = 3;
+  expect_read_as_by_the_dom(sketch_with_motion("[[[0,0,0]]]"), tight);
+}
+
+// As RandomMutationsNeverCrash, with the reader held to the DOM reader's answer on every mutation.
+TEST(SketchFileFuzz, MutatedFilesReadAsTheDomReadsThem) {
+  auto rng = test::seeded_rng(20261221);
+  std::string long_motion = "[[";
+  for (int i = 0; i < 40; ++i) long_motion += (i ? ",[" : "[") + std::to_string(i * 0.01) + ",-0.5e-1," + std::to_string(i) + "]";
+  const std::string seeds[] = {kValid, sketch_with_motion(long_motion + "],[]]", R"(,"editor":{"a":[1,{"b":"]"}]})")};
+  auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(test::fuzz_seconds(2));
+  size_t runs = 0;
+  while (std::chrono::steady_clock::now() < deadline && runs < 100000) {
+    expect_read_as_by_the_dom(test::mutate(seeds[rng() % 2], rng));
+    if (HasFatalFailure()) return;
+    ++runs;
+  }
+  EXPECT_GT(runs, 1000u);
 }
 
 }  // namespace

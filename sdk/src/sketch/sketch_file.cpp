@@ -4,6 +4,8 @@
 #include <doodle/json_text.hpp>
 #include <doodle/sketch.hpp>
 
+#include "sketch/plain_sketch.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -138,6 +140,45 @@ json stroke_json(const TimedStroke& stroke, bool with_time) {
   return out;
 }
 
+
+// What comes before the motion in the reader's order of checks: the root's form, format, version,
+// vocabulary and character. The motion is read between the two halves so errors keep that order.
+Result<bool> read_head(const json& root, StrokeReader& strokes, SketchFile& sketch) {
+  if (!root.is_object()) return make_error("", "a sketch file is a JSON object");
+  if (!root.contains("format") || root["format"] != "motion-doodle")
+    return make_error("format", "must be \"motion-doodle\"");
+  if (!root.contains("version")) return make_error("version", "missing (this reader reads version 1)");
+  if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
+    return make_error("version", "unsupported version " + dump_json(root["version"]) + " (this reader reads 1)");
+  if (root.contains("vocabulary")) {
+    if (!root["vocabulary"].is_string()) return make_error("vocabulary", "must be a vocabulary name");
+    if (!is_valid_name(root["vocabulary"].get<std::string>()))
+      return make_error("vocabulary", dump_json(root["vocabulary"]) +
+                                          " is not a vocabulary name (letters, digits, '_' and '-'): a sketch "
+                                          "names its vocabulary, it never gives a path");
+    sketch.vocabulary = root["vocabulary"].get<std::string>();
+  }
+  if (!root.contains("character")) return make_error("character", "missing");
+  auto character = read_character(root["character"], strokes);
+  if (!character) return character.error();
+  sketch.character = std::move(character.value());
+  return true;
+}
+
+// What comes after the motion: the scene, and the unknown keys kept for the writer.
+Result<bool> read_tail(const json& root, SketchFile& sketch) {
+  if (root.contains("scene")) {
+    auto scene = read_scene_field(root["scene"]);
+    if (!scene) return scene.error();
+    sketch.scene = std::move(scene.value());
+  }
+  for (auto& [key, value] : root.items())
+    if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion" &&
+        key != "scene")
+      sketch.extra_top[key] = value;
+  return true;
+}
+
 }  // namespace
 
 bool is_valid_name(std::string_view name) {
@@ -157,49 +198,42 @@ Result<std::vector<TimedStroke>> parse_motion_strokes(const nlohmann::json& valu
   return read_motion(value, strokes, where);
 }
 
-Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
+namespace detail {
+
+Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimits& limits) {
   if (text.size() > limits.max_bytes)
     return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return make_error("", "empty file");
   auto parsed = parse_json_text(text, limits.max_depth);
   if (!parsed) return parsed.error();
   json root = std::move(parsed.value());
-  if (!root.is_object()) return make_error("", "a sketch file is a JSON object");
-  if (!root.contains("format") || root["format"] != "motion-doodle")
-    return make_error("format", "must be \"motion-doodle\"");
-  if (!root.contains("version")) return make_error("version", "missing (this reader reads version 1)");
-  if (!root["version"].is_number_integer() || root["version"].get<long long>() != 1)
-    return make_error("version", "unsupported version " + dump_json(root["version"]) + " (this reader reads 1)");
-
-  SketchFile sketch;
-  if (root.contains("vocabulary")) {
-    if (!root["vocabulary"].is_string()) return make_error("vocabulary", "must be a vocabulary name");
-    if (!is_valid_name(root["vocabulary"].get<std::string>()))
-      return make_error("vocabulary", dump_json(root["vocabulary"]) +
-                                          " is not a vocabulary name (letters, digits, '_' and '-'): a sketch "
-                                          "names its vocabulary, it never gives a path");
-    sketch.vocabulary = root["vocabulary"].get<std::string>();
-  }
   StrokeReader strokes{limits};
-  if (!root.contains("character")) return make_error("character", "missing");
-  auto character = read_character(root["character"], strokes);
-  if (!character) return character.error();
-  sketch.character = std::move(character.value());
+  SketchFile sketch;
+  if (auto head = read_head(root, strokes, sketch); !head) return head.error();
   if (root.contains("motion")) {
     auto motion = read_motion(root["motion"], strokes);
     if (!motion) return motion.error();
     sketch.motion = std::move(motion.value());
   }
-  if (root.contains("scene")) {
-    auto scene = read_scene_field(root["scene"]);
-    if (!scene) return scene.error();
-    sketch.scene = std::move(scene.value());
-  }
-  for (auto& [key, value] : root.items())
-    if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion" &&
-        key != "scene")
-      sketch.extra_top[key] = value;
+  if (auto tail = read_tail(root, sketch); !tail) return tail.error();
   return sketch;
+}
+
+}  // namespace detail
+
+Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
+  auto plain = text.size() <= limits.max_bytes ? detail::split_plain_sketch(text, limits) : std::nullopt;
+  if (plain) {
+    StrokeReader strokes{limits};
+    SketchFile sketch;
+    if (read_head(plain->root, strokes, sketch) && read_tail(plain->root, sketch) &&
+        strokes.points_seen + plain->motion_points <= limits.max_points) {
+      sketch.motion = std::move(plain->motion);
+      return sketch;
+    }
+  }
+  // Not plain, or refused: the DOM reader names the place, and says exactly what it always said.
+  return detail::parse_sketch_with_dom(text, limits);
 }
 
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {
