@@ -4,51 +4,17 @@
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 
-#include "doodle_generator.hpp"
+#include "long_doodle.hpp"
 #include "test_support.hpp"
-
-#include <map>
-#include <utility>
 
 namespace {
 
 using namespace doodle;
+using bench::long_doodle;
 
 std::shared_ptr<Vocabulary> human() {
   const auto& vocabulary = test::human_vocabulary();
   return vocabulary ? vocabulary.value() : nullptr;
-}
-
-// A doodle of about `points` points, drawn with the mouse profile (60 Hz: the fewest points per
-// metre, so the most work per point) or another.
-// Generated once per size and profile: the benchmark function runs several times to pick its
-// iteration count, and generating is slower than recognizing.
-MotionPoints generate_long_doodle(size_t points, test::InputProfile profile) {
-  auto rng = test::seeded_rng(99);
-  test::DoodleOptions options;
-  options.profile = profile;
-  MotionPoints all;
-  double t_offset = 0, x_offset = 0;
-  while (all.points.size() < points) {
-    options.gestures = 20;
-    auto doodle = test::generate_doodle(rng, options);
-    MotionPoints part = flatten_motion(doodle.motion);
-    if (part.points.empty()) break;
-    double t_shift = t_offset - part.points.front().t, x_shift = x_offset - part.points.front().x;
-    for (size_t start : part.stroke_starts) all.stroke_starts.push_back(all.points.size() + start);
-    for (auto p : part.points) all.points.push_back({p.x + x_shift, p.y, p.t + t_shift});
-    t_offset = all.points.back().t + 0.6;
-    x_offset = all.points.back().x;
-  }
-  return all;
-}
-
-const MotionPoints& long_doodle(size_t points, test::InputProfile profile = test::InputProfile::mouse) {
-  static std::map<std::pair<size_t, test::InputProfile>, MotionPoints> cache;
-  auto key = std::make_pair(points, profile);
-  auto it = cache.find(key);
-  if (it == cache.end()) it = cache.emplace(key, generate_long_doodle(points, profile)).first;
-  return it->second;
 }
 
 void BM_RecognizeBatch(benchmark::State& state) {
