@@ -85,13 +85,15 @@ bool read_number(Cursor& at, double& out) {
   return true;
 }
 
-// What read_motion (sketch_file.cpp) accepts of every point, and no more.
+// What read_motion (sketch_file.cpp) accepts of every point, and no more. The points are counted
+// as they come, so a file of too many is refused before they are all held.
 struct MotionChecks {
   const SketchLimits& limits;
   double last_t = -INFINITY;
+  size_t points = 0;
   bool accepts(double x, double y, double t) {
     if (std::abs(x) > limits.max_abs_coordinate || std::abs(y) > limits.max_abs_coordinate) return false;
-    if (std::abs(t) > limits.max_abs_time || t < last_t) return false;
+    if (std::abs(t) > limits.max_abs_time || t < last_t || ++points > limits.max_points) return false;
     last_t = t;
     return true;
   }
@@ -124,8 +126,7 @@ bool read_motion_strokes(Cursor& at, const SketchLimits& limits, PlainSketch& ou
   return read_array(at, [&] {
     stroke.clear();
     if (!read_array(at, [&] { return read_point(at, checks, stroke); })) return false;
-    out.motion_points += stroke.size();
-    if (out.motion_points > limits.max_points) return false;
+    out.motion_points = checks.points;
     if (!stroke.empty()) out.motion.push_back(stroke);  // a copy sized to fit; stroke keeps its capacity
     return true;
   });
