@@ -95,7 +95,49 @@ Result<Rig> build_rig(const Skeleton& skeleton) {
   for (size_t i = 0; i < rig.bone_count; ++i) total += rig.mass[i];
   if (total <= 0) return make_error("skeleton", "no bones with mass");
   for (size_t i = 0; i < rig.bone_count; ++i) rig.mass[i] /= total;
+  rig.arm_clearance = arm_clearance(rig, skeleton);
   return rig;
+}
+
+namespace {
+
+// The link stroke of `label` among the skeleton's bound strokes, or null.
+const BoundStroke* link_stroke(const Skeleton& skeleton, LinkLabel label) {
+  for (const BoundStroke& stroke : skeleton.strokes)
+    if (stroke.is_link && stroke.stroke >= 0 && size_t(stroke.stroke) < skeleton.link_labels.size() &&
+        skeleton.link_labels[size_t(stroke.stroke)] == label)
+      return &stroke;
+  return nullptr;
+}
+
+}  // namespace
+
+double arm_clearance(const Rig& rig, const Skeleton& skeleton) {
+  const BoundStroke* torso = link_stroke(skeleton, LinkLabel::torso);
+  const BoundStroke* upper_arm = link_stroke(skeleton, LinkLabel::upper_arm);
+  if (!torso || !upper_arm || rig.arms[0].upper < 0) return 0;
+  // The arm's own outline is about this far either side of its bone: the joint must be at least
+  // that far outside the torso's outline for the two drawings not to overlap there.
+  double margin = size_t(upper_arm->stroke) < skeleton.link_axes.size()
+                      ? 0.5 * skeleton.link_axes[size_t(upper_arm->stroke)].width()
+                      : 0.0;
+  Rig trial = rig;
+  BoneAngles angles{};
+  Pose pose;
+  const Channels rest = rest_channels();
+  for (double degrees = 0; degrees <= kMaxArmClearanceDeg; degrees += 1) {
+    trial.arm_clearance = degrees * kDeg;
+    keyframe_angles(trial, rest, 0, angles);
+    pose.world_angles.assign(angles.begin(), angles.begin() + std::ptrdiff_t(rig.bone_count));
+    Polyline outline = stroke_in_pose(skeleton, pose, *torso);
+    auto joints = doodle::joint_positions(skeleton, pose);
+    bool clear = true;
+    for (JointId joint : {JointId::right_elbow, JointId::right_wrist})
+      if (skeleton.bone_of(joint) >= 0)
+        clear = clear && distance_to_outline(outline, joints[size_t(joint)]).signed_distance >= margin;
+    if (clear) return trial.arm_clearance;
+  }
+  return kMaxArmClearanceDeg * kDeg;
 }
 
 void keyframe_angles(const Rig& rig, const Channels& ch, double pitch_deg, BoneAngles& angles) {
@@ -115,7 +157,8 @@ void keyframe_angles(const Rig& rig, const Channels& ch, double pitch_deg, BoneA
   }
   for (int side = 0; side < 2; ++side) {
     const ArmBones& arm = rig.arms[side];
-    if (arm.upper >= 0) angles[size_t(arm.upper)] = top - kPi + ch[limb_channel(side, kShoulder)] * kDeg;
+    if (arm.upper >= 0)
+      angles[size_t(arm.upper)] = top - kPi + rig.arm_clearance + ch[limb_channel(side, kShoulder)] * kDeg;
     if (arm.lower >= 0 && arm.upper >= 0)
       angles[size_t(arm.lower)] = angles[size_t(arm.upper)] + ch[limb_channel(side, kElbow)] * kDeg;
     const LegBones& leg = rig.legs[side];

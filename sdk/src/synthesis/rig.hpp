@@ -39,10 +39,20 @@ struct Rig {
   std::array<bool, size_t(JointId::count)> present{};  // joints this skeleton has
   double hip_height = 0.9, leg_length = 0.84;
   double sole = 0.06;  // height of the foot joints above the ground when the foot is flat
+  // Radians the arms hang forward of the torso's line at a shoulder channel of 0, so that at rest
+  // the elbows and wrists are outside the torso's outline (arm_clearance); 0 without outlines.
+  double arm_clearance = 0;
 };
 
 // Fails when the skeleton has no usable legs or too many bones.
 Result<Rig> build_rig(const Skeleton& skeleton);
+
+// The smallest forward angle of the arms (radians, up to kMaxArmClearanceDeg) that keeps the
+// elbows and wrists of the rest pose (rest_channels) out of the torso's drawn outline by half the
+// upper arm's drawn width, for this character's proportions; 0 when the skeleton has no torso or
+// arm outline (a hand-built skeleton) or its arms hang clear already.
+constexpr double kMaxArmClearanceDeg = 60;
+double arm_clearance(const Rig& rig, const Skeleton& skeleton);
 
 // World angles of every bone from side-indexed channels (degrees and fractions as in data) with
 // the whole body pitched by pitch_deg (clockwise positive). Legs come out as free (keyframed) legs.
