@@ -8,6 +8,7 @@
 
 #include <doodle/thresholds.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -86,6 +87,12 @@ bool Document::apply(const EditCommand& original, bool merge) {
   content_ = std::move(next);
   state_id_ = next_id_++;
   recompute(first_stale_stage(command));
+  if (std::holds_alternative<edit::ClearMotion>(command)) {
+    // Nothing left to select or to play out: the cleared doodle's live animation stops with it.
+    selected_motion_ = -1;
+    if (live_playback_) finish_live_playback();
+    playback.time = 0;
+  }
   if (std::holds_alternative<edit::RedrawCharacter>(command)) {
     set_mode(EditMode::character);
     log.info("Redraw the character: " + scene_.character.status);
@@ -412,7 +419,8 @@ bool Document::tick(double dt, double wall) {
   if (live_.active()) {
     live_.hold(wall);
     const Animation* animation = current_animation();
-    if (animation) playback.time = std::max(0.0, live_.sketch_now() - animation->start_time());
+    // The clock stops at the end of what has been recognized so far, as the character does.
+    if (animation) playback.time = std::clamp(live_.sketch_now() - animation->start_time(), 0.0, animation->duration());
     return true;
   }
   if (live_playback_) {
