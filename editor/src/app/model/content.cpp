@@ -64,12 +64,14 @@ std::string describe(const EditCommand& command) {
     std::string operator()(const edit::ReplaceCharacterStroke& c) const {
       return "redraw character stroke " + std::to_string(c.index + 1);
     }
+    std::string operator()(const edit::ReplaceMotion& c) const { return c.what; }
   };
   return std::visit(Visitor{}, command);
 }
 
 Stage first_stale_stage(const EditCommand& command) {
-  if (std::holds_alternative<edit::AddMotionStroke>(command) || std::holds_alternative<edit::ClearMotion>(command))
+  if (std::holds_alternative<edit::AddMotionStroke>(command) || std::holds_alternative<edit::ClearMotion>(command) ||
+      std::holds_alternative<edit::ReplaceMotion>(command))
     return Stage::recognition;
   if (std::holds_alternative<edit::SetVocabulary>(command)) return Stage::vocabulary;
   if (auto* c = std::get_if<edit::SetThreshold>(&command)) {
@@ -131,6 +133,19 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
     make_sketched(sketch.character, c->preset_links);
     sketch.character.strokes.push_back(c->stroke);
     sketch.character.strokes_have_time = true;
+    return true;
+  }
+  if (auto* c = std::get_if<edit::ReplaceMotion>(&command)) {
+    std::vector<TimedStroke> motion;
+    double last = -INFINITY;
+    for (const auto& stroke : c->motion) {
+      if (!valid_stroke(stroke, problem)) return false;
+      motion.push_back(stroke);
+      // Times never go backwards (docs/contract.md), across strokes too.
+      for (auto& p : motion.back()) last = p.t = std::max(p.t, last);
+    }
+    if (motion == sketch.motion) return false;
+    sketch.motion = std::move(motion);
     return true;
   }
   if (std::holds_alternative<edit::ClearMotion>(command)) {

@@ -56,12 +56,18 @@ struct RemoveLastCharacterStroke {};
 // One stroke of a sketched character drawn again in its place (index from 0), so that the links
 // keep their order and the annotations stay annotations.
 struct ReplaceCharacterStroke { size_t index = 0; TimedStroke stroke; };
+// The whole doodle reshaped (a gesture's handle dragged, a timeline block stretched: see
+// doodle_reshape.hpp); `what` names it in the Edit menu and keys the merging of one drag's steps.
+struct ReplaceMotion {
+  std::vector<TimedStroke> motion;
+  std::string what = "reshape the doodle";
+};
 }  // namespace edit
 
 using EditCommand = std::variant<edit::AddMotionStroke, edit::AddCharacterStroke, edit::ClearMotion,
                                  edit::RedrawCharacter, edit::UsePresetCharacter, edit::SetThreshold,
                                  edit::ResetThresholds, edit::SetVocabulary, edit::RemoveLastCharacterStroke,
-                                 edit::ReplaceCharacterStroke>;
+                                 edit::ReplaceCharacterStroke, edit::ReplaceMotion>;
 
 // "draw a motion stroke", "set h_walk": what the Edit menu's Undo/Redo items name.
 std::string describe(const EditCommand& command);
