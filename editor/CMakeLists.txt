@@ -61,12 +61,18 @@ function(doodle_link_editor_model_tests)
                ${PROJECT_BINARY_DIR}/editor_newcomer_e2e)
       set_tests_properties(editor_newcomer_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:"
                           RESOURCE_LOCK editor_window)
+      # The doodle as a re-editable source: a gesture's apex dragged, a timeline block stretched (issue 15).
+      add_test(NAME editor_reshape_e2e COMMAND Python3::Interpreter
+               ${PROJECT_SOURCE_DIR}/tests/editor_e2e/editor_reshape_e2e.py ${PROJECT_BINARY_DIR}
+               ${PROJECT_BINARY_DIR}/editor_reshape_e2e)
+      set_tests_properties(editor_reshape_e2e PROPERTIES TIMEOUT 400 LABELS e2e SKIP_REGULAR_EXPRESSION "SKIP:"
+                          RESOURCE_LOCK editor_window)
       # Under the sanitizers the editor runs with ASan and UBSan but no leak check: at exit GLFW
       # dlcloses libGLX_mesa and swrast_dri.so, and what their globals held is then reported as
       # leaked from "<unknown module>", which no suppression can name (with the modules kept
       # loaded, the editor exits with no report).
       if(DOODLE_SANITIZE)
-        set_tests_properties(editor_e2e editor_windows_e2e editor_newcomer_e2e PROPERTIES
+        set_tests_properties(editor_e2e editor_windows_e2e editor_newcomer_e2e editor_reshape_e2e PROPERTIES
                              ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
       endif()
     endif()

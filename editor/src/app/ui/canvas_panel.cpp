@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "app/model/label_layout.hpp"
+#include "app/model/ui_format.hpp"
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
@@ -58,13 +59,19 @@ ShownDoodle shown_doodle(const Document& document) {
   return shown;
 }
 
-// The points a motion was drawn with (its token span), or an empty range.
+// The points a motion was drawn with (its token span) as [first, end), or an empty range.
 std::pair<size_t, size_t> motion_points(const Motion& motion, std::span<const Token> tokens, size_t point_count) {
-  if (motion.type == "stand" || tokens.empty() || motion.first_token >= tokens.size()) return {0, 0};
-  size_t last_token = std::min(motion.last_token, tokens.size() - 1);
-  size_t first = tokens[motion.first_token].first, last = std::min(tokens[last_token].last, point_count - 1);
-  if (last < first) return {0, 0};
-  return {first, last + 1};
+  auto span = motion_point_span(motion, tokens, point_count);
+  return span ? std::pair<size_t, size_t>{span->first, span->last + 1} : std::pair<size_t, size_t>{0, 0};
+}
+
+// The handles the canvas shows: the picked gesture's, when the doodle shown is the document's.
+std::vector<GestureHandle> shown_handles(const EditorUi& ui) {
+  const Document& document = ui.document;
+  if (document.mode() != EditMode::motion || document.drawing() || document.playing_live() ||
+      ui.handles_for != document.selected_motion())
+    return {};
+  return gesture_handles(document.scene().recognition, document.scene().motion, document.selected_motion());
 }
 
 Pose g_pose;  // reused so that an animating frame does not allocate
@@ -240,18 +247,20 @@ void draw_canvas_overlay(EditorUi& ui) {
         const Motion& motion = shown.motions[i];
         Vec2 anchor = motion.type == "stand" ? Vec2{motion.start.x, 0.15} : motion.apex;
         ImVec2 p = world_to_window(ui, anchor);
-        if (motion.rotations > 1) std::snprintf(text, sizeof text, "%s x%d", motion.type.c_str(), motion.rotations);
-        else std::snprintf(text, sizeof text, "%s%s", motion.type == "unknown" ? "? " : "", motion.type.c_str());
-        if (motion.direction == Direction::backward) std::snprintf(text + std::strlen(text), sizeof text - std::strlen(text), " (back)");
-        g_label_texts[i] = text;
-        ImVec2 size = ImGui::CalcTextSize(text);
+        g_label_texts[i] = motion_name(motion);
+        ImVec2 size = ImGui::CalcTextSize(g_label_texts[i].c_str());
         g_labels.push_back({p.x - size.x * 0.5f - 4, p.y - size.y - 24, size.x + 8, size.y + 4});
         g_label_anchors.push_back(p);
       }
       layout_labels(g_labels, 2, g_placed, g_moved);
+      // Where each name is, for picking a gesture there (a click selects it and shows its handles).
+      ui.gesture_labels.clear();
       for (size_t i = 0; i < shown.motions.size(); ++i) {
         const Motion& motion = shown.motions[i];
         const LabelBox& box = g_placed[i];
+        ui.gesture_labels.push_back({box.x, box.y, box.w, box.h});
+        if (!shown.live && i < kNamedGestureWidgets)
+          ui.widgets["canvas.gesture." + std::to_string(i)] = ui.gesture_labels.back();
         bool selected = !shown.live && int(i) == document.selected_motion();
         ImU32 color = motion.type == "unknown" ? IM_COL32(214, 40, 40, 255) : motion_color(motion.type);
         if (g_moved[i])
@@ -261,6 +270,16 @@ void draw_canvas_overlay(EditorUi& ui) {
         draw->AddRect(ImVec2(box.x, box.y), ImVec2(box.x + box.w, box.y + box.h), color, 4.0f, 0, 1.5f);
         draw->AddText(ImVec2(box.x + 4, box.y + 2), color, g_label_texts[i].c_str());
       }
+    }
+    // The picked gesture's handles: drag one to reshape the gesture (the apex filled).
+    float radius = float(ui.reshape.handle_radius_px);
+    for (const GestureHandle& handle : shown_handles(ui)) {
+      ImVec2 p = world_to_window(ui, handle.position);
+      bool grabbed = ui.handle_drag.active() && ui.handle_drag.handle().kind == handle.kind;
+      ImU32 fill = handle.kind == HandleKind::apex || grabbed ? IM_COL32(242, 193, 78, 255) : IM_COL32(255, 255, 255, 235);
+      draw->AddCircleFilled(p, radius * 0.7f, fill);
+      draw->AddCircle(p, radius * 0.7f, IM_COL32(40, 40, 50, 255), 0, 2.0f);
+      ui.widgets[std::string("canvas.handle.") + to_string(handle.kind)] = {p.x - radius, p.y - radius, 2 * radius, 2 * radius};
     }
     // Hints and status along the top of the canvas.
     const char* mode_text = document.drawing() ? "Motion: drawing..." : "Motion mode";
@@ -365,16 +384,58 @@ void draw_canvas_message(EditorUi& ui) {
   ImGui::End();
 }
 
+namespace {
+
+// A press on the canvas that reshapes rather than draws: on a handle of the picked gesture, or
+// (the soft brush) on its path; a press on a gesture's name picks that gesture. True when taken.
+bool press_reshapes(EditorUi& ui, double x, double y) {
+  Document& document = ui.document;
+  if (document.mode() != EditMode::motion) return false;
+  for (size_t i = 0; i < ui.gesture_labels.size(); ++i) {
+    if (!ui.gesture_labels[i].contains(x, y)) continue;
+    document.select_motion(int(i));
+    ui.handles_for = document.selected_motion();
+    ui.right_tab_request = 0;
+    return true;
+  }
+  auto handles = shown_handles(ui);
+  if (handles.empty()) return false;
+  Vec2 at = canvas_to_world(ui, x, y);
+  double radius = ui.reshape.handle_radius_px / ui.camera.pixels_per_metre;
+  if (auto handle = handle_under(handles, at, radius)) {
+    ui.handle_drag.begin(document, *handle, at, ui.reshape);
+    return true;
+  }
+  const SceneState& scene = document.scene();
+  auto span = motion_point_span(scene.recognition.motions[size_t(document.selected_motion())], scene.recognition.tokens,
+                                scene.motion.points.size());
+  std::optional<GestureHandle> nearest;
+  for (size_t i = span->first; i <= span->last; ++i) {
+    GestureHandle point{HandleKind::point, i, scene.motion.points[i].position()};
+    if (glm::distance(point.position, at) <= radius && (!nearest || glm::distance(point.position, at) < glm::distance(nearest->position, at)))
+      nearest = point;
+  }
+  if (!nearest) return false;
+  ui.handle_drag.begin(document, *nearest, at, ui.reshape);
+  return true;
+}
+
+}  // namespace
+
 void process_canvas_input(EditorUi& ui) {
   Document& document = ui.document;
   ImGuiIO& io = ImGui::GetIO();
-  bool over_ui = io.WantCaptureMouse && !ui.drawing && !ui.panning;
+  bool over_ui = io.WantCaptureMouse && !ui.drawing && !ui.panning && !ui.handle_drag.active();
   bool modal = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
   for (const PointerEvent& event : ui.events) {
     bool inside = ui.canvas.contains(event.x, event.y) && !over_ui && !modal;
     switch (event.kind) {
       case PointerEvent::press:
-        if (event.button == 0 && inside && !ui.panning && !ui.drawing) {
+        if (event.button == 0 && inside && !ui.panning && !ui.drawing && !ui.handle_drag.active() &&
+            press_reshapes(ui, event.x, event.y)) {
+          break;
+        } else if (event.button == 0 && inside && !ui.panning && !ui.drawing && !ui.handle_drag.active()) {
+          ui.handles_for = -1;  // drawing on: the handles go
           // The live reading hands this stroke to the plugins: the last edit is in the crash
           // copy first (the autosave worker makes it within a frame, but the pen may be quicker).
           if (ui.autosaver) ui.autosaver->crash_copy_now(document);
@@ -387,7 +448,10 @@ void process_canvas_input(EditorUi& ui) {
         }
         break;
       case PointerEvent::move:
-        if (ui.drawing) {
+        if (ui.handle_drag.active()) {
+          ui.handle_drag.move(document, canvas_to_world(ui, event.x, event.y));
+          ui.handles_for = document.selected_motion();
+        } else if (ui.drawing) {
           document.pen_move(canvas_to_world(ui, event.x, event.y), event.time);
           ui.pending_latency_events.push_back(event.time);
         } else if (ui.panning) {
@@ -398,7 +462,11 @@ void process_canvas_input(EditorUi& ui) {
         }
         break;
       case PointerEvent::release:
-        if (event.button == 0 && ui.drawing) {
+        if (event.button == 0 && ui.handle_drag.active()) {
+          ui.handle_drag.move(document, canvas_to_world(ui, event.x, event.y));
+          ui.handle_drag.end();
+          ui.handles_for = document.selected_motion();
+        } else if (event.button == 0 && ui.drawing) {
           document.pen_move(canvas_to_world(ui, event.x, event.y), event.time);
           document.pen_up(event.time);
           ui.drawing = false;

@@ -12,6 +12,7 @@
 
 #include "app/model/autosave.hpp"
 #include "app/model/document.hpp"
+#include "app/model/doodle_reshape.hpp"
 #include "app/model/editor_settings.hpp"
 #include "app/model/export_job.hpp"
 #include "app/model/file_browser.hpp"
@@ -61,6 +62,18 @@ struct EditorUi {
   double pan_last_x = 0, pan_last_y = 0;
   bool drawing = false;
   std::vector<double> pending_latency_events;  // event times drawn this frame
+  // Reshaping (doodle_reshape.hpp): a gesture picked by the user (its name on the canvas, its
+  // timeline block, the inspector's list) shows its start, apex and end handles; a drawn stroke's
+  // own selection does not, so that drawing on from its end draws. -1: no handles.
+  int handles_for = -1;
+  ReshapeSettings reshape;
+  HandleDrag handle_drag;
+  std::vector<Rect> gesture_labels;  // the canvas's gesture names as last drawn, for picking
+  // The timeline's edge drag, with the time scale it started under (it stays put while the
+  // blocks change length under the pointer).
+  TimeStretchDrag stretch;
+  double stretch_start_time = 0, stretch_span = 1;
+  float stretch_origin_x = 0, stretch_width = 1;
 
   // Windows and prompts
   bool show_gesture_sheet = false;
@@ -103,6 +116,11 @@ struct EditorUi {
 
   PerformanceStats stats;
 };
+
+// The gestures whose canvas name and timeline block are noted in ui.widgets (canvas.gesture.N,
+// timeline.block.N): the tests click the first few, and a doodle of hundreds of steps would make
+// hundreds of names every frame.
+constexpr size_t kNamedGestureWidgets = 32;
 
 // Remembers the last item's rectangle in ui.widgets under `name`.
 void note_widget(EditorUi& ui, const std::string& name);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "app/model/ui_format.hpp"
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
@@ -47,8 +48,7 @@ void draw_selected_motion(EditorUi& ui) {
   const WordTrace* trace = size_t(index) < recognition.traces.size() ? &recognition.traces[size_t(index)] : nullptr;
   ImGui::Text("Gesture %d of %zu:", index + 1, recognition.motions.size());
   ImGui::SameLine();
-  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(motion_color(motion.type)), "%s%s", motion.type.c_str(),
-                     motion.direction == Direction::backward ? " (backward)" : "");
+  ImGui::TextColored(ImGui::ColorConvertU32ToFloat4(motion_color(motion.type)), "%s", motion_name(motion).c_str());
   std::string word = trace ? trace->word : "";
   if (word.empty())
     for (size_t i = motion.first_token; i <= motion.last_token && i < recognition.tokens.size(); ++i)
@@ -61,29 +61,31 @@ void draw_selected_motion(EditorUi& ui) {
       bool chosen = name == trace->chosen;
       ImGui::BulletText("%s%s  %s", name.c_str(), chosen ? " (chosen)" : "", registered ? registered->expression.c_str() : "");
     }
-    ImGui::TextWrapped("why: %s", trace->reason.empty() ? "-" : trace->reason.c_str());
+    ImGui::TextWrapped("why: %s", trace->reason.empty() ? "-" : readable_reason(trace->reason).c_str());
     // How close the next reading came, and the threshold to move to get it.
-    ImGui::Text("confidence: %.2f%s%s", motion.confidence, trace->deciding.empty() ? "" : "  (margin to ",
+    ImGui::Text("confidence: %s%s%s", ui_number(motion.confidence).c_str(), trace->deciding.empty() ? "" : "  (margin to ",
                 trace->deciding.empty() ? "" : (trace->deciding + ")").c_str());
     ImGui::Text("runner-up: %s", motion.runner_up.empty() ? "none" : motion.runner_up.c_str());
   }
   if (ImGui::BeginTable("parameters", 2, ImGuiTableFlags_SizingStretchProp | ImGuiTableFlags_RowBg)) {
-    auto row = [](const char* name, const char* format, auto... values) {
+    auto row = [](const char* name, const std::string& value) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name);
       ImGui::TableNextColumn();
-      ImGui::Text(format, values...);
+      ImGui::TextUnformatted(value.c_str());
     };
-    row("time", "%.2f - %.2f s (%.2f s)", motion.t0, motion.t1, motion.duration());
-    row("from / to", "x %.2f -> %.2f m", motion.start.x, motion.end.x);
-    row("height", "%.2f m (jump line %.2f)", motion.height, scene.thresholds.h_walk);
-    double alpha = motion.duration() > 1e-9 ? (motion.t_apex - motion.t0) / motion.duration() : 0;
-    row("apex", "(%.2f, %.2f) at %.2f s, alpha %.2f", motion.apex.x, motion.apex.y, motion.t_apex, alpha);
-    if (motion.rotations) row("rotations", "%d", motion.rotations);
-    if (motion.twists) row("twists", "%d", motion.twists);
-    row("feet", "%s", motion.feet_together ? "together" : "apart");
-    row("plugin / program", "%s / %s", motion.plugin.c_str(), motion.program.c_str());
+    auto n = ui_number;
+    row("time", n(motion.t0) + " - " + ui_seconds(motion.t1) + " (" + ui_seconds(motion.duration()) + ")");
+    row("from / to", "x " + n(motion.start.x) + " -> " + n(motion.end.x) + " m");
+    row("height", n(motion.height) + " m (jump line " + n(scene.thresholds.h_walk) + ")");
+    // The alpha the why line gives (identification's, along x), not a second one.
+    row("apex", "(" + n(motion.apex.x) + ", " + n(motion.apex.y) + ") at " + ui_seconds(motion.t_apex) + ", alpha " +
+                    n(shown_alpha(motion, trace)));
+    if (motion.rotations) row("rotations", std::to_string(motion.rotations));
+    if (motion.twists) row("twists", std::to_string(motion.twists));
+    row("feet", motion.feet_together ? "together" : "apart");
+    row("plugin / program", motion.plugin + " / " + motion.program);
     ImGui::EndTable();
   }
   // Pen speed over the word, corners and pauses marked.
@@ -123,10 +125,12 @@ void draw_motion_list(EditorUi& ui) {
   if (motions.empty()) return;
   if (ImGui::BeginListBox("##gestures", ImVec2(-1, std::min(6.0f, float(motions.size())) * ImGui::GetTextLineHeightWithSpacing() + 6))) {
     for (size_t i = 0; i < motions.size(); ++i) {
-      char label[96];
-      std::snprintf(label, sizeof label, "%zu. %s%s  %.2f s##m%zu", i + 1, motions[i].type.c_str(),
-                    motions[i].direction == Direction::backward ? " (back)" : "", motions[i].duration(), i);
-      if (ImGui::Selectable(label, int(i) == document.selected_motion())) document.select_motion(int(i));
+      std::string label = std::to_string(i + 1) + ". " + motion_name(motions[i]) + "  " +
+                          ui_seconds(motions[i].duration()) + "##m" + std::to_string(i);
+      if (ImGui::Selectable(label.c_str(), int(i) == document.selected_motion())) {
+        document.select_motion(int(i));
+        ui.handles_for = int(i);  // its handles on the canvas
+      }
     }
     ImGui::EndListBox();
   }

@@ -3,6 +3,8 @@
 #include "app/ui/editor_host.hpp"
 #include <doodle/json_text.hpp>
 
+#include "app/model/ui_format.hpp"
+
 namespace doodle::editor {
 
 // Figures for tests and benchmarks, written when DOODLE_EDITOR_STATS names a file.
@@ -47,6 +49,20 @@ void write_stats(EditorHost& app) {
   out["document_name"] = app.ui.document.display_name();
   out["document_path"] = app.ui.document.path();
   out["vocabulary"] = app.ui.document.content().sketch.vocabulary;
+  // The recognized motions as the timeline shows them, the one selected (-1: none), whether its
+  // handles show, and the undo depth: what the reshaping tests drag and undo.
+  nlohmann::json motions = nlohmann::json::array();
+  for (const Motion& motion : app.ui.document.scene().recognition.motions)
+    motions.push_back({{"type", motion.type},
+                       {"name", motion_name(motion)},
+                       {"height", motion.height},
+                       {"t0", motion.t0},
+                       {"t1", motion.t1}});
+  out["motions"] = motions;
+  out["selected_motion"] = app.ui.document.selected_motion();
+  out["handles_for"] = app.ui.handles_for;
+  out["undo_depth"] = app.ui.document.undo_depth();
+  out["reshaping"] = app.ui.handle_drag.active() || app.ui.stretch.active();
   if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
   app.stats_writer->post(dump_json(out, 2) + "\n");
 }

@@ -1,14 +1,22 @@
 // The timeline: one block per recognized motion with its duration, the playhead, scrubbing,
-// play/pause, replay, loop and playback speed. Clicking a block selects its gesture.
+// play/pause, replay, loop and playback speed. Clicking a block selects its gesture; dragging a
+// block's edge stretches its timing (doodle_reshape.hpp), one undo step per drag.
 #include <imgui.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
+#include "app/model/ui_format.hpp"
 #include "app/ui/editor_ui.hpp"
 
 namespace doodle::editor {
+
+namespace {
+
+constexpr float kEdgeGrabPx = 5;  // a press this close to a block's edge stretches it instead of scrubbing
+
+}  // namespace
 
 void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   Document& document = ui.document;
@@ -27,12 +35,15 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   ImGui::Checkbox("Loop", &playback.loop);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("L");
   ImGui::SameLine();
-  ImGui::SetNextItemWidth(140);
+  // The speed's value beside its slider, not inside it, where the handle covered it.
+  ImGui::SetNextItemWidth(110);
   float speed = float(playback.speed);
-  if (ImGui::SliderFloat("speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) playback.speed = speed;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("[ slower, ] faster, \\ normal; Ctrl+click to type");
+  if (ImGui::SliderFloat("##speed", &speed, 0.1f, 4.0f, "", ImGuiSliderFlags_Logarithmic)) playback.speed = speed;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("[ slower, ] faster, \\ normal");
   ImGui::SameLine();
-  ImGui::Text("%6.2f / %.2f s", playback.time, duration);
+  ImGui::Text("speed %sx", ui_number(playback.speed).c_str());
+  ImGui::SameLine();
+  ImGui::TextUnformatted(clock_text(playback.time, duration).c_str());
   if (document.playing_live() || document.drawing()) {
     ImGui::SameLine();
     ImGui::TextColored(ImVec4(0.2f, 0.55f, 0.3f, 1), "live");
@@ -78,6 +89,10 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   }
   int clicked_block = -1;
   ImVec2 mouse = ImGui::GetIO().MousePos;
+  // A press on a block's edge: which block and edge, for the stretch below.
+  int edge_block = -1;
+  BlockEdge edge = BlockEdge::end;
+  float edge_distance = kEdgeGrabPx;
   for (size_t i = 0; i < motions.size(); ++i) {
     const Motion& m = motions[i];
     float x0 = x_of(m.t0 - start_time), x1 = std::max(x_of(m.t1 - start_time), x0 + 3);
@@ -89,29 +104,52 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
     float rounding = b.x - a.x >= 12 ? 4.0f : 0.0f;
     draw->AddRectFilled(a, b, motion_color(m.type, selected ? 1.0f : 0.55f), rounding);
     if (selected) draw->AddRect(a, b, IM_COL32(30, 30, 30, 255), rounding, 0, 2);
-    char label[64];
-    std::snprintf(label, sizeof label, "%s %.2fs", m.type.c_str(), m.duration());
+    std::string name = motion_name(m), seconds = ui_seconds(m.duration());
     draw->PushClipRect(a, b, true);
-    draw->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(20, 20, 25, 255), m.type.c_str());
-    std::snprintf(label, sizeof label, "%.2f s", m.duration());
-    draw->AddText(ImVec2(a.x + 4, a.y + 17), IM_COL32(40, 40, 50, 255), label);
+    draw->AddText(ImVec2(a.x + 4, a.y + 2), IM_COL32(20, 20, 25, 255), name.c_str());
+    draw->AddText(ImVec2(a.x + 4, a.y + 17), IM_COL32(40, 40, 50, 255), seconds.c_str());
     draw->PopClipRect();
-    if (hovered && mouse.x >= a.x && mouse.x < b.x && mouse.y >= a.y && mouse.y < b.y) {
+    if (!live && i < kNamedGestureWidgets) ui.widgets["timeline.block." + std::to_string(i)] = {a.x, a.y, b.x - a.x, b.y - a.y};
+    bool over_row = mouse.y >= a.y && mouse.y < b.y;
+    // The nearest edge, on its block's side: where two blocks meet, the pointer just inside one
+    // takes that one's edge.
+    if (hovered && over_row && !live && b.x - a.x > 3 * kEdgeGrabPx) {
+      if (mouse.x >= a.x - 1 && std::abs(mouse.x - a.x) <= edge_distance)
+        edge_block = int(i), edge = BlockEdge::start, edge_distance = std::abs(mouse.x - a.x);
+      if (mouse.x <= b.x + 1 && std::abs(mouse.x - b.x) <= edge_distance)
+        edge_block = int(i), edge = BlockEdge::end, edge_distance = std::abs(mouse.x - b.x);
+    }
+    if (hovered && mouse.x >= a.x && mouse.x < b.x && over_row) {
       clicked_block = int(i);
-      ImGui::SetTooltip("%s%s  %.2f - %.2f s (%.2f s)\nheight %.2f m%s", m.type.c_str(),
-                        m.direction == Direction::backward ? " (backward)" : "", m.t0, m.t1, m.duration(), m.height,
-                        i < recognition.traces.size() ? ("\n" + recognition.traces[i].reason).c_str() : "");
+      std::string reason = i < recognition.traces.size() ? "\n" + readable_reason(recognition.traces[i].reason) : "";
+      ImGui::SetTooltip("%s  %s - %s (%s)\nheight %s m%s\ndrag an edge to stretch its timing", name.c_str(),
+                        ui_number(m.t0).c_str(), ui_seconds(m.t1).c_str(), seconds.c_str(), ui_number(m.height).c_str(),
+                        reason.c_str());
     }
   }
-  if (ImGui::IsItemClicked()) {
+  if (edge_block >= 0) ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+  if (ImGui::IsItemActivated() && edge_block >= 0) {
+    // The time scale is held for the drag: the blocks change length under the pointer.
+    ui.stretch.begin(document, edge_block, edge, ui.reshape);
+    ui.stretch_start_time = start_time, ui.stretch_span = span;
+    ui.stretch_origin_x = origin.x, ui.stretch_width = width;
+    document.select_motion(edge_block);
+    ui.handles_for = edge_block;
+  } else if (ImGui::IsItemClicked()) {
     if (clicked_block >= 0 && !live) {
       document.select_motion(clicked_block);
+      ui.handles_for = clicked_block;
       document.seek(motions[size_t(clicked_block)].t0 - start_time);
       ui.right_tab_request = 0;
     }
   }
-  // Scrubbing: drag anywhere on the ruler, or drag on the blocks after the click.
-  if (active && (mouse.y < origin.y + ruler_h || ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))) {
+  if (ui.stretch.active()) {
+    ImGui::SetMouseCursor(ImGuiMouseCursor_ResizeEW);
+    double time = ui.stretch_start_time + double(mouse.x - ui.stretch_origin_x) / ui.stretch_width * ui.stretch_span;
+    ui.stretch.move(document, time);
+    if (!active) ui.stretch.end();
+  } else if (active && (mouse.y < origin.y + ruler_h || ImGui::IsMouseDragging(ImGuiMouseButton_Left, 2.0f))) {
+    // Scrubbing: drag anywhere on the ruler, or drag on the blocks after the click.
     document.seek(t_of(mouse.x));
   }
   float px = x_of(playback.time);
@@ -119,7 +157,7 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   draw->AddTriangleFilled(ImVec2(px - 5, origin.y), ImVec2(px + 5, origin.y), ImVec2(px, origin.y + 7),
                           IM_COL32(200, 40, 40, 255));
   if (motions.empty()) ImGui::TextDisabled("No motion yet: draw one on the canvas.");
-  else ImGui::TextDisabled("%zu motions; click a block to inspect it, drag to scrub.", motions.size());
+  else ImGui::TextDisabled("%zu motions; click a block to inspect it and its name on the canvas to reshape it, drag to scrub or a block's edge to stretch it.", motions.size());
   ImGui::End();
 }
 
