@@ -29,6 +29,9 @@ struct EditorHost {
   // Enter / Escape pressed while a prompt is open: its default button / Cancel. From the frame's
   // key presses (imgui_state.presses), so that a text field has had the characters typed before.
   bool popup_enter = false, popup_escape = false;
+  // A prompt was open when the last frame's shortcuts ran: its text field's WantTextInput lasts a
+  // frame after it closes, and must not swallow the first shortcut pressed then.
+  bool popup_last_frame = false;
   // Where the last cursor event put the pointer: button and wheel events happen there (asking
   // glfwGetCursorPos would give where the pointer is by the time the event is processed).
   double cursor_x = 0, cursor_y = 0;

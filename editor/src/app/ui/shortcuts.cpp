@@ -13,11 +13,15 @@ void handle_shortcuts(EditorHost& app) {
   Document& document = ui.document;
   ImGuiIO& io = ImGui::GetIO();
   bool popup = ImGui::IsPopupOpen("", ImGuiPopupFlags_AnyPopupId | ImGuiPopupFlags_AnyPopupLevel);
+  // ImGui sets WantTextInput from the last frame's widgets: right after a prompt closed it still
+  // names the prompt's field, which is gone.
+  bool typing = io.WantTextInput && !(app.popup_last_frame && !popup);
+  app.popup_last_frame = popup;
   for (const KeyPress& k : app.imgui_state.presses) {
     bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0, shift = (k.mods & GLFW_MOD_SHIFT) != 0;
     if (popup && (k.key == GLFW_KEY_ENTER || k.key == GLFW_KEY_KP_ENTER)) app.popup_enter = true;
     if (popup && k.key == GLFW_KEY_ESCAPE) app.popup_escape = true;
-    if (popup || io.WantTextInput) continue;
+    if (popup || typing) continue;
     if (ctrl) {
       switch (k.key) {
         case GLFW_KEY_N: guarded(app, PendingAction::new_document); break;
