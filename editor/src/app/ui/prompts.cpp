@@ -49,25 +49,24 @@ void draw_export_dialog(EditorHost& app) {
     settings.folder = fs::absolute(ui.document.path(), error).parent_path().string();
   ImGui::SameLine();
   if (ImGui::SmallButton("Documents")) settings.folder = user_documents_folder();
+  // A short number field, named for the tests as export.<id>, with a word after it.
+  auto number = [&](const char* id, int& value, const char* after) {
+    ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
+    ImGui::InputInt((std::string("##") + id).c_str(), &value, 0);
+    note_widget(ui, std::string("export.") + id);
+    if (!after) return;
+    ImGui::SameLine();
+    ImGui::TextUnformatted(after);
+  };
   label("Frame rate");
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::InputInt("##fps", &settings.fps, 0);
-  note_widget(ui, "export.fps");
-  ImGui::SameLine();
-  ImGui::TextUnformatted("frames a second");
+  number("fps", settings.fps, "frames a second");
   settings.fps = std::clamp(settings.fps, kExportMinFps, kExportMaxFps);
   bool video = export_format_info(settings.format).kind == ExportKind::video;
   ImGui::BeginDisabled(!video);
   label("Size");
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::InputInt("##width", &settings.width, 0);
-  note_widget(ui, "export.width");
+  number("width", settings.width, "x");
   ImGui::SameLine();
-  ImGui::TextUnformatted("x");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(ImGui::GetFontSize() * 6);
-  ImGui::InputInt("##height", &settings.height, 0);
-  note_widget(ui, "export.height");
+  number("height", settings.height, nullptr);
   for (auto [w, h] : {std::pair{640, 360}, {1280, 720}, {1920, 1080}}) {
     ImGui::SameLine();
     std::string preset = std::to_string(h) + "p";
