@@ -451,6 +451,22 @@ TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {
   EXPECT_TRUE(word_ends_after(ground, 0, 0, shuffle, th));
 }
 
+// A long slide drawn a little uphill (3 cm over 1.8 m: the rise of a step, by drift) still ends
+// its word: it is not the flat first half of a very low arc, which rises at 3 degrees or more.
+TEST(WordEnds, AtASlideDrawnSlightlyUphill) {
+  RecognitionThresholds th;
+  auto slide = sample([](double s) { return Vec2(1.8 * s, -0.005 + 0.036 * s); });
+  Token flat;
+  flat.symbol = 'h';
+  flat.first = 0;
+  flat.last = slide.size() - 1;
+  flat.start = slide.front().position();
+  flat.end = slide.back().position();
+  ASSERT_GE(flat.end.y - flat.start.y, th.step_min_height);
+  std::vector<Token> ground{flat};
+  EXPECT_TRUE(word_ends_after(ground, 0, 0, slide, th));
+}
+
 TEST(WordEnds, AtALowJunctionBetweenArcsButNotAtAHighDip) {
   RecognitionThresholds th;
   auto hovering = sample([](double s) {  // the pen does not come back down to the ground between steps

@@ -347,7 +347,14 @@ Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, co
 void average_over(std::span<const TimedPoint> points, size_t first, size_t end, size_t lo, size_t hi, double half_width,
                   std::vector<Vec2>& out) {
   Vec2 sum{0, 0};
-  size_t from = lo, to = lo;  // the points summed: [from, to)
+  // The points summed: [from, to), from the first within half_width before points[first] (found
+  // by bisection: a walk from `lo`, the stroke's start, made every rest of a long stroke cost
+  // the stroke's length).
+  size_t from = static_cast<size_t>(
+      std::lower_bound(points.begin() + static_cast<std::ptrdiff_t>(lo), points.begin() + static_cast<std::ptrdiff_t>(first),
+                       points[first].t - half_width, [](const TimedPoint& p, double t) { return p.t < t; }) -
+      points.begin());
+  size_t to = from;
   for (size_t j = first; j < end; ++j) {
     while (to < hi && points[to].t <= points[j].t + half_width) sum += points[to++].position();
     while (points[from].t < points[j].t - half_width) sum -= points[from++].position();
