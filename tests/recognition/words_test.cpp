@@ -429,6 +429,17 @@ TEST(WordEnds, AtTheLandingOfALoopThatReachesPastIt) {
     }
 }
 
+// One flat token ('h') over all of `points`.
+Token flat_token(const std::vector<TimedPoint>& points) {
+  Token flat;
+  flat.symbol = 'h';
+  flat.first = 0;
+  flat.last = points.size() - 1;
+  flat.start = points.front().position();
+  flat.end = points.back().position();
+  return flat;
+}
+
 // A flat stroke on the ground ends the word (a shuffle), but the rising half of an arc so low
 // and long that it tokenized straight ('h') does not: the word goes on to its falling half.
 TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {
@@ -441,13 +452,7 @@ TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {
   EXPECT_FALSE(word_ends_after(tokens, 0, 0, low_arc, th));
   EXPECT_TRUE(word_ends_after(tokens, 1, 0, low_arc, th));
   auto shuffle = sample([](double s) { return Vec2(0.5 * s, 0.01 + 0.01 * s); });
-  Token flat;
-  flat.symbol = 'h';
-  flat.first = 0;
-  flat.last = shuffle.size() - 1;
-  flat.start = shuffle.front().position();
-  flat.end = shuffle.back().position();
-  std::vector<Token> ground{flat};
+  std::vector<Token> ground{flat_token(shuffle)};
   EXPECT_TRUE(word_ends_after(ground, 0, 0, shuffle, th));
 }
 
@@ -456,14 +461,8 @@ TEST(WordEnds, AtAFlatGroundStrokeButNotAtTheNearlyFlatRiseOfALowArc) {
 TEST(WordEnds, AtASlideDrawnSlightlyUphill) {
   RecognitionThresholds th;
   auto slide = sample([](double s) { return Vec2(1.8 * s, -0.005 + 0.036 * s); });
-  Token flat;
-  flat.symbol = 'h';
-  flat.first = 0;
-  flat.last = slide.size() - 1;
-  flat.start = slide.front().position();
-  flat.end = slide.back().position();
-  ASSERT_GE(flat.end.y - flat.start.y, th.step_min_height);
-  std::vector<Token> ground{flat};
+  std::vector<Token> ground{flat_token(slide)};
+  ASSERT_GE(ground[0].end.y - ground[0].start.y, th.step_min_height);
   EXPECT_TRUE(word_ends_after(ground, 0, 0, slide, th));
 }
 
