@@ -57,14 +57,15 @@ constexpr const char* kArcExpression = "[aegh]+[bfgh]+";
 // the word's geometry (doodle_gesture::loops, dips), not by its tokens, because a loop drawn
 // above the path ("l") gives "ab" while one hanging below gives "abab".
 constexpr const char* kCurlExpression = "[aegh]+([bfgh]+[aegh]+)*[bfgh]+";
-// How high the word rises above its ends: above the higher of them, counted from at most
-// step_min_height over the ground. A stroke along the ground that starts where a landing left
-// the pen two centimetres up (or ends so) is no step, though its highest point is over
-// step_min_height; a step begun well above the ground still rises over it.
+// How high the word rises above its ends: above the line between them where the apex is,
+// counted from at most step_min_height over the ground. A stroke along the ground that starts
+// where a landing left the pen two centimetres up (or ends so) is no step, though its highest
+// point is over step_min_height; a step begun or landed well above the ground still rises over it.
 inline double rise_above_ends(const doodle_gesture* g, const doodle_thresholds* t) {
-  double end = g->start_y > g->end_y ? g->start_y : g->end_y;
+  double u = g->alpha < 0 ? 0 : g->alpha > 1 ? 1 : g->alpha;
+  double base = g->start_y + u * (g->end_y - g->start_y);
   double most = threshold(t, "step_min_height", 0.03);
-  return g->height - (end < 0 ? 0 : end > most ? most : end);
+  return g->height - (base < 0 ? 0 : base > most ? most : base);
 }
 inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out = nullptr) {
   bool curved = false;

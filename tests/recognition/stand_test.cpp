@@ -192,6 +192,27 @@ TEST_F(Stands, AMouseThatSetsOffFastAfterARestWasHolding) {
     EXPECT_GT(r.motions.back().t0, rest_from + held - 0.1) << "the slide starts when the mouse moves";
     EXPECT_EQ(r.tokens.back().last, d.motion.points.size() - 1);
   }
+  // A mouse that crept a pixel at a time before the rest (events 0.1 s apart), and one whose
+  // first step after the rest came 7 ms after its first move (timestamp jitter), rested too.
+  for (bool creeping : {true, false}) {
+    SCOPED_TRACE(creeping ? "crept before the rest" : "jittered after it");
+    Drawing d = coarse_mouse();
+    d.shuffle(0.0, 0.3, 0.6);
+    if (creeping)
+      for (int i = 1; i <= 8; ++i) {
+        d.t += 0.1;
+        d.add({0.3 + 0.005 * i, 0.0});
+      }
+    double rest_from = d.t;
+    d.t += 0.8;
+    Vec2 at = d.motion.points.back().position();
+    d.add({at.x + 0.025, 0.0});
+    d.t += (creeping ? 1.0 / 60 : 0.007) - 1.0 / 60;  // slide() steps on by a frame first
+    d.slide(at.x + 0.025, at.x + 1.5, 1.0);
+    Recognition r = recognize(d.motion, *vocabulary, vocabulary->thresholds);
+    EXPECT_EQ(motions_of(r), "shuffle stand slide");
+    EXPECT_GT(r.motions.back().t0, rest_from + 0.7) << "the slide starts when the mouse moves";
+  }
 }
 
 // A gap is no rest where the pen went on moving through it: a pen whose samples dropped out

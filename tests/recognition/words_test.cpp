@@ -572,6 +572,9 @@ TEST_F(Identification, AGroundStrokeFromARaisedStartIsAShuffleAndAStepFromThereI
   step.start_y = 0.05;  // rising 5 cm over step_min_height above a start counted at most that high
   EXPECT_EQ(identify("ab", step), "walk");
   EXPECT_EQ(identify("ab", arc_gesture(0.5, 0.04, 0.5)), "walk") << "a low step from the ground";
+  doodle_gesture landing_high = arc_gesture(0.5, 0.06, 0.5);
+  landing_high.end_y = 0.03;  // from the ground, 6 cm high, landing 3 cm up
+  EXPECT_EQ(identify("ab", landing_high), "walk");
 }
 
 // An inverted V whose sides both bow (a shaky hand, a coarse mouse), so that both tokens come out

@@ -66,8 +66,9 @@ struct Word {
 bool stays_along_ground(const Token& token, const RecognitionThresholds& thresholds);
 
 // Decides whether the word that ends with tokens[index] is over there (ground contact that is
-// not the bottom of a loop, a low dip between arcs, a pause or a pen lift). Causal: looks only
-// at tokens up to index and the points they cover.
+// not the bottom of a loop, a low dip between arcs, a pause or a pen lift). Causal: looks at
+// tokens up to index and the points known so far (for a low dip, whether the pen then went on
+// down: a token is final only once the tokenizer has seen where the pen went after it).
 bool word_ends_after(std::span<const Token> tokens, size_t index, size_t word_first,
                      std::span<const TimedPoint> points, const RecognitionThresholds& thresholds);
 

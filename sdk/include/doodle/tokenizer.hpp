@@ -91,7 +91,9 @@ class StreamingTokenizer {
   // Sketch time up to which everything is final.
   double final_time() const;
   // The points it tokenizes: the input, and where a mouse rested (a gap in time closed by a
-  // small move) a point held at the rest until just before the move. Tokens index these;
+  // small move, or by one at the pace the pen then went on at) a point held at the rest until
+  // just before the move. The point after such a gap is taken only with the next add_point (or
+  // finish), which shows whether the pen rested: points() may lag the input by one. Tokens index these;
   // input_index gives the input point a tokenizer point stands for, in_input_indices a token's
   // indices into the input (what `recognize --json` reports and a view of the input draws).
   const std::vector<TimedPoint>& points() const;

@@ -384,7 +384,7 @@ struct StreamingRecognizer::State {
   bool resting = false;
   size_t rest_token = 0;
   bool finished = false;
-  // word_ends_after depends only on final tokens, so it is judged once per token.
+  // word_ends_after is judged once per token, when it becomes final (with the points then known).
   size_t judged_token = SIZE_MAX;
   bool judged_ends = false;
 
@@ -471,12 +471,13 @@ struct StreamingRecognizer::State {
     }
     if (!moves.empty()) {
       std::sort(moves.begin(), moves.end());
-      double median = moves.back().first, so_far = 0;
-      for (const auto& [move, lasts] : moves)
-        if ((so_far += lasts) >= 0.5 * seconds) {
-          median = move;
-          break;
-        }
+      double median = moves[moves.size() / 2].first, so_far = 0;  // by points, if no time passed
+      if (seconds > 0)
+        for (const auto& [move, lasts] : moves)
+          if ((so_far += lasts) >= 0.5 * seconds) {
+            median = move;
+            break;
+          }
       // Averaged over the stroke, not only the rest: the slow end of the stroke before moves on.
       size_t stroke_first = *std::prev(std::upper_bound(stroke_starts.begin(), stroke_starts.end(), token.last));
       if (median > r2)
@@ -888,12 +889,13 @@ void StreamingRecognizer::add_point(const TimedPoint& point, bool pen_down) {
   }
   bool starts_stroke = pen_down || !s.previous_input;
   s.previous_input = point;
+  const size_t known = points.size();
   s.tokenizer.add_point(point, pen_down);
   // The tokenizer may hold a point back (after a gap) and take it first: a new stroke's first
   // point is the last one taken.
   if (starts_stroke) s.stroke_starts.push_back(points.size() - 1);
   s.advance();
-  s.after_point();
+  if (points.size() > known) s.after_point();  // nothing new while the tokenizer holds the point back
 }
 
 void StreamingRecognizer::finish() {

@@ -217,15 +217,13 @@ struct StreamingTokenizer::State {
   // and 5 mm a pixel moves 2-3 cm a frame) passes; a sparsely sampled stroke (gaps as long as
   // its steps) and a pen that went on moving through a gap in its samples (the move as long as
   // the gap's time at its pace) do not; nor do events held up and then delivered in a burst
-  // (the next step comes within kBurstFraction of the input's usual time between events).
+  // (the next step comes within kBurstStep: no hand-held device sends events faster than 1 kHz,
+  // and events held up by a busy machine arrive microseconds apart).
   static constexpr double kRestGapSteps = 4;
   static constexpr double kRestMoveSteps = 2;
-  static constexpr double kBurstFraction = 0.5;
+  static constexpr double kBurstStep = 0.0005;
   // The point after such a gap, held back until the one after it shows whether the pen rested.
   std::optional<TimedPoint> after_gap;
-  // The input's time between events within strokes, gaps of pause_min_time or more left out.
-  double paced_seconds = 0;
-  size_t paced_steps = 0;
 
   void add_point(TimedPoint p, bool pen_down) {
     const TimedPoint* before = after_gap ? &*after_gap : points.empty() ? nullptr : &points.back();
@@ -235,10 +233,6 @@ struct StreamingTokenizer::State {
     } else {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) p.x = p.y = 0;
       if (!std::isfinite(p.t)) p.t = 0;
-    }
-    if (before && !pen_down && p.t - before->t < th.pause_min_time) {
-      paced_seconds += p.t - before->t;
-      ++paced_steps;
     }
     if (after_gap) {
       TimedPoint moved = *after_gap;
@@ -267,14 +261,13 @@ struct StreamingTokenizer::State {
   }
 
   // The pen rested at the last point taken until just before `moved`, the first point after a
-  // gap: it then went on to `next` at the pace of that first move, in events about as far apart
-  // in time as the input's usual (kRestGapSteps, kRestMoveSteps, kBurstFraction).
+  // gap: it then went on to `next` at the pace of that first move, in events not bunched up
+  // (kRestGapSteps, kRestMoveSteps, kBurstStep).
   bool rested_before(const TimedPoint& moved, const TimedPoint& next) const {
     const TimedPoint& prev = points.back();
     double step_time = next.t - moved.t;
     double move = glm::length(moved.position() - prev.position()), step = glm::length(next.position() - moved.position());
-    bool burst = paced_steps > 0 && step_time < kBurstFraction * paced_seconds / double(paced_steps);
-    return step_time > 0 && !burst && moved.t - prev.t >= kRestGapSteps * step_time && move <= kRestMoveSteps * step;
+    return step_time >= kBurstStep && moved.t - prev.t >= kRestGapSteps * step_time && move <= kRestMoveSteps * step;
   }
 
   // The point held where the pen rested (the last point taken), just before it moved to `moved`.
