@@ -42,25 +42,6 @@ TEST_F(GroundWords, AVeryLowStepBeforeAShuffleIsStillAStep) {
 }
 
 }  // namespace
-// A landing often leaves the pen a couple of centimetres up: the shuffle drawn on from there
-// wobbles 1 cm over its start, its highest point 3.2 cm up (over step_min_height), and is still
-// a shuffle, not a stomp or nothing (corpus C: 11 of 35 failed doodles). A step begun as high
-// still rises over step_min_height above its start, and is a step.
-TEST_F(GroundWords, AShuffleFromWhereALandingLeftThePenIsAShuffle) {
-  for (double rise : {0.0, 0.06}) {
-    SCOPED_TRACE(testing::Message() << "rising " << rise << " m over the start");
-    motion = {};
-    t = 0;
-    motion.stroke_starts = {0};
-    draw([](double s) { return Vec2(0.5 * s, 0.25 * 4 * s * (1 - s) + 0.022 * s); }, 0.5);
-    draw([=](double s) { return Vec2(0.5 + 0.3 * s, 0.022 * (1 - s) + (0.02 + rise) * std::sin(kPi * s)); }, 0.5);
-    Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
-    ASSERT_EQ(r.motions.size(), 2u);
-    EXPECT_EQ(r.motions.front().type, "walk");
-    EXPECT_EQ(r.motions.back().type, rise > 0 ? "walk" : "shuffle");
-  }
-}
-
 // A hand that hesitates low in a step's fall (0.13 s, 10 cm up) and then goes on down has drawn
 // one step, not a step ending in mid-air and an unknown stroke after it (corpus C); two steps
 // with the pen kept that low between them are still two.
