@@ -234,12 +234,7 @@ struct StreamingTokenizer::State {
       if (!std::isfinite(p.x) || !std::isfinite(p.y)) p.x = p.y = 0;
       if (!std::isfinite(p.t)) p.t = 0;
     }
-    if (after_gap) {
-      TimedPoint moved = *after_gap;
-      after_gap.reset();
-      if (!pen_down && rested_before(moved, p)) take_held_point(moved);
-      take_point(moved, false);
-    }
+    take_point_after_gap(pen_down ? nullptr : &p);
     // A mouse sends nothing while it rests: its rest shows only as a time gap before the next
     // point, a pixel or two away. A pen that samples on sends the rest as points. So a gap of
     // pause_min_time or more, closed by a move within pause_radius (or by a longer one at the
@@ -277,11 +272,14 @@ struct StreamingTokenizer::State {
     take_point({prev.x, prev.y, moved.t - std::min(0.5 * (moved.t - prev.t), kHeldLead)}, false);
   }
 
-  // The point held back after a gap is taken as it is: the sketch ended, or the pen lifted.
-  void take_point_after_gap() {
+  // The point held back after a gap is taken, after a point held at the rest where `next` (the
+  // point after it in the same stroke) shows that the pen rested; null: the sketch ended, or the
+  // pen lifted.
+  void take_point_after_gap(const TimedPoint* next) {
     if (!after_gap) return;
     TimedPoint moved = *after_gap;
     after_gap.reset();
+    if (next && rested_before(moved, *next)) take_held_point(moved);
     take_point(moved, false);
   }
 
@@ -891,7 +889,7 @@ void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
 void StreamingTokenizer::finish() {
   if (state_->finished) return;
   // Only here: a fork (provisional_tokens) shares the input and must not add to it.
-  state_->take_point_after_gap();
+  state_->take_point_after_gap(nullptr);
   state_->finish();
 }
 

@@ -98,8 +98,6 @@ bool heading_back(std::span<const TimedPoint> points, size_t first, size_t last,
   return false;
 }
 
-constexpr double kGroundDriftSlope = 0.025;  // the tangent of 1.4 degrees
-
 // True when the pen, after points[last], goes on down: the first point it reaches `distance`
 // from there lies below, heading down by kFallingOnSlope or more. A hand that hesitates low in a
 // fall (corpus C: 0.1 to 0.15 s, 10 cm up) ends a token there, but no dip between two gestures:
@@ -191,9 +189,10 @@ std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t fi
   return std::span<const Vec2>(cache.path.data(), cache.path_after[last - first]);
 }
 
-// The apex of points[first..last]: the highest point (`top`, the first of them), moved within the stretch around it that
-// stays within `band` of its height. A low arc drawn with a mouse tops out in a plateau of equal
-// pixel rows, and its first point would put the apex early. Where in the stretch: an arc whose
+// The apex of points[first..last]: the highest point (`top`, the first of them), moved within
+// the stretch around it that stays within `band` of its height. A low arc drawn with a mouse
+// tops out in a plateau of equal pixel rows, and its first point would put the apex early.
+// Where in the stretch: an arc whose
 // rise and fall are the same curve stretched to different lengths (an early or late apex)
 // enters the band at the same fraction of each half, so the apex u divides the stretch [a, b]
 // as it divides the word [x0, x1]: (u - a) / (b - u) = (u - x0) / (x1 - u).
@@ -460,6 +459,7 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
   // 1.8 m drawn 3 cm uphill) is still along the ground: the first half of the lowest arc, 3 cm
   // high and 1.2 m long, rises at 3 degrees.
   if (token.symbol == 'h') {
+    constexpr double kGroundDriftSlope = 0.025;  // the tangent of 1.4 degrees
     double rise = token.end.y - token.start.y, run = std::abs(token.end.x - token.start.x);
     return on_ground && (rise < thresholds.step_min_height || rise < kGroundDriftSlope * run);
   }
