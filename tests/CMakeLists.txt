@@ -53,7 +53,7 @@ function(doodle_test_plugin name source)
   endforeach()
 endfunction()
 foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
-               abi_one.cpp old_style.cpp lifecycle.c)
+               abi_one.cpp old_style.cpp lifecycle.c misspelled_threshold.cpp)
   get_filename_component(broken ${source} NAME_WE)
   doodle_test_plugin(${broken} ${source})
 endforeach()
@@ -78,6 +78,11 @@ target_link_libraries(doodle_generate PRIVATE doodle_test_support doodle::sdk)
 # The outside-view corpora (tests/outside): doodles and characters drawn from docs/contract.md alone,
 # with wide variation, held to accuracy floors. Their full reports: run the scripts with --help.
 find_package(Python3 COMPONENTS Interpreter)
+# The stage graph for includes (the link checks in sdk/CMakeLists.txt hold it for calls).
+if(Python3_FOUND)
+  add_test(NAME stage_includes COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/scripts/check_stage_includes.py)
+  set_tests_properties(stage_includes PROPERTIES LABELS build)
+endif()
 if(Python3_FOUND AND TARGET doodle)
   add_test(NAME outside_motion_corpus
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/motion_corpus.py --n 200 --seed 2024

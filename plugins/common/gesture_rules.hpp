@@ -7,19 +7,20 @@
 
 namespace doodle_rules {
 
-inline double threshold(const doodle_thresholds* t, const char* name, double fallback) {
-  return t && t->get ? t->get(t->context, name, fallback) : fallback;
+// The host's value of a threshold: its table holds every default, so these rules keep none.
+inline double threshold(const doodle_thresholds* t, const char* name) {
+  return t && t->get ? t->get(t->context, name, DOODLE_NO_FALLBACK) : DOODLE_NO_FALLBACK;
 }
 // A scribble is not a gesture: loops are smooth curls and a flat top or a dip has a corner or two
 // at most, while a zigzag, a tangle, hatching or a star turns sharply at many corners and back and
 // forth many times. Sets out->refusal when the structure is beyond the gesture's.
 inline bool has_curl_structure(const doodle_gesture* g, const doodle_thresholds* t, const char* max_corners_name,
-                               double max_corners_fallback, doodle_identification* out) {
-  if (g->sharp_corners > threshold(t, max_corners_name, max_corners_fallback)) {
+                               doodle_identification* out) {
+  if (g->sharp_corners > threshold(t, max_corners_name)) {
     if (out) out->refusal = "it turns sharply at more corners than that has";
     return false;
   }
-  if (g->turning_runs > threshold(t, "curl_max_turning_runs", 5)) {
+  if (g->turning_runs > threshold(t, "curl_max_turning_runs")) {
     if (out) out->refusal = "it turns back and forth more often than that does";
     return false;
   }
@@ -28,24 +29,24 @@ inline bool has_curl_structure(const doodle_gesture* g, const doodle_thresholds*
 // Takes off and lands where a word can end (within low_dip_fraction * h_walk of the ground), not
 // in mid-air: a gesture begins where the one before it landed.
 inline bool is_grounded(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  double highest = threshold(t, "low_dip_fraction", 0.5) * threshold(t, "h_walk", 0.40);
+  double highest = threshold(t, "low_dip_fraction") * threshold(t, "h_walk");
   if (g->start_y <= highest && g->end_y <= highest) return true;
   if (out) out->refusal = g->start_y > highest ? "it starts in mid-air, not on the ground" : "it ends in mid-air, not on the ground";
   return false;
 }
 inline bool has_arc_structure(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return has_curl_structure(g, t, "arc_max_sharp_corners", 1, out);
+  return has_curl_structure(g, t, "arc_max_sharp_corners", out);
 }
 inline bool has_figure_structure(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return has_curl_structure(g, t, "figure_max_sharp_corners", 3, out) && is_grounded(g, t, out);
+  return has_curl_structure(g, t, "figure_max_sharp_corners", out) && is_grounded(g, t, out);
 }
 
 // Over the jump line, or too long to be a step: a jump of some kind (paper 4.2).
 inline bool is_airborne(const doodle_gesture* g, const doodle_thresholds* t) {
-  return g->height > threshold(t, "h_walk", 0.40) || g->length > threshold(t, "d_maxstep", 1.0);
+  return g->height > threshold(t, "h_walk") || g->length > threshold(t, "d_maxstep");
 }
 inline bool is_in_place(const doodle_gesture* g, const doodle_thresholds* t) {
-  return g->length < threshold(t, "in_place_max", 0.15);
+  return g->length < threshold(t, "in_place_max");
 }
 inline bool is_low_step(const doodle_gesture* g, const doodle_thresholds* t) {
   return !is_airborne(g, t) && !is_in_place(g, t);
@@ -64,13 +65,13 @@ constexpr const char* kCurlExpression = "[aegh]+([bfgh]+[aegh]+)*[bfgh]+";
 inline double rise_above_ends(const doodle_gesture* g, const doodle_thresholds* t) {
   double u = g->alpha < 0 ? 0 : g->alpha > 1 ? 1 : g->alpha;
   double base = g->start_y + u * (g->end_y - g->start_y);
-  double most = threshold(t, "step_min_height", 0.03);
+  double most = threshold(t, "step_min_height");
   return g->height - (base < 0 ? 0 : base > most ? most : base);
 }
 inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out = nullptr) {
   bool curved = false;
   for (const char* c = g->word; c && *c; ++c) curved |= (*c == 'a' || *c == 'b');
-  return curved && g->loops == 0 && rise_above_ends(g, t) > threshold(t, "step_min_height", 0.03) &&
+  return curved && g->loops == 0 && rise_above_ends(g, t) > threshold(t, "step_min_height") &&
          has_arc_structure(g, t, out);
 }
 
@@ -92,10 +93,10 @@ inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
     flat_side |= *c == 'h';
   }
   if (flat_side) {
-    if (g->height <= threshold(t, "ground_tolerance", 0.08)) return false;
+    if (g->height <= threshold(t, "ground_tolerance")) return false;
     // Two straight sides meet at a corner even where it turns less than corner_turn_deg; only an
     // early or late top is a step's round one.
-    bool balanced = g->alpha >= threshold(t, "tiptoe_alpha", 0.35) && g->alpha <= threshold(t, "stomp_alpha", 0.65);
+    bool balanced = g->alpha >= threshold(t, "tiptoe_alpha") && g->alpha <= threshold(t, "stomp_alpha");
     return g->corners >= 1 || (count == 2 && straight == 2 && balanced);
   }
   if (count > 2) return straight == count && g->corners >= 1 && g->dips == 0;  // a zigzag dips
@@ -115,7 +116,7 @@ inline bool is_up_down(const doodle_gesture* g, const doodle_thresholds* t, dood
   // Sharp corners only: the sides of a stroke straight up and down turn no way of their own, so
   // a tremor's wobble along them counts as runs of turning (nine on a slow shaky stomp), while
   // the expression (all rises, then all falls) and no dips or loops already leave a tangle out.
-  if (g->sharp_corners > threshold(t, "figure_max_sharp_corners", 3)) {
+  if (g->sharp_corners > threshold(t, "figure_max_sharp_corners")) {
     if (out) out->refusal = "it turns sharply at more corners than that has";
     return false;
   }
@@ -131,13 +132,13 @@ inline bool is_along_ground(const doodle_gesture* g, const doodle_thresholds* t)
   for (const char* c = g->word; c && *c; ++c, ++count) all_h &= *c == 'h';
   // Horizontal strokes are along the ground while they stay near it: two of them that rise
   // higher and come back down are a flat bump or V, not a shuffle.
-  if (all_h) return g->height <= threshold(t, "ground_tolerance", 0.08);
-  if (count == 1) return g->height <= threshold(t, "ground_tolerance", 0.08);
-  return rise_above_ends(g, t) <= threshold(t, "step_min_height", 0.03);
+  if (all_h) return g->height <= threshold(t, "ground_tolerance");
+  if (count == 1) return g->height <= threshold(t, "ground_tolerance");
+  return rise_above_ends(g, t) <= threshold(t, "step_min_height");
 }
 
-inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha", 0.35); }
-inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha", 0.65); }
+inline double tiptoe_alpha(const doodle_thresholds* t) { return threshold(t, "tiptoe_alpha"); }
+inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "stomp_alpha"); }
 
 // The drawings more than one motion family takes, each in one place: the human's vocabulary reads
 // them as tip-toe, stomp walk, hop, tuck jump and stomp in place, the mech-bot's as its own gaits
@@ -158,7 +159,7 @@ inline bool is_tall_inverted_v(const doodle_gesture* g, const doodle_thresholds*
 // word in place.
 inline bool is_up_down_in_place(const doodle_gesture* g, const doodle_thresholds* t, bool high,
                                 doodle_identification* out) {
-  if (!is_in_place(g, t) || (g->height > threshold(t, "h_walk", 0.40)) != high || !is_up_down(g, t, out)) return false;
+  if (!is_in_place(g, t) || (g->height > threshold(t, "h_walk")) != high || !is_up_down(g, t, out)) return false;
   out->in_place = 1;
   return true;
 }

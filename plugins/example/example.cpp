@@ -17,7 +17,7 @@ namespace {
 // says so, because an older doodle's struct ends before it.
 int identify_kick(void* /*user*/, const doodle_gesture* gesture, const doodle_thresholds* thresholds,
                   doodle_identification* out) {
-  double jump_line = thresholds->get(thresholds->context, "h_walk", 0.40);
+  double jump_line = thresholds->get(thresholds->context, "h_walk", DOODLE_NO_FALLBACK);
   if (gesture->height > jump_line) {
     out->refusal = "it rises above the jump line";  // shown when nothing else takes the word
     return 0;                                       // tall ones belong to the jumps

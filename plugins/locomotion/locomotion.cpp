@@ -21,7 +21,7 @@ int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodl
 // (a shaky hand, or a mouse's pixel rows turning back by a pixel).
 int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
   if (!is_low_step(g, t) || g->loops < 1 || !has_figure_structure(g, t, out)) return 0;
-  if (g->height <= threshold(t, "step_min_height", 0.03)) {
+  if (g->height <= threshold(t, "step_min_height")) {
     out->refusal = "its loop is lower than a step";
     return 0;
   }
@@ -29,12 +29,12 @@ int moonwalk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_
   return 1;
 }
 int shuffle(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_along_ground(g, t) || g->length > threshold(t, "d_maxstep", 1.0)) return 0;
+  if (!is_along_ground(g, t) || g->length > threshold(t, "d_maxstep")) return 0;
   out->height = 0;
   return 1;
 }
 int slide(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  if (!is_along_ground(g, t) || g->length <= threshold(t, "d_maxstep", 1.0)) return 0;
+  if (!is_along_ground(g, t) || g->length <= threshold(t, "d_maxstep")) return 0;
   out->height = 0;
   return 1;
 }

@@ -24,6 +24,12 @@ namespace doodle::test {
 std::string source_path(const std::string& relative) { return std::string(DOODLE_TEST_SOURCE_DIR) + "/" + relative; }
 std::string binary_path(const std::string& relative) { return std::string(DOODLE_TEST_BINARY_DIR) + "/" + relative; }
 std::string doodle_executable() { return binary_path("bin/doodle"); }
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
 
 ScratchUser::ScratchUser(const std::string& what) : root(scratch_folder(what)) {
   ::setenv("XDG_CONFIG_HOME", (root / "config").c_str(), 1);

@@ -11,9 +11,10 @@
 
 namespace doodle::test {
 
-std::string source_path(const std::string& relative);  // <source>/relative
-std::string binary_path(const std::string& relative);  // <build>/relative
-std::string doodle_executable();                       // <build>/bin/doodle
+std::string source_path(const std::string& relative);      // <source>/relative
+std::string binary_path(const std::string& relative);      // <build>/relative
+std::string doodle_executable();                           // <build>/bin/doodle
+std::string read_text(const std::filesystem::path& path);  // a file's bytes; "" when it cannot be read
 // An empty folder for the running test, outside the source and build trees:
 // <tmp>/doodle-<what>-<pid>-<test name> (removed first if an earlier run left it).
 std::filesystem::path scratch_folder(const std::string& what);

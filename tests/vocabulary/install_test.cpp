@@ -27,13 +27,6 @@ namespace doodle {
 namespace {
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 bool starts_with(const std::string& text, const std::string& prefix) { return text.rfind(prefix, 0) == 0; }
 
 // A scratch root holding the prefix and a working folder that is neither tree, with the user's
@@ -130,9 +123,9 @@ TEST_F(Installed, TheInstalledDoodleUsesOnlyItsOwnFolders) {
 // and the installed doodle loading it from DOODLE_PLUGIN_PATH once allowed.
 TEST_F(Installed, APluginProjectOfOnesOwnBuildsAgainstThePackageAndLoads) {
   const fs::path project_file = test::source_path("tests/vocabulary/plugin_project/CMakeLists.txt");
-  const std::string project_text = read_text(project_file);
+  const std::string project_text = test::read_text(project_file);
   ASSERT_FALSE(project_text.empty()) << project_file;
-  EXPECT_NE(read_text(test::source_path("docs/plugins.md")).find(project_text), std::string::npos)
+  EXPECT_NE(test::read_text(test::source_path("docs/plugins.md")).find(project_text), std::string::npos)
       << "docs/plugins.md no longer shows " << project_file << " as it is";
 
   ASSERT_TRUE(install(root / "prefix")) << log;
@@ -140,7 +133,7 @@ TEST_F(Installed, APluginProjectOfOnesOwnBuildsAgainstThePackageAndLoads) {
   const fs::path project = root / "mymoves";
   fs::create_directories(project);
   fs::copy_file(project_file, project / "CMakeLists.txt");
-  std::string code = read_text(test::source_path("plugins/example/example.cpp"));
+  std::string code = test::read_text(test::source_path("plugins/example/example.cpp"));
   const std::string entry_name = "\"example\", \"1.0\"";
   ASSERT_NE(code.find(entry_name), std::string::npos) << "the template's entry no longer names itself so";
   code.replace(code.find(entry_name), entry_name.size(), "\"mymoves\", \"1.0\"");
@@ -161,7 +154,7 @@ TEST_F(Installed, APluginProjectOfOnesOwnBuildsAgainstThePackageAndLoads) {
   const fs::path vocabularies = root / "vocabularies";
   fs::create_directories(vocabularies);
   fs::copy(prefix / "share/doodle/vocabularies/human", vocabularies / "mine", fs::copy_options::recursive);
-  auto vocabulary = nlohmann::json::parse(read_text(vocabularies / "mine/vocabulary.json"));
+  auto vocabulary = nlohmann::json::parse(test::read_text(vocabularies / "mine/vocabulary.json"));
   vocabulary["name"] = "mine";
   vocabulary["plugins"] = {"mymoves"};
   std::ofstream(vocabularies / "mine/vocabulary.json") << vocabulary.dump(2);

@@ -195,6 +195,25 @@ TEST_F(PluginAbiTest, WhatAPluginLogsWhileLoadingIsKeptWithItsNameAndSeverity) {
   EXPECT_EQ(warning.line(), "plugin lifecycle: warning: a warning from init");
 }
 
+TEST_F(PluginAbiTest, AThresholdAPluginMisspellsIsNamedInAWarningAtLoad) {
+  auto v = load(R"({"plugins": ["misspelled_threshold"]})");
+  ASSERT_TRUE(v);
+  ASSERT_TRUE(v->errors.empty()) << all_errors(v->errors);
+  EXPECT_TRUE(has_motion(v->motions, "misspelt")) << "a warning, not a refusal";
+  std::vector<std::string> lines = lines_of(v->plugin_messages);
+  ASSERT_EQ(lines.size(), 1u) << "d_maxstep is a threshold: only h_wlak is warned about";
+  EXPECT_NE(lines[0].find("plugin misspelled_threshold: warning: reads the threshold 'h_wlak'"), std::string::npos)
+      << lines[0];
+}
+
+TEST_F(PluginAbiTest, TheBundledPluginsReadOnlyThresholdsRecognitionHas) {
+  auto v = load(R"({"plugins": ["locomotion", "jumps", "flips", "gymnastics", "mechbot"]})");
+  ASSERT_TRUE(v);
+  ASSERT_TRUE(v->errors.empty()) << all_errors(v->errors);
+  for (const std::string& line : lines_of(v->plugin_messages))
+    EXPECT_EQ(line.find("reads the threshold"), std::string::npos) << line;
+}
+
 TEST_F(PluginAbiTest, AnUnknownExtensionIdGivesNull) {
   // The plugin asks for "doodle.no_such_extension" (and a null id) and refuses to load, status 5,
   // on anything but NULL.

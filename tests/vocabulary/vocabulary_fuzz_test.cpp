@@ -4,6 +4,7 @@
 // mutation may make it load a plugin from outside the bundled folder.
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <chrono>
 #include <filesystem>
@@ -17,19 +18,15 @@ namespace doodle {
 namespace {
 namespace fs = std::filesystem;
 
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
 TEST(VocabularyFuzz, MutatedFilesNeverCrashAndEveryProblemIsPlaced) {
   auto rng = test::seeded_rng(20261217);
   fs::path human = test::source_path("vocabularies/human");
-  const std::string vocabulary = read_text(human / "vocabulary.json");
-  const std::string gestures = read_text(human / "gestures.json");
-  const std::string walk = read_text(human / "programs/walk.json");
+  // The human's vocabulary.json with thresholds tuned, as a user's has (the bundled one changes none).
+  nlohmann::json tuned = nlohmann::json::parse(test::read_text(human / "vocabulary.json"));
+  tuned["thresholds"] = {{"h_walk", 0.45}, {"d_maxstep", 1.1}, {"tiptoe_alpha", 0.3}, {"ground_tolerance", 0.07}};
+  const std::string vocabulary = tuned.dump(2);
+  const std::string gestures = test::read_text(human / "gestures.json");
+  const std::string walk = test::read_text(human / "programs/walk.json");
   ASSERT_FALSE(vocabulary.empty());
   fs::path dir = fs::temp_directory_path() / ("doodle-vocab-fuzz-" + std::to_string(::getpid()));
   auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(test::fuzz_seconds(4));

@@ -81,8 +81,17 @@ typedef struct doodle_gesture {
   /* Fields of later minors go here, each marked "since 2.N" (read them with DOODLE_HAS_FIELD). */
 } doodle_gesture;
 
-/* Thresholds of the vocabulary by name ("h_walk", "d_maxstep", "tiptoe_alpha", ...), already
- * scaled for the character. Unknown names give the fallback. */
+/* Thresholds of recognition by name ("h_walk", "d_maxstep", "tiptoe_alpha", ...; `doodle vocab show`
+ * lists them), already scaled for the character. The host's table holds every default, so a plugin
+ * keeps none of its own: pass DOODLE_NO_FALLBACK. A name the host does not have (a misspelling)
+ * gives the fallback, NaN, which fails every comparison, and the plugin's trial run at load warns
+ * about it in the vocabulary's messages. */
+#if defined(__GNUC__)
+#define DOODLE_NO_FALLBACK (__builtin_nan(""))
+#else
+#include <math.h>
+#define DOODLE_NO_FALLBACK ((double)NAN)
+#endif
 typedef struct doodle_thresholds {
   uint32_t struct_size;      /* sizeof(doodle_thresholds) in the host */
   const void* context;

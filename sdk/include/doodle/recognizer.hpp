@@ -4,10 +4,10 @@
 #pragma once
 #include <doodle/motion.hpp>
 #include <doodle/plugin.h>
+#include <doodle/recognition_thresholds.hpp>
 #include <doodle/sketch.hpp>
 #include <doodle/token_regex.hpp>
 #include <doodle/tokenizer.hpp>
-#include <doodle/vocabulary.hpp>
 
 #include <map>
 #include <memory>
@@ -17,6 +17,10 @@
 #include <vector>
 
 namespace doodle {
+
+// A plugin whose init succeeded (sdk/src/vocabulary/plugin_host.cpp). Held by the vocabulary that
+// loaded it, its copies and its motions; the last of them to go calls the plugin's deinit.
+struct LoadedPlugin;
 
 // A motion as a plugin registered it, with its compiled expression.
 struct RegisteredMotion {
@@ -28,6 +32,14 @@ struct RegisteredMotion {
   TokenRegex regex;
   // The plugin stays initialised (no deinit) while a motion that calls into it exists.
   std::shared_ptr<const LoadedPlugin> loaded_plugin;
+};
+
+// What recognition reads of a vocabulary. The vocabulary stage's Vocabulary is one (it loads the
+// plugins that register the motions); recognition itself never loads anything.
+struct MotionVocabulary {
+  RecognitionThresholds thresholds;
+  std::vector<std::shared_ptr<const RegisteredMotion>> motions;  // from the plugins, in load order
+  std::vector<std::string> feet_apart_after;  // motions that end with the feet apart (a jump after them is a leap)
 };
 
 // Why a word became what it became: shown by the editor's inspector and `recognize --json`.
@@ -77,17 +89,17 @@ doodle_gesture measure_word(const Word& word, std::span<const Token> tokens,
                             std::span<const TimedPoint> points, const RecognitionThresholds& thresholds);
 
 // Asks the motions whose expressions match the word, by priority; the first that accepts wins.
-Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
+Motion identify_word(const Word& word, const doodle_gesture& gesture, const MotionVocabulary& vocabulary,
                      const RecognitionThresholds& thresholds, WordTrace* trace);
 
 // Batch recognition of a whole doodle.
-Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,
+Recognition recognize(const MotionPoints& motion, const MotionVocabulary& vocabulary,
                       const RecognitionThresholds& thresholds);
 
 // Streaming recognition: points in, motions out as soon as they are final.
 class StreamingRecognizer {
  public:
-  StreamingRecognizer(std::shared_ptr<const Vocabulary> vocabulary, const RecognitionThresholds& thresholds);
+  StreamingRecognizer(std::shared_ptr<const MotionVocabulary> vocabulary, const RecognitionThresholds& thresholds);
   void add_point(const TimedPoint& point, bool pen_down = false);
   void reserve(size_t points);  // room for this many points
   void finish();

@@ -2,7 +2,6 @@
 // is certain, identified by the registered motions (priority order), and committed to the queue
 // with the sketch time of the commit so the recognition delay can be measured and replayed.
 #include <doodle/recognizer.hpp>
-#include <doodle/thresholds.hpp>
 
 #include "word_path.hpp"
 
@@ -76,12 +75,11 @@ struct ThresholdView {
   }
 };
 
-ThresholdView make_view(const Vocabulary& vocabulary, const RecognitionThresholds& thresholds) {
-  Vocabulary scaled;
-  scaled.thresholds = thresholds;
-  scaled.character_thresholds = vocabulary.character_thresholds;
+// A plugin's identify reads the thresholds of recognition, as scaled for this character.
+ThresholdView make_view(const RecognitionThresholds& thresholds) {
   ThresholdView view;
-  for (auto& [name, value] : threshold_values(scaled)) view.values.emplace(name, value);
+  for (const RecognitionThresholdName& named : recognition_threshold_table())
+    view.values.emplace(named.name, named.of(thresholds));
   return view;
 }
 
@@ -177,7 +175,7 @@ doodle_gesture crossed(doodle_gesture g, const Probe& probe) {
 
 // The motions whose expressions match the whole word, in the order they are asked: by priority,
 // then load order.
-std::vector<const RegisteredMotion*> matching_motions(const Vocabulary& vocabulary, const std::string& word) {
+std::vector<const RegisteredMotion*> matching_motions(const MotionVocabulary& vocabulary, const std::string& word) {
   std::vector<const RegisteredMotion*> candidates;
   for (const auto& motion : vocabulary.motions)
     if (motion->identify && motion->regex.full_match(word)) candidates.push_back(motion.get());
@@ -191,7 +189,7 @@ std::vector<const RegisteredMotion*> matching_motions(const Vocabulary& vocabula
 // Bounded, so that a hostile sketch of ever new words costs no more than matching them.
 class CandidateCache {
  public:
-  const std::vector<const RegisteredMotion*>& for_word(const Vocabulary& vocabulary, const std::string& word) {
+  const std::vector<const RegisteredMotion*>& for_word(const MotionVocabulary& vocabulary, const std::string& word) {
     auto found = by_word_.find(word);
     if (found != by_word_.end()) return found->second;
     if (by_word_.size() >= kMostWords) by_word_.clear();
@@ -205,7 +203,7 @@ class CandidateCache {
 
 // identify_word with the plugins' threshold view already built (a recognizer builds it once:
 // building it per word was a tenth of the whole recognition time).
-Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const Vocabulary& vocabulary,
+Motion identify_with_view(const Word& word, const doodle_gesture& gesture_in, const MotionVocabulary& vocabulary,
                           const RecognitionThresholds& thresholds, const ThresholdView& view, WordTrace* trace,
                           CandidateCache* cache, bool with_confidence = true) {
   doodle_thresholds thresholds_c{sizeof(doodle_thresholds), &view, &ThresholdView::get};
@@ -364,13 +362,13 @@ void average_over(std::span<const TimedPoint> points, size_t first, size_t end, 
 
 }  // namespace
 
-Motion identify_word(const Word& word, const doodle_gesture& gesture, const Vocabulary& vocabulary,
+Motion identify_word(const Word& word, const doodle_gesture& gesture, const MotionVocabulary& vocabulary,
                      const RecognitionThresholds& thresholds, WordTrace* trace) {
-  return identify_with_view(word, gesture, vocabulary, thresholds, make_view(vocabulary, thresholds), trace, nullptr);
+  return identify_with_view(word, gesture, vocabulary, thresholds, make_view(thresholds), trace, nullptr);
 }
 
 struct StreamingRecognizer::State {
-  std::shared_ptr<const Vocabulary> vocabulary;
+  std::shared_ptr<const MotionVocabulary> vocabulary;
   RecognitionThresholds thresholds;
   StreamingTokenizer tokenizer;
   std::vector<size_t> stroke_starts;
@@ -422,8 +420,8 @@ struct StreamingRecognizer::State {
   double input_quantum = std::numeric_limits<double>::infinity();
   std::optional<TimedPoint> previous_input;  // the last point given (the tokenizer may hold it back)
 
-  State(std::shared_ptr<const Vocabulary> v, const RecognitionThresholds& th)
-      : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer), view(make_view(*vocabulary, th)) {}
+  State(std::shared_ptr<const MotionVocabulary> v, const RecognitionThresholds& th)
+      : vocabulary(std::move(v)), thresholds(th), tokenizer(th.tokenizer), view(make_view(th)) {}
 
   double now() const {
     const auto& points = tokenizer.points();
@@ -873,7 +871,7 @@ struct StreamingRecognizer::State {
   }
 };
 
-StreamingRecognizer::StreamingRecognizer(std::shared_ptr<const Vocabulary> vocabulary,
+StreamingRecognizer::StreamingRecognizer(std::shared_ptr<const MotionVocabulary> vocabulary,
                                          const RecognitionThresholds& thresholds)
     : state_(std::make_shared<State>(std::move(vocabulary), thresholds)) {}
 
@@ -926,10 +924,10 @@ std::vector<double> StreamingRecognizer::provisional_times() const {
 size_t StreamingRecognizer::live_version() const { return state_->live_version; }
 size_t StreamingRecognizer::committed_count() const { return state_->result.motions.size(); }
 
-Recognition recognize(const MotionPoints& motion, const Vocabulary& vocabulary,
+Recognition recognize(const MotionPoints& motion, const MotionVocabulary& vocabulary,
                       const RecognitionThresholds& thresholds) {
   // Non-owning view of the vocabulary for the streaming state.
-  std::shared_ptr<const Vocabulary> view(&vocabulary, [](const Vocabulary*) {});
+  std::shared_ptr<const MotionVocabulary> view(&vocabulary, [](const MotionVocabulary*) {});
   StreamingRecognizer recognizer(view, thresholds);
   recognizer.reserve(motion.points.size());
   auto next_start = motion.stroke_starts.begin();  // sorted: walked along, not searched per point

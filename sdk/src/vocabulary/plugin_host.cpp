@@ -217,12 +217,20 @@ std::string PluginMessage::line() const {
 }
 
 PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
-  if (auto refused = run_plugin_trial(path, host_abi)) {
+  PluginTrial trial = run_plugin_trial(path, host_abi);
+  if (trial.refusal) {
     PluginLoadResult result;
-    result.errors.push_back(std::move(*refused));
+    result.errors.push_back(std::move(*trial.refusal));
     return result;
   }
-  return load_plugin_module(path, taken, host_abi);
+  PluginLoadResult result = load_plugin_module(path, taken, host_abi);
+  if (result.plugin)
+    for (const std::string& name : trial.unknown_thresholds)
+      result.messages.push_back({result.plugin->name, path, PluginMessage::Severity::warning,
+                                 "reads the threshold '" + name +
+                                     "', which recognition does not have (`doodle vocab show` lists those it has): "
+                                     "it gets the plugin's fallback"});
+  return result;
 }
 
 PluginLoadResult load_plugin_module(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {

@@ -58,10 +58,17 @@ constexpr double kPluginTrialSeconds = 2.0;
 // Loads the module in a short-lived child process (fork) that runs init, every registered
 // motion's identify on the trial gestures, and deinit, and reports each call, then its success,
 // on a pipe.
-// nullopt when it passed; else why the plugin is refused (where = the module): it crashed (the
-// signal and the call), it hung (stopped after kPluginTrialSeconds) or it exited without
-// reporting success. A result is kept per (path, size, modification time) for the process.
-std::optional<Diagnostic> run_plugin_trial(const std::string& path, PluginAbi host = {});
+// `refusal` is empty when it passed; else why the plugin is refused (where = the module): it
+// crashed (the signal and the call), it hung (stopped after kPluginTrialSeconds) or it exited
+// without reporting success. `unknown_thresholds`: names its motions asked for that recognition
+// has no threshold of (a misspelling reads NaN), at most kMaxUnknownThresholds of them. A result
+// is kept per (path, size, modification time) for the process.
+struct PluginTrial {
+  std::optional<Diagnostic> refusal;
+  std::vector<std::string> unknown_thresholds;
+};
+constexpr size_t kMaxUnknownThresholds = 16;
+PluginTrial run_plugin_trial(const std::string& path, PluginAbi host = {});
 
 // In the trial child: announce every plugin call on `fd` (plugin_calls.cpp), and let crash
 // signals kill the child plainly.

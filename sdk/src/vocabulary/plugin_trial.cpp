@@ -3,7 +3,7 @@
 // and then its success on a pipe. A crash, a hang or an exit without the report refuses the plugin, named
 // with its module and the call that was running, and the parent never ran any of its code.
 #include <doodle/plugin_calls.hpp>
-#include <doodle/thresholds.hpp>
+#include <doodle/recognition_thresholds.hpp>
 
 #include <fcntl.h>
 #include <poll.h>
@@ -11,11 +11,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <set>
 #include <mutex>
 #include <sstream>
 #include <thread>
@@ -26,6 +28,7 @@ namespace doodle {
 namespace {
 
 constexpr char kPassed[] = "OK\n";
+constexpr char kUnknownThreshold[] = "T ";  // a report line naming a threshold recognition lacks
 constexpr size_t kMaxReport = 1 << 16;  // a plugin that writes on the pipe cannot grow it further
 
 // A few ordinary words, as the recognizer would measure them: a walking step, a jump arc, a front
@@ -49,14 +52,25 @@ std::vector<doodle_gesture> trial_gestures() {
           arc("h", 0.4, 0.0, 0, "stand")};
 }
 
-// The default thresholds, by name, as plugins read them.
+// Recognition's default thresholds, by name, as plugins read them; the names asked for that are
+// not among them are kept, so that the loader can warn the plugin's author.
 struct TrialThresholds {
   std::map<std::string, double, std::less<>> values;
+  mutable std::set<std::string, std::less<>> unknown;
   static double get(const void* context, const char* name, double fallback) {
     if (!name) return fallback;
-    const auto& values = static_cast<const TrialThresholds*>(context)->values;
-    auto it = values.find(std::string_view(name));
-    return it == values.end() ? fallback : it->second;
+    const auto* self = static_cast<const TrialThresholds*>(context);
+    auto it = self->values.find(std::string_view(name));
+    if (it != self->values.end()) return it->second;
+    if (self->unknown.size() < kMaxUnknownThresholds) self->unknown.insert(printable_name(name));
+    return fallback;
+  }
+  // The name as a message may show it: a plugin's string is not trusted to be short or printable.
+  static std::string printable_name(const char* name) {
+    std::string shown;
+    for (size_t i = 0; name[i] && i < 64; ++i)
+      shown += std::isalnum(static_cast<unsigned char>(name[i])) || name[i] == '_' || name[i] == '-' ? name[i] : '?';
+    return shown;
   }
 };
 
@@ -69,7 +83,9 @@ struct TrialThresholds {
   }
   PluginLoadResult loaded = load_plugin_module(path, {}, host);
   TrialThresholds thresholds;
-  for (auto& [name, value] : threshold_values(Vocabulary{})) thresholds.values.emplace(name, value);
+  const RecognitionThresholds defaults;
+  for (const RecognitionThresholdName& named : recognition_threshold_table())
+    thresholds.values.emplace(named.name, named.of(defaults));
   const doodle_thresholds view{sizeof(doodle_thresholds), &thresholds, &TrialThresholds::get};
   for (const auto& motion : loaded.motions)
     for (const doodle_gesture& gesture : trial_gestures()) {
@@ -77,6 +93,9 @@ struct TrialThresholds {
       motion->identify(motion->user, &gesture, &view, &out);
     }
   loaded = PluginLoadResult{};  // the last holder goes: deinit runs, as after a real load
+  std::string unknown;
+  for (const std::string& name : thresholds.unknown) unknown += kUnknownThreshold + name + "\n";
+  if (!unknown.empty() && ::write(report_fd, unknown.data(), unknown.size()) != ssize_t(unknown.size())) ::_exit(1);
   ssize_t written = ::write(report_fd, kPassed, sizeof kPassed - 1);
   ::_exit(written == ssize_t(sizeof kPassed - 1) ? 0 : 1);
 }
@@ -90,23 +109,35 @@ std::string last_call(const std::string& report) {
   return call;
 }
 
+// The thresholds the child reported its motions asked for and recognition lacks.
+std::vector<std::string> unknown_thresholds(const std::string& report) {
+  std::vector<std::string> names;
+  std::istringstream lines(report);
+  for (std::string line; std::getline(lines, line);)
+    if (line.rfind(kUnknownThreshold, 0) == 0 && names.size() < kMaxUnknownThresholds)
+      names.push_back(line.substr(sizeof kUnknownThreshold - 1));
+  return names;
+}
+
 std::string seconds_text(double seconds) {
   std::ostringstream out;
   out << seconds;
   return out.str();
 }
 
-// Runs the trial; nullopt when it passed.
-std::optional<Diagnostic> run_trial(const std::string& path, PluginAbi host) {
+PluginTrial refused(Diagnostic why) { return {std::move(why), {}}; }
+
+// Runs the trial.
+PluginTrial run_trial(const std::string& path, PluginAbi host) {
   const std::string label = plugin_label(path);
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
-    return make_error(path, label + " could not be tried (no pipe: " + std::strerror(errno) + "), so it is not loaded");
+    return refused(make_error(path, label + " could not be tried (no pipe: " + std::strerror(errno) + "), so it is not loaded"));
   pid_t child = ::fork();
   if (child < 0) {
     ::close(pipe_fds[0]);
     ::close(pipe_fds[1]);
-    return make_error(path, label + " could not be tried (fork: " + std::strerror(errno) + "), so it is not loaded");
+    return refused(make_error(path, label + " could not be tried (fork: " + std::strerror(errno) + "), so it is not loaded"));
   }
   if (child == 0) {
     ::close(pipe_fds[0]);
@@ -143,7 +174,7 @@ std::optional<Diagnostic> run_trial(const std::string& path, PluginAbi host) {
   while (true) {
     pid_t done = ::waitpid(child, &status, WNOHANG);
     if (done == child) break;
-    if (done < 0 && errno != EINTR) return make_error(path, label + " could not be tried (waitpid failed)");
+    if (done < 0 && errno != EINTR) return refused(make_error(path, label + " could not be tried (waitpid failed)"));
     if (ms_left() <= 0) {
       ::kill(child, SIGKILL);
       while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
@@ -154,33 +185,34 @@ std::optional<Diagnostic> run_trial(const std::string& path, PluginAbi host) {
   }
   const std::string call = last_call(report);
   if (stopped)
-    return make_error(path, label + " did not finish its trial run within " + seconds_text(kPluginTrialSeconds) +
-                                " s (stopped " + call + "), so it is not loaded");
+    return refused(make_error(path, label + " did not finish its trial run within " + seconds_text(kPluginTrialSeconds) +
+                                " s (stopped " + call + "), so it is not loaded"));
   if (WIFSIGNALED(status))
-    return make_error(path, label + " crashed with " + signal_name(WTERMSIG(status)) + " " + call +
-                                " during its trial run, so it is not loaded");
+    return refused(make_error(path, label + " crashed with " + signal_name(WTERMSIG(status)) + " " + call +
+                                " during its trial run, so it is not loaded"));
   if (!passed || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-    return make_error(path, label + " exited (status " + std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) +
-                                ") " + call + " during its trial run without finishing it, so it is not loaded");
-  return std::nullopt;
+    return refused(make_error(path, label + " exited (status " +
+                                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ") " + call +
+                                        " during its trial run without finishing it, so it is not loaded"));
+  return {std::nullopt, unknown_thresholds(report)};
 }
 
 }  // namespace
 
-std::optional<Diagnostic> run_plugin_trial(const std::string& path, PluginAbi host) {
+PluginTrial run_plugin_trial(const std::string& path, PluginAbi host) {
   // A module tried once is not tried again while it is the same file.
   struct stat info{};
-  if (::stat(path.c_str(), &info) != 0) return std::nullopt;  // dlopen will say why it cannot load
+  if (::stat(path.c_str(), &info) != 0) return {};  // dlopen will say why it cannot load
   std::ostringstream key;
   key << path << '\n' << info.st_size << '\n' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec << '\n'
       << host.major << '.' << host.minor;
   static std::mutex mutex;
-  static std::map<std::string, std::optional<Diagnostic>> tried;
+  static std::map<std::string, PluginTrial> tried;
   {
     std::lock_guard lock(mutex);
     if (auto it = tried.find(key.str()); it != tried.end()) return it->second;
   }
-  std::optional<Diagnostic> verdict = run_trial(path, host);
+  PluginTrial verdict = run_trial(path, host);
   std::lock_guard lock(mutex);
   tried.emplace(key.str(), verdict);
   return verdict;
