@@ -83,8 +83,10 @@ inline bool is_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_i
 //   ground_tolerance (a shuffle's strokes stay within it); without a corner it must be balanced
 //   (a tip-toe's long low fall comes out an 'h' too, after a steep rise: 'eh');
 // - a side drawn as two straight strokes (a hesitation on the way up splits it): rising straight
-//   strokes, then falling ones, with no dip between (a zigzag's straight strokes dip).
-constexpr const char* kInvertedVExpression = "[aefgh][befgh]|[eg]+[fg]+";
+//   strokes, then falling ones, with no dip between (a zigzag's straight strokes dip);
+// - one curved stroke among straight ones: a hook at the landing ("efb"), or a split straight side
+//   and a bowed other one ("eeb"), the corner still at the top and no dip.
+constexpr const char* kInvertedVExpression = "[aefgh][befgh]|[aeg]+[bfg]+";
 inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
   int straight = 0, count = 0;
   bool flat_side = false;
@@ -99,7 +101,7 @@ inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
     bool balanced = g->alpha >= threshold(t, "tiptoe_alpha") && g->alpha <= threshold(t, "stomp_alpha");
     return g->corners >= 1 || (count == 2 && straight == 2 && balanced);
   }
-  if (count > 2) return straight == count && g->corners >= 1 && g->dips == 0;  // a zigzag dips
+  if (count > 2) return straight >= count - 1 && g->corners >= 1 && g->dips == 0;  // a zigzag dips
   return straight == 2 || g->corners >= 1;
 }
 

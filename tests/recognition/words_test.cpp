@@ -560,6 +560,22 @@ TEST_F(Identification, FlatAndSplitInvertedVsAreStiffWalksAndAFlatStrokeAlongThe
   EXPECT_NE(identify("eef", split_vee), "stiff_walk") << "no corner at the top";
 }
 
+// A V whose landing hooks down in a short curve ("efb"), or whose rising side a hesitation split
+// while a shaky hand bowed the falling one ("eeb"), still has its corner at the top: a stiff walk
+// (corpus C: 8 of 34 failed doodles were such V's read as walks). A round step split the same way
+// has no corner, and one with two curved strokes ("aab") is an arc, whatever its corner.
+TEST_F(Identification, AVeeWithOneCurvedStrokeAmongStraightOnesIsAStiffWalk) {
+  doodle_gesture vee = arc_gesture(0.6, 0.23, 0.47);
+  vee.corners = 1;
+  for (const char* word : {"efb", "eeb", "aef"}) EXPECT_EQ(identify(word, vee), "stiff_walk") << word;
+  EXPECT_NE(identify("aab", vee), "stiff_walk") << "mostly curved: a pointed arc, not a V";
+  vee.corners = 0;
+  EXPECT_NE(identify("efb", vee), "stiff_walk") << "no corner at the top";
+  vee.corners = 1;
+  vee.dips = 1;
+  EXPECT_NE(identify("efb", vee), "stiff_walk") << "a dip: a zigzag";
+}
+
 // A landing often leaves the pen a couple of centimetres up: a ground stroke drawn on from there
 // ("ah", "bh": a wobble, then flat) whose highest point is just over step_min_height rises
 // less than that above its start, and is a shuffle, not a stomp or nothing (corpus C: 11 of 35
