@@ -257,6 +257,29 @@ TEST(TokenizerGround, ASlideDrawnCursivelyIntoAnArcIsSplitWhereItLiftsOff) {
   EXPECT_NEAR(landed[2].start.x, 1.0, 0.04);
 }
 
+// A tip-toe's long low fall is nearly in line with the shuffle it runs into (12 degrees, under
+// colinear_angle_deg), and so is a slide with a low straight rise after it: the ground split
+// keeps them apart (corpus C: a tip-toe and its shuffle read as one jump, 1.2 m long). A
+// shuffle's own approach from 2 cm up stays one stroke along the ground.
+TEST(TokenizerGround, AStrokeNearlyInLineWithAStrokeAlongTheGroundStaysApartFromIt) {
+  std::vector<Vec2> tiptoe = graph(0, 0.1, [](double x) { return 0.12 * std::sin(kPi / 2 * x / 0.1); });
+  tiptoe.push_back({0.66, 0.0});
+  for (const Vec2& p : graph(0.68, 1.15, [](double) { return 0.005; })) tiptoe.push_back(p);
+  auto tokens = tokens_of({draw_curve(tiptoe, 1.0, 200)});
+  ASSERT_GE(tokens.size(), 3u) << word(tokens);
+  EXPECT_EQ(tokens.back().symbol, 'h') << word(tokens);
+  // It starts where the fall comes within ground_flatness of the floor it lands on.
+  EXPECT_NEAR(tokens.back().start.x, 0.6, 0.07) << word(tokens) << ": the shuffle starts where the fall lands";
+  std::vector<Vec2> slide = graph(0, 1.3, [](double) { return 0.005; });
+  slide.push_back({2.0, 0.14});
+  auto slid = tokens_of({draw_curve(slide, 1.0, 200)});
+  ASSERT_EQ(word(slid), "hh") << "the slide, then the rise out of it";
+  EXPECT_NEAR(slid[0].end.x, 1.3, 0.05);
+  std::vector<Vec2> approach{{0, 0.02}, {0.1, 0.005}};
+  for (const Vec2& p : graph(0.1, 0.6, [](double) { return 0.005; })) approach.push_back(p);
+  EXPECT_EQ(word(tokens_of({draw_curve(approach, 1.0, 200)})), "h");
+}
+
 TEST(TokenizerGround, TheFeetOfWalkingArcsAreNoGroundRuns) {
   // Low, long steps touch down and lift off again within less than ground_run_length.
   std::vector<Vec2> path;

@@ -97,6 +97,7 @@ struct Segment {
   Break end;
   double pause_after = 0;
   bool pen_up_after = false;
+  double top = -std::numeric_limits<double>::infinity();  // its highest y (raw_segment measures it)
 };
 
 struct Shape {
@@ -784,6 +785,10 @@ struct StreamingTokenizer::State {
   bool tiny(const Segment& s) const { return arclen[s.b] - arclen[s.a] < th.min_segment_length; }
 
   bool mergeable(const Segment& first, const Segment& second) const {
+    // A ground split keeps a stroke along the ground apart from one that leaves the ground band,
+    // however nearly in line with it that runs (a tip-toe's long low fall into a shuffle, a slide
+    // into a low rise). A shuffle's own approach from a couple of centimetres up stays in it.
+    if (first.end == Break::ground && std::max(first.top, second.top) > th.ground_band) return false;
     Shape f = shape(first.a, first.b), g = shape(second.a, second.b);
     if (f.straight && g.straight) {
       double cosine = glm::dot(f.delta, g.delta) / (f.chord * g.chord);
@@ -799,9 +804,11 @@ struct StreamingTokenizer::State {
     into.end = next.end;
     into.pause_after += next.pause_after;
     into.pen_up_after = into.pen_up_after || next.pen_up_after;
+    into.top = std::max(into.top, next.top);
   }
 
   void raw_segment(Segment s) {
+    for (size_t i = s.a; i <= s.b && i < points.size(); ++i) s.top = std::max(s.top, pos(i).y);
     if (pending && is_break(pending->end)) {
       // The pen rested or was lifted after the pending token: a tiny stroke that is itself
       // followed by rest counts as more rest; anything else starts anew.
@@ -819,6 +826,7 @@ struct StreamingTokenizer::State {
       }
       if (tiny(*pending)) {
         s.a = pending->a;
+        s.top = std::max(s.top, pending->top);
         pending.reset();
       } else if (mergeable(*pending, s)) {
         append(*pending, s);
