@@ -3,13 +3,16 @@
 conditions (the editor's stats file, files), never on fixed sleeps:
 
 - a tap on a gesture's name on the canvas selects it and shows its start, apex and end handles;
+- with them showing, the pointer on the path shows what the soft brush would move, and ] and [
+  make the brush larger and smaller, that stretch with it (the inspector shows its radius);
 - dragging the apex up re-recognizes the gesture while the button is held (its height rises in
   the stats before the release), and the release leaves one undo step;
 - the saved file, read by `doodle recognize`, has the new height; Ctrl+Z gives the old height
   back, Ctrl+Shift+Z the new one;
 - dragging a timeline block's end edge stretches that gesture's duration, one more undo step.
 
-Screenshots land in OUT_DIR (reshape_*.png; reshape_apex_drag.png is docs/editor/apex_drag.png).
+Screenshots land in OUT_DIR (reshape_*.png; reshape_apex_drag.png is docs/editor/apex_drag.png,
+reshape_brush.png docs/editor/brush.png).
 Skips (exit 0, "SKIP") without Xvfb, xdotool or import.
 
 usage: tests/editor_e2e/editor_reshape_e2e.py [BUILD_DIR] [OUT_DIR]
@@ -59,6 +62,7 @@ def apex_drag():
     for k in range(3):
         points = win.step_points(0.6 * k, 0.5 * k, length=0.6, height=0.15, n=24, seconds=0.5)
         steps += points if not steps else points[1:]
+    on_path = win.step_points(0.6, 0.5, length=0.6, height=0.15, n=24, seconds=0.5)[6]  # the second step's
     win.write_sketch(sketch, [steps])
     editor = newcomer.start("reshape", sketch)
     if editor is None:
@@ -79,6 +83,7 @@ def apex_drag():
         newcomer.quit_cleanly(editor, "reshape")
         return
     e2e.shot("reshape_handles.png")
+    brush_keys(editor, picked, on_path)
     depth = picked["undo_depth"]
     x, y = centre(newcomer.widget(editor, "canvas.handle.apex"))
     rise = int(RAISE_M * pixels_per_metre(picked))
@@ -116,6 +121,41 @@ def apex_drag():
     check(redone is not None, f"reshape: Ctrl+Shift+Z the new one ({heights(newcomer.stats_of(editor))})")
     time_stretch(editor)
     newcomer.quit_cleanly(editor, "reshape")
+
+
+def brush_keys(editor, picked, on_path):
+    """With the handles showing, the pointer on the path away from them shows what the soft brush
+    would move; ] and [ make the brush larger and smaller, and that stretch with it; the inspector
+    shows its Brush slider."""
+    radius = picked.get("brush_radius_m", 0)
+    check(radius > 0 and "inspector.brush" in picked.get("widgets", {}),
+          f"brush: the inspector shows the soft brush's radius with the handles ({radius}, "
+          f"{sorted(picked.get('widgets', {}))[:12]})")
+    view, canvas = picked["view"], picked["canvas"]
+    ppm = pixels_per_metre(picked)
+    x = int(canvas[0] + (on_path[0] - view["min"][0]) * ppm)
+    y = int(canvas[1] + (view["max"][1] - on_path[1]) * ppm)
+
+    def hover():  # a pixel to and fro on the path: frames come, the pointer stays on it
+        xdo("mousemove", x + int(time.time() * 10) % 2, y)
+
+    def stats_where(test):
+        return wait_until(lambda: (lambda s: s if s and test(s) else None)(read_json_or_none(editor.stats)), WAIT,
+                          poke=hover)
+    shown = stats_where(lambda s: s.get("brush_reach", 0) > 1)
+    check(shown is not None, f"brush: the pointer on the path shows the points it would move "
+          f"({newcomer.stats_of(editor).get('brush_reach')})")
+    reach = shown.get("brush_reach", 0) if shown else 0
+    xdo("key", "bracketright", "bracketright")
+    larger = stats_where(lambda s: s.get("brush_radius_m", 0) > radius * 1.5 and s.get("brush_reach", 0) > reach)
+    check(larger is not None, f"brush: ] twice makes it larger, and it reaches more of the path "
+          f"({newcomer.stats_of(editor).get('brush_radius_m')} m, {newcomer.stats_of(editor).get('brush_reach')} points; "
+          f"was {radius} m, {reach})")
+    e2e.shot("reshape_brush.png")
+    xdo("key", "bracketleft", "bracketleft")
+    back = stats_where(lambda s: abs(s.get("brush_radius_m", 0) - radius) < 1e-9 and s.get("brush_reach") == reach)
+    check(back is not None, f"brush: [ twice takes it back ({newcomer.stats_of(editor).get('brush_radius_m')} m, "
+          f"{newcomer.stats_of(editor).get('brush_reach')} points)")
 
 
 def time_stretch(editor):

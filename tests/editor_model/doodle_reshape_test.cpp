@@ -1,8 +1,8 @@
 // The doodle as a re-editable source (issue 15 item 10), headless: a gesture's handles lie on its
 // pen path, the handle under the pointer is picked, dragging the apex bends the path smoothly with
-// its ends kept, the soft brush moves only what is near, stretching a block remaps the times; and
-// through the document, dragging an apex changes the recognized height and the baked motion in one
-// undo step that restores both.
+// its ends kept, the soft brush moves only what is near (more of the path the larger its radius),
+// stretching a block remaps the times; and through the document, dragging an apex changes the
+// recognized height and the baked motion in one undo step that restores both.
 #include "app/model/doodle_reshape.hpp"
 
 #include <gtest/gtest.h>
@@ -107,6 +107,51 @@ TEST(DragPoints, TheSoftBrushMovesOnlyThePointsWithinItsRadiusAlongThePath) {
   }
   EXPECT_GT(moved, 4u);
   EXPECT_LT(moved, before.size() / 3);
+}
+
+// How many points of the doodle a soft-brush drag 0.2 m up from the middle of the second step
+// moves, with the brush at `radius_m`, through the document as the canvas does it.
+size_t points_the_brush_moves(double radius_m) {
+  Document document = walked();
+  const SceneState& scene = document.scene();
+  auto span = motion_point_span(scene.recognition.motions[1], scene.recognition.tokens, scene.motion.points.size());
+  if (!span) return 0;
+  const std::vector<TimedPoint> before = scene.motion.points;
+  size_t middle = (span->first + span->last) / 2;
+  GestureHandle point{HandleKind::point, middle, before[middle].position()};
+  ReshapeSettings settings;
+  settings.brush_radius_m = radius_m;
+  HandleDrag drag;
+  drag.begin(document, point, point.position, settings);
+  drag.move(document, point.position + Vec2{0, 0.2});
+  drag.end();
+  const auto& after = document.scene().motion.points;
+  if (after.size() != before.size()) return 0;
+  size_t moved = 0;
+  for (size_t i = 0; i < before.size(); ++i) moved += after[i].position() != before[i].position();
+  return moved;
+}
+
+TEST(BrushRadius, ALargerBrushMovesMoreOfThePathForTheSameDragAndASmallerOneFewer) {
+  const double radius = ReshapeSettings{}.brush_radius_m;
+  const double larger = stepped_brush_radius(radius, 2), smaller = stepped_brush_radius(radius, -2);
+  ASSERT_GT(larger, radius) << "] twice makes the brush larger";
+  ASSERT_LT(smaller, radius) << "[ twice makes it smaller";
+  size_t at_default = points_the_brush_moves(radius);
+  EXPECT_GT(points_the_brush_moves(larger), at_default);
+  EXPECT_LT(points_the_brush_moves(smaller), at_default);
+  EXPECT_GT(points_the_brush_moves(smaller), 1u) << "a small brush still bends the path, not one point";
+}
+
+TEST(BrushRadius, TheKeysStopAtTheEndsOfItsRangeAndUndoEachOther) {
+  const double radius = ReshapeSettings{}.brush_radius_m;
+  EXPECT_GE(radius, kBrushRadius.min_m);
+  EXPECT_LE(radius, kBrushRadius.max_m);
+  EXPECT_EQ(stepped_brush_radius(radius, 100), kBrushRadius.max_m);
+  EXPECT_EQ(stepped_brush_radius(radius, -100), kBrushRadius.min_m);
+  EXPECT_NEAR(stepped_brush_radius(stepped_brush_radius(radius, 1), -1), radius, 1e-12) << "[ takes back ]";
+  EXPECT_EQ(clamped_brush_radius(10), kBrushRadius.max_m) << "the slider's value is kept within the range too";
+  EXPECT_EQ(clamped_brush_radius(NAN), radius);
 }
 
 TEST(StretchTime, AStretchedBlockSpreadsItsPointsAndTheRestKeepsItsSpacing) {

@@ -101,6 +101,15 @@ DragFalloff handle_falloff(const GestureHandle& handle, const Recognition& recog
   return falloff;
 }
 
+double clamped_brush_radius(double radius_m) {
+  if (!std::isfinite(radius_m)) return ReshapeSettings{}.brush_radius_m;
+  return std::clamp(radius_m, kBrushRadius.min_m, kBrushRadius.max_m);
+}
+
+double stepped_brush_radius(double radius_m, int presses) {
+  return clamped_brush_radius(clamped_brush_radius(radius_m) * std::pow(kBrushRadius.step, presses));
+}
+
 DragFalloff brush_falloff(const MotionPoints& motion, size_t grabbed, double radius) {
   if (grabbed >= motion.points.size()) return {grabbed, grabbed, grabbed};
   PointSpan stroke = stroke_of(motion, grabbed);

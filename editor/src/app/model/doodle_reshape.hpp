@@ -22,6 +22,20 @@ struct ReshapeSettings {
   double min_block_seconds = 0.05;  // a stretched block is never shorter (its points would share a time)
 };
 
+// The soft brush's radius as the user sets it, by the inspector's Brush slider or by [ and ]
+// (as painting tools have them): its range, and what one key press does to it. The slider, the
+// keys and the default above all go through these.
+struct BrushRadiusRange {
+  double min_m = 0.05;  // a few pen points: finer than that is a handle drag
+  double max_m = 1.0;   // each way along the path: about three steps of a walk in all
+  double step = 1.25;   // ] multiplies the radius by this, [ divides it
+};
+inline constexpr BrushRadiusRange kBrushRadius{};
+// `radius_m` within kBrushRadius.
+double clamped_brush_radius(double radius_m);
+// `radius_m` after `presses` presses of ] (negative: of [), within kBrushRadius.
+double stepped_brush_radius(double radius_m, int presses);
+
 enum class HandleKind { start, apex, end, point };
 const char* to_string(HandleKind kind);
 

@@ -65,13 +65,36 @@ std::pair<size_t, size_t> motion_points(const Motion& motion, std::span<const To
   return span ? std::pair<size_t, size_t>{span->first, span->last + 1} : std::pair<size_t, size_t>{0, 0};
 }
 
-// The handles the canvas shows: the picked gesture's, when the doodle shown is the document's.
+}  // namespace
+
 std::vector<GestureHandle> shown_handles(const EditorUi& ui) {
   const Document& document = ui.document;
   if (document.mode() != EditMode::motion || document.drawing() || document.playing_live() ||
       ui.handles_for != document.selected_motion())
     return {};
   return gesture_handles(document.scene().recognition, document.scene().motion, document.selected_motion());
+}
+
+namespace {
+
+// The point of the picked gesture's path nearest `at` within a handle's radius, where a press
+// takes hold with the soft brush; none when the handles do not show or the press is off the path.
+std::optional<GestureHandle> brush_point_under(const EditorUi& ui, Vec2 at) {
+  const Document& document = ui.document;
+  if (shown_handles(ui).empty()) return std::nullopt;
+  const SceneState& scene = document.scene();
+  auto span = motion_point_span(scene.recognition.motions[size_t(document.selected_motion())], scene.recognition.tokens,
+                                scene.motion.points.size());
+  if (!span) return std::nullopt;
+  double radius = ui.reshape.handle_radius_px / ui.camera.pixels_per_metre;
+  std::optional<GestureHandle> nearest;
+  for (size_t i = span->first; i <= span->last; ++i) {
+    GestureHandle point{HandleKind::point, i, scene.motion.points[i].position()};
+    if (glm::distance(point.position, at) <= radius &&
+        (!nearest || glm::distance(point.position, at) < glm::distance(nearest->position, at)))
+      nearest = point;
+  }
+  return nearest;
 }
 
 Pose g_pose;  // reused so that an animating frame does not allocate
@@ -215,6 +238,30 @@ float add_wrapped_text(ImDrawList* draw, const EditorUi& ui, float y, ImU32 colo
   return ImGui::CalcTextSize(text, nullptr, false, wrap).y;
 }
 
+// Where the soft brush would take hold: with the pointer on the picked gesture's path away from
+// its handles (or while the brush drags), the stretch of path it moves, as wide as its radius.
+void draw_brush_reach(EditorUi& ui, ImDrawList* draw) {
+  const MotionPoints& motion = ui.document.scene().motion;
+  std::optional<GestureHandle> point;
+  if (ui.handle_drag.active()) {
+    if (ui.handle_drag.handle().kind == HandleKind::point) point = ui.handle_drag.handle();
+  } else if (ImGuiIO& io = ImGui::GetIO(); ui.canvas.contains(io.MousePos.x, io.MousePos.y) && !io.WantCaptureMouse) {
+    Vec2 at = canvas_to_world(ui, io.MousePos.x, io.MousePos.y);
+    auto handles = shown_handles(ui);
+    if (!handle_under(handles, at, ui.reshape.handle_radius_px / ui.camera.pixels_per_metre))
+      point = brush_point_under(ui, at);
+  }
+  ui.brush_reach = 0;
+  if (!point || point->point >= motion.points.size()) return;
+  DragFalloff reach = brush_falloff(motion, point->point, ui.reshape.brush_radius_m);
+  ui.brush_reach = int(reach.fixed_after - reach.fixed_before + 1);
+  for (size_t i = reach.fixed_before; i < reach.fixed_after; ++i)
+    draw->AddLine(world_to_window(ui, motion.points[i].position()), world_to_window(ui, motion.points[i + 1].position()),
+                  IM_COL32(110, 70, 200, 130), 7.0f);
+  draw->AddCircle(world_to_window(ui, point->position), float(ui.reshape.handle_radius_px) * 0.5f,
+                  IM_COL32(40, 40, 50, 200), 0, 1.5f);
+}
+
 }  // namespace
 
 void draw_canvas_overlay(EditorUi& ui) {
@@ -281,6 +328,7 @@ void draw_canvas_overlay(EditorUi& ui) {
       draw->AddCircle(p, radius * 0.7f, IM_COL32(40, 40, 50, 255), 0, 2.0f);
       ui.widgets[std::string("canvas.handle.") + to_string(handle.kind)] = {p.x - radius, p.y - radius, 2 * radius, 2 * radius};
     }
+    draw_brush_reach(ui, draw);
     // Hints and status along the top of the canvas.
     const char* mode_text = document.drawing() ? "Motion: drawing..." : "Motion mode";
     draw->AddText(ImVec2(ui.canvas.x + 10, ui.canvas.y + 8), IM_COL32(40, 40, 50, 255), mode_text);
@@ -406,15 +454,7 @@ bool press_reshapes(EditorUi& ui, double x, double y) {
     ui.handle_drag.begin(document, *handle, at, ui.reshape);
     return true;
   }
-  const SceneState& scene = document.scene();
-  auto span = motion_point_span(scene.recognition.motions[size_t(document.selected_motion())], scene.recognition.tokens,
-                                scene.motion.points.size());
-  std::optional<GestureHandle> nearest;
-  for (size_t i = span->first; i <= span->last; ++i) {
-    GestureHandle point{HandleKind::point, i, scene.motion.points[i].position()};
-    if (glm::distance(point.position, at) <= radius && (!nearest || glm::distance(point.position, at) < glm::distance(nearest->position, at)))
-      nearest = point;
-  }
+  auto nearest = brush_point_under(ui, at);
   if (!nearest) return false;
   ui.handle_drag.begin(document, *nearest, at, ui.reshape);
   return true;

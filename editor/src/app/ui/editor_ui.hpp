@@ -67,6 +67,7 @@ struct EditorUi {
   // own selection does not, so that drawing on from its end draws. -1: no handles.
   int handles_for = -1;
   ReshapeSettings reshape;
+  int brush_reach = 0;  // the points the soft brush would move, as the canvas shows them (0: not shown)
   HandleDrag handle_drag;
   std::vector<Rect> gesture_labels;  // the canvas's gesture names as last drawn, for picking
   // The timeline's edge drag, with the time scale it started under (it stays put while the
@@ -131,6 +132,9 @@ void draw_canvas_overlay(EditorUi& ui);  // labels, hints and status over the ca
 void draw_canvas_message(EditorUi& ui);
 void process_canvas_input(EditorUi& ui);               // drawing, pan, zoom from ui.events
 void build_canvas_scene(EditorUi& ui, DrawList& out);  // the world-space picture for GlRenderer
+// The handles the canvas shows: the picked gesture's, when the doodle shown is the document's
+// (none while drawing or playing live). While they show, [ and ] size the soft brush.
+std::vector<GestureHandle> shown_handles(const EditorUi& ui);
 void draw_timeline_panel(EditorUi& ui, const Rect& area);
 void draw_inspector_panel(EditorUi& ui);
 void draw_character_panel(EditorUi& ui);

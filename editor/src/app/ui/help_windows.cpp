@@ -155,6 +155,7 @@ const Shortcut kShortcuts[] = {
     {"Character mode / Motion mode", "C / M"},
     {"Play-Pause / Replay / Loop", "Space / R / L"},
     {"Playback slower / faster / normal", "[ / ] / \\"},
+    {"Soft brush smaller / larger (a gesture's handles showing)", "[ / ]"},
     {"Fit the doodle and character", "F"},
     {"Zoom in / out / default view", "+ / - / Home (or the wheel)"},
     {"Pan", "middle or right drag"},

@@ -34,6 +34,22 @@ void pen_speeds(std::span<const TimedPoint> points, size_t first, size_t last, s
   }
 }
 
+// The soft brush's radius while the picked gesture's handles show: a press on its path away
+// from the handles drags the points this far along the path each way.
+void draw_brush_radius(EditorUi& ui) {
+  float radius = float(ui.reshape.brush_radius_m);
+  ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x - 160);
+  if (ImGui::SliderFloat("##brush", &radius, float(kBrushRadius.min_m), float(kBrushRadius.max_m), "",
+                         ImGuiSliderFlags_Logarithmic))
+    ui.reshape.brush_radius_m = clamped_brush_radius(radius);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A press on the gesture's path away from its handles moves the points this far along it\n"
+                      "[ smaller, ] larger");
+  note_widget(ui, "inspector.brush");
+  ImGui::SameLine();
+  ImGui::Text("Brush %s m", ui_number(ui.reshape.brush_radius_m).c_str());
+}
+
 void draw_selected_motion(EditorUi& ui) {
   Document& document = ui.document;
   const SceneState& scene = document.scene();
@@ -54,6 +70,7 @@ void draw_selected_motion(EditorUi& ui) {
     for (size_t i = motion.first_token; i <= motion.last_token && i < recognition.tokens.size(); ++i)
       word.push_back(recognition.tokens[i].symbol);
   ImGui::Text("tokens: %s", motion.type == "stand" ? "(pen at rest)" : word.c_str());
+  if (!shown_handles(ui).empty()) draw_brush_radius(ui);
   if (trace) {
     if (trace->matched.empty()) ImGui::TextDisabled("matched no expression");
     for (const auto& name : trace->matched) {

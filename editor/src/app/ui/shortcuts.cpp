@@ -56,8 +56,17 @@ void handle_shortcuts(EditorHost& app) {
         ui.show_guide = !ui.show_guide;
         ui.guide_page = 0;
         break;
-      case GLFW_KEY_LEFT_BRACKET: document.playback.slower(); break;
-      case GLFW_KEY_RIGHT_BRACKET: document.playback.faster(); break;
+      // While a gesture's handles show, [ and ] size the soft brush, as in painting tools.
+      case GLFW_KEY_LEFT_BRACKET:
+      case GLFW_KEY_RIGHT_BRACKET:
+        if (!shown_handles(ui).empty())
+          ui.reshape.brush_radius_m =
+              stepped_brush_radius(ui.reshape.brush_radius_m, k.key == GLFW_KEY_RIGHT_BRACKET ? 1 : -1);
+        else if (k.key == GLFW_KEY_RIGHT_BRACKET)
+          document.playback.faster();
+        else
+          document.playback.slower();
+        break;
       case GLFW_KEY_BACKSLASH: document.playback.speed = 1.0; break;
       case GLFW_KEY_EQUAL:
       case GLFW_KEY_KP_ADD: zoom_canvas(ui, 1.25); break;

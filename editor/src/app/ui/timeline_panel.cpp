@@ -39,7 +39,8 @@ void draw_timeline_panel(EditorUi& ui, const Rect& area) {
   ImGui::SetNextItemWidth(110);
   float speed = float(playback.speed);
   if (ImGui::SliderFloat("##speed", &speed, 0.1f, 4.0f, "", ImGuiSliderFlags_Logarithmic)) playback.speed = speed;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("[ slower, ] faster, \\ normal");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("[ slower, ] faster, \\ normal (with a gesture's handles showing, [ and ] size the brush)");
   ImGui::SameLine();
   ImGui::Text("speed %sx", ui_number(playback.speed).c_str());
   ImGui::SameLine();
