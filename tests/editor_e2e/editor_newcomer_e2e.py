@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Window tests of the editor as a newcomer meets it (issue 15, items 2, 5, 7 and 8), under Xvfb,
+"""Window tests of the editor as a newcomer meets it (issue 15, items 2, 5, 7, 8 and 9), under Xvfb,
 waiting on conditions (the editor's stats file, files, window names), never on fixed sleeps. The
 stats file says where the widgets a test clicks are ("widgets"), so no pixel is guessed:
 
@@ -15,7 +15,7 @@ stats file says where the widgets a test clicks are ("widgets"), so no pixel is 
 - the Export prompt writes the file named, at the frame rate and size chosen, and remembers them
   for the document, after a restart too;
 - an example opens as an untitled copy: Ctrl+S asks, offering the user's Documents, and the
-  example is not written.
+  example is not written; on it, O shows the onion skin's 8 ghost poses and O again hides them.
 
 Screenshots land in OUT_DIR (newcomer_*.png). Skips (exit 0, "SKIP") without Xvfb, xdotool or import.
 
@@ -347,7 +347,19 @@ def example_copy(home):
     check(closed is not None, f"example: the prompt closes and the copy is the user's file ({stats_of(editor).get('document_path')!r})")
     check(open(example, "rb").read() == before and os.stat(example).st_mtime_ns == mtime,
           "example: the bundled example is not written")
+    onion_skin(editor)
     quit_cleanly(editor, "example")
+
+
+def onion_skin(editor):
+    """O shows 8 ghost poses along the motion behind the doodle, and O again hides them."""
+    xdo("key", "o")
+    ghosts = editor.stats_where(lambda s: s.get("onion_ghosts") == 8)
+    check(ghosts is not None, f"onion skin: O draws 8 ghost poses ({stats_of(editor).get('onion_ghosts')})")
+    e2e.shot("newcomer_onion_skin.png")  # docs/editor/onion_skin.png
+    xdo("key", "o")
+    gone = editor.stats_where(lambda s: s.get("onion_ghosts") == 0)
+    check(gone is not None, f"onion skin: O again hides them ({stats_of(editor).get('onion_ghosts')})")
 
 
 def main():

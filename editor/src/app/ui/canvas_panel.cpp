@@ -130,6 +130,7 @@ void build_canvas_scene(EditorUi& ui, DrawList& out) {
   SceneInput input;
   input.jump_line_height = scene.thresholds.h_walk;
   input.visible = ui.camera.visible(int(ui.canvas.w), int(ui.canvas.h));
+  ui.onion_ghosts_shown = 0;
 
   if (document.mode() == EditMode::motion) {
     if (scene.character.skeleton && document.current_pose(g_pose)) {
@@ -150,6 +151,7 @@ void build_canvas_scene(EditorUi& ui, DrawList& out) {
       sample_onion_ghosts([animation](double t, Pose& pose) { animation->sample_into(t, pose); }, animation->duration(),
                           ui.onion_ghosts, g_ghosts);
       input.ghosts = g_ghosts;
+      ui.onion_ghosts_shown = int(g_ghosts.size());
     }
     bool playing = document.playback.playing || shown.live;
     if (document.drawing() || !animation ||

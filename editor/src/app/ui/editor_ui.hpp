@@ -54,6 +54,7 @@ struct EditorUi {
   bool show_skeleton = false;
   bool show_onion_skin = false;  // ghost poses along the motion, as `doodle render --onion` draws them
   int onion_ghosts = 8;
+  int onion_ghosts_shown = 0;    // the ghost poses the canvas drew in the last frame (the stats file says)
   bool follow_character = true;  // while playing (Play, Replay): the view follows the character
   bool fit_pending = false;      // a document was opened: Fit at the next frame, once the canvas is laid out
   bool show_axes = true, show_boxes = false, show_joints = true, show_character_skeleton = true;
