@@ -541,11 +541,13 @@ def main():
                 worst = stats.get(key, {})
                 return f"{worst.get('ms', 0):.1f} ms (wall " + ", ".join(
                     f"{n} {v:.1f}" for n, v in worst.get("wall", {}).items()) + "; main-thread CPU " + ", ".join(
-                    f"{n} {v:.1f}" for n, v in worst.get("cpu", {}).items()) + ")"
+                    f"{n} {v:.1f}" for n, v in worst.get("cpu", {}).items()) + "; main thread on the run queue " + \
+                    ", ".join(f"{n} {v:.1f}" for n, v in worst.get("queue", {}).items()) + ")"
             print(f"while drawing: frame ms median {drawing.get('median', 0):.1f} p95 {drawing.get('p95', 0):.1f} "
                   f"worst {drawing.get('worst', 0):.1f}, {drawing.get('over_50', 0)} of {drawing.get('count', 0)} "
                   f"frames over 50 ms; phases ms median/p95/worst: wall {phases('drawing_phase_ms')}; main-thread "
-                  f"CPU {phases('drawing_phase_cpu_ms')}; the slowest frame {frame('worst_drawing_frame')}; the one "
+                  f"CPU {phases('drawing_phase_cpu_ms')}; main thread on the run queue "
+                  f"{phases('drawing_phase_queue_ms')}; the slowest frame {frame('worst_drawing_frame')}; the one "
                   f"with the most main-thread CPU {frame('worst_drawing_frame_by_cpu')}; slowest stats write "
                   f"(between frames, on the loop) {stats.get('stats_write_ms', 0):.1f} ms; still windows drawn anew "
                   f"{stats.get('still_windows', {}).get('redrawn', 0)} of {stats.get('still_windows', {}).get('frames', 0)} frames")

@@ -1,7 +1,11 @@
 // The editor's performance figures as the stats file has them.
 #include "app/model/performance_stats.hpp"
 
+#include <fcntl.h>
+#include <unistd.h>
+
 #include <algorithm>
+#include <cstdio>
 
 #include "app/model/document.hpp"
 
@@ -20,6 +24,19 @@ double cpu_seconds(clockid_t clock) {
   return double(now.tv_sec) + double(now.tv_nsec) * 1e-9;
 }
 double process_cpu_seconds() { return cpu_seconds(CLOCK_PROCESS_CPUTIME_ID); }
+
+double runqueue_seconds() {
+  // Opened once a thread and never closed: the main loop reads it at every phase of a frame.
+  thread_local const int fd = ::open("/proc/thread-self/schedstat", O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return 0;
+  char text[128];
+  ssize_t n = ::pread(fd, text, sizeof text - 1, 0);
+  if (n <= 0) return 0;
+  text[n] = 0;
+  unsigned long long running = 0, waiting = 0;  // nanoseconds on a core, and on a run queue
+  if (std::sscanf(text, "%llu %llu", &running, &waiting) != 2) return 0;
+  return double(waiting) * 1e-9;
+}
 
 namespace {
 
@@ -64,7 +81,8 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
     }
     return phases;
   };
-  // The slowest drawing frame by a measure, with its phases in wall and main-thread CPU time.
+  // The slowest drawing frame by a measure, with its phases in wall and main-thread CPU time and
+  // the main thread's run-queue wait.
   auto slowest = [&](auto&& measure) {
     nlohmann::json worst = nlohmann::json::object();
     if (drawing.empty()) return worst;
@@ -74,6 +92,7 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
     for (size_t p = 0; p < size_t(FramePhase::count); ++p) {
       worst["wall"][kFramePhaseNames[p]] = s.phase_ms[k][p];
       if (k < s.phase_cpu_ms.size()) worst["cpu"][kFramePhaseNames[p]] = s.phase_cpu_ms[k][p];
+      if (k < s.phase_queue_ms.size()) worst["queue"][kFramePhaseNames[p]] = s.phase_queue_ms[k][p];
     }
     return worst;
   };
@@ -85,6 +104,7 @@ nlohmann::json performance_figures(const PerformanceStats& stats, const Document
   };
   out["drawing_phase_ms"] = by_phase(s.phase_ms);
   out["drawing_phase_cpu_ms"] = by_phase(s.phase_cpu_ms);
+  out["drawing_phase_queue_ms"] = by_phase(s.phase_queue_ms);
   out["worst_drawing_frame"] = slowest([&](size_t k) { return s.frame_ms[k]; });
   out["worst_drawing_frame_by_cpu"] = slowest(thread_cpu);
   out["stats_write_ms"] = s.stats_write_ms;

@@ -32,6 +32,9 @@ struct PerformanceStats {
   // The same, CPU time of the main thread alone: a phase slow in wall time but not here waited
   // (for llvmpipe's threads, for a busy machine), one slow here ran our code that long.
   std::vector<FramePhaseMs> phase_cpu_ms;
+  // The same, the main thread's time ready to run with no core free (the kernel's run queue): what
+  // is neither here nor in the CPU time, the thread spent blocked (on llvmpipe, the X server, a lock).
+  std::vector<FramePhaseMs> phase_queue_ms;
   std::vector<bool> frame_drawing;  // the same frames: the pen was down (or went down) in it
   float stats_write_ms = 0;         // the longest the loop spent on the stats file (between frames)
   std::vector<float> frame_cpu_ms;  // the same frames: CPU time of the whole process (llvmpipe included)
@@ -46,6 +49,9 @@ float percentile(std::vector<float> values, double p);
 // CPU seconds of a clock (CLOCK_THREAD_CPUTIME_ID, CLOCK_PROCESS_CPUTIME_ID).
 double cpu_seconds(clockid_t clock);
 double process_cpu_seconds();
+// Seconds the calling thread has waited on a run queue, ready with no core free, since it began
+// (/proc/thread-self/schedstat, kept open per thread); 0 where the kernel does not say.
+double runqueue_seconds();
 
 // The figures of `stats` and of the document's last recompute and live drawing, as the stats
 // file has them (docs/benchmarks.md reads them).

@@ -164,13 +164,15 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
     last_frame = frame_start;
     const bool animating = document.animating() || ui.drawing;
     // Phase times of this frame (PerformanceStats::phase_ms): each lap ends the phase named.
-    FramePhaseMs phases{}, phases_cpu{};
-    double lap_start = frame_start, lap_cpu_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+    FramePhaseMs phases{}, phases_cpu{}, phases_queue{};
+    double lap_start = frame_start, lap_cpu_start = cpu_seconds(CLOCK_THREAD_CPUTIME_ID),
+           lap_queue_start = runqueue_seconds();
     auto lap = [&](FramePhase phase) {
-      double now = glfwGetTime(), cpu = cpu_seconds(CLOCK_THREAD_CPUTIME_ID);
+      double now = glfwGetTime(), cpu = cpu_seconds(CLOCK_THREAD_CPUTIME_ID), queue = runqueue_seconds();
       phases[size_t(phase)] += float((now - lap_start) * 1000);
       phases_cpu[size_t(phase)] += float((cpu - lap_cpu_start) * 1000);
-      lap_start = now, lap_cpu_start = cpu;
+      phases_queue[size_t(phase)] += float((queue - lap_queue_start) * 1000);
+      lap_start = now, lap_cpu_start = cpu, lap_queue_start = queue;
     };
 
     ImGui_ImplOpenGL3_NewFrame();
@@ -259,6 +261,7 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
       ui.stats.frame_ms.push_back(float((frame_end - frame_start) * 1000));
       ui.stats.phase_ms.push_back(phases);
       ui.stats.phase_cpu_ms.push_back(phases_cpu);
+      ui.stats.phase_queue_ms.push_back(phases_queue);
       ui.stats.frame_drawing.push_back(drawing_frame);
       ui.stats.frame_cpu_ms.push_back(float((process_cpu_seconds() - frame_cpu_start) * 1000));
     }
