@@ -18,12 +18,13 @@ namespace doodle::editor {
 
 class Document;
 
-// Where a busy frame's time goes, in the order the main loop runs them: the queued input, the
-// shortcuts and the pen events (streaming recognition, live synthesis, the edit at pen-up); the
-// document's clock and autosave; the panels (ImGui's widgets); the canvas scene; the GL drawing
-// of scene and widgets; the swap.
-enum class FramePhase { input, tick, panels, scene, render, swap, count };
-inline constexpr const char* kFramePhaseNames[] = {"input", "tick", "panels", "scene", "render", "swap"};
+// Where a busy frame's time goes, in the order the main loop runs them: ImGui's GLFW and GL
+// backends starting the frame (the window's size, focus and cursor, asked of the X server); the
+// queued input, the shortcuts and the pen events (streaming recognition, live synthesis, the edit
+// at pen-up); the document's clock and autosave; the panels (ImGui's widgets); the canvas scene;
+// the GL drawing of scene and widgets; the swap.
+enum class FramePhase { backend, input, tick, panels, scene, render, swap, count };
+inline constexpr const char* kFramePhaseNames[] = {"backend", "input", "tick", "panels", "scene", "render", "swap"};
 using FramePhaseMs = std::array<float, size_t(FramePhase::count)>;
 
 struct PerformanceStats {

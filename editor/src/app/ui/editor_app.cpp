@@ -177,6 +177,7 @@ void run_frames(EditorHost& app, GlRenderer& renderer) {
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
+    lap(FramePhase::backend);
     feed_imgui_input(app, io);
     ImGui::NewFrame();
     ui.widgets.clear();
