@@ -18,12 +18,13 @@ namespace doodle::editor {
 
 class Document;
 
-// Where a busy frame's time goes, in the order the main loop runs them: the queued input, the
-// shortcuts and the pen events (streaming recognition, live synthesis, the edit at pen-up); the
-// document's clock and autosave; the panels (ImGui's widgets); the canvas scene; the GL drawing
-// of scene and widgets; the swap.
-enum class FramePhase { input, tick, panels, scene, render, swap, count };
-inline constexpr const char* kFramePhaseNames[] = {"input", "tick", "panels", "scene", "render", "swap"};
+// Where a busy frame's time goes, in the order the main loop runs them: ImGui's GLFW and GL
+// backends starting the frame (the window's size, focus and cursor, asked of the X server); the
+// queued input, the shortcuts and the pen events (streaming recognition, live synthesis, the edit
+// at pen-up); the document's clock and autosave; the panels (ImGui's widgets); the canvas scene;
+// the GL drawing of scene and widgets; the swap.
+enum class FramePhase { backend, input, tick, panels, scene, render, swap, count };
+inline constexpr const char* kFramePhaseNames[] = {"backend", "input", "tick", "panels", "scene", "render", "swap"};
 using FramePhaseMs = std::array<float, size_t(FramePhase::count)>;
 
 struct PerformanceStats {
@@ -32,6 +33,9 @@ struct PerformanceStats {
   // The same, CPU time of the main thread alone: a phase slow in wall time but not here waited
   // (for llvmpipe's threads, for a busy machine), one slow here ran our code that long.
   std::vector<FramePhaseMs> phase_cpu_ms;
+  // The same, the main thread's time ready to run with no core free (the kernel's run queue): what
+  // is neither here nor in the CPU time, the thread spent blocked (on llvmpipe, the X server, a lock).
+  std::vector<FramePhaseMs> phase_queue_ms;
   std::vector<bool> frame_drawing;  // the same frames: the pen was down (or went down) in it
   float stats_write_ms = 0;         // the longest the loop spent on the stats file (between frames)
   std::vector<float> frame_cpu_ms;  // the same frames: CPU time of the whole process (llvmpipe included)
@@ -46,6 +50,9 @@ float percentile(std::vector<float> values, double p);
 // CPU seconds of a clock (CLOCK_THREAD_CPUTIME_ID, CLOCK_PROCESS_CPUTIME_ID).
 double cpu_seconds(clockid_t clock);
 double process_cpu_seconds();
+// Seconds the calling thread has waited on a run queue, ready with no core free, since it began
+// (/proc/thread-self/schedstat, kept open per thread); 0 where the kernel does not say.
+double runqueue_seconds();
 
 // The figures of `stats` and of the document's last recompute and live drawing, as the stats
 // file has them (docs/benchmarks.md reads them).
