@@ -550,9 +550,7 @@ def main():
                   f"{phases('drawing_phase_queue_ms')}; the slowest frame {frame('worst_drawing_frame')}; the one "
                   f"with the most main-thread CPU {frame('worst_drawing_frame_by_cpu')}; slowest stats write "
                   f"(between frames, on the loop) {stats.get('stats_write_ms', 0):.1f} ms; still windows drawn anew "
-                  f"{stats.get('still_windows', {}).get('redrawn', 0)} of {stats.get('still_windows', {}).get('frames', 0)} frames; "
-                  f"pen-downs that found the autosave at the disk {stats.get('crash_copy', {}).get('made_here', 0):.0f}, "
-                  f"longest crash copy at a pen-down {stats.get('crash_copy', {}).get('longest_wait_ms', 0):.1f} ms")
+                  f"{stats.get('still_windows', {}).get('redrawn', 0)} of {stats.get('still_windows', {}).get('frames', 0)} frames")
             starts = stats.get("live_start_ms", {})
             print(f"live: a gesture's end -> the character playing it, sketch ms median {starts.get('median', 0):.0f} "
                   f"p90 {starts.get('p90', 0):.0f} worst {starts.get('worst', 0):.0f} ({starts.get('count', 0)} gestures)")

@@ -156,28 +156,10 @@ void Autosaver::hand_over_crash_copy(const Document& document) {
 
 void Autosaver::crash_copy_now(const Document& document) {
   if (!document.dirty()) return;
-  const auto start = std::chrono::steady_clock::now();
   hand_over_crash_copy(document);
   std::unique_lock lock(mutex_);
-  if (crash_pending_ && busy_ && !crash_busy_) {
-    // The worker is at the disk: serialize the copy here (milliseconds) rather than wait for it.
-    SketchFile copy = std::move(*crash_pending_);
-    crash_pending_.reset();
-    const uint64_t generation = crash_generation_;
-    lock.unlock();
-    std::string bytes = write_sketch(copy);
-    lock.lock();
-    if (generation == crash_generation_) set_crash_copy(autosave_path_, std::move(bytes));
-    ++crash_figures_.made_here;
-  } else {
-    done_.wait(lock, [this] { return !crash_pending_ && !crash_busy_; });
-  }
-  crash_figures_.longest_wait_ms =
-      std::max(crash_figures_.longest_wait_ms,
-               std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+  done_.wait(lock, [this] { return !crash_pending_ && !crash_busy_; });
 }
-
-Autosaver::CrashCopyFigures Autosaver::crash_copy_figures() const { return crash_figures_; }
 
 void Autosaver::update(const Document& document, double now) {
   if (!document.dirty()) {

@@ -74,15 +74,7 @@ class Autosaver {
   void flush();       // waits until everything handed over is on disk
   // Makes the crash copy hold the document as it is now and waits for it (not for disk writes):
   // before plugins see new input, which they may crash on (a pen put down right after an edit).
-  // While the worker is writing an autosave, the copy is made here instead: waiting for the worker
-  // was waiting for that write's fsync (15 ms on a quiet disk, hundreds beside a build), a hitch
-  // in the frame that put the pen down.
   void crash_copy_now(const Document& document);
-  struct CrashCopyFigures {
-    uint64_t made_here = 0;      // crash copies crash_copy_now made itself, the worker being at the disk
-    double longest_wait_ms = 0;   // the longest crash_copy_now took, made here or waited for
-  };
-  CrashCopyFigures crash_copy_figures() const;
   void clean_exit();  // removes the autosave and touches the clean-exit marker
   uint64_t writes() const;
   std::string last_error() const;  // the last write error, "" after a write that succeeded
@@ -111,7 +103,6 @@ class Autosaver {
   bool busy_ = false, stop_ = false;
   bool crash_busy_ = false;  // the worker is serializing a crash copy
   uint64_t writes_ = 0;
-  CrashCopyFigures crash_figures_;  // the main thread's own: crash_copy_now runs there
   std::string last_error_;
   std::thread worker_;
 };

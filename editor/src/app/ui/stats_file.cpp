@@ -63,15 +63,11 @@ void write_stats(EditorHost& app) {
   out["handles_for"] = app.ui.handles_for;
   out["undo_depth"] = app.ui.document.undo_depth();
   out["reshaping"] = app.ui.handle_drag.active() || app.ui.stretch.active();
-  // The soft brush's radius and the points it would move from under the pointer, the ghost poses the canvas drew last,
-  // and the crash copies made at a pen-down while the autosave was at the disk (Autosaver::crash_copy_now).
+  // The soft brush's radius and the points it would move from under the pointer, and the ghost
+  // poses the canvas drew last.
   out["brush_radius_m"] = app.ui.reshape.brush_radius_m;
   out["brush_reach"] = app.ui.brush_reach;
   out["onion_ghosts"] = app.ui.onion_ghosts_shown;
-  if (app.ui.autosaver) {
-    auto crash = app.ui.autosaver->crash_copy_figures();
-    out["crash_copy"] = {{"made_here", double(crash.made_here)}, {"longest_wait_ms", crash.longest_wait_ms}};
-  }
   if (!app.stats_writer) app.stats_writer = std::make_unique<StatsWriter>(app.stats_path);
   app.stats_writer->post(dump_json(out, 2) + "\n");
 }
