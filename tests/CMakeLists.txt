@@ -107,7 +107,7 @@ if(Python3_FOUND AND TARGET doodle)
   # event-driven mice and mid-air hesitations): floors from seed 5 (session 10: 96.8 %, 86.5 %, 0 of 49; session 11: 98.0 %, 92.0 %).
   add_test(NAME outside_doodle_corpus_c
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/doodle_corpus_c.py --n 60 --seed 5
-                   --doodle $<TARGET_FILE:doodle> --min-correct 97.7 --min-doodles 91.5 --max-scribbles-named 0)
+                   --doodle $<TARGET_FILE:doodle> --min-correct 98.0 --min-doodles 92.0 --max-scribbles-named 0)
   set_tests_properties(outside_motion_corpus outside_character_corpus outside_doodle_corpus_b outside_recorded_corpus
                        outside_doodle_corpus_c
                        PROPERTIES TIMEOUT 600 LABELS outside)
