@@ -113,6 +113,11 @@ TEST_F(CliOutput, AnErrorIsOneLineWhateverTheFileNameHolds) {
 // Out of memory is a message and exit 1, not an abort or an "internal error: std::bad_alloc": an
 // hour of standing still baked at 1000 frames a second does not fit in 400 MB.
 TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
+#ifdef __SANITIZE_ADDRESS__
+  // ASan reserves terabytes of address space for its shadow memory at start, which ulimit -v
+  // refuses, so doodle would abort before it ran: the plain build is where this is seen.
+  GTEST_SKIP() << "AddressSanitizer cannot start under ulimit -v";
+#endif
   std::string pause = (dir_ / "pause.json").string();
   std::ofstream(pause) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
     "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
