@@ -153,7 +153,7 @@ def cpu_seconds(pid):
     return (int(fields[11]) + int(fields[12])) / os.sysconf("SC_CLK_TCK")
 
 
-def wait_for_window(process, timeout=30):
+def wait_for_window(process, timeout=60):
     deadline = time.time() + timeout
     while time.time() < deadline:
         if process.poll() is not None:
@@ -205,6 +205,13 @@ def read_json_or_none(path):
         return read_json(path)
     except (OSError, ValueError):
         return None
+
+
+def json_where(path, test, poke=None):
+    """The JSON file's content once test(content) holds (the sketch after a save, an autosave, the
+    stats after a key), or None after WAIT_TIMEOUT seconds."""
+    return wait_until(lambda: (lambda s: s if s is not None and test(s) else None)(read_json_or_none(path)),
+                      WAIT_TIMEOUT, poke=poke)
 
 
 # Seconds a polled condition may take: a whole suite running beside the editor on two cores
@@ -290,7 +297,8 @@ def start_editor(path, stats, log_name):
     log = open(os.path.join(OUT, log_name), "w")
     process = subprocess.Popen([DOODLE, "edit", path], env=env, stdout=log, stderr=subprocess.STDOUT)
     window = wait_for_window(process)
-    time.sleep(1.0)  # first frames
+    if window is not None:  # its first frames, which the stats file counts
+        wait_until(lambda: (read_json_or_none(stats) or {}).get("frames", 0) > 0, WAIT_TIMEOUT, poke=wiggle)
     return process, window
 
 
@@ -410,9 +418,8 @@ def main():
         time.sleep(2.5)  # the live animation plays out
         shot("03_after_motion.png")
         xdo("key", "--clearmodifiers", "ctrl+s")
-        time.sleep(0.8)
+        saved = json_where(sketch, lambda s: s.get("motion")) or {}
         check(os.path.exists(sketch), "Ctrl+S writes the file named on the command line")
-        saved = read_json(sketch) if os.path.exists(sketch) else {}
         motion = saved.get("motion", [])
         check(len(motion) == 1, f"the saved file has the one motion stroke drawn (got {len(motion)})")
         check(len(motion) == 1 and len(motion[0]) >= len(doodle()),
@@ -464,20 +471,21 @@ def main():
         time.sleep(2.0)
         shot("07_sketched_character_moves.png")
         xdo("key", "--clearmodifiers", "ctrl+s")
-        time.sleep(0.8)
-        saved = read_json(sketch)
+        saved = json_where(sketch, lambda s: len(s.get("motion", [])) >= 2) or {}
         check(len(saved.get("character", {}).get("strokes", [])) == 7, "the 7 character links are saved as strokes")
         check(len(saved.get("motion", [])) == 2, f"both motion strokes are saved ({len(saved.get('motion', []))})")
         recognized = subprocess.run([DOODLE, "character", "--json", sketch], capture_output=True, text=True)
         check(recognized.returncode == 0, "doodle character reads the saved character: " +
               (recognized.stdout.strip()[:200] if recognized.returncode == 0 else recognized.stderr.strip()))
 
-        # Crash: an unsaved stroke, a few seconds for the autosave, then SIGKILL.
+        # Crash: an unsaved stroke, the autosave that has it (a few seconds), then SIGKILL.
         stroke(arc(4.2, 4.7, 0.18))
-        time.sleep(3.5)
+        autosave_dir = os.path.join(home, ".local/share/doodle/autosave")
+        wait_until(lambda: any(len((read_json_or_none(path) or {}).get("motion", [])) == 3
+                               for path in glob.glob(os.path.join(autosave_dir, "session-*.json"))),
+                   WAIT_TIMEOUT, poke=wiggle)
         editor.send_signal(signal.SIGKILL)
         editor.wait()
-        autosave_dir = os.path.join(home, ".local/share/doodle/autosave")
         autosaves = sorted(glob.glob(os.path.join(autosave_dir, "session-*.json")))
         check(len(autosaves) == 1, f"an autosave of this editor's own survives kill -9 ({autosaves})")
         if autosaves:
@@ -488,28 +496,29 @@ def main():
             return 1
         shot("08_recovery_offered.png")
         xdo("key", "Return")
-        time.sleep(0.6)
+        json_where(stats_path + ".2", lambda s: s.get("recovery_offered") == "" and s.get("open_prompt") == "",
+                   poke=wiggle)
         shot("09_recovered.png")
         xdo("key", "--clearmodifiers", "ctrl+s")
-        time.sleep(0.8)
-        check(len(read_json(sketch).get("motion", [])) == 3, "the recovered stroke is saved back to the file")
+        saved = json_where(sketch, lambda s: len(s.get("motion", [])) == 3) or {}
+        check(len(saved.get("motion", [])) == 3, "the recovered stroke is saved back to the file")
         browse_and_save_as(window, home, stats_path + ".2")
         # Unsaved work: quitting asks first; Escape cancels; undoing back to the saved state
         # makes the document clean again, and then Ctrl+Q quits at once.
         stroke(arc(4.7, 5.1, 0.15))
-        time.sleep(0.5)
         xdo("key", "--clearmodifiers", "ctrl+q")
-        time.sleep(0.8)
+        asked = json_where(stats_path + ".2", lambda s: s.get("open_prompt") == "Unsaved changes", poke=wiggle)
         shot("10_unsaved_prompt.png")
-        check(editor.poll() is None, "Ctrl+Q with unsaved changes asks instead of quitting")
+        check(asked is not None and editor.poll() is None, "Ctrl+Q with unsaved changes asks instead of quitting")
         xdo("key", "Escape")
-        time.sleep(0.5)
+        cancelled = json_where(stats_path + ".2", lambda s: s.get("open_prompt") == "", poke=wiggle)
+        check(cancelled is not None and editor.poll() is None, "Escape cancels the quit")
         xdo("key", "--clearmodifiers", "ctrl+z")
-        time.sleep(0.5)
-        check(editor.poll() is None, "Escape cancels the quit")
+        json_where(stats_path + ".2", lambda s: s.get("undo_depth", 0) < cancelled.get("undo_depth", 0) if cancelled else True,
+                   poke=wiggle)
         xdo("key", "--clearmodifiers", "ctrl+q")
         try:
-            editor.wait(timeout=10)
+            editor.wait(timeout=WAIT_TIMEOUT)
         except subprocess.TimeoutExpired:
             pass
         check(editor.poll() == 0, "Ctrl+Q quits cleanly with nothing unsaved")
