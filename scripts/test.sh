@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the whole test suite: installs what is missing, builds, runs ctest.
 # With --sanitize it runs the same suite built with AddressSanitizer + UndefinedBehaviorSanitizer
-# (in build-sanitize/), by hand for now (docs/style.md, "What CI runs"); arguments after --sanitize go to ctest
+# (in build-sanitize/), which CI runs after the plain suite (docs/style.md, "What CI runs"); arguments after --sanitize go to ctest
 # (`--sanitize -L unit` runs only the stages' unit tests, `-L unit-render` one stage's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
