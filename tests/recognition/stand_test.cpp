@@ -240,4 +240,22 @@ TEST_F(Stands, AGapThePenMovedThroughIsNoRest) {
   }
 }
 
+// A hand-written or sparsely logged file: a point every 0.15 s, longer than pause_min_time. Time
+// between two points that are far apart is the pen moving, not resting at the first.
+TEST_F(Stands, APenSampledMoreSparselyThanAPauseIsNoStringOfPauses) {
+  for (double rate : {1 / 0.15, 1 / 0.13}) {
+    SCOPED_TRACE(rate);
+    Drawing walk;
+    walk.rate = rate;
+    walk.motion.points.push_back({0.0, 0.0, 0.0});
+    for (int i = 0; i < 3; ++i) walk.step(0.8 * i, 0.8 * (i + 1), 0.25, 0.6);
+    EXPECT_EQ(joined(types_of(walk)), "walk walk walk");
+    Drawing slide;
+    slide.rate = rate;
+    slide.motion.points.push_back({0.0, 0.0, 0.0});
+    slide.slide(0.0, 1.5, 1.5);
+    EXPECT_EQ(joined(types_of(slide)), "slide");
+  }
+}
+
 }  // namespace doodle

@@ -596,6 +596,16 @@ struct StreamingTokenizer::State {
     add_event({region_start, Break::pause, region_end, points[region_end].t - points[region_start].t});
   }
 
+  // When the pen, going at an even pace from point `in` (within pause_radius of `centre`) to
+  // point `out` (beyond it), crossed the radius.
+  double left_radius_at(size_t in, size_t out, Vec2 centre) const {
+    Vec2 q = pos(in) - centre, v = pos(out) - pos(in);
+    double vv = glm::dot(v, v), qv = glm::dot(q, v);
+    double r2 = th.pause_radius * th.pause_radius;
+    double f = vv > 0 ? (-qv + std::sqrt(std::max(0.0, qv * qv - vv * (glm::dot(q, q) - r2)))) / vv : 1.0;
+    return points[in].t + std::clamp(f, 0.0, 1.0) * (points[out].t - points[in].t);
+  }
+
   void run_pauses() {
     while (still_done < points.size()) {
       size_t i = still_done;
@@ -615,7 +625,11 @@ struct StreamingTokenizer::State {
         Vec2 d = pos(j) - p;
         bool within = d.x * d.x + d.y * d.y <= r2;
         if (points[j].t > until) {
-          still = true;
+          // A point past the window that has left the radius says the pen moved somewhere in
+          // the gap before it: it was still only if it left after `until`, at an even pace
+          // from the last point seen within. A sketch sampled every 0.15 s is then no string
+          // of pauses, and a mouse's rest keeps the point held where it rested (add_point).
+          still = within || left_radius_at(j - 1, j, p) > until;
           // A point held where a mouse rested (add_point) is the rest's end: the pause lasts
           // until it, and the next stroke begins there.
           if (within && std::binary_search(input->held.begin(), input->held.end(), j)) window_end = j;
