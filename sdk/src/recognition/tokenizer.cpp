@@ -98,6 +98,7 @@ struct Segment {
   double pause_after = 0;
   bool pen_up_after = false;
   double top = -std::numeric_limits<double>::infinity();  // its highest y (raw_segment measures it)
+  bool ground_after = false;  // a ground run begins or ends where it ends (with `end` or next to it)
 };
 
 struct Shape {
@@ -260,7 +261,9 @@ struct StreamingTokenizer::State {
   // gap: it then went on to `next` at the pace of that first move, in events not bunched up
   // (kRestGapSteps, kRestMoveSteps, kBurstStep).
   bool rested_before(const TimedPoint& moved, const TimedPoint& next) const {
-    const TimedPoint& prev = points.back();
+    return rested_between(points.back(), moved, next);
+  }
+  static bool rested_between(const TimedPoint& prev, const TimedPoint& moved, const TimedPoint& next) {
     double step_time = next.t - moved.t;
     double move = glm::length(moved.position() - prev.position()), step = glm::length(next.position() - moved.position());
     return step_time >= kBurstStep && moved.t - prev.t >= kRestGapSteps * step_time && move <= kRestMoveSteps * step;
@@ -596,14 +599,23 @@ struct StreamingTokenizer::State {
     add_event({region_start, Break::pause, region_end, points[region_end].t - points[region_start].t});
   }
 
-  // When the pen, going at an even pace from point `in` (within pause_radius of `centre`) to
-  // point `out` (beyond it), crossed the radius.
-  double left_radius_at(size_t in, size_t out, Vec2 centre) const {
+  // Whether the pen, seen within pause_radius of `centre` up to point `in` and beyond it at the
+  // next point `out`, past the window's end `until`, stayed within it until `until`. Where the
+  // points are dense (apart by less than kDenseGapOfPause of pause_min_time), or the pen rested
+  // at `in` and then set off at the pace of the stroke after (rested_between: a mouse sends
+  // nothing while it rests), the gap is the pen still; across a longer gap it went at an even
+  // pace from `in`, and was still if it crossed the radius after `until`.
+  static constexpr double kDenseGapOfPause = 0.5;
+  bool still_until(size_t in, size_t out, Vec2 centre, double until) const {
+    if (points[out].t - points[in].t < kDenseGapOfPause * th.pause_min_time) return true;
+    if (out + 1 < points.size() && point_stroke[out + 1] == point_stroke[out] &&
+        rested_between(points[in], points[out], points[out + 1]))
+      return true;
     Vec2 q = pos(in) - centre, v = pos(out) - pos(in);
     double vv = glm::dot(v, v), qv = glm::dot(q, v);
     double r2 = th.pause_radius * th.pause_radius;
     double f = vv > 0 ? (-qv + std::sqrt(std::max(0.0, qv * qv - vv * (glm::dot(q, q) - r2)))) / vv : 1.0;
-    return points[in].t + std::clamp(f, 0.0, 1.0) * (points[out].t - points[in].t);
+    return points[in].t + std::clamp(f, 0.0, 1.0) * (points[out].t - points[in].t) > until;
   }
 
   void run_pauses() {
@@ -616,7 +628,7 @@ struct StreamingTokenizer::State {
       if (!closed(s) && points[last].t <= until) break;
       // Still: every point up to t_i + pause_min_time stays within pause_radius of p_i, and the
       // stroke goes on past that time (stillness before a pen-up is the pen-up's pause).
-      bool still = false;
+      bool still = false, wait = false;
       size_t window_end = i;
       Vec2 p = pos(i);
       double r2 = th.pause_radius * th.pause_radius;
@@ -626,10 +638,10 @@ struct StreamingTokenizer::State {
         bool within = d.x * d.x + d.y * d.y <= r2;
         if (points[j].t > until) {
           // A point past the window that has left the radius says the pen moved somewhere in
-          // the gap before it: it was still only if it left after `until`, at an even pace
-          // from the last point seen within. A sketch sampled every 0.15 s is then no string
-          // of pauses, and a mouse's rest keeps the point held where it rested (add_point).
-          still = within || left_radius_at(j - 1, j, p) > until;
+          // the gap before it (still_until, which reads the point after it). A sketch sampled
+          // every 0.15 s is then no string of pauses, and a mouse's rest is still a rest.
+          wait = !within && j == last && !closed(s);
+          still = within || (!wait && still_until(j - 1, j, p, until));
           // A point held where a mouse rested (add_point) is the rest's end: the pause lasts
           // until it, and the next stroke begins there.
           if (within && std::binary_search(input->held.begin(), input->held.end(), j)) window_end = j;
@@ -638,6 +650,7 @@ struct StreamingTokenizer::State {
         if (!within) break;
         window_end = j;
       }
+      if (wait) break;
       if (still) {
         if (!region_open) { region_open = true; region_start = i; region_end = window_end; }
         else region_end = std::max(region_end, window_end);
@@ -732,12 +745,17 @@ struct StreamingTokenizer::State {
       case Break::vertical:
       case Break::corner:
       case Break::ground:
-        if (e.index <= segment_start) return;  // a duplicate, or inside a pause
         // A ground run's end next to a corner or a turn (the pen slowing where it leaves the
-        // ground) is one split, not two with a sliver between them.
-        if ((e.kind == Break::ground || segment_start_kind == Break::ground) && segment_start_kind != Break::end &&
-            arclen[e.index] - arclen[segment_start] < th.ground_snap)
-          return;
+        // ground) is one split, not two with a sliver between them; the split still parts a
+        // stroke along the ground from one off it (mergeable).
+        if (e.index <= segment_start ||
+            ((e.kind == Break::ground || segment_start_kind == Break::ground) && segment_start_kind != Break::end &&
+             arclen[e.index] - arclen[segment_start] < th.ground_snap)) {
+          if (e.kind == Break::ground && segment_start_kind != Break::end && pending && pending->b == segment_start &&
+              e.index >= segment_start)
+            pending->ground_after = true;
+          return;  // (else a duplicate, or inside a pause)
+        }
         raw_segment({segment_start, e.index, e.kind});
         segment_start = e.index;
         segment_start_kind = e.kind;
@@ -802,7 +820,8 @@ struct StreamingTokenizer::State {
     // A ground split keeps a stroke along the ground apart from one that leaves the ground band,
     // however nearly in line with it that runs (a tip-toe's long low fall into a shuffle, a slide
     // into a low rise). A shuffle's own approach from a couple of centimetres up stays in it.
-    if (first.end == Break::ground && std::max(first.top, second.top) > th.ground_band) return false;
+    if ((first.end == Break::ground || first.ground_after) && std::max(first.top, second.top) > th.ground_band)
+      return false;
     Shape f = shape(first.a, first.b), g = shape(second.a, second.b);
     if (f.straight && g.straight) {
       double cosine = glm::dot(f.delta, g.delta) / (f.chord * g.chord);
@@ -816,6 +835,7 @@ struct StreamingTokenizer::State {
   static void append(Segment& into, const Segment& next) {
     into.b = next.b;
     into.end = next.end;
+    into.ground_after = next.ground_after;
     into.pause_after += next.pause_after;
     into.pen_up_after = into.pen_up_after || next.pen_up_after;
     into.top = std::max(into.top, next.top);
