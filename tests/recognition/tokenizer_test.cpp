@@ -314,6 +314,20 @@ TEST(TokenizerGround, AShuffleThatEndsAtACornerStaysApartFromTheRise) {
   EXPECT_NEAR(shuffle->end.x, 1.533, 0.02) << word(tokens) << ": the shuffle ends where the pen lifts off";
 }
 
+// A shuffle drawn a little uphill (1.5 cm over 22 cm) from a steep landing, then up into a jump: it is
+// split where it leaves its own sloping line, not where it was lowest.
+TEST(TokenizerGround, AShuffleDrawnSlightlyUphillEndsWhereItLiftsOff) {
+  std::vector<Vec2> path = graph(-0.1, 0, [](double x) { return 0.3 * std::sqrt(-x / 0.1); });
+  for (const Vec2& p : graph(0.002, 0.22, [](double x) { return 0.07 * x; })) path.push_back(p);
+  for (const Vec2& p : graph(0.222, 0.6, [](double x) { return 0.0154 + 3 * (x - 0.22) - 3.5 * (x - 0.22) * (x - 0.22); }))
+    path.push_back(p);
+  auto tokens = tokens_of({draw_curve(path, 0.8, 200)});
+  auto shuffle = std::find_if(tokens.begin(), tokens.end(), [](const Token& t) { return t.symbol == 'h'; });
+  ASSERT_NE(shuffle, tokens.end()) << word(tokens);
+  EXPECT_NEAR(shuffle->start.x, 0.0, 0.03) << word(tokens);
+  EXPECT_NEAR(shuffle->end.x, 0.22, 0.02) << word(tokens) << ": the shuffle ends where it lifts off";
+}
+
 TEST(TokenizerGround, TheFeetOfWalkingArcsAreNoGroundRuns) {
   // Low, long steps touch down and lift off again within less than ground_run_length.
   std::vector<Vec2> path;

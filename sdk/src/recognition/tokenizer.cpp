@@ -546,17 +546,31 @@ struct StreamingTokenizer::State {
         it = it->kind == Break::vertical ? events.erase(it) : std::next(it);
       // No split at the stroke's end: the pen-up or end event is there. Else split where the pen
       // lifts off: the last sample near the floor of the run's final stretch (the run itself
-      // ends up to ground_flatness into the rise).
+      // ends up to ground_flatness into the rise). The floor follows the run's trend: a shuffle
+      // drawn sloping a little uphill leaves its own line where it lifts off, not its low start.
       if (run_last + 1 < samples.size() && samples[run_last + 1].stroke == samples[run_last].stroke) {
-        double floor = samples[run_last].y;
+        double slope = run_slope(), x0 = samples[run_start].x;
+        auto above_trend = [&](size_t j) { return samples[j].y - slope * (samples[j].x - x0); };
+        double floor = above_trend(run_last);
         for (size_t j = run_last; j > run_start && samples[run_last].arc - samples[j].arc <= th.ground_run_length; --j)
-          floor = std::min(floor, samples[j - 1].y);
+          floor = std::min(floor, above_trend(j - 1));
         size_t lift = run_last;
-        while (lift > run_start && samples[lift].y > floor + th.ground_liftoff_rise) --lift;
+        while (lift > run_start && above_trend(lift) > floor + th.ground_liftoff_rise) --lift;
         add_event({samples[lift].orig, Break::ground, 0, 0});
       }
     }
     run_open = run_long = false;
+  }
+
+  // The open run's slope: least squares of y over x (0 for a run with no extent in x).
+  double run_slope() const {
+    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, x0 = samples[run_start].x;
+    for (size_t j = run_start; j <= run_last; ++j) {
+      double x = samples[j].x - x0, y = samples[j].y;
+      n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
+    }
+    double spread = n * sxx - sx * sx;
+    return spread > 1e-12 * n * n ? (n * sxy - sx * sy) / spread : 0.0;
   }
 
   void run_ground() {
