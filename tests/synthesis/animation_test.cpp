@@ -142,6 +142,23 @@ TEST(Animation, LowJumpArcsAreRaisedToAFeasibleApexAndClearTheGround) {
     EXPECT_GT(joints[size_t(foot)].y, human.hip_height - human.leg_length + 0.05) << "the feet leave the ground";
 }
 
+// The landing absorbs the fall (the land stage's `absorb`): the higher the jump was drawn, the
+// lower the hip drops after touch-down, and it comes back up before the motion ends.
+TEST(Animation, ALandingBendsDeeperTheHigherTheFall) {
+  Skeleton human = make_preset_human();
+  double previous_low = 10;
+  for (double height : {0.45, 0.8, 1.05}) {
+    SCOPED_TRACE(height);
+    Motion jump = make_motion("jump", 0, 1.2, 0, 1.4, height);
+    Animation animation = make(human, {jump});
+    double low = 10, landed_at = jump.t_apex + 0.5 * jump.descent_time();
+    for (double t = landed_at; t <= jump.t1; t += 0.005) low = std::min(low, joints_at(animation, t)[size_t(JointId::hip)].y);
+    EXPECT_LT(low, previous_low - 0.04) << "a higher fall bends deeper";
+    EXPECT_GT(joints_at(animation, jump.t1)[size_t(JointId::hip)].y, low + 0.05) << "and recovers";
+    previous_low = low;
+  }
+}
+
 TEST(StageTiming, AJumpDrawnTooFastIsCompressedAndSaysSoOneDrawnSlowlyIsNot) {
   Skeleton human = make_preset_human();
   Animation quick = make(human, {make_motion("jump", 0, 1.4, 0, 0.45, 1.5)});

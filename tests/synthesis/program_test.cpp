@@ -51,6 +51,13 @@ TEST(Programs, StageTimingFieldsAreCheckedWithTheirPlace) {
   bad_shrink["stages"][4]["shrink"] = -1;
   EXPECT_NE(first_problem(bad_shrink, "jump").find("programs.jump.stages[4].shrink: -1 is outside"), std::string::npos)
       << first_problem(bad_shrink, "jump");
+  json absorbing_flight = jump;
+  absorbing_flight["stages"][3]["absorb"] = 0.8;  // "fall"
+  EXPECT_EQ(first_problem(absorbing_flight, "jump"), "programs.jump.stages[3].absorb: a flight stage absorbs no landing");
+  json bad_absorb = jump;
+  bad_absorb["stages"][4]["absorb"] = -0.5;
+  EXPECT_NE(first_problem(bad_absorb, "jump").find("programs.jump.stages[4].absorb: -0.5 is outside"), std::string::npos)
+      << first_problem(bad_absorb, "jump");
 }
 
 TEST(Programs, BrokenDataIsReportedWithItsPlace) {

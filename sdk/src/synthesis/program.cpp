@@ -29,6 +29,7 @@ constexpr NumberRange kMinApexRiseRange{0, 10, "leg lengths"};
 constexpr NumberRange kFlightBlendRange{0, 0.5, "of the flight", true};
 constexpr NumberRange kTurnsRange{0, 8, "whole turns"};
 constexpr NumberRange kShrinkRange{0, 10, "(priority: highest gives its time first)"};
+constexpr NumberRange kAbsorbRange{0, 10, "(metres: the fall its key is written for; 0: the key as written)"};
 
 const NumberRange& channel_range(const std::string& name) {
   if (name == "hip_height") return kHipHeightRange;
@@ -150,6 +151,12 @@ std::optional<Diagnostic> parse_stage(StageSpec& stage, const json& data, const 
     auto shrink = read_number(data["shrink"], kShrinkRange, where + ".shrink");
     if (!shrink) return shrink.error();
     stage.shrink = *shrink;
+  }
+  if (data.contains("absorb")) {
+    auto absorb = read_number(data["absorb"], kAbsorbRange, where + ".absorb");
+    if (!absorb) return absorb.error();
+    if (stage.root == RootMode::flight && *absorb > 0) return make_error(where + ".absorb", "a flight stage absorbs no landing");
+    stage.absorb = *absorb;
   }
   if (data.contains("optional")) {
     if (!data["optional"].is_boolean()) return make_error(where + ".optional", "expected true or false");

@@ -50,6 +50,10 @@ struct StageSpec {
   // the next key of the same time group.
   double shrink = 1;
   bool optional = false;
+  // > 0: a landing that absorbs the fall. The key is written for a fall of `absorb` metres; its
+  // departure from the rest pose scales with the drawn fall (a hop barely bends, a big leap
+  // drops the hip and bends the knees deep), and the next key recovers from it.
+  double absorb = 0;
 };
 
 struct ProgramSpec {

@@ -29,6 +29,20 @@ ProgramSpec builtin_hold() {
   return hold;
 }
 
+// A landing key (StageSpec::absorb) bends from the rest pose by between these times its
+// written departure, and its hip drops no lower than kLowestAbsorbedHip (of the standing hip
+// height): a 2 cm hop still shows the landing, a fall from 3 m a deep squat, not a collapse.
+constexpr double kLeastAbsorb = 0.4, kMostAbsorb = 1.3;
+constexpr double kLowestAbsorbedHip = 0.5;
+
+Channels absorbed(const Channels& key, double written_for, double fall) {
+  double scale = std::clamp(std::max(0.0, fall) / written_for, kLeastAbsorb, kMostAbsorb);
+  Channels rest = rest_channels(), out = key;
+  for (int c = 0; c < kChannelCount; ++c) out[c] = rest[c] + (key[c] - rest[c]) * scale;
+  out[kHipHeight] = std::max(out[kHipHeight], std::min(key[kHipHeight], kLowestAbsorbedHip));
+  return out;
+}
+
 // A role-indexed program key as a side-indexed key.
 Channels to_sides(const Channels& by_role, int swing_side) {
   Channels by_side = by_role;
@@ -81,7 +95,9 @@ class Builder {
     double apex = length > 0 ? std::clamp(motion.t_apex, motion.t0 + 0.1 * length, motion.t1 - 0.1 * length) : motion.t0;
     double ascent = apex - motion.t0, descent = length - ascent;
     std::vector<Channels> keys;
-    for (const StageSpec& stage : program.stages) keys.push_back(to_sides(stage.key, swing));
+    const double fall = motion.height;  // the apex above the ground it lands on
+    for (const StageSpec& stage : program.stages)
+      keys.push_back(to_sides(stage.absorb > 0 ? absorbed(stage.key, stage.absorb, fall) : stage.key, swing));
     const StagePlan plan = plan_stages(rig, program, keys, data_.keys.back().channels, start, ascent, descent, dir, limits_);
     const std::vector<double>& ends = plan.ends;
     data_.playback[index].compressed = plan.compressed;
