@@ -110,8 +110,9 @@ TEST_F(CliOutput, AnErrorIsOneLineWhateverTheFileNameHolds) {
   EXPECT_NE(err.find("two\\nlines\\x1b[31m\\xff.json"), std::string::npos) << err;
 }
 
-// Out of memory is a message and exit 1, not an abort or an "internal error: std::bad_alloc": an
-// hour of standing still baked at 1000 frames a second does not fit in 400 MB.
+// Out of memory is a message and exit 1, not an abort or an "internal error: std::bad_alloc": the
+// JSON of an hour of standing still baked at 60 frames a second does not fit in 400 MB. (It once
+// aborted: std::bad_alloc thrown again from nlohmann's destructor as it freed the frames built.)
 TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
 #ifdef __SANITIZE_ADDRESS__
   // ASan reserves terabytes of address space for its shadow memory at start, which ulimit -v
@@ -123,11 +124,42 @@ TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
     "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
   std::string out, err;
   int status = run_command(
-      "ulimit -v 400000; " + shell_quoted(doodle_executable()) + " bake --json " + shell_quoted(pause) + " --fps 1000",
-      &out, &err);
+      "ulimit -v 400000; " + shell_quoted(doodle_executable()) + " bake --json " + shell_quoted(pause), &out, &err);
   EXPECT_EQ(status, 1) << err;
   EXPECT_NE(err.find("doodle: error: out of memory"), std::string::npos) << err;
   EXPECT_NE(out.find("out of memory"), std::string::npos) << "--json says it on stdout too";
+}
+
+// Hostile sketch files under a memory limit: one of millions of empty arrays is refused before it
+// is parsed, and one that does not fit the DOM reader is "out of memory" with the file named. Both
+// once aborted: std::bad_alloc thrown again from nlohmann's destructor as it freed what it had built.
+TEST_F(CliOutput, AHostileSketchUnderAMemoryLimitIsExitOneWithItsFileNamed) {
+#ifdef __SANITIZE_ADDRESS__
+  GTEST_SKIP() << "AddressSanitizer cannot start under ulimit -v";
+#endif
+  std::string empties = (dir_ / "empties.json").string(), points = (dir_ / "points.json").string();
+  {
+    std::ofstream out(empties);
+    out << R"({"format":"motion-doodle","version":1,"motion":[[])";
+    for (int i = 1; i < 4000000; ++i) out << ",[]";
+    out << "]}";
+  }
+  {
+    std::ofstream out(points);  // no character, so the DOM reader reads it, to say so
+    out << R"({"format":"motion-doodle","version":1,"motion":[[[0,0,0])";
+    for (int i = 1; i < 3000000; ++i) out << ",[0,0,0]";
+    out << "]]}";
+  }
+  for (auto [file, message] : {std::pair{empties, "4000001 strokes or other arrays holding no numbers"},
+                               std::pair{points, "out of memory reading it"}}) {
+    std::string out, err;
+    int status = run_command(
+        "ulimit -v 300000; " + shell_quoted(doodle_executable()) + " recognize --json " + shell_quoted(file), &out,
+        &err);
+    EXPECT_EQ(status, 1) << err;
+    EXPECT_NE(err.find("doodle: error: " + file + ": " + message), std::string::npos) << err;
+    EXPECT_NE(out.find(message), std::string::npos) << "--json says it on stdout too: " << out;
+  }
 }
 
 }  // namespace

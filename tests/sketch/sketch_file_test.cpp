@@ -296,7 +296,41 @@ TEST(SketchFile, ReadsAMillionPoints) {
   tight.max_points = 1000;
   auto limited = parse_sketch(text, tight);
   ASSERT_FALSE(limited);
-  EXPECT_EQ(limited.error().text(), "motion[0][1000]: too many points (more than 1000)");
+  // Far more arrays than the points allowed: refused by the scan before any of it is parsed.
+  EXPECT_EQ(limited.error().text(), "1000004 arrays and objects (a sketch has at most 1000 points and 100000 strokes)");
+  tight.max_points = 999999;
+  limited = parse_sketch(text, tight);
+  ASSERT_FALSE(limited);
+  EXPECT_EQ(limited.error().text(), "motion[0][999999]: too many points (more than 999999)");
+}
+
+// A few megabytes of "[]" once cost the DOM reader some fifty times their size (and, under a
+// memory limit, an abort in nlohmann's destructor): arrays that hold no numbers are strokes, and
+// a file of more than a sketch can have is refused by a scan, before anything is built.
+TEST(SketchFile, MillionsOfEmptyArraysAreRefusedBeforeTheyAreParsed) {
+  std::string empties;
+  for (int i = 0; i < 4000000; ++i) empties += i ? ",[]" : "[]";
+  for (std::string head : {R"({"format":"motion-doodle","version":1,)",
+                           R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},)"}) {
+    for (std::string key : {"motion", "extra"})
+      EXPECT_EQ(error_of(head + "\"" + key + "\":[" + empties + "]}"),
+                "4000001 strokes or other arrays holding no numbers (a sketch has at most 100000 strokes)")
+          << head << key;
+  }
+  std::string hundred_thousand_strokes = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[)";
+  for (int i = 0; i < 100000; ++i) hundred_thousand_strokes += (i ? ",[[0,0," : "[[0,0,") + std::to_string(i) + "]]";
+  auto sketch = parse_sketch(hundred_thousand_strokes + "]}");
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->motion.size(), 100000u);
+}
+
+// Arrays of one number each are not strokes but cost the DOM as much: more arrays than points and
+// strokes a sketch may have are refused by the same scan.
+TEST(SketchFile, MoreArraysThanPointsAndStrokesAreRefusedBeforeTheyAreParsed) {
+  std::string text = R"({"format":"motion-doodle","version":1,"extra":[)";
+  for (int i = 0; i < 5200000; ++i) text += i ? ",[0]" : "[0]";
+  EXPECT_EQ(error_of(text + "]}"),
+            "5200002 arrays and objects (a sketch has at most 5000000 points and 100000 strokes)");
 }
 
 TEST(SketchFile, FileErrorsNameTheFile) {

@@ -46,7 +46,9 @@ int bake_in_scene(const Args& args, const std::string& path, const SketchFile& s
                                                  animated->animated.scene.vocabulary->scene_thresholds);
   if (!args.has("--json"))
     return print_summary(frames, animated->animated.recognition.motions, fps, animation.duration(), ", in the scene");
-  std::cout << dump_json(placed_bake_to_json(animation, frames, fps)) << "\n";
+  nlohmann::json out = placed_bake_to_json(animation, frames, fps);
+  FreeJsonOnExit freed(out);  // out of memory is a message (main.cpp), not an abort
+  std::cout << dump_json(out) << "\n";
   return kExitOk;
 }
 
@@ -65,7 +67,9 @@ int run(const Args& args) {
   std::vector<BakedFrame> frames = bake(animation, *fps);
   if (auto finite = check_frames_finite(frames); !finite) return report_error(args, *path, finite.error().text());
   if (!args.has("--json")) return print_summary(frames, animated->recognition.motions, *fps, animation.duration(), "");
-  std::cout << dump_json(bake_to_json(animation, frames, *fps)) << "\n";
+  nlohmann::json out = bake_to_json(animation, frames, *fps);
+  FreeJsonOnExit freed(out);  // out of memory is a message (main.cpp), not an abort
+  std::cout << dump_json(out) << "\n";
   return kExitOk;
 }
 

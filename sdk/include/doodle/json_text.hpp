@@ -13,7 +13,37 @@ namespace doodle {
 // "character.preset: key given twice"). The Diagnostic has no file: callers prefix it.
 // A NUL byte anywhere is refused ("invalid JSON at line 1, column 90: a NUL byte"): nlohmann would
 // take it for the end of the input and ignore whatever follows.
+// Out of memory while parsing is an error too ("out of memory reading it"), not an exception.
 Result<nlohmann::json> parse_json_text(std::string_view text, int max_depth = 64);
+
+// What parse_json_text and a reader's own limits are checked against before anything is built.
+struct JsonShape {
+  int depth = 0;           // how deep arrays and objects nest
+  size_t containers = 0;   // arrays and objects
+  size_t bare_arrays = 0;  // arrays holding no value of their own but arrays and objects (an empty one too)
+};
+// One pass over the text (strings skipped), allocating only as deep as it nests.
+JsonShape scan_json_shape(std::string_view text);
+
+// The message of a document that did not fit in memory (the caller names the file).
+inline constexpr const char* kOutOfMemoryReading = "out of memory reading it";
+
+// Empties `value` (it becomes null) from its leaves up, allocating nothing. nlohmann's destructor
+// first moves a container's elements into a new vector, and under memory pressure that throws in a
+// destructor (std::terminate): a reader that may run out of memory frees its documents with this.
+void free_json(nlohmann::json& value) noexcept;
+
+// free_json on every way out of a scope, the unwinding from std::bad_alloc included.
+class FreeJsonOnExit {
+ public:
+  explicit FreeJsonOnExit(nlohmann::json& value) : value_(value) {}
+  FreeJsonOnExit(const FreeJsonOnExit&) = delete;
+  FreeJsonOnExit& operator=(const FreeJsonOnExit&) = delete;
+  ~FreeJsonOnExit() { free_json(value_); }
+
+ private:
+  nlohmann::json& value_;
+};
 
 // `value` as JSON text (indent as nlohmann's dump: -1 compact), always valid UTF-8: a string with
 // bytes that are not UTF-8 (a file name, a message quoting one) has them replaced by U+FFFD

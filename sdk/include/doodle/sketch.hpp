@@ -33,6 +33,10 @@ struct SketchFile {
 struct SketchLimits {
   size_t max_bytes = 256u << 20;        // 256 MiB of JSON
   size_t max_points = 5'000'000;        // over all strokes
+  // Character and motion strokes together: an hour of doodling (all that animates) at ten strokes a
+  // second is 36,000. It bounds, before parsing, the arrays that hold no numbers (strokes, and empty
+  // arrays), each of which nlohmann's DOM spends some fifty bytes on for two of text.
+  size_t max_strokes = 100'000;
   double max_abs_coordinate = 1.0e6;    // metres
   double max_abs_time = 1.0e7;          // seconds
   int max_depth = 64;                   // JSON nesting

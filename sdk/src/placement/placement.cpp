@@ -1,5 +1,6 @@
 // Placing the animation of a back-projected doodle in its scene (docs/scene.md): headings and
 // ground heights planned once as functions of time, then applied to every baked frame.
+#include <doodle/json_text.hpp>
 #include <doodle/placement.hpp>
 
 #include <algorithm>
@@ -127,6 +128,9 @@ std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, con
 nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector<PlacedFrame>& frames, double fps) {
   std::vector<BakedFrame> flat(frames.size());
   nlohmann::json out = bake_to_json(animation, flat, fps);  // the 2D schema's keys, in its order
+  // Out of memory is an error (std::bad_alloc), not an abort: free_json, then the copy returned.
+  nlohmann::json returned;
+  FreeJsonOnExit freed(out);
   const std::vector<JointId> ids = baked_joint_ids(animation.skeleton());
   nlohmann::json& list = out["frames"];
   for (size_t f = 0; f < frames.size(); ++f) {
@@ -136,7 +140,8 @@ nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector
     for (JointId id : ids) frame["joints"][to_string(id)] = xyz(frames[f].joints[size_t(id)]);
     frame["com"] = xyz(frames[f].com);
   }
-  return out;
+  returned.swap(out);
+  return returned;
 }
 
 void add_scene_to_recognition_json(nlohmann::json& out, const std::vector<Motion>& motions, const SceneDoodle& doodle,

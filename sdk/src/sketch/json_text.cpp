@@ -1,8 +1,10 @@
 // parse_json_text: nlohmann's DOM builder fed by its SAX parser, tracking the JSON place of each key
-// so a duplicate is reported where it is; the nesting scan runs first so deep input never recurses.
+// so a duplicate is reported where it is; the shape scan runs first so deep input never recurses.
+// free_json takes a document apart without allocating, so running out of memory is an error.
 #include <doodle/json_text.hpp>
 
 #include <algorithm>
+#include <new>
 #include <set>
 #include <string>
 #include <vector>
@@ -11,23 +13,6 @@ namespace doodle {
 namespace {
 
 using nlohmann::json;
-
-int max_nesting(std::string_view text) {
-  int depth = 0, deepest = 0;
-  bool in_string = false, escaped = false;
-  for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
-      continue;
-    }
-    if (c == '"') in_string = true;
-    else if (c == '[' || c == '{') deepest = std::max(deepest, ++depth);
-    else if (c == ']' || c == '}') --depth;
-  }
-  return deepest;
-}
 
 std::string line_and_column(std::string_view text, size_t byte) {
   size_t line = 1, column = 1;
@@ -111,10 +96,67 @@ class PlaceTrackingSax {
 
 }  // namespace
 
+JsonShape scan_json_shape(std::string_view text) {
+  JsonShape shape;
+  // Per open container: whether it is an array that so far holds nothing but containers. Growing
+  // only as deep as the text nests, and parse_json_text refuses deep text before it is built.
+  std::vector<bool> bare;
+  bool in_string = false, escaped = false;
+  for (char c : text) {
+    if (in_string) {
+      if (escaped) escaped = false;
+      else if (c == '\\') escaped = true;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '[' || c == '{') {
+      ++shape.containers;
+      bare.push_back(c == '[');
+      shape.depth = std::max(shape.depth, int(bare.size()));
+    } else if (c == ']' || c == '}') {
+      if (bare.empty()) continue;  // unbalanced: the parser says where
+      if (bare.back()) ++shape.bare_arrays;
+      bare.pop_back();
+    } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != ',' && c != ':' && !bare.empty()) {
+      bare.back() = false;  // a string, number, true, false or null of its own (or a key: an object)
+    }
+    if (c == '"') in_string = true;
+  }
+  return shape;
+}
+
+void free_json(json& value) noexcept {
+  // The way down to the container being emptied; when it is full (deeper than any reader allows),
+  // the walk starts again from the top, slower but still allocating nothing.
+  constexpr size_t kPathLength = 256;
+  json* path[kPathLength];
+  size_t depth = 0;
+  path[depth++] = &value;
+  while (depth > 0) {
+    json& top = *path[depth - 1];
+    json* last = nullptr;
+    if (top.is_array() && !top.empty()) last = &top.back();
+    else if (top.is_object() && !top.empty()) last = &std::prev(top.get_ref<json::object_t&>().end())->second;
+    if (!last) {
+      --depth;
+      continue;
+    }
+    if ((last->is_array() || last->is_object()) && !last->empty()) {
+      if (depth == kPathLength) depth = 1;
+      path[depth++] = last;
+      continue;
+    }
+    // A leaf or an empty container: nlohmann's destructor allocates nothing for it.
+    if (top.is_array()) top.get_ref<json::array_t&>().pop_back();
+    else top.get_ref<json::object_t&>().erase(std::prev(top.get_ref<json::object_t&>().end()));
+  }
+  value = nullptr;
+}
+
 Result<json> parse_json_text(std::string_view text, int max_depth) {
   if (size_t nul = text.find('\0'); nul != std::string_view::npos)
     return make_error("", "invalid JSON at " + line_and_column(text, nul) + ": a NUL byte");
-  if (int depth = max_nesting(text); depth > max_depth)
+  if (int depth = scan_json_shape(text).depth; depth > max_depth)
     return make_error("", "nested " + std::to_string(depth) + " levels deep (at most " + std::to_string(max_depth) +
                               ")");
   json root;
@@ -133,6 +175,10 @@ Result<json> parse_json_text(std::string_view text, int max_depth) {
     std::string message = error.what();
     if (auto pos = message.find("] "); pos != std::string::npos) message = message.substr(pos + 2);
     return make_error("", "invalid JSON: " + message);
+  } catch (const std::bad_alloc&) {
+    // What was built so far is freed first: its destructor would allocate, and throw again.
+    free_json(root);
+    return make_error("", kOutOfMemoryReading);
   }
   if (!duplicate.empty()) return make_error(duplicate, "key given twice in one object");
   return root;

@@ -1,6 +1,7 @@
 // The sketch reader's fast path: a sketch file split into its motion points, read straight into
 // strokes, and its other top-level values, each parsed as JSON on its own. Internal to the sketch stage.
 #pragma once
+#include <doodle/json_text.hpp>
 #include <doodle/sketch.hpp>
 
 #include <nlohmann/json.hpp>
@@ -11,6 +12,11 @@
 namespace doodle::detail {
 
 struct PlainSketch {
+  PlainSketch() = default;
+  PlainSketch(PlainSketch&&) = default;
+  PlainSketch& operator=(PlainSketch&&) = default;
+  // Frees the document allocating nothing: this may be unwinding from std::bad_alloc.
+  ~PlainSketch() { free_json(root); }
   nlohmann::json root = nlohmann::json::object();  // every top-level key but "motion"
   std::vector<TimedStroke> motion;                 // as read_motion would give it: empty strokes left out
   size_t motion_points = 0;

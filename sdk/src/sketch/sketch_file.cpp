@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <new>
 #include <sstream>
 
 namespace doodle {
@@ -179,6 +180,24 @@ Result<bool> read_tail(const json& root, SketchFile& sketch) {
   return true;
 }
 
+// Arrays and objects a valid sketch opens besides one per point and per stroke: the root, the
+// character, the lists of strokes, and what unknown keys hold.
+constexpr size_t kOtherContainers = 1024;
+
+// The bounds of SketchLimits that the text's shape shows before it is parsed: a file of a few
+// megabytes of "[]" would otherwise cost the DOM reader some fifty times its size.
+Result<bool> check_shape(std::string_view text, const SketchLimits& limits) {
+  JsonShape shape = scan_json_shape(text);
+  if (shape.bare_arrays > limits.max_strokes + kOtherContainers)
+    return make_error("", std::to_string(shape.bare_arrays) + " strokes or other arrays holding no numbers (" +
+                              "a sketch has at most " + std::to_string(limits.max_strokes) + " strokes)");
+  if (shape.containers > limits.max_points + limits.max_strokes + kOtherContainers)
+    return make_error("", std::to_string(shape.containers) + " arrays and objects (a sketch has at most " +
+                              std::to_string(limits.max_points) + " points and " +
+                              std::to_string(limits.max_strokes) + " strokes)");
+  return true;
+}
+
 }  // namespace
 
 bool is_valid_name(std::string_view name) {
@@ -204,9 +223,11 @@ Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimi
   if (text.size() > limits.max_bytes)
     return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return make_error("", "empty file");
+  if (auto shape = check_shape(text, limits); !shape) return shape.error();
   auto parsed = parse_json_text(text, limits.max_depth);
   if (!parsed) return parsed.error();
   json root = std::move(parsed.value());
+  FreeJsonOnExit freed(root);  // running out of memory below is an error, not an abort
   StrokeReader strokes{limits};
   SketchFile sketch;
   if (auto head = read_head(root, strokes, sketch); !head) return head.error();
@@ -222,6 +243,8 @@ Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimi
 }  // namespace detail
 
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
+  if (text.size() <= limits.max_bytes)
+    if (auto shape = check_shape(text, limits); !shape) return shape.error();
   auto plain = text.size() <= limits.max_bytes ? detail::split_plain_sketch(text, limits) : std::nullopt;
   if (plain) {
     StrokeReader strokes{limits};
@@ -232,14 +255,21 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
       return sketch;
     }
   }
+  plain.reset();  // its strokes are not held while the DOM is built
   // Not plain, or refused: the DOM reader names the place, and says exactly what it always said.
   return detail::parse_sketch_with_dom(text, limits);
 }
 
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {
-  auto text = read_text_file(path, limits.max_bytes, "sketch file");
-  if (!text) return text.error();
-  auto sketch = parse_sketch(text.value(), limits);
+  Result<SketchFile> sketch = make_error(path, kOutOfMemoryReading);
+  try {
+    auto text = read_text_file(path, limits.max_bytes, "sketch file");
+    if (!text) return text.error();
+    sketch = parse_sketch(text.value(), limits);
+  } catch (const std::bad_alloc&) {
+    // Every document was freed on the way out (FreeJsonOnExit, PlainSketch), so the message fits.
+    return make_error(path, kOutOfMemoryReading);
+  }
   if (!sketch) {
     Diagnostic error = sketch.error();
     return make_error(path, error.text());

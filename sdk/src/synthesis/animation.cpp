@@ -2,6 +2,7 @@
 // it into frames of world-space joint positions (docs/contract.md, "bake --json").
 #include "synthesis/timeline.hpp"
 
+#include <doodle/json_text.hpp>
 #include <doodle/synthesis.hpp>
 
 #include <algorithm>
@@ -142,6 +143,7 @@ nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedF
   std::vector<std::string> names;
   for (JointId id : ids) names.emplace_back(to_string(id));
   nlohmann::json out_frames = nlohmann::json::array();
+  FreeJsonOnExit freed(out_frames);  // out of memory is an error (std::bad_alloc), not an abort
   for (const BakedFrame& frame : frames) {
     nlohmann::json joints = nlohmann::json::object();
     for (size_t k = 0; k < ids.size(); ++k) {
