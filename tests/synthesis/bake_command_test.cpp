@@ -1,6 +1,7 @@
 // `doodle bake --json FILE [--fps N]` end to end, and what `recognize --json` says synthesis did.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <doodle/geometry.hpp>
 
@@ -128,6 +129,36 @@ TEST(BakeCommand, ADoodleSpanningDaysIsALocatedErrorNotAnAllocation) {
     EXPECT_NE(err.find(file + ": motion: the doodle spans"), std::string::npos) << command << ": " << err;
   }
   std::filesystem::remove(file);
+}
+
+// An hour's bake at --fps 1000 was 19 GB of JSON: bake, export and render refuse more frames x
+// joints than an output may hold (exit 1, the frame count and the limit said, no file written),
+// while an hour at the default rate still bakes. A rate over 1000 stays a usage error.
+TEST(BakeCommand, AnOutputOfTooManyFramesIsRefusedWithTheFrameCount) {
+  require_doodle();
+  auto folder = std::filesystem::temp_directory_path() / ("doodle-frames-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(folder);
+  std::string file = (folder / "hour.json").string();
+  std::ofstream(file) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
+      "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
+  const std::string glb = (folder / "hour.glb").string(), frames = (folder / "frames").string();
+  for (std::string command : {std::string("bake --json"), "export -o " + glb, "render --size 64x64 -o " + frames}) {
+    std::string out, err;
+    EXPECT_EQ(run_command(doodle_executable() + " " + command + " --fps 1000 " + file, &out, &err), 1)
+        << command << ": " << err;
+    EXPECT_NE(err.find("doodle: error: " + file + ": --fps 1000 over "), std::string::npos) << command << ": " << err;
+    EXPECT_NE(err.find("frames of 19 joints, more than the 5000000 joint positions an output may hold (at most 263157 frames)"),
+              std::string::npos)
+        << command << ": " << err;
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << command << ": " << err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(glb));
+  EXPECT_FALSE(std::filesystem::exists(frames));
+  std::string out, err;
+  EXPECT_EQ(run_command(doodle_executable() + " bake --fps 1001 " + file, &out, &err), 2) << err;
+  EXPECT_EQ(run_command(doodle_executable() + " bake " + file, &out, &err), 0) << err;
+  EXPECT_NE(out.find("210001 frames at 60.00 fps"), std::string::npos) << out;
+  std::filesystem::remove_all(folder);
 }
 
 }  // namespace

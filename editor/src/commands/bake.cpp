@@ -40,6 +40,7 @@ int bake_in_scene(const Args& args, const std::string& path, const SketchFile& s
   auto animated = animate_in_scene_or_report(args, path, sketch, code);
   if (!animated) return code;
   const Animation& animation = animated->animated.animation;
+  if (auto size = check_output_size(animation, fps); !size) return report_error(args, path, size.error().text());
   std::vector<BakedFrame> flat = bake(animation, fps);
   if (auto finite = check_frames_finite(flat); !finite) return report_error(args, path, finite.error().text());
   std::vector<PlacedFrame> frames = place_frames(flat, animated->placement, animated->doodle,
@@ -64,6 +65,7 @@ int run(const Args& args) {
   auto animated = animate_scene_or_report(args, *path, *sketch, code);
   if (!animated) return code;
   const Animation& animation = animated->animation;
+  if (auto size = check_output_size(animation, *fps); !size) return report_error(args, *path, size.error().text());
   std::vector<BakedFrame> frames = bake(animation, *fps);
   if (auto finite = check_frames_finite(frames); !finite) return report_error(args, *path, finite.error().text());
   if (!args.has("--json")) return print_summary(frames, animated->recognition.motions, *fps, animation.duration(), "");

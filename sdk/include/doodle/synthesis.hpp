@@ -86,6 +86,16 @@ struct BakedFrame {
   Vec2 com{0, 0};  // centre of mass (center_of_mass of the pose), what a jump's height is drawn for
 };
 std::vector<BakedFrame> bake(const Animation& animation, double fps);
+// How many frames bake gives for `duration` seconds at `fps`.
+size_t baked_frame_count(double duration, double fps);
+
+// The most joint positions (frames x joints) one bake, export or render may produce: an hour (all
+// that animates) at the default 60 frames a second of the human's 19 joints is 4.1 million. An
+// hour's bake at --fps 1000 was 19 GB of JSON.
+constexpr size_t kMaxOutputJointPositions = 5'000'000;
+// An error when `animation` at `fps` is more frames x joints than kMaxOutputJointPositions, saying
+// how many frames that is and how many the limit allows.
+Result<bool> check_output_size(const Animation& animation, double fps);
 // An error naming the first frame (its time and motion) with a joint that is not a finite number
 // within 1e7 m: what a plugin or program gone wrong gives must never be written as a result.
 Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames);

@@ -128,6 +128,8 @@ Result<bool> render_animation(const AnimatedScene& scene, const std::string& sou
                               const RenderSettings& settings, const JobControl& control) {
   if (auto request = check_render_request(out_path, settings); !request) return request.error();
   if (settings.onion_ghosts > 0) return render_onion_still(scene, source, out_path, settings, control);
+  if (auto size = check_output_size(scene.animation, settings.fps); !size)
+    return make_error(source, size.error().text());
   RenderOutput kind = render_output_kind(out_path).value();
   std::string ffmpeg;
   if (kind != RenderOutput::png_folder) {

@@ -86,8 +86,7 @@ FootState Animation::foot_state(double t, int leg) const {
 std::vector<BakedFrame> bake(const Animation& animation, double fps) {
   std::vector<BakedFrame> frames;
   if (!(fps > 0) || !std::isfinite(fps)) return frames;
-  const double duration = animation.duration();
-  const size_t count = size_t(std::floor(duration * fps + 1e-6)) + 1;
+  const size_t count = baked_frame_count(animation.duration(), fps);
   frames.resize(count);
   Pose scratch;
   for (size_t i = 0; i < count; ++i) {
@@ -101,6 +100,27 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps) {
     frame.com = center_of_mass(animation.skeleton(), scratch);
   }
   return frames;
+}
+
+namespace {
+// bake's frame count in a double, which no rate wraps around.
+double frames_in(double duration, double fps) { return std::floor(duration * fps + 1e-6) + 1; }
+}  // namespace
+
+size_t baked_frame_count(double duration, double fps) { return size_t(frames_in(duration, fps)); }
+
+Result<bool> check_output_size(const Animation& animation, double fps) {
+  const size_t joints = std::max<size_t>(1, baked_joint_ids(animation.skeleton()).size());
+  const double frames = frames_in(animation.duration(), fps);
+  if (frames * double(joints) <= double(kMaxOutputJointPositions)) return true;
+  std::ostringstream message;
+  message << "--fps " << fps << " over " << animation.duration() << " s is ";
+  if (frames < 1e15) message << size_t(frames);
+  else message << frames;
+  message << " frames of " << joints << " joints, more than the " << kMaxOutputJointPositions
+          << " joint positions an output may hold (at most " << kMaxOutputJointPositions / joints
+          << " frames): lower --fps";
+  return make_error("", message.str());
 }
 
 Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames) {
