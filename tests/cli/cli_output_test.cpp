@@ -162,5 +162,41 @@ TEST_F(CliOutput, AHostileSketchUnderAMemoryLimitIsExitOneWithItsFileNamed) {
   }
 }
 
+// An output named where a FIFO, a device or a folder already is: render once replaced a FIFO
+// named x.mp4 with its video (exit 0), and a folder named x.mp4 was found only after every frame.
+// Each is refused, exit 1 with the output named, and left as it was.
+TEST_F(CliOutput, AnOutputWhereAFifoOrAFolderIsIsRefusedAndLeftAlone) {
+  std::vector<std::string> commands;
+  for (const char* name : {"pipe.mp4", "pipe.gif", "pipe.glb", "pipe.bvh", "pipe.png"}) {
+    std::string target = (dir_ / name).string();
+    ASSERT_EQ(::mkfifo(target.c_str(), 0600), 0) << target;
+    std::string ext = fs::path(name).extension().string();
+    if (ext == ".glb" || ext == ".bvh")
+      commands.push_back("export " + shell_quoted(sketch_) + " -o " + shell_quoted(target));
+    else if (ext == ".png")
+      commands.push_back("render --onion 2 --size 64x64 " + shell_quoted(sketch_) + " -o " + shell_quoted(target));
+    else
+      commands.push_back("render --size 64x64 " + shell_quoted(sketch_) + " -o " + shell_quoted(target));
+  }
+  std::string folder = (dir_ / "folder.mp4").string();
+  fs::create_directory(folder);
+  commands.push_back("render --size 64x64 " + shell_quoted(sketch_) + " -o " + shell_quoted(folder));
+  commands.push_back("export " + shell_quoted(sketch_) + " -o /dev/null/x.glb");
+  for (const std::string& command : commands) {
+    std::string out, err;
+    EXPECT_EQ(doodle(command, &out, &err), 1) << command << ": " << err;
+    EXPECT_NE(err.find("doodle: error: "), std::string::npos) << command << ": " << err;
+    EXPECT_EQ(err.find("internal error"), std::string::npos) << command << ": " << err;
+  }
+  for (const char* name : {"pipe.mp4", "pipe.gif", "pipe.glb", "pipe.bvh", "pipe.png"}) {
+    struct stat st {};
+    ASSERT_EQ(::lstat((dir_ / name).c_str(), &st), 0) << name;
+    EXPECT_TRUE(S_ISFIFO(st.st_mode)) << name << " is no longer the FIFO";
+  }
+  EXPECT_TRUE(fs::is_directory(folder));
+  EXPECT_TRUE(fs::is_empty(folder));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir_), fs::directory_iterator()), 7) << "no temporary is left";
+}
+
 }  // namespace
 }  // namespace doodle::test

@@ -14,6 +14,13 @@ namespace doodle {
 // what failed. A file that is replaced keeps its permission bits.
 Result<bool> write_file_atomically(const std::string& path, std::string_view bytes);
 
+// Whether `path` may be replaced by a file doodle writes: it is absent, or a regular file (a link
+// to one counts). A directory, a device (/dev/full), a FIFO or a socket in the way is refused
+// ("cannot write: it is not a regular file"), so that it is left as it was: a rename over it would
+// put a file where the device or the pipe was. Outputs check before the work, and again just
+// before they move into place.
+Result<bool> check_replaceable_file(const std::string& path);
+
 // The bytes of a regular file of at most max_bytes; a folder, a pipe or a device is refused
 // before it is opened ("is a folder, not a <what>"). Errors are located at `path`.
 Result<std::string> read_text_file(const std::string& path, size_t max_bytes, const std::string& what);

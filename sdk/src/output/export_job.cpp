@@ -12,6 +12,7 @@ Result<bool> export_animation_file(const Animation& animation, const std::string
   if (!format)
     return make_error(out_path,
                       std::string("cannot tell the format: OUT must end in one of ") + supported_export_extensions());
+  if (auto replaceable = check_replaceable_file(out_path); !replaceable) return replaceable.error();
   if (auto size = check_output_size(animation, fps); !size) return make_error(source, size.error().text());
   auto bytes = export_animation(animation, *format, fps);
   if (!bytes) return make_error(source, bytes.error().text());

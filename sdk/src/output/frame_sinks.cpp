@@ -53,6 +53,7 @@ class VideoSink : public FrameSink {
  public:
   static Result<std::unique_ptr<FrameSink>> start(const std::string& ffmpeg, const std::string& out, RenderOutput kind,
                                                   int width, int height, double fps) {
+    if (auto replaceable = check_replaceable_file(out); !replaceable) return replaceable.error();
     std::unique_ptr<VideoSink> sink(new VideoSink());
     sink->out_ = out;
     // ffmpeg reads a name as a URL ("a:b.gif" names protocol "a", "file:sub/x.gif" is sub/x.gif)
@@ -115,6 +116,10 @@ class VideoSink : public FrameSink {
     if (std::string problem = check_partial(); !problem.empty()) {
       abandon();
       return problem;
+    }
+    if (auto replaceable = check_replaceable_file(out_); !replaceable) {  // a FIFO made during the render
+      abandon();
+      return replaceable.error().message;
     }
     std::error_code error;
     fs::rename(partial_, out_, error);

@@ -13,13 +13,20 @@
 
 namespace doodle {
 
-Result<bool> write_file_atomically(const std::string& path, std::string_view bytes) {
+Result<bool> check_replaceable_file(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code error;
-  if (fs::is_directory(path, error)) return make_error(path, "cannot write: it is a directory");
+  auto status = fs::status(path, error);
+  if (fs::is_directory(status)) return make_error(path, "cannot write: it is a directory");
   // A device, FIFO or socket is not a file to replace (rename would remove /dev/full itself).
-  if (fs::exists(path, error) && !fs::is_regular_file(path, error))
+  if (fs::exists(status) && !fs::is_regular_file(status))
     return make_error(path, "cannot write: it is not a regular file");
+  return true;
+}
+
+Result<bool> write_file_atomically(const std::string& path, std::string_view bytes) {
+  namespace fs = std::filesystem;
+  if (auto replaceable = check_replaceable_file(path); !replaceable) return replaceable;
   fs::path folder = fs::path(path).parent_path();
   if (folder.empty()) folder = ".";
   std::string pattern = (folder / ("." + fs::path(path).filename().string() + ".tmp-XXXXXX")).string();
@@ -52,6 +59,10 @@ Result<bool> write_file_atomically(const std::string& path, std::string_view byt
     return fail("flushing to disk", code);
   }
   if (::close(fd) != 0) return fail("closing", errno);
+  if (auto replaceable = check_replaceable_file(path); !replaceable) {  // it may have come since
+    ::unlink(name.data());
+    return replaceable;
+  }
   if (::rename(name.data(), path.c_str()) != 0) return fail("replacing the file", errno);
   if (int dir = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY); dir >= 0) {
     ::fsync(dir);  // best effort: some file systems refuse fsync on a folder
