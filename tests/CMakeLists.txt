@@ -66,6 +66,12 @@ foreach(hostile crash_init crash_identify hang_identify exit_init fragile)
   # A real fault, not a sanitizer's report of one (DOODLE_SANITIZE): the trial must see the signal.
   target_compile_options(test_plugin_${hostile} PRIVATE -fno-sanitize=all)
 endforeach()
+# Plugins that write lines of their own on the trial's report pipe (one source, two behaviours).
+foreach(forged forged_report flood_report)
+  doodle_test_plugin(${forged} forged_report.cpp)
+  target_compile_definitions(test_plugin_${forged} PRIVATE FORGED_NAME="${forged}")
+endforeach()
+target_compile_definitions(test_plugin_flood_report PRIVATE FORGED_FLOOD)
 # The plugin host's tests also load modules directly, as a host of another minor would.
 if(TARGET vocabulary_tests)
   target_include_directories(vocabulary_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)

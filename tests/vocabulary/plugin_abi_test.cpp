@@ -206,6 +206,39 @@ TEST_F(PluginAbiTest, AThresholdAPluginMisspellsIsNamedInAWarningAtLoad) {
       << lines[0];
 }
 
+// The trial child reports threshold names filtered and bounded; a plugin can write lines of its
+// own on the pipe it inherits, so the parent holds them to the same: at most 16 names, each at
+// most 64 of letters, digits, '_', '-' (any other byte a '?'). One that floods the pipe is refused.
+TEST_F(PluginAbiTest, LinesAPluginForgesOnItsTrialReportAreHeldToWhatTheHostReports) {
+  auto v = load(R"({"plugins": ["forged_report"]})");
+  ASSERT_TRUE(v);
+  ASSERT_TRUE(v->errors.empty()) << all_errors(v->errors);
+  std::vector<std::string> lines = lines_of(v->plugin_messages);
+  EXPECT_EQ(lines.size(), kMaxUnknownThresholds);
+  const std::string prefix = "reads the threshold '";
+  for (const std::string& line : lines) {
+    size_t at = line.find(prefix);
+    ASSERT_NE(at, std::string::npos) << line;
+    std::string name = line.substr(at + prefix.size());
+    name = name.substr(0, name.find('\''));
+    EXPECT_FALSE(name.empty()) << line;
+    EXPECT_LE(name.size(), 64u) << line;
+    EXPECT_EQ(name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-?"),
+              std::string::npos)
+        << line;
+  }
+  EXPECT_NE(std::find_if(lines.begin(), lines.end(),
+                         [](const std::string& line) { return line.find("'??????etc?passwd'") != std::string::npos; }),
+            lines.end());
+
+  auto flooded = load(R"({"plugins": ["flood_report"]})");
+  ASSERT_TRUE(flooded);
+  EXPECT_NE(all_errors(flooded->errors).find("wrote more than 65536 bytes on its trial run's report pipe"),
+            std::string::npos)
+      << all_errors(flooded->errors);
+  EXPECT_FALSE(has_motion(flooded->motions, "forged"));
+}
+
 TEST_F(PluginAbiTest, TheBundledPluginsReadOnlyThresholdsRecognitionHas) {
   auto v = load(R"({"plugins": ["locomotion", "jumps", "flips", "gymnastics", "mechbot"]})");
   ASSERT_TRUE(v);

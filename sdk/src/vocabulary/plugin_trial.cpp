@@ -29,7 +29,9 @@ namespace {
 
 constexpr char kPassed[] = "OK\n";
 constexpr char kUnknownThreshold[] = "T ";  // a report line naming a threshold recognition lacks
-constexpr size_t kMaxReport = 1 << 16;  // a plugin that writes on the pipe cannot grow it further
+// The most the parent reads of the report: a plugin can write on the pipe it inherits, and one that
+// writes more is refused instead of read on until the deadline.
+constexpr size_t kMaxReport = 1 << 16;
 
 // A few ordinary words, as the recognizer would measure them: a walking step, a jump arc, a front
 // flip (one loop at the top), a straight stroke along the ground. Every motion is asked about
@@ -52,6 +54,16 @@ std::vector<doodle_gesture> trial_gestures() {
           arc("h", 0.4, 0.0, 0, "stand")};
 }
 
+// A threshold name as a message may show it: at most 64 of letters, digits, '_' and '-', any other
+// byte a '?'. The name comes from a plugin's string in the child and from the pipe in the parent
+// (where the plugin may have written lines of its own): neither is trusted to be short or printable.
+std::string printable_threshold_name(std::string_view name) {
+  std::string shown;
+  for (size_t i = 0; i < name.size() && name[i] && i < 64; ++i)
+    shown += std::isalnum(static_cast<unsigned char>(name[i])) || name[i] == '_' || name[i] == '-' ? name[i] : '?';
+  return shown;
+}
+
 // Recognition's default thresholds, by name, as plugins read them; the names asked for that are
 // not among them are kept, so that the loader can warn the plugin's author.
 struct TrialThresholds {
@@ -62,15 +74,8 @@ struct TrialThresholds {
     const auto* self = static_cast<const TrialThresholds*>(context);
     auto it = self->values.find(std::string_view(name));
     if (it != self->values.end()) return it->second;
-    if (self->unknown.size() < kMaxUnknownThresholds) self->unknown.insert(printable_name(name));
+    if (self->unknown.size() < kMaxUnknownThresholds) self->unknown.insert(printable_threshold_name(name));
     return fallback;
-  }
-  // The name as a message may show it: a plugin's string is not trusted to be short or printable.
-  static std::string printable_name(const char* name) {
-    std::string shown;
-    for (size_t i = 0; name[i] && i < 64; ++i)
-      shown += std::isalnum(static_cast<unsigned char>(name[i])) || name[i] == '_' || name[i] == '-' ? name[i] : '?';
-    return shown;
   }
 };
 
@@ -100,23 +105,30 @@ struct TrialThresholds {
   ::_exit(written == ssize_t(sizeof kPassed - 1) ? 0 : 1);
 }
 
+// The longest call text a refusal quotes: a plugin may forge the lines that announce its calls.
+constexpr size_t kMaxCallText = 160;
+
 // The last call the child announced ("in identify of motion 'y'"), or where it was otherwise.
 std::string last_call(const std::string& report) {
   std::string call = "before its first call";
   std::istringstream lines(report);
   for (std::string line; std::getline(lines, line);)
-    if (line.rfind("C ", 0) == 0) call = line.substr(2);
+    if (line.rfind("C ", 0) == 0) call = line.substr(2, kMaxCallText);
   return call;
 }
 
-// The thresholds the child reported its motions asked for and recognition lacks.
+// The thresholds the child reported its motions asked for and recognition lacks, held to what the
+// child itself reports (printable_threshold_name, at most kMaxUnknownThresholds, each once): the
+// plugin may have written lines of its own on the pipe.
 std::vector<std::string> unknown_thresholds(const std::string& report) {
-  std::vector<std::string> names;
+  std::set<std::string, std::less<>> names;
   std::istringstream lines(report);
-  for (std::string line; std::getline(lines, line);)
-    if (line.rfind(kUnknownThreshold, 0) == 0 && names.size() < kMaxUnknownThresholds)
-      names.push_back(line.substr(sizeof kUnknownThreshold - 1));
-  return names;
+  for (std::string line; std::getline(lines, line) && names.size() < kMaxUnknownThresholds;)
+    if (line.rfind(kUnknownThreshold, 0) == 0) {
+      std::string name = printable_threshold_name(std::string_view(line).substr(sizeof kUnknownThreshold - 1));
+      if (!name.empty()) names.insert(std::move(name));
+    }
+  return {names.begin(), names.end()};
 }
 
 std::string seconds_text(double seconds) {
@@ -150,8 +162,8 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
     return int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - clock::now()).count());
   };
   std::string report;
-  bool passed = false;
-  while (!passed) {
+  bool passed = false, flooded = false;
+  while (!passed && !flooded) {
     int left = ms_left();
     if (left <= 0) break;
     pollfd readable{pipe_fds[0], POLLIN, 0};
@@ -162,8 +174,9 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
     ssize_t n = ::read(pipe_fds[0], buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;  // end of file: the child closed it or died
-    if (report.size() < kMaxReport) report.append(buffer, size_t(n));
-    passed = report.size() >= sizeof kPassed - 1 &&
+    report.append(buffer, size_t(n));
+    flooded = report.size() > kMaxReport;
+    passed = !flooded && report.size() >= sizeof kPassed - 1 &&
              report.compare(report.size() - (sizeof kPassed - 1), sizeof kPassed - 1, kPassed) == 0;
   }
   ::close(pipe_fds[0]);
@@ -175,7 +188,7 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
     pid_t done = ::waitpid(child, &status, WNOHANG);
     if (done == child) break;
     if (done < 0 && errno != EINTR) return refused(make_error(path, label + " could not be tried (waitpid failed)"));
-    if (ms_left() <= 0) {
+    if (ms_left() <= 0 || flooded) {
       ::kill(child, SIGKILL);
       while (::waitpid(child, &status, 0) < 0 && errno == EINTR) {}
       stopped = true;
@@ -184,6 +197,10 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
   }
   const std::string call = last_call(report);
+  if (flooded)
+    return refused(make_error(path, label + " wrote more than " + std::to_string(kMaxReport) +
+                                        " bytes on its trial run's report pipe (stopped " + call +
+                                        "), so it is not loaded"));
   if (stopped)
     return refused(make_error(path, label + " did not finish its trial run within " + seconds_text(kPluginTrialSeconds) +
                                 " s (stopped " + call + "), so it is not loaded"));
