@@ -53,7 +53,7 @@ function(doodle_test_plugin name source)
   endforeach()
 endfunction()
 foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
-               abi_one.cpp old_style.cpp lifecycle.c misspelled_threshold.cpp)
+               abi_one.cpp old_style.cpp lifecycle.c misspelled_threshold.cpp swapper.cpp)
   get_filename_component(broken ${source} NAME_WE)
   doodle_test_plugin(${broken} ${source})
 endforeach()

@@ -161,6 +161,34 @@ TEST_F(Trust, AnApprovedPluginLoadsUntilItsFileChanges) {
   EXPECT_FALSE(plugin_is_approved(module)) << "a same-size swap with its old time restored";
 }
 
+// The bytes approved are the bytes loaded: the module is opened once, hashed from that descriptor
+// and loaded from it (/proc/self/fd/N). A plugin whose trial run swaps its file for other code
+// once had that code loaded by the path, never approved; the approved bytes load instead.
+TEST_F(Trust, AnApprovedPluginSwappedAfterItsCheckLoadsTheBytesThatWereApproved) {
+  fs::create_directories(root / "plugins");
+  fs::copy_file(test::binary_path("test-plugins/swapper.so"), root / "plugins/swapper.so");
+  fs::copy_file(test::binary_path("test-plugins/marker.so"), root / "plugins/other-code");
+  ::setenv("DOODLE_PLUGIN_PATH", (root / "plugins").c_str(), 1);
+  const std::string module = (root / "plugins/swapper.so").string();
+  ASSERT_TRUE(approve_plugin(module));
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["swapper"]})");
+  ::setenv("DOODLE_TEST_SWAP_FROM", (root / "plugins/other-code").c_str(), 1);
+  ::setenv("DOODLE_TEST_SWAP_TO", module.c_str(), 1);
+  auto v = load_vocabulary("mine");
+  ::unsetenv("DOODLE_TEST_SWAP_FROM");
+  ::unsetenv("DOODLE_TEST_SWAP_TO");
+  ASSERT_TRUE(v) << v.error().text();
+  EXPECT_FALSE(fs::exists(root / "plugins/other-code")) << "the trial run swapped the file";
+  EXPECT_TRUE((*v)->unapproved_plugins.empty()) << all_errors(**v);
+  EXPECT_FALSE(marker_ran()) << "the code swapped in after the approval ran";
+  std::vector<std::string> motions;
+  for (const auto& motion : (*v)->motions) motions.push_back(motion->name);
+  EXPECT_NE(std::find(motions.begin(), motions.end(), "swapped"), motions.end()) << "the approved module loads" << all_errors(**v) << " motions: " << ::testing::PrintToString(motions)
+      << " plugins: " << ::testing::PrintToString((*v)->plugin_paths);
+  EXPECT_EQ(std::find(motions.begin(), motions.end(), "marked"), motions.end());
+  EXPECT_FALSE(plugin_is_approved(module)) << "what is there now is other code";
+}
+
 TEST_F(Trust, ThePolicyLoadsAnUnapprovedPluginOnlyWhenAsked) {
   make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["marker"]})");
   PluginPolicy everything;

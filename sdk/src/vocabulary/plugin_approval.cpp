@@ -1,7 +1,8 @@
 // The user's plugin approvals (approved-plugins.json in the config folder): a module is approved
 // as the file it was when approved (canonical path, size and the SHA-256 of its bytes), so
 // replacing an approved module with other code asks again, whatever its size and times say (a
-// probe replaced one with code of the same size and put its old modification time back).
+// probe replaced one with code of the same size and put its old modification time back). The
+// bytes hashed are read from the descriptor the module is then loaded from (ModuleFile).
 #include <doodle/files.hpp>
 #include <doodle/json_text.hpp>
 #include <doodle/vocabulary.hpp>
@@ -9,11 +10,15 @@
 #include <openssl/evp.h>
 
 #include <array>
+#include <cerrno>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <sys/stat.h>
+#include <unistd.h>
+
+#include "vocabulary/plugin_host.hpp"
 
 namespace doodle {
 namespace fs = std::filesystem;
@@ -28,19 +33,23 @@ fs::path approvals_file() {
   return {};
 }
 
-// The SHA-256 of a file's bytes in hex, or empty when it cannot be read.
-std::string sha256_of_file(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {};
+// The SHA-256 of the bytes of the file open as `fd` in hex (read from its start with pread, so the
+// descriptor can be loaded from after), or empty when it cannot be read.
+std::string sha256_of_descriptor(int fd) {
   EVP_MD_CTX* context = EVP_MD_CTX_new();
   if (!context) return {};
   bool ok = EVP_DigestInit_ex(context, EVP_sha256(), nullptr) == 1;
   std::array<char, 1 << 16> buffer;
-  while (ok && in) {
-    in.read(buffer.data(), buffer.size());
-    if (in.gcount() > 0) ok = EVP_DigestUpdate(context, buffer.data(), static_cast<size_t>(in.gcount())) == 1;
+  for (off_t offset = 0; ok;) {
+    ssize_t n = ::pread(fd, buffer.data(), buffer.size(), offset);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      ok = n == 0;
+      break;
+    }
+    ok = EVP_DigestUpdate(context, buffer.data(), static_cast<size_t>(n)) == 1;
+    offset += n;
   }
-  ok = ok && in.eof();
   std::array<unsigned char, EVP_MAX_MD_SIZE> digest{};
   unsigned int length = 0;
   ok = ok && EVP_DigestFinal_ex(context, digest.data(), &length) == 1;
@@ -52,15 +61,21 @@ std::string sha256_of_file(const fs::path& path) {
   return text;
 }
 
-// The identity of a module file as approved: empty when it cannot be read.
-json module_identity(const std::string& module_path) {
+// The identity of a module file as approved, its bytes those of `fd`: empty when it cannot be read.
+json module_identity(const std::string& module_path, int fd) {
   std::error_code error;
   fs::path canonical = fs::canonical(module_path, error);
   struct stat info {};
-  if (error || ::stat(canonical.c_str(), &info) != 0 || !S_ISREG(info.st_mode)) return json();
-  std::string digest = sha256_of_file(canonical);
+  if (error || ::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return json();
+  std::string digest = sha256_of_descriptor(fd);
   if (digest.empty()) return json();
   return {{"path", canonical.string()}, {"size", static_cast<long long>(info.st_size)}, {"sha256", digest}};
+}
+
+// The identity of the module file at `module_path` as it is now.
+json module_identity(const std::string& module_path) {
+  auto file = ModuleFile::open(module_path);
+  return file ? module_identity(module_path, file->fd()) : json();
 }
 
 json read_approvals() {
@@ -79,7 +94,12 @@ json read_approvals() {
 }  // namespace
 
 bool plugin_is_approved(const std::string& module_path) {
-  json identity = module_identity(module_path);
+  auto file = ModuleFile::open(module_path);
+  return file && module_is_approved(module_path, file->fd());
+}
+
+bool module_is_approved(const std::string& module_path, int fd) {
+  json identity = module_identity(module_path, fd);
   if (identity.is_null()) return false;
   for (const auto& entry : read_approvals())
     if (entry == identity) return true;

@@ -8,12 +8,17 @@
 #include <doodle/printable_text.hpp>
 
 #include <dlfcn.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <map>
 #include <mutex>
 #include <optional>
 
@@ -216,14 +221,66 @@ std::string PluginMessage::line() const {
   return "plugin " + plugin + ": " + label + text;
 }
 
-PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
-  PluginTrial trial = run_plugin_trial(path, host_abi);
+Result<ModuleFile> ModuleFile::open(const std::string& path) {
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) return make_error(path, std::string("cannot open: ") + std::strerror(errno));
+  ModuleFile file(fd);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode)) return make_error(path, "is not a regular file");
+  return file;
+}
+
+ModuleFile& ModuleFile::operator=(ModuleFile&& other) noexcept {
+  std::swap(fd_, other.fd_);
+  return *this;
+}
+
+ModuleFile::~ModuleFile() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+namespace {
+
+// dlopen of the module at `path`, from `fd` where one is given and /proc shows it (Linux): the
+// bytes loaded are those the approval hashed, whatever the path names by now.
+void* open_module(const std::string& path, int fd) {
+  if (fd < 0) return dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) return nullptr;
+  // dlopen knows a module by every name it was given, and "/proc/self/fd/N" names whatever N is
+  // when it is next opened: once given, a name's descriptor stays open for the life of the process
+  // (modules are never unloaded), one per module file, which is opened by it only once.
+  static std::mutex mutex;
+  static std::map<std::pair<dev_t, ino_t>, void*> loaded;
+  std::lock_guard lock(mutex);
+  if (auto it = loaded.find({info.st_dev, info.st_ino}); it != loaded.end()) return it->second;
+  int held = ::fcntl(fd, F_DUPFD_CLOEXEC, 0);
+  if (held < 0) return nullptr;
+  std::string name = "/proc/self/fd/" + std::to_string(held);
+  if (::access(name.c_str(), R_OK) != 0) {
+    ::close(held);
+    return dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);  // no /proc: the path, as before
+  }
+  void* handle = dlopen(name.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!handle) {
+    ::close(held);  // a failed dlopen keeps no name
+    return nullptr;
+  }
+  loaded.emplace(std::pair{info.st_dev, info.st_ino}, handle);
+  return handle;
+}
+
+}  // namespace
+
+PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi,
+                                  int fd) {
+  PluginTrial trial = run_plugin_trial(path, host_abi, fd);
   if (trial.refusal) {
     PluginLoadResult result;
     result.errors.push_back(std::move(*trial.refusal));
     return result;
   }
-  PluginLoadResult result = load_plugin_module(path, taken, host_abi);
+  PluginLoadResult result = load_plugin_module(path, taken, host_abi, fd);
   if (result.plugin)
     for (const std::string& name : trial.unknown_thresholds)
       result.messages.push_back({result.plugin->name, path, PluginMessage::Severity::warning,
@@ -233,7 +290,8 @@ PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std
   return result;
 }
 
-PluginLoadResult load_plugin_module(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi) {
+PluginLoadResult load_plugin_module(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi,
+                                    int fd) {
   PluginLoadResult result;
   const std::string label = plugin_label(path);
   // Modules stay loaded for the life of the process: their callbacks are referenced by motions.
@@ -241,7 +299,7 @@ PluginLoadResult load_plugin_module(const std::string& path, const std::vector<s
   {
     const PluginCall loading{label.c_str(), "while its module was loaded"};
     PluginCallScope running(loading);
-    handle = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+    handle = open_module(path, fd);
   }
   if (!handle) {
     const char* why = dlerror();

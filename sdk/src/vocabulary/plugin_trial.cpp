@@ -79,14 +79,14 @@ struct TrialThresholds {
   }
 };
 
-[[noreturn]] void run_trial_child(int report_fd, const std::string& path, PluginAbi host) {
+[[noreturn]] void run_trial_child(int report_fd, const std::string& path, PluginAbi host, int fd) {
   report_plugin_calls_to(report_fd);
   // What the plugin prints during its trial is not the user's business; its real run shows it.
   if (int null = ::open("/dev/null", O_WRONLY); null >= 0) {
     ::dup2(null, 1);
     ::dup2(null, 2);
   }
-  PluginLoadResult loaded = load_plugin_module(path, {}, host);
+  PluginLoadResult loaded = load_plugin_module(path, {}, host, fd);  // fd: inherited across fork
   TrialThresholds thresholds;
   const RecognitionThresholds defaults;
   for (const RecognitionThresholdName& named : recognition_threshold_table())
@@ -140,7 +140,7 @@ std::string seconds_text(double seconds) {
 PluginTrial refused(Diagnostic why) { return {std::move(why), {}}; }
 
 // Runs the trial.
-PluginTrial run_trial(const std::string& path, PluginAbi host) {
+PluginTrial run_trial(const std::string& path, PluginAbi host, int fd) {
   const std::string label = plugin_label(path);
   int pipe_fds[2];
   if (::pipe2(pipe_fds, O_CLOEXEC) != 0)
@@ -153,7 +153,7 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
   }
   if (child == 0) {
     ::close(pipe_fds[0]);
-    run_trial_child(pipe_fds[1], path, host);
+    run_trial_child(pipe_fds[1], path, host, fd);
   }
   ::close(pipe_fds[1]);
   using clock = std::chrono::steady_clock;
@@ -216,12 +216,12 @@ PluginTrial run_trial(const std::string& path, PluginAbi host) {
 
 }  // namespace
 
-PluginTrial run_plugin_trial(const std::string& path, PluginAbi host) {
+PluginTrial run_plugin_trial(const std::string& path, PluginAbi host, int fd) {
   // A module tried once is not tried again while it is the same file.
   struct stat info{};
-  if (::stat(path.c_str(), &info) != 0) return {};  // dlopen will say why it cannot load
+  if ((fd >= 0 ? ::fstat(fd, &info) : ::stat(path.c_str(), &info)) != 0) return {};  // dlopen will say why
   std::ostringstream key;
-  key << path << '\n' << info.st_size << '\n' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec << '\n'
+  key << path << '\n' << info.st_dev << ':' << info.st_ino << '\n' << info.st_size << '\n' << info.st_mtim.tv_sec << '.' << info.st_mtim.tv_nsec << '\n'
       << host.major << '.' << host.minor;
   static std::mutex mutex;
   static std::map<std::string, PluginTrial> tried;
@@ -229,7 +229,7 @@ PluginTrial run_plugin_trial(const std::string& path, PluginAbi host) {
     std::lock_guard lock(mutex);
     if (auto it = tried.find(key.str()); it != tried.end()) return it->second;
   }
-  PluginTrial verdict = run_trial(path, host);
+  PluginTrial verdict = run_trial(path, host, fd);
   std::lock_guard lock(mutex);
   tried.emplace(key.str(), verdict);
   return verdict;

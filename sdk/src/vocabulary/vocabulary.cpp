@@ -77,9 +77,15 @@ void load_named_plugin(Vocabulary& vocabulary, const std::string& name, const st
     vocabulary.errors.push_back(module.error());
     return;
   }
+  // Opened once: what is approved by its hash is what the trial and dlopen load (ModuleFile).
+  auto opened = ModuleFile::open(*module);
+  if (!opened) {
+    vocabulary.errors.push_back(opened.error());
+    return;
+  }
   bool approved = is_bundled_plugin(*module) || policy.allow_all ||
                   std::find(policy.approved.begin(), policy.approved.end(), *module) != policy.approved.end() ||
-                  (policy.use_stored_approvals && plugin_is_approved(*module));
+                  (policy.use_stored_approvals && module_is_approved(*module, opened->fd()));
   if (!approved) {
     vocabulary.unapproved_plugins.push_back({name, *module});
     vocabulary.errors.push_back(make_error(*module, "plugin '" + name +
@@ -87,7 +93,7 @@ void load_named_plugin(Vocabulary& vocabulary, const std::string& name, const st
                                                         "program; approve it in the editor, or pass --allow-plugins"));
     return;
   }
-  PluginLoadResult loaded = load_plugin_file(*module, taken);
+  PluginLoadResult loaded = load_plugin_file(*module, taken, {}, opened->fd());
   for (auto& e : loaded.errors) vocabulary.errors.push_back(std::move(e));
   for (auto& m : loaded.messages) vocabulary.plugin_messages.push_back(std::move(m));
   if (loaded.plugin) vocabulary.loaded_plugins.push_back(std::move(loaded.plugin));
