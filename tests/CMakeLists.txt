@@ -53,7 +53,7 @@ function(doodle_test_plugin name source)
   endforeach()
 endfunction()
 foreach(source wrong_abi.cpp missing_symbol.cpp bad_motions.cpp refuses.cpp marker.cpp newer_minor.cpp
-               abi_one.cpp old_style.cpp lifecycle.c misspelled_threshold.cpp)
+               abi_one.cpp old_style.cpp lifecycle.c misspelled_threshold.cpp swapper.cpp)
   get_filename_component(broken ${source} NAME_WE)
   doodle_test_plugin(${broken} ${source})
 endforeach()
@@ -66,6 +66,12 @@ foreach(hostile crash_init crash_identify hang_identify exit_init fragile)
   # A real fault, not a sanitizer's report of one (DOODLE_SANITIZE): the trial must see the signal.
   target_compile_options(test_plugin_${hostile} PRIVATE -fno-sanitize=all)
 endforeach()
+# Plugins that write lines of their own on the trial's report pipe (one source, two behaviours).
+foreach(forged forged_report flood_report)
+  doodle_test_plugin(${forged} forged_report.cpp)
+  target_compile_definitions(test_plugin_${forged} PRIVATE FORGED_NAME="${forged}")
+endforeach()
+target_compile_definitions(test_plugin_flood_report PRIVATE FORGED_FLOOD)
 # The plugin host's tests also load modules directly, as a host of another minor would.
 if(TARGET vocabulary_tests)
   target_include_directories(vocabulary_tests PRIVATE ${PROJECT_SOURCE_DIR}/sdk/src)
