@@ -103,6 +103,10 @@ TEST(Vocabulary, MechbotHasItsOwnGaitsAndTheHumanMotionsItCanDo) {
   for (const char* gone : {"tiptoe", "stomp_walk", "stomp_in_place", "hop", "tuck_jump", "flip_twist", "butterfly",
                            "front_handspring"})
     EXPECT_FALSE(has_motion(*mechbot, gone)) << gone;
+  // `vocab show` names those its plugins registered and it left out (the rest are not loaded).
+  EXPECT_EQ(mechbot->left_out, (std::vector<std::string>{"tiptoe", "stomp_walk", "stomp_in_place", "hop",
+                                                         "tuck_jump", "flip_twist"}));
+  EXPECT_TRUE(load("human")->left_out.empty());
   EXPECT_TRUE(mechbot->programs.contains("hold")) << "the filler comes from the human's programs";
 }
 

@@ -56,6 +56,7 @@ nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
           {"plugins", vocabulary.plugin_names},
           {"plugin_files", vocabulary.plugin_paths},
           {"motions", motions},
+          {"left_out", vocabulary.left_out},
           {"thresholds", vocabulary.threshold_values},
           {"gesture_examples", gestures},
           {"errors", errors}};
@@ -84,6 +85,11 @@ int show(const Args& args) {
     for (const auto& motion : v.motions)
       std::cout << "  " << motion->name << (motion->has_backward ? " (+backward)" : "") << "  ["
                 << motion->plugin << "]  " << motion->expression << "  " << motion->summary << "\n";
+    if (!v.left_out.empty()) {
+      std::cout << "\nleft out (registered by its plugins, not used):";
+      for (const auto& name : v.left_out) std::cout << " " << name;
+      std::cout << "\n";
+    }
     std::cout << "\nthresholds:\n";
     for (const auto& info : threshold_table())
       std::cout << "  " << info.name << " = " << v.threshold_values.at(info.name) << "  (" << info.doc << ")\n";

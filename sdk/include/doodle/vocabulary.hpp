@@ -56,6 +56,7 @@ struct Vocabulary : MotionVocabulary {
   SceneThresholds scene_thresholds;  // sketching over a 3D scene (scene_thresholds.hpp)
   std::map<std::string, double> threshold_values;  // every threshold by name, as loaded
   std::vector<std::string> plugin_names;
+  std::vector<std::string> left_out;               // motions its plugins registered that it does without
   std::vector<std::string> plugin_paths;           // resolved shared modules that loaded
   std::vector<std::shared_ptr<LoadedPlugin>> loaded_plugins;  // one per plugin whose init succeeded
   std::vector<PluginMessage> plugin_messages;      // what the plugins logged while loading, in order

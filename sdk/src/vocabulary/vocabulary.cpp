@@ -228,6 +228,7 @@ void leave_out_motions(Vocabulary& vocabulary, const json& root, const std::stri
       continue;
     }
     motions.erase(found);
+    vocabulary.left_out.push_back(name);
   }
 }
 
