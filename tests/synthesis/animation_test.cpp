@@ -159,6 +159,31 @@ TEST(Animation, ALandingBendsDeeperTheHigherTheFall) {
   }
 }
 
+// A backward variant plays its program's "backward" keys: the body leans the other way (into
+// its travel), and a backward walk swings the arms the other way round.
+TEST(Animation, BackwardVariantsLeanTheOtherWay) {
+  Skeleton human = make_preset_human();
+  auto lean_at = [&](const Motion& m, double t) {
+    Animation animation = make(human, {m});
+    auto joints = joints_at(animation, t);
+    return joints[size_t(JointId::neck)].x - joints[size_t(JointId::hip)].x;
+  };
+  // The jump in mid-rise, the walk at its push off.
+  Motion jump = make_motion("jump", 0, 1.2, 0, 1.4, 0.9), back_jump = make_motion("jump", 0, -1.2, 0, 1.4, 0.9);
+  double rise = 0.5 * jump.t_apex;
+  EXPECT_GT(lean_at(jump, rise), 0.02) << "a jump forward leans forward";
+  EXPECT_LT(lean_at(back_jump, rise), -0.02) << "a jump backward leans backward";
+  Motion walk = make_motion("walk", 0, 0.7, 0, 0.8, 0.15), back_walk = make_motion("walk", 0, -0.7, 0, 0.8, 0.15);
+  EXPECT_GT(lean_at(walk, 0.1), 0.0);
+  EXPECT_LT(lean_at(back_walk, 0.1), 0.0);
+  auto wrist_ahead = [&](const Motion& m) {
+    Animation animation = make(human, {m});
+    auto joints = joints_at(animation, 0.1);
+    return joints[size_t(JointId::right_wrist)].x - joints[size_t(JointId::right_shoulder)].x;
+  };
+  EXPECT_LT(wrist_ahead(walk) * wrist_ahead(back_walk), 0) << "the arms swing the other way round";
+}
+
 TEST(StageTiming, AJumpDrawnTooFastIsCompressedAndSaysSoOneDrawnSlowlyIsNot) {
   Skeleton human = make_preset_human();
   Animation quick = make(human, {make_motion("jump", 0, 1.4, 0, 0.45, 1.5)});

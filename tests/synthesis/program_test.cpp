@@ -54,6 +54,13 @@ TEST(Programs, StageTimingFieldsAreCheckedWithTheirPlace) {
   json absorbing_flight = jump;
   absorbing_flight["stages"][3]["absorb"] = 0.8;  // "fall"
   EXPECT_EQ(first_problem(absorbing_flight, "jump"), "programs.jump.stages[3].absorb: a flight stage absorbs no landing");
+  json no_such_stage = jump;
+  no_such_stage["backward"] = {{"hover", {{"pitch", -5}}}};
+  EXPECT_EQ(first_problem(no_such_stage, "jump"), "programs.jump.backward.hover: no stage of that name");
+  json bad_backward_key = jump;
+  bad_backward_key["backward"] = {{"rise", {{"pitch", "back"}}}};
+  EXPECT_NE(first_problem(bad_backward_key, "jump").find("programs.jump.backward.rise"), std::string::npos)
+      << first_problem(bad_backward_key, "jump");
   json bad_absorb = jump;
   bad_absorb["stages"][4]["absorb"] = -0.5;
   EXPECT_NE(first_problem(bad_absorb, "jump").find("programs.jump.stages[4].absorb: -0.5 is outside"), std::string::npos)

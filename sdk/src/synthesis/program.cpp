@@ -4,7 +4,9 @@
 
 #include <doodle/json_text.hpp>
 #include <doodle/number_range.hpp>
+#include <doodle/printable_text.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 
@@ -235,6 +237,20 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
     if (stage.basis == TimeBasis::ascent && seen_descent) return make_error(at + ".of", "an ascent stage after a descent stage");
     sums[int(stage.basis)] += stage.fraction;
     program.stages.push_back(std::move(stage));
+  }
+  // "backward": {stage name: key}: what the backward variant changes of those stages' keys.
+  if (data.contains("backward")) {
+    const json& backward = data["backward"];
+    if (!backward.is_object()) return make_error(where + ".backward", "expected {\"stage name\": key, ...}");
+    for (const auto& [stage_name, key] : backward.items()) {
+      auto stage = std::find_if(program.stages.begin(), program.stages.end(),
+                                [&](const StageSpec& s) { return s.name == stage_name; });
+      std::string at = where + ".backward." + printable_line(stage_name);
+      if (stage == program.stages.end()) return make_error(at, "no stage of that name");
+      Channels leaned = stage->key;
+      if (auto error = apply_key(leaned, key, at)) return *error;
+      stage->backward_key = leaned;
+    }
   }
   bool split = sums[1] > 0 || sums[2] > 0;
   if (split && sums[0] > 0) return make_error(where + ".stages", "mixes \"motion\" stages with \"ascent\"/\"descent\" ones");

@@ -5,6 +5,7 @@
 #include <doodle/synthesis.hpp>
 
 #include <array>
+#include <optional>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
@@ -54,6 +55,9 @@ struct StageSpec {
   // departure from the rest pose scales with the drawn fall (a hop barely bends, a big leap
   // drops the hip and bends the knees deep), and the next key recovers from it.
   double absorb = 0;
+  // The key of the motion's backward variant (the program's "backward", by stage name), where
+  // it leans the other way; else the backward variant plays `key` too.
+  std::optional<Channels> backward_key;
 };
 
 struct ProgramSpec {

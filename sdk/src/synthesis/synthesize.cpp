@@ -96,8 +96,11 @@ class Builder {
     double ascent = apex - motion.t0, descent = length - ascent;
     std::vector<Channels> keys;
     const double fall = motion.height;  // the apex above the ground it lands on
-    for (const StageSpec& stage : program.stages)
-      keys.push_back(to_sides(stage.absorb > 0 ? absorbed(stage.key, stage.absorb, fall) : stage.key, swing));
+    const bool backward = motion.direction == Direction::backward;
+    for (const StageSpec& stage : program.stages) {
+      const Channels& key = backward && stage.backward_key ? *stage.backward_key : stage.key;
+      keys.push_back(to_sides(stage.absorb > 0 ? absorbed(key, stage.absorb, fall) : key, swing));
+    }
     const StagePlan plan = plan_stages(rig, program, keys, data_.keys.back().channels, start, ascent, descent, dir, limits_);
     const std::vector<double>& ends = plan.ends;
     data_.playback[index].compressed = plan.compressed;
