@@ -174,9 +174,23 @@ int dispatch(int argc, char** argv, Args& args) {
   return it->second.run(args);
 }
 
+// A rainy-day reserve: the first allocation that fails frees it and throws std::bad_alloc, so
+// what unwinds has memory to unwind with (nlohmann's destructors allocate as they free: without
+// it, a bake that ran out of memory aborted in a destructor, now and then, instead of saying so).
+constexpr size_t kOutOfMemoryReserve = size_t(16) << 20;
+char* out_of_memory_reserve = nullptr;
+
+void on_out_of_memory() {
+  delete[] out_of_memory_reserve;
+  out_of_memory_reserve = nullptr;
+  throw std::bad_alloc();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  out_of_memory_reserve = new char[kOutOfMemoryReserve];
+  std::set_new_handler(on_out_of_memory);
   bool stdout_closed = hold_standard_descriptors();  // first, before anything opens a file
   // A plugin that crashes after its trial run is named, with the call that was running.
   doodle::install_crash_report();

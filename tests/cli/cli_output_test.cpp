@@ -111,7 +111,7 @@ TEST_F(CliOutput, AnErrorIsOneLineWhateverTheFileNameHolds) {
 }
 
 // Out of memory is a message and exit 1, not an abort or an "internal error: std::bad_alloc": the
-// JSON of an hour of standing still baked at 60 frames a second does not fit in 400 MB. (It once
+// JSON of an hour of standing still baked at 60 frames a second does not fit in 400 or 500 MB. (It once
 // aborted: std::bad_alloc thrown again from nlohmann's destructor as it freed the frames built.)
 TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
 #ifdef __SANITIZE_ADDRESS__
@@ -122,12 +122,18 @@ TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
   std::string pause = (dir_ / "pause.json").string();
   std::ofstream(pause) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
     "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
-  std::string out, err;
-  int status = run_command(
-      "ulimit -v 400000; " + shell_quoted(doodle_executable()) + " bake --json " + shell_quoted(pause), &out, &err);
-  EXPECT_EQ(status, 1) << err;
-  EXPECT_NE(err.find("doodle: error: out of memory"), std::string::npos) << err;
-  EXPECT_NE(out.find("out of memory"), std::string::npos) << "--json says it on stdout too";
+  // Memory runs out at different places under different limits (under 500 MB, without the
+  // reserve main() keeps for unwinding, it aborted in a destructor).
+  for (const char* limit : {"400000", "500000"}) {
+    SCOPED_TRACE(limit);
+    std::string out, err;
+    int status = run_command(std::string("ulimit -v ") + limit + "; " + shell_quoted(doodle_executable()) +
+                                 " bake --json " + shell_quoted(pause),
+                             &out, &err);
+    EXPECT_EQ(status, 1) << err;
+    EXPECT_NE(err.find("doodle: error: out of memory"), std::string::npos) << err;
+    EXPECT_NE(out.find("out of memory"), std::string::npos) << "--json says it on stdout too";
+  }
 }
 
 // Hostile sketch files under a memory limit: one of millions of empty arrays is refused before it
