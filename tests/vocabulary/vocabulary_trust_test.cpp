@@ -254,6 +254,30 @@ TEST_F(Trust, AVocabularyWhoseFileIsAPipeIsNamedAsSuch) {
       << v.error().text();
 }
 
+// A module that is no shared library is refused naming its file (it is loaded through a
+// descriptor, and the loader's message names that).
+TEST_F(Trust, AModuleThatIsNoLibraryIsRefusedNamingItsFile) {
+  fs::create_directories(root / "plugins");
+  std::ofstream(root / "plugins/garbage.so") << "not an ELF file at all";
+  ::setenv("DOODLE_PLUGIN_PATH", (root / "plugins").c_str(), 1);
+  make_vocabulary(root / "data/doodle/vocabularies", "mine", R"({"plugins": ["garbage"]})");
+  PluginPolicy everything;
+  everything.allow_all = true;
+  auto v = load_vocabulary("mine", everything);
+  ASSERT_TRUE(v) << v.error().text();
+  std::string errors = all_errors(**v);
+  EXPECT_NE(errors.find((root / "plugins/garbage.so").string()), std::string::npos) << errors;
+  EXPECT_EQ(errors.find("/proc/self/fd"), std::string::npos) << errors;
+}
+
+// A FIFO where a plugin module is looked for is no approved plugin, and asking does not block
+// until something writes to it (the module is opened non-blocking, then refused as no file).
+TEST_F(Trust, APipeWhereAPluginModuleIsIsRefusedWithoutBlocking) {
+  fs::path module = root / "piped.so";
+  ASSERT_EQ(::mkfifo(module.c_str(), 0600), 0);
+  EXPECT_FALSE(plugin_is_approved(module.string()));
+}
+
 // The whole attack from the command line: a sketch that names a path, and a working directory
 // that holds a human/ vocabulary with a hostile plugin.
 TEST_F(Trust, TheCommandLineRunsNoCodeFromTheSketchOrTheWorkingDirectory) {

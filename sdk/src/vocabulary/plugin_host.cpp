@@ -222,7 +222,8 @@ std::string PluginMessage::line() const {
 }
 
 Result<ModuleFile> ModuleFile::open(const std::string& path) {
-  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  // Non-blocking: a FIFO put where the module was would block the open until a writer came.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
   if (fd < 0) return make_error(path, std::string("cannot open: ") + std::strerror(errno));
   ModuleFile file(fd);
   struct stat info {};
@@ -270,6 +271,18 @@ void* open_module(const std::string& path, int fd) {
   return handle;
 }
 
+// dlerror's text with the descriptor's name the module was opened by (open_module) put back to
+// the module's path, which is what the user knows.
+std::string with_module_path(std::string why, const std::string& path) {
+  const std::string fd_name = "/proc/self/fd/";
+  for (size_t at = why.find(fd_name); at != std::string::npos; at = why.find(fd_name, at + path.size())) {
+    size_t end = at + fd_name.size();
+    while (end < why.size() && std::isdigit(static_cast<unsigned char>(why[end]))) ++end;
+    why.replace(at, end - at, path);
+  }
+  return why;
+}
+
 }  // namespace
 
 PluginLoadResult load_plugin_file(const std::string& path, const std::vector<std::string>& taken, PluginAbi host_abi,
@@ -303,7 +316,7 @@ PluginLoadResult load_plugin_module(const std::string& path, const std::vector<s
   }
   if (!handle) {
     const char* why = dlerror();
-    result.errors.push_back(make_error(path, std::string("cannot load: ") + (why ? why : "unknown reason")));
+    result.errors.push_back(make_error(path, "cannot load: " + (why ? with_module_path(why, path) : "unknown reason")));
     return result;
   }
   auto entry_fn = reinterpret_cast<doodle_plugin_entry_fn>(dlsym(handle, DOODLE_PLUGIN_ENTRY_SYMBOL));
