@@ -562,15 +562,16 @@ struct StreamingTokenizer::State {
     run_open = run_long = false;
   }
 
-  // The open run's slope: least squares of y over x (0 for a run with no extent in x).
+  // The open run's slope: least squares of y over x (0 for a run with no extent in x), from its
+  // sums, kept as the run grows (x from the run's first sample).
+  struct RunSums {
+    double n = 0, x = 0, y = 0, xx = 0, xy = 0;
+    void add(double dx, double y_) { n += 1, x += dx, y += y_, xx += dx * dx, xy += dx * y_; }
+  } run_sums;
   double run_slope() const {
-    double n = 0, sx = 0, sy = 0, sxx = 0, sxy = 0, x0 = samples[run_start].x;
-    for (size_t j = run_start; j <= run_last; ++j) {
-      double x = samples[j].x - x0, y = samples[j].y;
-      n += 1, sx += x, sy += y, sxx += x * x, sxy += x * y;
-    }
-    double spread = n * sxx - sx * sx;
-    return spread > 1e-12 * n * n ? (n * sxy - sx * sy) / spread : 0.0;
+    const RunSums& s = run_sums;
+    double spread = s.n * s.xx - s.x * s.x;
+    return spread > 1e-12 * s.n * s.n ? (s.n * s.xy - s.x * s.y) / spread : 0.0;
   }
 
   void run_ground() {
@@ -586,6 +587,7 @@ struct StreamingTokenizer::State {
       if (sinking && !level) run_low = run_high = sm.y;
       if (run_open && in_band && (level || sinking)) {
         run_last = k;
+        run_sums.add(sm.x - samples[run_start].x, sm.y);
         run_low = std::min(run_low, sm.y);
         run_high = std::max(run_high, sm.y);
         run_min_x = std::min(run_min_x, sm.x);
@@ -595,6 +597,8 @@ struct StreamingTokenizer::State {
         if (in_band) {
           run_open = true;
           run_start = run_last = k;
+          run_sums = {};
+          run_sums.add(0, sm.y);
           run_low = run_high = sm.y;
           run_min_x = run_max_x = sm.x;
         }
@@ -869,7 +873,9 @@ struct StreamingTokenizer::State {
     }
     if (pending) {  // connected: s starts where pending ends
       if (tiny(s)) {
+        bool ground_after = pending->ground_after;  // a sliver past a ground split keeps it
         append(*pending, s);
+        pending->ground_after = pending->ground_after || ground_after;
         return;
       }
       if (tiny(*pending)) {
