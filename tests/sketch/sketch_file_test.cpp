@@ -75,6 +75,19 @@ TEST(SketchFile, UnknownKeysArePreservedNotErrors) {
   EXPECT_EQ(again->extra_top["editor"]["zoom"], 2);
 }
 
+// Unknown keys are kept up to 100,000 values in all; a larger one is read past and not written
+// back (a copy of ten million numbers under a memory limit once aborted as it was freed).
+TEST(SketchFile, AHugeUnknownKeyIsReadPastAndASmallOneKept) {
+  std::string huge = "[0";
+  for (int i = 0; i < 200'000; ++i) huge += ",0";
+  huge += "]";
+  auto sketch = parse_sketch(R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[],)"
+                             R"("editor":{"zoom":2},"samples":)" + huge + "}");
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->extra_top["editor"]["zoom"], 2);
+  EXPECT_FALSE(sketch->extra_top.contains("samples"));
+}
+
 TEST(SketchFile, ErrorsNameTheirPlace) {
   EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"character":{"strokes":[[[0,0]],[[0,0]],[[0,0]],
                         [[0,0],[1,1],[2,2],[3,3],[4,4],[5,5],[6,6],[7,7],[8,8],[9,9],[10,10],[11,11],[1,"x"]]]}})"),

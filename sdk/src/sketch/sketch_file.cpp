@@ -167,16 +167,37 @@ Result<bool> read_head(const json& root, StrokeReader& strokes, SketchFile& sket
 }
 
 // What comes after the motion: the scene, and the unknown keys kept for the writer.
+constexpr size_t kMaxKeptExtraValues = 100'000;  // unknown top-level keys kept for writing back
+
+// How many JSON values `value` holds (itself included), counted up to `limit` and no further.
+size_t values_within(const json& value, size_t limit) {
+  size_t count = 1;
+  if (value.is_array() || value.is_object())
+    for (const json& child : value) {
+      if (count > limit) break;
+      count += values_within(child, limit - count);
+    }
+  return count;
+}
+
 Result<bool> read_tail(const json& root, SketchFile& sketch) {
   if (root.contains("scene")) {
     auto scene = read_scene_field(root["scene"]);
     if (!scene) return scene.error();
     sketch.scene = std::move(scene.value());
   }
+  // Unknown keys are kept for writing back, up to kMaxKeptExtraValues values in all; larger
+  // ones are ignored: a copy of millions of values would double the memory a read takes, and
+  // freeing it later allocates as much again (nlohmann's destructor), which could abort.
+  size_t kept = 0;
   for (auto& [key, value] : root.items())
     if (key != "format" && key != "version" && key != "vocabulary" && key != "character" && key != "motion" &&
-        key != "scene")
+        key != "scene") {
+      size_t values = values_within(value, kMaxKeptExtraValues - kept);
+      if (kept + values > kMaxKeptExtraValues) continue;
+      kept += values;
       sketch.extra_top[key] = value;
+    }
   return true;
 }
 
