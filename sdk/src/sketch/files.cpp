@@ -72,22 +72,34 @@ Result<bool> write_file_atomically(const std::string& path, std::string_view byt
 }
 
 Result<std::string> read_text_file(const std::string& path, size_t max_bytes, const std::string& what) {
-  // A directory reads as a huge size and a FIFO blocks forever: only regular files are read.
-  std::error_code error;
-  auto status = std::filesystem::status(path, error);
-  if (!error && std::filesystem::is_directory(status)) return make_error(path, "is a folder, not a " + what);
-  if (!error && !std::filesystem::is_regular_file(status))
-    return make_error(path, "is not a regular file (a pipe or a device?)");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return make_error(path, "cannot open file");
-  in.seekg(0, std::ios::end);
-  std::streamoff size = in.tellg();
-  if (size < 0) return make_error(path, "cannot read file (is it a directory?)");
-  if (size_t(size) > max_bytes) return make_error(path, "file too large (" + std::to_string(size) + " bytes)");
-  in.seekg(0);
-  std::string text(size_t(size), '\0');
-  in.read(text.data(), size);
-  if (!in) return make_error(path, "cannot read file");
+  // Only regular files are read: a directory reads as a huge size and a FIFO blocks forever. The
+  // file is opened without blocking and judged by what was opened, so a FIFO put in its place
+  // after a look at the path cannot hang the read.
+  int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK | O_NOCTTY);
+  if (fd < 0) {
+    if (errno == EISDIR) return make_error(path, "is a folder, not a " + what);
+    return make_error(path, "cannot open file");
+  }
+  struct Closer {
+    int fd;
+    ~Closer() { ::close(fd); }
+  } closer{fd};
+  struct stat info {};
+  if (::fstat(fd, &info) != 0) return make_error(path, "cannot read file");
+  if (S_ISDIR(info.st_mode)) return make_error(path, "is a folder, not a " + what);
+  if (!S_ISREG(info.st_mode)) return make_error(path, "is not a regular file (a pipe or a device?)");
+  if (size_t(info.st_size) > max_bytes)
+    return make_error(path, "file too large (" + std::to_string(info.st_size) + " bytes)");
+  std::string text(size_t(info.st_size), '\0');
+  size_t done = 0;
+  while (done < text.size()) {
+    ssize_t got = ::read(fd, text.data() + done, text.size() - done);
+    if (got < 0 && errno == EINTR) continue;
+    if (got < 0) return make_error(path, std::string("cannot read file: ") + std::strerror(errno));
+    if (got == 0) break;  // it shrank while read: what is there
+    done += size_t(got);
+  }
+  text.resize(done);
   return text;
 }
 
