@@ -114,6 +114,21 @@ TEST(BakeCommand, ReportsBadInputAndUsage) {
   EXPECT_NE(err.find("doodle: error: /no/such/file.json"), std::string::npos);
   EXPECT_EQ(run_command(doodle_executable() + " bake --json " + source_path("examples/walk_and_flip.json") + " --fps 0", &out, &err), 2);
   EXPECT_EQ(run_command(doodle_executable() + " bake", &out, &err), 2);
+  // A frame rate is a plain decimal number from 0.01 to 1000: a subnormal one made an export's
+  // BVH frame time inf (exit 0), and hex or spaces were taken as numbers by some commands.
+  for (const char* fps : {"1e-320", "0.005", "0x10", "' 60'"})
+    for (const char* command : {" bake --json ", " export -o /tmp/doodle-never-written.bvh "}) {
+      EXPECT_EQ(run_command(doodle_executable() + command + source_path("examples/walk_and_flip.json") + " --fps " + fps,
+                            &out, &err),
+                2)
+          << command << fps << ": " << err;
+      EXPECT_NE(err.find("--fps must be a number from 0.01 to 1000"), std::string::npos) << err;
+    }
+  EXPECT_FALSE(std::filesystem::exists("/tmp/doodle-never-written.bvh"));
+  EXPECT_EQ(run_command(doodle_executable() + " bake --json " + source_path("examples/walk_and_flip.json") + " --fps 0.5",
+                        &out, &err),
+            0)
+      << err;
 }
 
 // A stray point days after the rest once asked for 600 million frames (std::bad_alloc, no file

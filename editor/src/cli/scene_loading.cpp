@@ -1,6 +1,7 @@
 // Implementation of the shared sketch-loading helpers of the subcommands.
 #include "cli/scene_loading.hpp"
 
+#include <charconv>
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
@@ -29,11 +30,15 @@ std::optional<SketchFile> read_sketch_or_report(const Args& args, const std::str
 std::optional<double> positive_option(const std::string& command, const Args& args, const std::string& name,
                                       double fallback, int& exit_code) {
   if (!args.has(name)) return fallback;
+  // A plain decimal number (no hex, no spaces) from a frame every 100 s to 1000 a second: below,
+  // a frame's time is no number a BVH or a player can hold (1e-320 frames a second is inf s).
+  constexpr double kLowest = 0.01, kHighest = 1000;
   std::string text = args.get(name);
-  char* end = nullptr;
-  double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0' || !std::isfinite(value) || value <= 0 || value > 1000) {
-    exit_code = report_usage(command, name + " must be a positive number up to 1000, not '" + text + "'");
+  double value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (text.empty() || error != std::errc() || end != text.data() + text.size() || !std::isfinite(value) ||
+      value < kLowest || value > kHighest) {
+    exit_code = report_usage(command, name + " must be a number from 0.01 to 1000, not '" + text + "'");
     return std::nullopt;
   }
   return value;
