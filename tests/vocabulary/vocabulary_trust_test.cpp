@@ -254,6 +254,20 @@ TEST_F(Trust, AVocabularyWhoseFileIsAPipeIsNamedAsSuch) {
       << v.error().text();
 }
 
+// What a vocabulary's files say reaches the terminal escaped: `vocab show` in text prints its
+// name, left-out motions and errors with no control characters (an ESC would drive the terminal).
+TEST_F(Trust, VocabShowPrintsNoControlCharactersFromTheFiles) {
+  make_vocabulary(root / "data/doodle/vocabularies", "ctl",
+                  R"({"name": "ctl\u001b]0;title\u0007", "plugins": ["locomotion"],
+                      "leave_out": ["tiptoe\u001b[31m"], "thresholds": {"h_walk\u001b[2J": 0.5}})");
+  std::string out, err;
+  EXPECT_EQ(test::run_command(test::doodle_executable() + " vocab show ctl", &out, &err), 0) << err;
+  EXPECT_NE(out.find("ctl"), std::string::npos) << out;
+  for (char control : {'\x1b', '\a', '\r', '\b'})
+    EXPECT_EQ(out.find(control), std::string::npos) << "control character " << int(control) << " in:\n" << out;
+  EXPECT_NE(out.find("\\x1b"), std::string::npos) << "shown escaped:\n" << out;
+}
+
 // A module that is no shared library is refused naming its file (it is loaded through a
 // descriptor, and the loader's message names that).
 TEST_F(Trust, AModuleThatIsNoLibraryIsRefusedNamingItsFile) {

@@ -7,6 +7,7 @@
 #include <doodle/thresholds.hpp>
 #include <doodle/files.hpp>
 #include <doodle/json_text.hpp>
+#include <doodle/printable_text.hpp>
 #include <doodle/vocabulary.hpp>
 
 #include <stdlib.h>
@@ -81,19 +82,22 @@ int show(const Args& args) {
   if (args.has("--json")) {
     std::cout << dump_json(vocabulary_json(v), 2) << "\n";
   } else {
-    std::cout << v.name << " (" << v.path << "), character " << v.character_preset << "\n\nmotions:\n";
+    // Names and messages come from files: printed as one safe line each (no terminal controls).
+    std::cout << printable_line(v.name) << " (" << printable_line(v.path) << "), character " << v.character_preset
+              << "\n\nmotions:\n";
     for (const auto& motion : v.motions)
-      std::cout << "  " << motion->name << (motion->has_backward ? " (+backward)" : "") << "  ["
-                << motion->plugin << "]  " << motion->expression << "  " << motion->summary << "\n";
+      std::cout << "  " << printable_line(motion->name) << (motion->has_backward ? " (+backward)" : "") << "  ["
+                << printable_line(motion->plugin) << "]  " << printable_line(motion->expression) << "  "
+                << printable_line(motion->summary) << "\n";
     if (!v.left_out.empty()) {
       std::cout << "\nleft out (registered by its plugins, not used):";
-      for (const auto& name : v.left_out) std::cout << " " << name;
+      for (const auto& name : v.left_out) std::cout << " " << printable_line(name);
       std::cout << "\n";
     }
     std::cout << "\nthresholds:\n";
     for (const auto& info : threshold_table())
       std::cout << "  " << info.name << " = " << v.threshold_values.at(info.name) << "  (" << info.doc << ")\n";
-    for (const auto& error : vocabulary_errors(v)) std::cout << "error: " << error.text() << "\n";
+    for (const auto& error : vocabulary_errors(v)) std::cout << "error: " << printable_line(error.text()) << "\n";
   }
   return kExitOk;
 }
