@@ -64,9 +64,9 @@ void BM_RecognizeJsonCommand(benchmark::State& state) {
     auto sketch = doodle::read_sketch_file(path);
     auto scene = doodle::load_scene(sketch.value());
     doodle::Recognition recognition = doodle::recognize(scene->motion, *scene->vocabulary, scene->thresholds);
-    nlohmann::json out = doodle::recognition_to_json(recognition, scene->vocabulary->name);
-    if (auto animation = doodle::animate_recognition(*scene, recognition)) doodle::add_playback_notes(out, *animation);
-    std::string text = doodle::dump_json(out, 2) + "\n";
+    doodle::RecognitionJsonExtras extras;
+    if (auto animation = doodle::animate_recognition(*scene, recognition)) doodle::add_playback_notes(extras, *animation);
+    std::string text = doodle::recognition_json_text(recognition, scene->vocabulary->name, extras);
     points = scene->motion.points.size(), bytes = text.size();
     benchmark::DoNotOptimize(text.data());
   }

@@ -76,11 +76,8 @@ TEST_F(Confidence, EveryMotionInTheJsonCarriesReasonConfidenceAndRunnerUp) {
   auto rng = test::seeded_rng(23);
   int motions = 0, unsure = 0;
   for (int round = 0; round < 6; ++round) {
-    test::DoodleOptions options;
-    options.profile = test::kInputProfiles[size_t(round) % test::kInputProfiles.size()];
-    auto doodle = test::generate_doodle(rng, options);
-    Recognition recognition = recognize(flatten_motion(doodle.motion), *vocabulary, vocabulary->thresholds);
-    auto json = recognition_to_json(recognition, "human");
+    Recognition recognition = recognize_drawn(rng, round);
+    auto json = nlohmann::json::parse(recognition_json_text(recognition, "human"));
     for (const auto& motion : json["motions"]) {
       ++motions;
       ASSERT_TRUE(motion.contains("reason")) << motion.dump();

@@ -4,6 +4,7 @@
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 
+#include "doodle_generator.hpp"
 #include "test_support.hpp"
 
 namespace doodle::test {
@@ -30,6 +31,13 @@ class Identification : public WithHumanVocabulary {
     g.direction = 1;
     g.feet_together = feet_together;
     return g;
+  }
+  // A generated doodle drawn with the input profile of `round` (each profile in turn), recognized.
+  Recognition recognize_drawn(std::mt19937_64& rng, int round) {
+    DoodleOptions options;
+    options.profile = kInputProfiles[size_t(round) % kInputProfiles.size()];
+    auto doodle = generate_doodle(rng, options);
+    return recognize(flatten_motion(doodle.motion), *vocabulary, vocabulary->thresholds);
   }
 };
 

@@ -337,6 +337,25 @@ TEST(SketchFile, MillionsOfEmptyArraysAreRefusedBeforeTheyAreParsed) {
   EXPECT_EQ(sketch->motion.size(), 100000u);
 }
 
+// Brackets inside strings are text, however the strings escape their quotes and backslashes: a
+// name full of "[]" is not a stroke, and a string ending in an escaped backslash ends there.
+TEST(SketchFile, BracketsInStringsAreNotCountedAsArrays) {
+  std::string brackets;
+  for (int i = 0; i < 200000; ++i) brackets += "[]";
+  for (std::string name : {brackets, "\\\"" + brackets, brackets + "\\\\"}) {
+    std::string text = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"note":")" + name +
+                       R"(","motion":[[[0,0,0],[1,0,0.5]]]})";
+    auto sketch = parse_sketch(text);
+    ASSERT_TRUE(sketch) << sketch.error().text();
+    EXPECT_EQ(sketch->motion.size(), 1u);
+  }
+  // After a string that ends in an escaped backslash, brackets count again.
+  std::string empties;
+  for (int i = 0; i < 200000; ++i) empties += i ? ",[]" : "[]";
+  EXPECT_EQ(error_of(R"({"format":"motion-doodle","version":1,"note":"\\","extra":[)" + empties + "]}"),
+            "200001 strokes or other arrays holding no numbers (a sketch has at most 100000 strokes)");
+}
+
 // Arrays of one number each are not strokes but cost the DOM as much: more arrays than points and
 // strokes a sketch may have are refused by the same scan.
 TEST(SketchFile, MoreArraysThanPointsAndStrokesAreRefusedBeforeTheyAreParsed) {

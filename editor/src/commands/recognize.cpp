@@ -16,22 +16,24 @@ int recognize_in_scene(const Args& args, const std::string& path, const SketchFi
   auto animated = animate_in_scene_or_report(args, path, sketch, code);
   if (!animated) return code;
   const Recognition& recognition = animated->animated.recognition;
-  nlohmann::json out = recognition_to_json(recognition, animated->animated.scene.vocabulary->name);
-  add_playback_notes(out, animated->animated.animation);
-  add_scene_to_recognition_json(out, recognition.motions, animated->doodle, animated->placement,
+  RecognitionJsonExtras extras;
+  add_playback_notes(extras, animated->animated.animation);
+  add_scene_to_recognition_json(extras, recognition.motions, animated->doodle, animated->placement,
                                 animated->animated.animation.start_time());
   if (args.has("--json")) {
-    std::cout << dump_json(out, 2) << "\n";
+    std::cout << recognition_json_text(recognition, animated->animated.scene.vocabulary->name, extras);
     return kExitOk;
   }
   auto print = [](const nlohmann::json& p) { std::cout << p[0].get<double>() << ", " << p[1].get<double>() << ", " << p[2].get<double>(); };
   std::cout << std::fixed << std::setprecision(2);
-  for (const auto& motion : out["motions"]) {
-    std::cout << "  " << std::setw(6) << motion["t0"].get<double>() << " - " << std::setw(6) << motion["t1"].get<double>()
-              << "  " << motion["type"].get<std::string>() << "  from ";
-    print(motion["scene"]["start"]);
+  for (size_t i = 0; i < recognition.motions.size(); ++i) {
+    const Motion& motion = recognition.motions[i];
+    const nlohmann::json& scene = extras.motions[i].at("scene");
+    std::cout << "  " << std::setw(6) << motion.t0 << " - " << std::setw(6) << motion.t1 << "  " << motion.type
+              << "  from ";
+    print(scene["start"]);
     std::cout << " to ";
-    print(motion["scene"]["end"]);
+    print(scene["end"]);
     std::cout << "\n";
   }
   return kExitOk;
@@ -47,12 +49,12 @@ int run(const Args& args) {
   auto scene = load_scene_or_report(args, *path, *sketch, code);
   if (!scene) return code;
   Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
-  nlohmann::json out = recognition_to_json(recognition, scene->vocabulary->name);
-  // What synthesis noted (a motion compressed to its drawn time, a flight's gravity); a program
-  // that does not load is `bake`'s error to report, not recognition's.
-  if (auto animation = animate_recognition(*scene, recognition)) add_playback_notes(out, *animation);
   if (args.has("--json")) {
-    std::cout << dump_json(out, 2) << "\n";
+    // What synthesis noted (a motion compressed to its drawn time, a flight's gravity); a program
+    // that does not load is `bake`'s error to report, not recognition's.
+    RecognitionJsonExtras extras;
+    if (auto animation = animate_recognition(*scene, recognition)) add_playback_notes(extras, *animation);
+    std::cout << recognition_json_text(recognition, scene->vocabulary->name, extras);
     return kExitOk;
   }
   std::string word;

@@ -5,7 +5,10 @@
 #include <doodle/diagnostics.hpp>
 
 #include <nlohmann/json.hpp>
+#include <cstddef>
+#include <string>
 #include <string_view>
+#include <vector>
 
 namespace doodle {
 
@@ -49,5 +52,48 @@ class FreeJsonOnExit {
 // bytes that are not UTF-8 (a file name, a message quoting one) has them replaced by U+FFFD
 // rather than making the dump throw. Every JSON that doodle prints or writes goes through it.
 std::string dump_json(const nlohmann::json& value, int indent = -1);
+
+// JSON text written as it goes, without building a document: the same bytes as dump_json(value, 2)
+// of the document it describes, provided each object's keys come in sorted order (nlohmann's
+// objects are sorted maps). For outputs with many values (`recognize --json` of a long doodle),
+// where building the document cost more than writing it.
+class JsonWriter {
+ public:
+  explicit JsonWriter(std::string& out) : out_(out) {}
+  void begin_object() { open('{'); }
+  void end_object() { close('}'); }
+  void begin_array() { open('['); }
+  void end_array() { close(']'); }
+  // The key of the object's next value.
+  void key(std::string_view name);
+  void value(double number);
+  void value(long long number);
+  void value(unsigned long long number);
+  void value(int number) { value(static_cast<long long>(number)); }
+  void value(unsigned long number) { value(static_cast<unsigned long long>(number)); }
+  void value(bool truth);
+  void value(std::string_view text);
+  void value(const char* text) { value(std::string_view(text)); }
+  void value(const std::string& text) { value(std::string_view(text)); }
+  void value(std::nullptr_t);
+  // A document made elsewhere, at this place and depth.
+  void value(const nlohmann::json& document);
+  // A key and its value.
+  template <class Value>
+  void field(std::string_view name, const Value& v) {
+    key(name);
+    value(v);
+  }
+
+ private:
+  void open(char bracket);
+  void close(char bracket);
+  void before_value();  // the comma and the line of an array's element; nothing after a key
+  void write_string(std::string_view text);
+
+  std::string& out_;
+  std::vector<size_t> counts_;  // values so far in each open container
+  bool after_key_ = false;
+};
 
 }  // namespace doodle

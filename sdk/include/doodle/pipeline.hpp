@@ -25,10 +25,10 @@ Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& pol
 // Synthesis of a loaded scene's recognized motions (replay timing, the vocabulary's motion
 // limits; t = 0 at the first motion point). Fails as synthesize does.
 Result<Animation> animate_recognition(const LoadedScene& scene, const Recognition& recognition);
-// Adds what synthesis noted about each motion to recognition_to_json's "motions" (docs/contract.md,
+// Adds what synthesis noted about each motion to recognition_json_text's motions (docs/contract.md,
 // "recognize --json"): "notes" (["compressed"] when it was) and, for flights, "implied_gravity"
 // and "gravity".
-void add_playback_notes(nlohmann::json& recognition_json, const Animation& animation);
+void add_playback_notes(RecognitionJsonExtras& extras, const Animation& animation);
 // load_scene + recognize + synthesize (replay timing).
 struct AnimatedScene {
   LoadedScene scene;

@@ -45,9 +45,9 @@ std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, con
                                       const SceneDoodle& doodle, const SceneThresholds& thresholds);
 // `bake --json` in 3D: the 2D schema with [x, y, z] joints and com.
 nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector<PlacedFrame>& frames, double fps);
-// Adds the scene to recognition_to_json's output: every motion's "scene" (start, end on the proxy
-// surfaces, heading) and the top-level "scene" with the gestures' planes.
-void add_scene_to_recognition_json(nlohmann::json& out, const std::vector<Motion>& motions, const SceneDoodle& doodle,
+// Adds the scene to recognition_json_text's output: every motion's "scene" (start, end on the
+// proxy surfaces, heading) and the top-level "scene" with the gestures' planes.
+void add_scene_to_recognition_json(RecognitionJsonExtras& out, const std::vector<Motion>& motions, const SceneDoodle& doodle,
                                    const ScenePlacement& placement, double start_time);
 
 // A sketch animated over its scene: back-projection, recognition in the planes, synthesis.

@@ -118,7 +118,16 @@ class StreamingRecognizer {
   std::shared_ptr<State> state_;
 };
 
-// The `doodle recognize --json` object of docs/contract.md.
-nlohmann::json recognition_to_json(const Recognition& recognition, const std::string& vocabulary_name);
+// What later stages add to `doodle recognize --json`: synthesis its notes on each motion, a
+// scene where each motion goes and its planes at the top. Keys of recognition's own are left out.
+struct RecognitionJsonExtras {
+  std::vector<nlohmann::json::object_t> motions;  // by motion (fewer than the motions is fine)
+  nlohmann::json::object_t top;
+};
+// The `doodle recognize --json` text of docs/contract.md, indented, with a newline at its end:
+// written as it goes (a long doodle's document cost more to build than to write), the same bytes
+// as dump_json(document, 2) of the document it describes.
+std::string recognition_json_text(const Recognition& recognition, const std::string& vocabulary_name,
+                                  const RecognitionJsonExtras& extras = {});
 
 }  // namespace doodle

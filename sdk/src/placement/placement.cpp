@@ -144,12 +144,12 @@ nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector
   return returned;
 }
 
-void add_scene_to_recognition_json(nlohmann::json& out, const std::vector<Motion>& motions, const SceneDoodle& doodle,
+void add_scene_to_recognition_json(RecognitionJsonExtras& out, const std::vector<Motion>& motions, const SceneDoodle& doodle,
                                    const ScenePlacement& placement, double start_time) {
-  if (out.contains("motions") && out["motions"].is_array())
-    for (size_t i = 0; i < motions.size() && i < out["motions"].size(); ++i) {
+  if (out.motions.size() < motions.size()) out.motions.resize(motions.size());
+  for (size_t i = 0; i < motions.size(); ++i) {
       const Motion& motion = motions[i];
-      out["motions"][i]["scene"] = {{"start", xyz(doodle.route_point(motion.start.x))},
+      out.motions[i]["scene"] = {{"start", xyz(doodle.route_point(motion.start.x))},
                                     {"end", xyz(doodle.route_point(motion.end.x))},
                                     {"heading", xyz(heading_vector(placement.heading(std::max(0.0, motion.t1 - start_time))))}};
     }
@@ -157,7 +157,7 @@ void add_scene_to_recognition_json(nlohmann::json& out, const std::vector<Motion
   for (const ScenePlane& plane : doodle.planes)
     planes.push_back({{"first", plane.first}, {"last", plane.last}, {"start", xyz(plane.start)}, {"end", xyz(plane.end)},
                       {"direction", xyz(plane.direction)}, {"in_place", plane.in_place}});
-  out["scene"] = {{"planes", std::move(planes)}};
+  out.top["scene"] = {{"planes", std::move(planes)}};
 }
 
 std::vector<PlacedFrame> AnimatedInScene::frames(double fps) const {

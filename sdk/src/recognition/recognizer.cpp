@@ -3,6 +3,8 @@
 // with the sketch time of the commit so the recognition delay can be measured and replayed.
 #include <doodle/recognizer.hpp>
 
+#include <doodle/json_text.hpp>
+
 #include "word_path.hpp"
 
 #include <algorithm>
@@ -940,37 +942,108 @@ Recognition recognize(const MotionPoints& motion, const MotionVocabulary& vocabu
   return recognizer.result();
 }
 
-nlohmann::json recognition_to_json(const Recognition& recognition, const std::string& vocabulary_name) {
-  using nlohmann::json;
-  json tokens = json::array();
-  for (const auto& t : recognition.tokens)
-    tokens.push_back({{"token", std::string(1, t.symbol)}, {"first", t.first}, {"last", t.last},
-                      {"t0", t.t0}, {"t1", t.t1}});
-  json motions = json::array();
-  for (size_t i = 0; i < recognition.motions.size(); ++i) {
-    const Motion& m = recognition.motions[i];
-    json item = {{"type", m.type}};
-    if (m.direction != Direction::none) item["direction"] = to_string(m.direction);
-    item["t0"] = m.t0;
-    item["t1"] = m.t1;
-    item["start"] = {m.start.x, m.start.y};
-    item["end"] = {m.end.x, m.end.y};
-    item["height"] = m.height;
-    if (m.rotations > 0) item["rotations"] = m.rotations;
-    if (m.twists > 0) item["twists"] = m.twists;
-    item["plugin"] = m.plugin;
-    if (i < recognition.traces.size()) {
-      const WordTrace& trace = recognition.traces[i];
-      if (!trace.word.empty()) item["word"] = trace.word;
-      item["matched"] = trace.matched;
-      item["reason"] = trace.reason;
-    }
-    item["confidence"] = m.confidence;
-    item["runner_up"] = m.runner_up.empty() ? json(nullptr) : json(m.runner_up);
-    if (i < recognition.commit_times.size()) item["committed_at"] = recognition.commit_times[i];
-    motions.push_back(std::move(item));
+namespace {
+
+// Writes an object's own fields, in sorted order, with the extra fields merged in where their keys
+// sort; an extra with one of the object's own keys is left out.
+class SortedFields {
+ public:
+  SortedFields(JsonWriter& out, const nlohmann::json::object_t* extras) : out_(out), extras_(extras) {
+    if (extras_) next_ = extras_->begin();
   }
-  return {{"vocabulary", vocabulary_name}, {"tokens", tokens}, {"motions", motions}};
+  // The key of a value the caller writes.
+  void key(std::string_view key) {
+    extras_before(key);
+    out_.key(key);
+  }
+  template <class Value>
+  void field(std::string_view key, const Value& value) {
+    extras_before(key);
+    out_.field(key, value);
+  }
+  void point(std::string_view key, Vec2 point) {
+    this->key(key);
+    out_.begin_array();
+    out_.value(double(point.x));
+    out_.value(double(point.y));
+    out_.end_array();
+  }
+  void strings(std::string_view key, const std::vector<std::string>& values) {
+    this->key(key);
+    out_.begin_array();
+    for (const std::string& value : values) out_.value(value);
+    out_.end_array();
+  }
+  void rest() { extras_before("\x7f"); }
+
+ private:
+  void extras_before(std::string_view key) {
+    for (; extras_ && next_ != extras_->end() && next_->first <= key; ++next_)
+      if (next_->first != key) out_.field(next_->first, next_->second);
+  }
+  JsonWriter& out_;
+  const nlohmann::json::object_t* extras_;
+  nlohmann::json::object_t::const_iterator next_;
+};
+
+void write_motion(JsonWriter& out, const Recognition& recognition, size_t i, const nlohmann::json::object_t* extras) {
+  const Motion& m = recognition.motions[i];
+  const WordTrace* trace = i < recognition.traces.size() ? &recognition.traces[i] : nullptr;
+  SortedFields fields(out, extras);
+  out.begin_object();
+  if (i < recognition.commit_times.size()) fields.field("committed_at", recognition.commit_times[i]);
+  fields.field("confidence", m.confidence);
+  if (m.direction != Direction::none) fields.field("direction", to_string(m.direction));
+  fields.point("end", m.end);
+  fields.field("height", m.height);
+  if (trace) fields.strings("matched", trace->matched);
+  fields.field("plugin", m.plugin);
+  if (trace) fields.field("reason", trace->reason);
+  if (m.rotations > 0) fields.field("rotations", m.rotations);
+  if (m.runner_up.empty()) fields.field("runner_up", nullptr);
+  else fields.field("runner_up", m.runner_up);
+  fields.point("start", m.start);
+  fields.field("t0", m.t0);
+  fields.field("t1", m.t1);
+  if (m.twists > 0) fields.field("twists", m.twists);
+  fields.field("type", m.type);
+  if (trace && !trace->word.empty()) fields.field("word", trace->word);
+  fields.rest();
+  out.end_object();
+}
+
+}  // namespace
+
+std::string recognition_json_text(const Recognition& recognition, const std::string& vocabulary_name,
+                                  const RecognitionJsonExtras& extras) {
+  std::string text;
+  // About what the document's dump takes: 1 KB a motion with its reason, 90 bytes a token.
+  text.reserve(1024 * recognition.motions.size() + 96 * recognition.tokens.size() + 256);
+  JsonWriter out(text);
+  SortedFields top(out, &extras.top);
+  out.begin_object();
+  top.key("motions");
+  out.begin_array();
+  for (size_t i = 0; i < recognition.motions.size(); ++i)
+    write_motion(out, recognition, i, i < extras.motions.size() ? &extras.motions[i] : nullptr);
+  out.end_array();
+  top.key("tokens");
+  out.begin_array();
+  for (const Token& t : recognition.tokens) {
+    out.begin_object();
+    out.field("first", t.first);
+    out.field("last", t.last);
+    out.field("t0", t.t0);
+    out.field("t1", t.t1);
+    out.field("token", std::string_view(&t.symbol, 1));
+    out.end_object();
+  }
+  out.end_array();
+  top.field("vocabulary", vocabulary_name);
+  top.rest();
+  out.end_object();
+  text += '\n';
+  return text;
 }
 
 }  // namespace doodle

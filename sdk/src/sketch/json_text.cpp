@@ -4,6 +4,10 @@
 #include <doodle/json_text.hpp>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <new>
 #include <set>
 #include <string>
@@ -94,33 +98,98 @@ class PlaceTrackingSax {
   std::string duplicate_;
 };
 
+// What each byte is to the shape scan: most of a sketch is digits, which only mark their array.
+enum ByteClass : unsigned char { kSpace, kValue, kOpenArray, kOpenObject, kClose, kQuote };
+constexpr std::array<unsigned char, 256> kByteClasses = [] {
+  std::array<unsigned char, 256> classes{};
+  classes.fill(kValue);
+  for (unsigned char c : {' ', '\t', '\n', '\r', ',', ':'}) classes[c] = kSpace;
+  classes['['] = kOpenArray;
+  classes['{'] = kOpenObject;
+  classes[']'] = classes['}'] = kClose;
+  classes['"'] = kQuote;
+  return classes;
+}();
+
+// SWAR: the high bit of each byte of `word` that equals `byte` (the lowest one flagged is exact;
+// bytes above it may be flagged wrongly, which only costs a closer look).
+constexpr uint64_t kOnes = 0x0101010101010101ULL, kHighBits = 0x8080808080808080ULL;
+constexpr uint64_t bytes_equal(uint64_t word, unsigned char byte) {
+  const uint64_t x = word ^ (kOnes * byte);
+  return (x - kOnes) & ~x & kHighBits;
+}
+constexpr uint64_t structural_bytes(uint64_t word) {
+  return bytes_equal(word, '[') | bytes_equal(word, ']') | bytes_equal(word, '{') | bytes_equal(word, '}') |
+         bytes_equal(word, '"');
+}
+// The first flagged byte's place in the text (memcpy'd words are little-endian on every target we build for).
+size_t first_flagged_byte(uint64_t flags) {
+  static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the scan reads words little-endian");
+  return size_t(__builtin_ctzll(flags)) / 8;
+}
+
+// Where the string that opens before `from` ends: after its closing quote (one not escaped by an
+// odd run of backslashes), or the text's end.
+size_t end_of_string(std::string_view text, size_t from) {
+  for (;;) {
+    const void* found = std::memchr(text.data() + from, '"', text.size() - from);
+    if (!found) return text.size();
+    size_t quote = size_t(static_cast<const char*>(found) - text.data());
+    size_t backslashes = 0;
+    while (quote - backslashes > from && text[quote - backslashes - 1] == '\\') ++backslashes;
+    if (backslashes % 2 == 0) return quote + 1;
+    from = quote + 1;
+  }
+}
+
 }  // namespace
 
 JsonShape scan_json_shape(std::string_view text) {
   JsonShape shape;
-  // Per open container: whether it is an array that so far holds nothing but containers. Growing
-  // only as deep as the text nests, and parse_json_text refuses deep text before it is built.
-  std::vector<bool> bare;
-  bool in_string = false, escaped = false;
-  for (char c : text) {
-    if (in_string) {
-      if (escaped) escaped = false;
-      else if (c == '\\') escaped = true;
-      else if (c == '"') in_string = false;
+  // Per open container: whether it is an array that so far holds nothing but containers; the
+  // innermost one's in `bare`, those around it in `outer`. Growing only as deep as the text
+  // nests, and parse_json_text refuses deep text before it is built.
+  std::vector<unsigned char> outer;
+  bool open = false, bare = false;
+  const char* const data = text.data();
+  for (size_t i = 0; i < text.size();) {
+    // Inside a container already known not to be bare only brackets and quotes matter: skipped
+    // to eight bytes at a time (a sketch is mostly the digits of its points).
+    if (!bare && i + 8 <= text.size()) {
+      uint64_t word;
+      std::memcpy(&word, data + i, 8);
+      if (uint64_t found = structural_bytes(word); found == 0) {
+        i += 8;
+        continue;
+      } else if (size_t skip = first_flagged_byte(found); skip > 0) {
+        i += skip;
+        continue;
+      }
+    }
+    const unsigned char byte_class = kByteClasses[static_cast<unsigned char>(data[i])];
+    if (byte_class == kValue) {  // a number, true, false or null of its own
+      bare = false;
+      ++i;
       continue;
     }
-    if (c == '[' || c == '{') {
-      ++shape.containers;
-      bare.push_back(c == '[');
-      shape.depth = std::max(shape.depth, int(bare.size()));
-    } else if (c == ']' || c == '}') {
-      if (bare.empty()) continue;  // unbalanced: the parser says where
-      if (bare.back()) ++shape.bare_arrays;
-      bare.pop_back();
-    } else if (c != ' ' && c != '\t' && c != '\n' && c != '\r' && c != ',' && c != ':' && !bare.empty()) {
-      bare.back() = false;  // a string, number, true, false or null of its own (or a key: an object)
+    if (byte_class == kQuote) {
+      bare = false;  // a string of its own, or a key: an object
+      i = end_of_string(text, i + 1);
+      continue;
     }
-    if (c == '"') in_string = true;
+    if (byte_class == kOpenArray || byte_class == kOpenObject) {
+      ++shape.containers;
+      if (open) outer.push_back(bare);
+      open = true;
+      bare = byte_class == kOpenArray;
+      shape.depth = std::max(shape.depth, int(outer.size()) + 1);
+    } else if (byte_class == kClose && open) {  // unbalanced: the parser says where
+      if (bare) ++shape.bare_arrays;
+      open = !outer.empty();
+      bare = open && outer.back();
+      if (open) outer.pop_back();
+    }
+    ++i;
   }
   return shape;
 }
@@ -186,6 +255,108 @@ Result<json> parse_json_text(std::string_view text, int max_depth) {
 
 std::string dump_json(const json& value, int indent) {
   return value.dump(indent, ' ', false, json::error_handler_t::replace);
+}
+
+namespace {
+
+constexpr int kIndent = 2;  // as dump_json(value, 2)
+
+// Text nlohmann writes unchanged between its quotes: printable ASCII but the quote and backslash.
+bool is_plain_text(std::string_view text) {
+  return std::all_of(text.begin(), text.end(), [](char c) { return c >= 0x20 && c < 0x7f && c != '"' && c != '\\'; });
+}
+
+}  // namespace
+
+void JsonWriter::before_value() {
+  if (after_key_) {
+    after_key_ = false;
+    return;
+  }
+  if (counts_.empty()) return;
+  if (counts_.back()++ > 0) out_ += ',';
+  out_ += '\n';
+  out_.append(counts_.size() * kIndent, ' ');
+}
+
+void JsonWriter::open(char bracket) {
+  before_value();
+  out_ += bracket;
+  counts_.push_back(0);
+}
+
+void JsonWriter::close(char bracket) {
+  const bool empty = counts_.back() == 0;
+  counts_.pop_back();
+  if (!empty) {
+    out_ += '\n';
+    out_.append(counts_.size() * kIndent, ' ');
+  }
+  out_ += bracket;
+}
+
+void JsonWriter::key(std::string_view name) {
+  before_value();
+  write_string(name);
+  out_ += ": ";
+  after_key_ = true;
+}
+
+void JsonWriter::value(double number) {
+  before_value();
+  if (!std::isfinite(number)) {
+    out_ += "null";
+    return;
+  }
+  // nlohmann's own shortest-digits formatting, so that the text is dump_json's to the byte.
+  std::array<char, 64> digits;
+  char* end = nlohmann::detail::to_chars(digits.data(), digits.data() + digits.size(), number);
+  out_.append(digits.data(), end);
+}
+
+void JsonWriter::value(long long number) {
+  before_value();
+  out_ += std::to_string(number);
+}
+
+void JsonWriter::value(unsigned long long number) {
+  before_value();
+  out_ += std::to_string(number);
+}
+
+void JsonWriter::value(bool truth) {
+  before_value();
+  out_ += truth ? "true" : "false";
+}
+
+void JsonWriter::value(std::nullptr_t) {
+  before_value();
+  out_ += "null";
+}
+
+void JsonWriter::value(std::string_view text) {
+  before_value();
+  write_string(text);
+}
+
+void JsonWriter::write_string(std::string_view text) {
+  if (!is_plain_text(text)) {
+    out_ += dump_json(json(std::string(text)));  // escapes and bytes that are not UTF-8, as dump_json has them
+    return;
+  }
+  out_ += '"';
+  out_ += text;
+  out_ += '"';
+}
+
+void JsonWriter::value(const json& document) {
+  before_value();
+  const std::string text = dump_json(document, kIndent);
+  const std::string indent(counts_.size() * kIndent, ' ');
+  for (char c : text) {
+    out_ += c;
+    if (c == '\n') out_ += indent;
+  }
 }
 
 }  // namespace doodle

@@ -238,13 +238,11 @@ Result<std::vector<TimedStroke>> parse_motion_strokes(const nlohmann::json& valu
   return read_motion(value, strokes, where);
 }
 
-namespace detail {
+namespace {
 
-Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimits& limits) {
-  if (text.size() > limits.max_bytes)
-    return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
+// The DOM reader, for text whose size and shape were checked.
+Result<SketchFile> read_checked_text_with_dom(std::string_view text, const SketchLimits& limits) {
   if (text.find_first_not_of(" \t\r\n") == std::string_view::npos) return make_error("", "empty file");
-  if (auto shape = check_shape(text, limits); !shape) return shape.error();
   auto parsed = parse_json_text(text, limits.max_depth);
   if (!parsed) return parsed.error();
   json root = std::move(parsed.value());
@@ -261,12 +259,26 @@ Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimi
   return sketch;
 }
 
+Result<bool> check_size_and_shape(std::string_view text, const SketchLimits& limits) {
+  if (text.size() > limits.max_bytes)
+    return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
+  return check_shape(text, limits);
+}
+
+}  // namespace
+
+namespace detail {
+
+Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimits& limits) {
+  if (auto checked = check_size_and_shape(text, limits); !checked) return checked.error();
+  return read_checked_text_with_dom(text, limits);
+}
+
 }  // namespace detail
 
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
-  if (text.size() <= limits.max_bytes)
-    if (auto shape = check_shape(text, limits); !shape) return shape.error();
-  auto plain = text.size() <= limits.max_bytes ? detail::split_plain_sketch(text, limits) : std::nullopt;
+  if (auto checked = check_size_and_shape(text, limits); !checked) return checked.error();
+  auto plain = detail::split_plain_sketch(text, limits);
   if (plain) {
     StrokeReader strokes{limits};
     SketchFile sketch;
@@ -278,7 +290,7 @@ Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limit
   }
   plain.reset();  // its strokes are not held while the DOM is built
   // Not plain, or refused: the DOM reader names the place, and says exactly what it always said.
-  return detail::parse_sketch_with_dom(text, limits);
+  return read_checked_text_with_dom(text, limits);
 }
 
 Result<SketchFile> read_sketch_file(const std::string& path, const SketchLimits& limits) {

@@ -55,15 +55,15 @@ Result<Animation> animate_recognition(const LoadedScene& scene, const Recognitio
   return synthesize(scene.skeleton, recognition.motions, scene.vocabulary->programs, options);
 }
 
-void add_playback_notes(nlohmann::json& recognition_json, const Animation& animation) {
-  if (!recognition_json.contains("motions") || !recognition_json["motions"].is_array()) return;
-  nlohmann::json& motions = recognition_json["motions"];
+void add_playback_notes(RecognitionJsonExtras& extras, const Animation& animation) {
   const std::vector<MotionPlayback>& playback = animation.playback();
-  for (size_t i = 0; i < motions.size() && i < playback.size(); ++i) {
-    if (playback[i].compressed) motions[i]["notes"] = nlohmann::json::array({"compressed"});
+  if (extras.motions.size() < playback.size()) extras.motions.resize(playback.size());
+  for (size_t i = 0; i < playback.size(); ++i) {
+    nlohmann::json::object_t& motion = extras.motions[i];
+    if (playback[i].compressed) motion["notes"] = nlohmann::json::array({"compressed"});
     if (playback[i].implied_gravity > 0) {
-      motions[i]["implied_gravity"] = playback[i].implied_gravity;
-      motions[i]["gravity"] = playback[i].gravity;
+      motion["implied_gravity"] = playback[i].implied_gravity;
+      motion["gravity"] = playback[i].gravity;
     }
   }
 }

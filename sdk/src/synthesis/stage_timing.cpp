@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace doodle::synthesis {
 namespace {
@@ -37,6 +38,30 @@ struct Unit {
   size_t first = 0, last = 0;  // stages; the key of `last` is kept, those before it in the unit dropped
   double have = 0, need = 0, shrink = 0, duration = 0;
   RootMode root = RootMode::stance;
+};
+
+// natural_time of the moves plan_stages weighs, each measured once: the same move is weighed
+// again as units merge and once more as its key is fitted to its time.
+class NaturalTimes {
+ public:
+  NaturalTimes(const Rig& rig, double travel, const MotionLimits& limits) : rig_(rig), travel_(travel), limits_(limits) {}
+  double operator()(const Channels& from, const Channels& to, RootMode root) {
+    for (const Move& move : moves_)
+      if (move.root == root && move.from == from && move.to == to) return move.time;
+    moves_.push_back({from, to, root, natural_time(rig_, from, to, root, travel_, limits_)});
+    return moves_.back().time;
+  }
+
+ private:
+  struct Move {
+    Channels from, to;
+    RootMode root;
+    double time;
+  };
+  const Rig& rig_;
+  double travel_;
+  const MotionLimits& limits_;
+  std::vector<Move> moves_;
 };
 
 }  // namespace
@@ -75,6 +100,7 @@ StagePlan plan_stages(const Rig& rig, const ProgramSpec& program, const std::vec
   plan.keys = keys_by_side;
   plan.kept.assign(n, true);
   std::vector<double> duration(n, 0), nominal(n, 0);
+  NaturalTimes natural_times(rig, travel, limits);
   Channels from = previous;
   for (size_t g0 = 0; g0 < n;) {
     size_t g1 = g0;
@@ -97,7 +123,7 @@ StagePlan plan_stages(const Rig& rig, const ProgramSpec& program, const std::vec
           u.shrink = std::max(u.shrink, stages[s].shrink);
           if (stages[s].root == RootMode::flight) u.root = RootMode::flight;
         }
-        u.need = natural_time(rig, at, plan.keys[u.last], u.root, travel, limits);
+        u.need = natural_times(at, plan.keys[u.last], u.root);
         at = plan.keys[u.last];
         deficit += std::max(0.0, u.need - u.have);
         if (u.shrink > 0) slack += std::max(0.0, u.have - u.need);
@@ -155,10 +181,10 @@ StagePlan plan_stages(const Rig& rig, const ProgramSpec& program, const std::vec
       for (size_t s = u.first; s <= u.last; ++s)
         duration[s] = u.have > 0 ? u.duration * nominal[s] / u.have : u.duration / double(u.last - u.first + 1);
       Channels& key = plan.keys[u.last];
-      double need = natural_time(rig, from, key, u.root, travel, limits);
+      double need = natural_times(from, key, u.root);
       for (int pass = 0; pass < kShrinkPasses && need > u.duration * (1 + 1e-3); ++pass) {
         key = lerp(from, key, u.duration / need);
-        need = natural_time(rig, from, key, u.root, travel, limits);
+        need = natural_times(from, key, u.root);
         plan.compressed = true;
       }
       from = key;
