@@ -89,4 +89,39 @@ TEST_F(GroundWords, ATouchOfThePenIsATickAndAShortShuffleIsAShuffle) {
   }
 }
 
+// A tip-toe's long low landing drawn in two strokes (the hand hesitates 4 cm up, then draws the
+// last 30 cm down to the ground) is one tip-toe, not a tip-toe and a shuffle; a steep landing
+// that runs on into a slide along the band is a landing, then the slide.
+TEST_F(GroundWords, ATipToesLowLandingInTwoStrokesIsOneTipToe) {
+  for (bool steep : {false, true}) {
+    SCOPED_TRACE(steep ? "a jump landing into a slide" : "a tip-toe's low landing");
+    motion = {};
+    t = 0;
+    motion.stroke_starts = {0};
+    if (steep) {
+      draw([](double s) { return Vec2(1.5 * s, 1.2 * 4 * s * (1 - s) + 0.045 * s); }, 0.7);
+    } else {
+      // Up to 16 cm early, then a long low fall (tiptoe's apex ratio) to 4.5 cm.
+      draw(
+          [](double s) {
+            return Vec2(0.5 * s, s < 0.2 ? 0.16 * std::sin(kPi / 2 * s / 0.2) : 0.16 - 0.115 * (s - 0.2) / 0.8);
+          },
+          0.6);
+    }
+    Vec2 held = motion.points.back().position();
+    draw([=](double) { return held; }, 0.12);
+    // The last of the fall, or a slide drawn from there, 30 cm at most down to the ground.
+    const double run = steep ? 1.2 : 0.3, drop = steep ? 0.03 : held.y;
+    draw([=](double s) { return Vec2(held.x + run * s, held.y - drop * std::min(1.0, s * (steep ? 4.0 : 1.0))); },
+         steep ? 0.6 : 0.25);
+    Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
+    std::string types;
+    for (const Motion& m : r.motions) types += (types.empty() ? "" : " ") + m.type;
+    EXPECT_EQ(types, steep ? "jump slide" : "tiptoe");
+    if (!steep && !r.motions.empty()) {
+      EXPECT_NEAR(r.motions.back().end.x, held.x + run, 0.02) << "it lands where the fall ends";
+    }
+  }
+}
+
 }  // namespace doodle

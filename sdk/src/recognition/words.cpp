@@ -113,6 +113,36 @@ bool falls_on_after(std::span<const TimedPoint> points, size_t last, double dist
   return false;
 }
 
+// Whether the pen, having fallen to the token's end high in the ground band (above kHighInBand
+// of ground_tolerance), goes on falling into it as it fell: over the next kFallOnRun it heads down
+// by kShallowFallSlope or more and by at least kFallOnShare of the slope of the token's last
+// kFallOnRun, without rising by vertical_hysteresis first. A hand that draws a tip-toe's long low
+// landing in two strokes (corpus C: the second from 4 cm down to the ground, 30 cm long) has not
+// reached the ground where the first ends; a steep landing that turns into a slide along the band
+// has, and so has a landing followed by a shuffle. Looks at the points known so far.
+constexpr double kHighInBand = 0.4;
+constexpr double kFallOnRun = 0.15;         // m
+constexpr double kShallowFallSlope = 0.07;  // the sine of 4 degrees
+constexpr double kFallOnShare = 0.35;
+bool falls_on_into_ground(std::span<const TimedPoint> points, const Token& token, const RecognitionThresholds& thresholds) {
+  const Vec2 end = points[token.last].position();
+  if (end.y < kHighInBand * thresholds.ground_tolerance) return false;
+  double slope_before = 0;  // as a sine, downwards positive
+  for (size_t i = token.last; i-- > token.first && token.last - i <= kMaxHeadingBackWalk;) {
+    Vec2 d = end - points[i].position();
+    double length = glm::length(d);
+    slope_before = length > 0 ? -d.y / length : 0;
+    if (length >= kFallOnRun) break;
+  }
+  for (size_t i = token.last + 1; i < points.size() && i - token.last <= kMaxHeadingBackWalk; ++i) {
+    Vec2 d = points[i].position() - end;
+    if (d.y > thresholds.tokenizer.vertical_hysteresis) return false;
+    double length = glm::length(d);
+    if (length >= kFallOnRun) return -d.y >= std::max(kShallowFallSlope, kFallOnShare * slope_before) * length;
+  }
+  return false;
+}
+
 // Visits points every `spacing` metres along the path (its first point, then by arc length, and
 // its last point unless one fell within a quarter spacing of it), so that turning and tangents do
 // not depend on the input rate. Positions are interpolated within each input edge: no square
@@ -461,6 +491,8 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
   if (token.symbol == 'h') {
     constexpr double kGroundDriftSlope = 0.025;  // the tangent of 1.4 degrees
     double rise = token.end.y - token.start.y, run = std::abs(token.end.x - token.start.x);
+    // A fall drawn straight that goes on down into the band is no more on the ground than a curved one (below).
+    if (on_ground && -rise >= thresholds.step_min_height && falls_on_into_ground(points, token, thresholds)) return false;
     return on_ground && (rise < thresholds.step_min_height || rise < kGroundDriftSlope * run);
   }
   // So does a stroke that stays along the ground however a trembling hand curved it ('a' or
@@ -485,7 +517,7 @@ bool word_ends_after_cached(std::span<const Token> tokens, size_t index, size_t 
       return false;
     if (heading_back(points, first_point, token.last, direction, thresholds.loop_min_backtrack)) return false;
   }
-  if (on_ground) return true;  // a token along the ground is on it
+  if (on_ground) return !(falling && falls_on_into_ground(points, token, thresholds));  // a token along the ground is on it
   double apex = points[prefix.top].y;
   double fraction = thresholds.low_dip_fraction;
   return token.end.y < fraction * apex && token.end.y < fraction * thresholds.h_walk &&
