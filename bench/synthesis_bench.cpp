@@ -1,5 +1,6 @@
 // Synthesis benchmarks: pose evaluation (Animation::sample_into at any t, target < 2 us), joint
-// positions, baking a 60 s doodle at 60 fps, and building the animation of that doodle.
+// positions, baking a 60 s doodle at 60 fps, and building the animation of that doodle; the same
+// with two annotations that follow with a lag (their table is built with the animation).
 #include <benchmark/benchmark.h>
 #include <doodle/synthesis.hpp>
 
@@ -63,8 +64,37 @@ const Animation& doodle_animation() {
   return animation;
 }
 
-void BM_SampleInto(benchmark::State& state) {
-  const Animation& animation = doodle_animation();
+// The preset human with a ponytail and a tail that follow with a lag (and an eye that does not).
+Skeleton following_human() {
+  Skeleton skeleton = test::make_preset_human();
+  auto add = [&](JointId bone_end, std::vector<Vec2> points, bool follows) {
+    BoundStroke stroke;
+    stroke.stroke = int(skeleton.strokes.size());
+    stroke.bone = skeleton.bone_of(bone_end);
+    stroke.is_link = false;
+    stroke.pivot = points.front();
+    stroke.local_points = std::move(points);
+    stroke.follows = follows;
+    stroke.stiffness = kDefaultFollowStiffness;
+    stroke.damping = kDefaultFollowDamping;
+    skeleton.strokes.push_back(std::move(stroke));
+  };
+  add(JointId::head_top, {{0.28, 0.05}, {0.25, 0.15}, {0.15, 0.22}, {0.02, 0.24}}, true);
+  add(JointId::waist, {{0.05, 0.1}, {0.0, 0.25}, {0.08, 0.35}}, true);
+  add(JointId::head_top, {{0.2, -0.08}}, false);
+  return skeleton;
+}
+
+const Animation& following_animation() {
+  static const Animation animation = [] {
+    auto result = synthesize(following_human(), sixty_second_doodle(), load_programs());
+    if (!result) throw std::runtime_error(result.error().text());
+    return *result;
+  }();
+  return animation;
+}
+
+void sample_poses(benchmark::State& state, const Animation& animation) {
   Pose pose = animation.sample(0);
   double t = 0, step = 0.0137;
   for (auto _ : state) {
@@ -74,7 +104,10 @@ void BM_SampleInto(benchmark::State& state) {
     if (t > animation.duration()) t -= animation.duration();
   }
 }
+void BM_SampleInto(benchmark::State& state) { sample_poses(state, doodle_animation()); }
 BENCHMARK(BM_SampleInto);
+void BM_SampleIntoFollowing(benchmark::State& state) { sample_poses(state, following_animation()); }
+BENCHMARK(BM_SampleIntoFollowing);
 
 void BM_JointsInto(benchmark::State& state) {
   const Animation& animation = doodle_animation();
@@ -105,5 +138,13 @@ void BM_Synthesize60s(benchmark::State& state) {
   state.counters["motions"] = double(motions.size());
 }
 BENCHMARK(BM_Synthesize60s)->Unit(benchmark::kMillisecond);
+
+void BM_Synthesize60sFollowing(benchmark::State& state) {
+  const Skeleton human = following_human();
+  const auto motions = sixty_second_doodle();
+  const auto programs = load_programs();
+  for (auto _ : state) benchmark::DoNotOptimize(synthesize(human, motions, programs));
+}
+BENCHMARK(BM_Synthesize60sFollowing)->Unit(benchmark::kMillisecond);
 
 }  // namespace

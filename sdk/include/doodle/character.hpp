@@ -3,6 +3,7 @@
 #pragma once
 #include <doodle/diagnostics.hpp>
 #include <doodle/geometry.hpp>
+#include <doodle/sketch.hpp>
 
 #include <array>
 #include <nlohmann/json_fwd.hpp>
@@ -154,6 +155,11 @@ struct BoundStroke {
   int bone = -1;
   bool is_link = true;
   Polyline local_points;
+  // Annotations: where it hangs from its link (its point deepest in or nearest to the link's
+  // outline), in the bone's frame; a following annotation swings about it.
+  Vec2 pivot{0, 0};
+  bool follows = false;  // lags its link on a damped angular spring (follow_annotations)
+  double stiffness = 0, damping = 0;  // the spring's, when it follows (StrokeFollow)
 };
 
 struct Skeleton {
@@ -179,6 +185,10 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
                                 std::span<const LinkLabel> labels,
                                 const CharacterThresholds& thresholds);
 
+// Marks the annotations of a sketch's "follow" as lagging, with their springs. A stroke that is a
+// link (the first link_count(kind)) is refused, located: "character.follow[0].stroke: ...".
+Result<bool> follow_annotations(Skeleton& skeleton, std::span<const StrokeFollow> follow);
+
 // All stages in order: the first link_count(kind) strokes are links, the rest annotations.
 Result<Skeleton> infer_skeleton(CharacterKind kind, std::span<const Polyline> strokes,
                                 const CharacterThresholds& thresholds = {});
@@ -187,9 +197,17 @@ Result<Skeleton> infer_skeleton(CharacterKind kind, std::span<const Polyline> st
 struct Pose {
   Vec2 hip{0, 0};
   std::vector<double> world_angles;  // per bone
+  // Per Skeleton::strokes entry: radians (counter-clockwise) a following annotation is turned
+  // about its pivot beyond its bone's angle, its lag; empty, or 0 for a stroke: rigid.
+  std::vector<double> stroke_turns;
 };
 Pose reference_pose(const Skeleton& skeleton);  // standing, feet on the ground at x = 0
 std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleton, const Pose& pose);
+// The turn of Skeleton::strokes[index] in a pose (Pose::stroke_turns; 0 when it has none).
+double stroke_turn(const Pose& pose, size_t index);
+// A point of a bound stroke in its bone's frame once the stroke is turned by `turn` radians about
+// its pivot: how a lagging annotation is drawn. A turn of 0 gives the point unchanged.
+Vec2 turned_point(const BoundStroke& stroke, Vec2 local, double turn);
 // A bound stroke (link outline or annotation) in world space for a pose: how it is drawn then.
 Polyline stroke_in_pose(const Skeleton& skeleton, const Pose& pose, const BoundStroke& stroke);
 

@@ -39,7 +39,8 @@ ExportClip sample_clip(const Animation& animation, double fps);
 // translates. A joint sits where a bone starts and rotates that bone ("carries" it), so its
 // offsets from its parent are constant: the reference pose has every rotation at zero. Joints are
 // the ones `bake` reports, named alike, plus the two hip sockets (right_hip, left_hip) where the
-// thighs start: three bones leave the hip and one joint can carry only one of them.
+// thighs start: three bones leave the hip and one joint can carry only one of them; then one
+// joint per annotation that follows with a lag (RigJoint::stroke), which its strokes are bound to.
 struct RigJoint {
   std::string name;
   JointId id = JointId::count;  // JointId::count for the hip sockets and other helpers
@@ -48,11 +49,17 @@ struct RigJoint {
   Vec3 reference{0, 0, 0};      // world position in the reference pose
   int bone = -1;                // the skeleton bone this joint carries, -1 for none
   bool far = false;             // on a far (left) limb
+  // A following annotation's joint ("follow_N", N its sketch stroke) at its pivot, a child of its
+  // bone's carrier, turned by its lag (Pose::stroke_turns): its index in Skeleton::strokes; -1 others.
+  int stroke = -1;
 };
 struct ExportRig {
   std::vector<RigJoint> joints;      // joints[0] is the hip
   std::vector<int> carrier_of_bone;  // per skeleton bone: the joint that carries it
   int find(const std::string& name) const;  // index of the joint, -1 when absent
+  // The joint a stroke (index in Skeleton::strokes) is bound to on `bone`: its own joint when it
+  // follows with a lag and `bone` is its own, else the bone's carrier.
+  int carrier_of_stroke(size_t stroke, int bone) const;
 };
 // Fails when the skeleton's bones are inconsistent (a parent after its child, no bones).
 Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions& options = {});

@@ -3,6 +3,7 @@
 #pragma once
 #include <doodle/diagnostics.hpp>
 #include <doodle/geometry.hpp>
+#include <doodle/number_range.hpp>
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -11,10 +12,30 @@
 
 namespace doodle {
 
+// An annotation (hair, ears, a tail, a scarf) that follows its link with a lag: a damped angular
+// spring about the point where it hangs from the link (docs/contract.md, "character.follow").
+// Stiffness pulls it back to the rigid pose (its natural frequency is sqrt(stiffness) rad/s);
+// damping takes the swing out. Their ranges and defaults are these, and nowhere else.
+inline constexpr NumberRange kFollowStiffnessRange{1, 2000, "1/s^2"};
+inline constexpr NumberRange kFollowDampingRange{0.5, 200, "1/s"};
+inline constexpr double kDefaultFollowStiffness = 40;
+inline constexpr double kDefaultFollowDamping = 6;
+// The most annotations that follow in one character: each keeps its lag for the whole animation
+// (240 numbers a second, some 3.5 MB for an hour).
+inline constexpr size_t kMaxFollowingAnnotations = 64;
+
+struct StrokeFollow {
+  size_t stroke = 0;  // index into CharacterSketch::strokes; an annotation (checked with the skeleton)
+  double stiffness = kDefaultFollowStiffness;
+  double damping = kDefaultFollowDamping;
+  bool operator==(const StrokeFollow&) const = default;
+};
+
 struct CharacterSketch {
   std::string preset;                // "human", "mechbot", ... ; empty when strokes are given
   std::vector<TimedStroke> strokes;  // links first, then annotations; t = 0 when not given
   bool strokes_have_time = false;    // written back as [x, y, t] when true, else [x, y]
+  std::vector<StrokeFollow> follow;  // annotations that lag, in the file's order; empty: all rigid
   bool operator==(const CharacterSketch&) const = default;
 };
 

@@ -34,6 +34,11 @@ nlohmann::json skeleton_to_json(const Skeleton& skeleton) {
     annotations.push_back({{"stroke", link_strokes + k},
                            {"link", to_string(skeleton.link_labels[size_t(link)])},
                            {"link_stroke", link}});
+    // Only a following annotation says so: the output of a sketch without "follow" is as it was.
+    if (const size_t bound = link_strokes + k; bound < skeleton.strokes.size() && skeleton.strokes[bound].follows) {
+      const BoundStroke& stroke = skeleton.strokes[bound];
+      annotations.back()["follow"] = {{"stiffness", stroke.stiffness}, {"damping", stroke.damping}};
+    }
   }
   out["annotations"] = annotations;
 

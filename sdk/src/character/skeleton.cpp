@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <string>
 
@@ -98,14 +99,46 @@ std::array<Vec2, size_t(JointId::count)> joint_positions(const Skeleton& skeleto
   return positions;
 }
 
+double stroke_turn(const Pose& pose, size_t index) {
+  return index < pose.stroke_turns.size() ? pose.stroke_turns[index] : 0.0;
+}
+
+Vec2 turned_point(const BoundStroke& stroke, Vec2 local, double turn) {
+  if (turn == 0) return local;  // rigid strokes are drawn exactly as before
+  return stroke.pivot + rotate(local - stroke.pivot, turn);
+}
+
 Polyline stroke_in_pose(const Skeleton& skeleton, const Pose& pose, const BoundStroke& stroke) {
   Polyline world;
   if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) return world;
   const size_t b = size_t(stroke.bone);
   const std::vector<Vec2> starts = bone_starts(skeleton, pose.hip, joint_positions(skeleton, pose));
   double angle = b < pose.world_angles.size() ? pose.world_angles[b] : skeleton.bones[b].reference_angle;
-  for (Vec2 local : stroke.local_points) world.push_back(starts[b] + rotate(local, angle));
+  const BoundStroke* first = skeleton.strokes.data();
+  const bool own = std::less_equal<>{}(first, &stroke) && std::less<>{}(&stroke, first + skeleton.strokes.size());
+  const double turn = own ? stroke_turn(pose, size_t(&stroke - first)) : 0.0;
+  for (Vec2 local : stroke.local_points) world.push_back(starts[b] + rotate(turned_point(stroke, local, turn), angle));
   return world;
+}
+
+Result<bool> follow_annotations(Skeleton& skeleton, std::span<const StrokeFollow> follow) {
+  const size_t links = size_t(link_count(skeleton.kind));
+  for (size_t i = 0; i < follow.size(); ++i) {
+    const std::string where = "character.follow[" + std::to_string(i) + "].stroke";
+    const size_t stroke = follow[i].stroke;
+    if (stroke < links)
+      return make_error(where, "stroke " + std::to_string(stroke) + " is a link (the first " + std::to_string(links) +
+                                   " strokes of a " + to_string(skeleton.kind) +
+                                   " are its links): only an annotation follows with a lag");
+    auto bound = std::find_if(skeleton.strokes.begin(), skeleton.strokes.end(),
+                              [&](const BoundStroke& s) { return s.stroke == int(stroke); });
+    if (bound == skeleton.strokes.end())
+      return make_error(where, "no stroke " + std::to_string(stroke) + " in the character");
+    bound->follows = true;
+    bound->stiffness = follow[i].stiffness;
+    bound->damping = follow[i].damping;
+  }
+  return true;
 }
 
 Pose reference_pose(const Skeleton& skeleton) {
@@ -280,6 +313,7 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
     if (strokes[k].empty()) return make_error(stroke_where(k), "an empty annotation stroke");
     // The closest link: the one some point of the annotation lies deepest in (or nearest to).
     int best = 0;
+    Vec2 hang = strokes[k].front();  // that point: where the annotation hangs from the link
     double best_distance = std::numeric_limits<double>::infinity();
     for (size_t i = 0; i < n; ++i)
       for (Vec2 p : strokes[k]) {
@@ -287,10 +321,14 @@ Result<Skeleton> build_skeleton(CharacterKind kind, std::span<const Polyline> st
         if (d < best_distance) {
           best_distance = d;
           best = int(i);
+          hang = p;
         }
       }
     skeleton.annotation_links.push_back(best);
-    bind(k, skeleton.bone_of(bone_end_of_link(labels[size_t(best)])), false);
+    const int bone = skeleton.bone_of(bone_end_of_link(labels[size_t(best)]));
+    bind(k, bone, false);
+    skeleton.strokes.back().pivot =
+        rotate(hang - starts[size_t(bone)], -skeleton.bones[size_t(bone)].sketched_angle);
   }
 
   // Reference pose: bones vertical, feet forward, the lowest point of the foot outline on y = 0.

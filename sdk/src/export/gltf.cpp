@@ -220,7 +220,8 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
   const Pose reference = reference_pose(skeleton);
   const auto bone_start = [&](int b) { return rig.joints[size_t(rig.carrier_of_bone[size_t(b)])].reference; };
   double layer = 0;
-  for (const BoundStroke& stroke : skeleton.strokes) {
+  for (size_t index = 0; index < skeleton.strokes.size(); ++index) {
+    const BoundStroke& stroke = skeleton.strokes[index];
     if (stroke.bone < 0 || size_t(stroke.bone) >= skeleton.bones.size()) continue;
     layer += 1e-3;
     auto place = [&](int bone, Ribbon& out, double z_shift) {
@@ -229,7 +230,7 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
       const double c = std::cos(angle), s = std::sin(angle);
       std::vector<Vec2> world;
       for (Vec2 p : stroke.local_points) world.push_back(Vec2{start.x, start.y} + Vec2{c * p.x - s * p.y, s * p.x + c * p.y});
-      add_ribbon(world, start.z + z_shift, options.ribbon_width, uint32_t(rig.carrier_of_bone[size_t(bone)]), out);
+      add_ribbon(world, start.z + z_shift, options.ribbon_width, uint32_t(rig.carrier_of_stroke(index, bone)), out);
     };
     place(stroke.bone, near_ribbon, layer);
     if (options.far_limb_strokes) {
@@ -291,7 +292,7 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
               writer.add_accessor(writer.add_view(translation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
                                   TINYGLTF_TYPE_VEC3));
   for (size_t j = 0; j < joint_count; ++j) {
-    if (rig.joints[j].bone < 0) continue;  // carries nothing: never turns
+    if (rig.joints[j].bone < 0 && rig.joints[j].stroke < 0) continue;  // carries nothing: never turns
     std::vector<float> rotation;
     for (const auto& angles : motion.local_angles) {
       // About z; the angles are unwrapped, so consecutive quaternions never flip sign.

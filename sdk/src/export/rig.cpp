@@ -44,6 +44,12 @@ int ExportRig::find(const std::string& name) const {
   return -1;
 }
 
+int ExportRig::carrier_of_stroke(size_t stroke, int bone) const {
+  for (size_t j = 0; j < joints.size(); ++j)
+    if (joints[j].stroke == int(stroke) && joints[size_t(joints[j].parent)].bone == bone) return int(j);
+  return carrier_of_bone[size_t(bone)];
+}
+
 ExportClip sample_clip(const Animation& animation, double fps) {
   ExportClip clip;
   clip.fps = fps;
@@ -118,6 +124,18 @@ Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions
     rig.carrier_of_bone[b] = start;
     add_joint(to_string(bone.end), bone.end, start, positions[size_t(bone.end)], far);
   }
+  // Following annotations: a joint at the pivot, after every joint the bake reports.
+  for (size_t i = 0; i < skeleton.strokes.size(); ++i) {
+    const BoundStroke& stroke = skeleton.strokes[i];
+    if (!stroke.follows || stroke.bone < 0 || size_t(stroke.bone) >= bones.size()) continue;
+    const size_t b = size_t(stroke.bone);
+    const double c = std::cos(bones[b].reference_angle), s = std::sin(bones[b].reference_angle);
+    const Vec2 pivot = starts[b] + Vec2{c * stroke.pivot.x - s * stroke.pivot.y, s * stroke.pivot.x + c * stroke.pivot.y};
+    const int carrier = rig.carrier_of_bone[b];
+    const int joint = add_joint("follow_" + std::to_string(stroke.stroke), JointId::count, carrier, pivot,
+                                rig.joints[size_t(carrier)].far);
+    rig.joints[size_t(joint)].stroke = int(i);
+  }
   return rig;
 }
 
@@ -140,6 +158,8 @@ RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const Expor
         local[j] = angle - skeleton.bones[b].reference_angle - parent_world;
         // Continuous over time: the nearest turn to the previous sample (to 0 at the start).
         local[j] = unwrap_near(local[j], k == 0 ? 0.0 : motion.local_angles[k - 1][j]);
+      } else if (joint.stroke >= 0) {
+        local[j] = stroke_turn(pose, size_t(joint.stroke));  // within +-1.5 rad: no unwrapping
       }
       world[j] = parent_world + local[j];
     }

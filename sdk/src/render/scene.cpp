@@ -209,12 +209,16 @@ struct FigureInk {
 };
 
 // The character's strokes in a pose: the far (left) limbs first, behind, then the near ones.
-void add_figure(const Skeleton& skeleton, std::span<const BoneFrame> frames, bool show_far_limbs, const FigureInk& ink,
+// A following annotation is turned by the pose's lag (Pose::stroke_turns); the far copy of one on
+// a limb takes the near one's lag.
+void add_figure(const Skeleton& skeleton, const Pose& pose, bool show_far_limbs, const FigureInk& ink,
                 DrawList& out) {
+  const std::vector<BoneFrame> frames = bone_frames(skeleton, pose);
   std::vector<Vec2> world;
   auto add_stroke = [&](const BoundStroke& stroke, int bone, bool far) {
     world.clear();
-    for (Vec2 local : stroke.local_points) world.push_back(frames[size_t(bone)].to_world(local));
+    const double turn = stroke_turn(pose, size_t(&stroke - skeleton.strokes.data()));
+    for (Vec2 local : stroke.local_points) world.push_back(frames[size_t(bone)].to_world(turned_point(stroke, local, turn)));
     Rgba color = stroke.is_link ? (far ? ink.link_far : ink.link) : (far ? ink.annotation_far : ink.annotation);
     DrawRole role = stroke.is_link ? (far ? ink.link_far_role : ink.link_role)
                                    : (far ? ink.annotation_far_role : ink.annotation_role);
@@ -248,7 +252,7 @@ void add_ghosts(const SceneInput& input, const SceneStyle& style, DrawList& out)
     ink.link_role = ink.annotation_role = DrawRole::ghost;
     ink.link_far_role = ink.annotation_far_role = DrawRole::ghost_far;
     ink.source = int(i);
-    add_figure(*input.skeleton, bone_frames(*input.skeleton, input.ghosts[i]), input.show_far_limbs, ink, out);
+    add_figure(*input.skeleton, input.ghosts[i], input.show_far_limbs, ink, out);
   }
 }
 
@@ -263,7 +267,7 @@ void add_character(const SceneInput& input, const SceneStyle& style, DrawList& o
   ink.annotation_far = mix(style.annotation_ink, style.paper, 0.55f);
   ink.link_width = style.character_width;
   ink.annotation_width = style.annotation_width;
-  add_figure(skeleton, frames, input.show_far_limbs, ink, out);
+  add_figure(skeleton, pose, input.show_far_limbs, ink, out);
   if (input.show_skeleton) {
     for (size_t b = 0; b < frames.size(); ++b) {
       Vec2 bone[2] = {frames[b].start, frames[b].end};
@@ -346,9 +350,11 @@ Bounds scene_bounds(const SceneInput& input, std::span<const Pose> poses) {
     const Skeleton& skeleton = *input.skeleton;
     auto add_pose = [&](const Pose& pose) {
       std::vector<BoneFrame> frames = bone_frames(skeleton, pose);
-      for (const auto& stroke : skeleton.strokes) {
+      for (size_t i = 0; i < skeleton.strokes.size(); ++i) {
+        const BoundStroke& stroke = skeleton.strokes[i];
         if (stroke.bone < 0 || size_t(stroke.bone) >= frames.size()) continue;
-        for (Vec2 local : stroke.local_points) bounds.add(frames[size_t(stroke.bone)].to_world(local));
+        for (Vec2 local : stroke.local_points)
+          bounds.add(frames[size_t(stroke.bone)].to_world(turned_point(stroke, local, stroke_turn(pose, i))));
       }
       for (const auto& frame : frames) bounds.add(frame.end);
       bounds.add(pose.hip);

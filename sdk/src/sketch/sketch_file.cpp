@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <new>
 #include <sstream>
+#include <tuple>
 
 namespace doodle {
 namespace {
@@ -62,6 +63,50 @@ struct StrokeReader {
   }
 };
 
+// "character.follow": the annotations that lag ([{"stroke": 8, "stiffness": 40, "damping": 6}]).
+// Whether a stroke is an annotation depends on the character's kind, which the skeleton knows
+// (follow_annotations); here each entry names an existing stroke, once, with numbers in range.
+Result<std::vector<StrokeFollow>> read_follow(const json& value, size_t stroke_count) {
+  const std::string base = "character.follow";
+  if (!value.is_array())
+    return make_error(base, "must be an array of {\"stroke\": N, \"stiffness\": S, \"damping\": D}");
+  if (value.size() > kMaxFollowingAnnotations)
+    return make_error(base, std::to_string(value.size()) + " annotations follow, more than the " +
+                                std::to_string(kMaxFollowingAnnotations) + " one character may have");
+  std::vector<StrokeFollow> follow;
+  std::vector<size_t> first_entry(stroke_count, value.size());
+  for (size_t i = 0; i < value.size(); ++i) {
+    const std::string where = index_path(base, i);
+    const json& entry = value[i];
+    if (!entry.is_object())
+      return make_error(where, "must be an object {\"stroke\": N, \"stiffness\": S, \"damping\": D}");
+    if (!entry.contains("stroke")) return make_error(where + ".stroke", "missing (the annotation stroke that follows)");
+    const json& index = entry["stroke"];
+    if (!index.is_number_integer() || index.get<long long>() < 0)
+      return make_error(where + ".stroke", dump_json(index) + " is not a stroke index (a whole number from 0)");
+    StrokeFollow one;
+    const long long stroke = index.get<long long>();
+    if (stroke >= (long long)stroke_count)
+      return make_error(where + ".stroke", "no stroke " + std::to_string(stroke) + ": the character has " +
+                                               std::to_string(stroke_count) + " strokes");
+    one.stroke = size_t(stroke);
+    if (first_entry[one.stroke] < value.size())
+      return make_error(where + ".stroke", "stroke " + std::to_string(stroke) + " already follows (" +
+                                               index_path(base, first_entry[one.stroke]) + ")");
+    first_entry[one.stroke] = i;
+    const std::tuple<const char*, const NumberRange&, double&> springs[] = {
+        {"stiffness", kFollowStiffnessRange, one.stiffness}, {"damping", kFollowDampingRange, one.damping}};
+    for (const auto& [key, range, field] : springs)
+      if (entry.contains(key)) {
+        auto number = read_number(entry[key], range, where + "." + key);
+        if (!number) return number.error();
+        field = *number;
+      }
+    follow.push_back(one);
+  }
+  return follow;
+}
+
 Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes) {
   if (!value.is_object()) return make_error("character", "must be an object with \"preset\" or \"strokes\"");
   CharacterSketch character;
@@ -72,6 +117,9 @@ Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes)
     if (!value["preset"].is_string() || !is_valid_name(value["preset"].get<std::string>()))
       return make_error("character.preset", "must be a preset name such as \"human\" (letters, digits, '_' and '-')");
     character.preset = value["preset"].get<std::string>();
+    if (value.contains("follow"))
+      return make_error("character.follow", "a preset has no annotation strokes to follow: give the character's "
+                                            "\"strokes\" (the editor saves them once an annotation is drawn)");
     return character;
   }
   const json& list = value["strokes"];
@@ -84,6 +132,11 @@ Result<CharacterSketch> read_character(const json& value, StrokeReader& strokes)
     if (stroke->empty()) return make_error(where, "a stroke needs at least one point");
     character.strokes_have_time |= saw_time;
     character.strokes.push_back(std::move(stroke.value()));
+  }
+  if (value.contains("follow")) {
+    auto follow = read_follow(value["follow"], character.strokes.size());
+    if (!follow) return follow.error();
+    character.follow = std::move(follow.value());
   }
   return character;
 }
@@ -330,6 +383,12 @@ std::string write_sketch(const SketchFile& sketch) {
     for (const auto& stroke : sketch.character.strokes)
       strokes.push_back(stroke_json(stroke, sketch.character.strokes_have_time));
     character["strokes"] = std::move(strokes);
+    if (!sketch.character.follow.empty()) {
+      json follow = json::array();
+      for (const StrokeFollow& one : sketch.character.follow)
+        follow.push_back({{"stroke", one.stroke}, {"stiffness", one.stiffness}, {"damping", one.damping}});
+      character["follow"] = std::move(follow);
+    }
   }
   root["character"] = std::move(character);
   json motion = json::array();

@@ -55,6 +55,7 @@ void Animation::sample_into(double t, Pose& pose) const {
   }
   synthesis::BoneAngles angles;
   evaluate_pose(*data, t, pose, angles);
+  synthesis::sample_follow(*data, t, pose.stroke_turns);
 }
 
 void Animation::joints_into(double t, Pose& scratch, std::array<Vec2, size_t(JointId::count)>& joints) const {

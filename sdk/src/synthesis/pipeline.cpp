@@ -37,6 +37,7 @@ Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& pol
     return make_error(where, skeleton.error().text());
   }
   scene.skeleton = std::move(skeleton.value());
+  if (auto follow = follow_annotations(scene.skeleton, character.follow); !follow) return follow.error();
   scene.thresholds = scaled_for_character(scene.vocabulary->thresholds, scene.skeleton.leg_length,
                                           scene.vocabulary->preset_leg_length);
   scene.motion = flatten_motion(sketch.motion);

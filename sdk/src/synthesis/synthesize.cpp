@@ -367,6 +367,7 @@ Result<Animation> synthesize(const Skeleton& skeleton, std::span<const Motion> m
     for (int leg = 0; leg < 2; ++leg) data->feet[size_t(leg)].push_back({});
   }
   fit_flights(*data, options.limits);
+  data->follow = synthesis::simulate_follow(*data);
   Animation animation;
   animation.data = std::move(data);
   return animation;

@@ -54,6 +54,14 @@ struct FootSample {
   FootState state = FootState::planted;
 };
 
+// A following annotation's lag (follow.cpp): its turn about its pivot, beyond its bone, every
+// 1 / kFollowRate seconds from t = 0 to the end, integrated once when the animation is built.
+constexpr double kFollowRate = 240;
+struct FollowTrack {
+  size_t stroke = 0;         // index into Skeleton::strokes
+  std::vector<float> turns;  // radians, counter-clockwise, at t = i / kFollowRate
+};
+
 }  // namespace doodle::synthesis
 
 namespace doodle {
@@ -68,6 +76,7 @@ struct Animation::Data {
   std::vector<synthesis::Segment> segments;
   std::vector<synthesis::FlightSpan> flights;
   std::vector<MotionPlayback> playback;  // one per motion
+  std::vector<synthesis::FollowTrack> follow;  // the lagging annotations; empty: all rigid
 };
 
 }  // namespace doodle
@@ -92,5 +101,11 @@ Vec2 free_com_offset(const Data& data, double t, double turn_deg);
 
 // The whole evaluation: root placement, IK on contacts, feet blending in flight, ground guard.
 void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles);
+
+// The lag of every following annotation of the skeleton over the whole animation (follow.cpp),
+// from a finished animation's data: a pure function of it, the same whatever is sampled later.
+std::vector<FollowTrack> simulate_follow(const Data& data);
+// Pose::stroke_turns at t from the tracks (left as they are when there are none).
+void sample_follow(const Data& data, double t, std::vector<double>& stroke_turns);
 
 }  // namespace doodle::synthesis
