@@ -65,6 +65,10 @@ std::string describe(const EditCommand& command) {
       return "redraw character stroke " + std::to_string(c.index + 1);
     }
     std::string operator()(const edit::ReplaceMotion& c) const { return c.what; }
+    std::string operator()(const edit::SetAnnotationFollow& c) const {
+      return (c.follows ? "let stroke " : "hold stroke ") + std::to_string(c.index + 1) +
+             (c.follows ? " follow with a lag" : " rigid");
+    }
   };
   return std::visit(Visitor{}, command);
 }
@@ -161,6 +165,39 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
   if (std::holds_alternative<edit::RemoveLastCharacterStroke>(command)) {
     if (!sketch.character.preset.empty() || sketch.character.strokes.empty()) return false;
     sketch.character.strokes.pop_back();
+    std::erase_if(sketch.character.follow,
+                  [&](const StrokeFollow& one) { return one.stroke >= sketch.character.strokes.size(); });
+    return true;
+  }
+  if (auto* c = std::get_if<edit::SetAnnotationFollow>(&command)) {
+    CharacterSketch& character = sketch.character;
+    if (!character.preset.empty() || c->index >= character.strokes.size()) {
+      if (problem) *problem = "no annotation stroke " + std::to_string(c->index + 1) + " to follow";
+      return false;
+    }
+    if (!std::isfinite(c->stiffness) || !std::isfinite(c->damping)) {
+      if (problem) *problem = "a stiffness or damping that is not finite";
+      return false;
+    }
+    auto it = std::find_if(character.follow.begin(), character.follow.end(),
+                           [&](const StrokeFollow& one) { return one.stroke == c->index; });
+    if (!c->follows) {
+      if (it == character.follow.end()) return false;
+      character.follow.erase(it);
+      return true;
+    }
+    const StrokeFollow one{c->index, std::clamp(c->stiffness, kFollowStiffnessRange.min, kFollowStiffnessRange.max),
+                           std::clamp(c->damping, kFollowDampingRange.min, kFollowDampingRange.max)};
+    if (it != character.follow.end()) {
+      if (*it == one) return false;
+      *it = one;
+      return true;
+    }
+    if (character.follow.size() >= kMaxFollowingAnnotations) {
+      if (problem) *problem = "at most " + std::to_string(kMaxFollowingAnnotations) + " annotations follow";
+      return false;
+    }
+    character.follow.push_back(one);
     return true;
   }
   if (auto* c = std::get_if<edit::ReplaceCharacterStroke>(&command)) {

@@ -56,6 +56,15 @@ struct RemoveLastCharacterStroke {};
 // One stroke of a sketched character drawn again in its place (index from 0), so that the links
 // keep their order and the annotations stay annotations.
 struct ReplaceCharacterStroke { size_t index = 0; TimedStroke stroke; };
+// An annotation of a sketched character (index from 0 into its strokes) set to follow its link
+// with a lag (the sketch's character.follow), or to stay rigid (follows false). Stiffness and
+// damping are clamped to their ranges (kFollowStiffnessRange, kFollowDampingRange).
+struct SetAnnotationFollow {
+  size_t index = 0;
+  bool follows = true;
+  double stiffness = kDefaultFollowStiffness;
+  double damping = kDefaultFollowDamping;
+};
 // The whole doodle reshaped (a gesture's handle dragged, a timeline block stretched: see
 // doodle_reshape.hpp); `what` names it in the Edit menu and keys the merging of one drag's steps.
 struct ReplaceMotion {
@@ -67,7 +76,7 @@ struct ReplaceMotion {
 using EditCommand = std::variant<edit::AddMotionStroke, edit::AddCharacterStroke, edit::ClearMotion,
                                  edit::RedrawCharacter, edit::UsePresetCharacter, edit::SetThreshold,
                                  edit::ResetThresholds, edit::SetVocabulary, edit::RemoveLastCharacterStroke,
-                                 edit::ReplaceCharacterStroke, edit::ReplaceMotion>;
+                                 edit::ReplaceCharacterStroke, edit::ReplaceMotion, edit::SetAnnotationFollow>;
 
 // "draw a motion stroke", "set h_walk": what the Edit menu's Undo/Redo items name.
 std::string describe(const EditCommand& command);

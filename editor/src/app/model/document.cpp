@@ -32,6 +32,7 @@ namespace {
 std::string merge_key_of(const EditCommand& command) {
   if (auto* c = std::get_if<edit::SetThreshold>(&command)) return "threshold:" + c->name;
   if (auto* c = std::get_if<edit::ReplaceMotion>(&command)) return "motion:" + c->what;
+  if (auto* c = std::get_if<edit::SetAnnotationFollow>(&command)) return "follow:" + std::to_string(c->index);
   return "";
 }
 

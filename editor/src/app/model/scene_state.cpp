@@ -127,6 +127,8 @@ void infer_character(SceneState& state, const DocumentContent& content) {
                     (stages.from_preset ? ". Strokes drawn on it in Character mode are annotations (eyes, a hat) bound to"
                                           " the nearest link; Redraw character (Ctrl+R) draws a new one."
                                         : ". Draw annotations (eyes, a hat) or switch to Motion.");
+    if (auto follow = follow_annotations(*stages.skeleton, character.follow); !follow)
+      stages.status += " An annotation cannot follow: " + follow.error().text() + ".";
   } else {
     // Strokes counted from 1, and the advice names the strokes the failure is about rather than
     // the last one drawn: the culprit of "a second torso" may be stroke 4 of 7.

@@ -9,6 +9,54 @@
 
 namespace doodle::editor {
 
+namespace {
+
+// Each annotation of a sketched character: "follows with a lag" and, when it does, its spring's
+// stiffness and damping (one undo step per drag, as the threshold sliders).
+void draw_following_annotations(Document& document) {
+  const CharacterStages& character = document.scene().character;
+  const size_t links = size_t(std::max(0, character.links_needed));
+  if (character.from_preset || character.strokes.size() <= links) return;
+  section_heading("annotations that follow (hair, a tail)");
+  const std::vector<StrokeFollow>& follow = document.content().sketch.character.follow;
+  char label[48];
+  for (size_t i = links; i < character.strokes.size(); ++i) {
+    auto it = std::find_if(follow.begin(), follow.end(), [&](const StrokeFollow& one) { return one.stroke == i; });
+    edit::SetAnnotationFollow command{i, it != follow.end()};
+    if (it != follow.end()) {
+      command.stiffness = it->stiffness;
+      command.damping = it->damping;
+    }
+    ImGui::PushID(int(i));
+    std::snprintf(label, sizeof label, "stroke %zu follows with a lag", i + 1);
+    bool follows = command.follows;
+    if (ImGui::Checkbox(label, &follows)) {
+      command.follows = follows;
+      document.apply(command);
+    } else if (follows) {
+      float stiffness = float(command.stiffness), damping = float(command.damping);
+      ImGui::Indent();
+      bool changed = ImGui::SliderFloat("stiffness", &stiffness, float(kFollowStiffnessRange.min),
+                                        float(kFollowStiffnessRange.max), "%.1f 1/s^2", ImGuiSliderFlags_Logarithmic);
+      bool started = ImGui::IsItemActivated();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("How hard it is pulled back to its drawn pose");
+      changed |= ImGui::SliderFloat("damping", &damping, float(kFollowDampingRange.min), float(kFollowDampingRange.max),
+                                    "%.2f 1/s", ImGuiSliderFlags_Logarithmic);
+      started |= ImGui::IsItemActivated();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("How quickly its swing dies out");
+      ImGui::Unindent();
+      if (changed) {
+        command.stiffness = stiffness;
+        command.damping = damping;
+        document.apply(command, !started);
+      }
+    }
+    ImGui::PopID();
+  }
+}
+
+}  // namespace
+
 void draw_character_panel(EditorUi& ui) {
   Document& document = ui.document;
   const CharacterStages& character = document.scene().character;
@@ -92,6 +140,7 @@ void draw_character_panel(EditorUi& ui) {
     }
     ImGui::EndTable();
   }
+  draw_following_annotations(document);
   section_heading("joints");
   for (const auto& joint : character.joints)
     ImGui::BulletText("links %d-%d at (%.2f, %.2f)", joint.link_a + 1, joint.link_b + 1, joint.position.x, joint.position.y);
