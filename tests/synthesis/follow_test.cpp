@@ -167,6 +167,15 @@ TEST(Follow, APoseIsTheSameAtAnyFrameRateAndInAnyOrder) {
   for (size_t k = at30.size(); k-- > 0;) ASSERT_EQ(turn_at(again, double(k) / 30.0, kPonytail), at30[k]);
 }
 
+TEST(Follow, CharacterJsonSaysWhichAnnotationsFollow) {
+  const nlohmann::json annotations = skeleton_to_json(ponytail_scene(55, 3).skeleton)["annotations"];
+  ASSERT_EQ(annotations.size(), 3u);
+  EXPECT_EQ(annotations[0]["stroke"], 7);
+  EXPECT_EQ(annotations[0]["follow"], (nlohmann::json{{"stiffness", 55.0}, {"damping", 3.0}}));
+  EXPECT_FALSE(annotations[2].contains("follow")) << "the eye is still, and says nothing new";
+  EXPECT_FALSE(skeleton_to_json(ponytail_scene(40, 4, false).skeleton)["annotations"][0].contains("follow"));
+}
+
 TEST(Follow, ALinkStrokeCannotFollow) {
   auto sketch = read_sketch_file(source_path("examples/ponytail.json"));
   ASSERT_TRUE(sketch) << sketch.error().text();
