@@ -57,6 +57,7 @@ TEST_F(RecognitionJson, AddedFieldsAreMergedInSortedOrderAndEscaped) {
   extras.motions[0]["scene"] = {{"start", {1.5, 0.0, -2.25}}, {"nested", {{"empty", nlohmann::json::array()}}}};
   extras.motions[0]["zz_last"] = "quote \" backslash \\ tab \t and \xff";
   extras.motions[0]["type"] = "not recognition's";  // one of its own keys: left out
+  extras.motions[0]["\xC3\xA9t\xC3\xA9"] = 1;                // sorts after every ASCII key
   extras.top["scene"] = {{"planes", nlohmann::json::array({{{"first", 0}, {"in_place", false}}})}};
   extras.top["aa_first"] = nullptr;
   const std::string text = recognition_json_text(recognition, "human \"quoted\"", extras);
@@ -66,6 +67,7 @@ TEST_F(RecognitionJson, AddedFieldsAreMergedInSortedOrderAndEscaped) {
   EXPECT_EQ(parsed["motions"][0]["scene"]["start"][2], -2.25);
   EXPECT_EQ(parsed["motions"][0]["zz_last"], "quote \" backslash \\ tab \t and \xEF\xBF\xBD");
   EXPECT_EQ(parsed["motions"][0]["type"], recognition.motions[0].type);
+  EXPECT_EQ(parsed["motions"][0]["\xC3\xA9t\xC3\xA9"], 1);
   EXPECT_FALSE(parsed["motions"][1].contains("gravity"));
   EXPECT_EQ(parsed["scene"]["planes"][0]["first"], 0);
   EXPECT_TRUE(parsed.contains("aa_first"));

@@ -167,6 +167,20 @@ TEST(Follow, APoseIsTheSameAtAnyFrameRateAndInAnyOrder) {
   for (size_t k = at30.size(); k-- > 0;) ASSERT_EQ(turn_at(again, double(k) / 30.0, kPonytail), at30[k]);
 }
 
+// A time that is not a number, or before the start, samples the start; a pose reused for an empty
+// animation keeps no lag of the one before.
+TEST(Follow, ATimeOutsideTheAnimationAndAReusedPoseAreSafe) {
+  Animation animation = jump_then_stand(ponytail_scene().skeleton);
+  EXPECT_EQ(turn_at(animation, std::nan(""), kPonytail), turn_at(animation, 0, kPonytail));
+  EXPECT_EQ(turn_at(animation, -5, kPonytail), turn_at(animation, 0, kPonytail));
+  EXPECT_EQ(turn_at(animation, 1e9, kPonytail), turn_at(animation, animation.duration(), kPonytail));
+  Pose pose;
+  animation.sample_into(0.6, pose);
+  ASSERT_FALSE(pose.stroke_turns.empty());
+  Animation().sample_into(0.6, pose);
+  EXPECT_TRUE(pose.stroke_turns.empty());
+}
+
 TEST(Follow, CharacterJsonSaysWhichAnnotationsFollow) {
   const nlohmann::json annotations = skeleton_to_json(ponytail_scene(55, 3).skeleton)["annotations"];
   ASSERT_EQ(annotations.size(), 3u);

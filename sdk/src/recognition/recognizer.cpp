@@ -974,7 +974,10 @@ class SortedFields {
     for (const std::string& value : values) out_.value(value);
     out_.end_array();
   }
-  void rest() { extras_before("\x7f"); }
+  // The extras whose keys sort after all of the object's own.
+  void rest() {
+    for (; extras_ && next_ != extras_->end(); ++next_) out_.field(next_->first, next_->second);
+  }
 
  private:
   void extras_before(std::string_view key) {

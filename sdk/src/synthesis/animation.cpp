@@ -51,6 +51,7 @@ void Animation::sample_into(double t, Pose& pose) const {
   if (!data) {
     pose.hip = {0, 0};
     pose.world_angles.clear();
+    pose.stroke_turns.clear();
     return;
   }
   synthesis::BoneAngles angles;

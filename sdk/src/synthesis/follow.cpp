@@ -116,7 +116,8 @@ void sample_follow(const Data& data, double t, std::vector<double>& stroke_turns
     return;
   }
   stroke_turns.assign(data.skeleton.strokes.size(), 0.0);
-  const double at = std::clamp(t, 0.0, data.duration) * kFollowRate;
+  // A time that is not a number samples the start, as no size_t can come of it.
+  const double at = (t >= 0 ? std::min(t, data.duration) : 0.0) * kFollowRate;
   for (const FollowTrack& track : data.follow) {
     const size_t last = track.turns.size() - 1;
     const size_t i = std::min(size_t(at), last);
