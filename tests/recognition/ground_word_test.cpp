@@ -90,15 +90,20 @@ TEST_F(GroundWords, ATouchOfThePenIsATickAndAShortShuffleIsAShuffle) {
 }
 
 // A tip-toe's long low landing drawn in two strokes (the hand hesitates 4 cm up, then draws the
-// last 30 cm down to the ground) is one tip-toe, not a tip-toe and a shuffle; a steep landing
-// that runs on into a slide along the band is a landing, then the slide.
+// last 30 cm down to the ground, quickly or slowly) is one tip-toe, not a tip-toe and a shuffle;
+// a steep landing that runs on into a slide along the band is a landing, then the slide.
 TEST_F(GroundWords, ATipToesLowLandingInTwoStrokesIsOneTipToe) {
-  for (bool steep : {false, true}) {
-    SCOPED_TRACE(steep ? "a jump landing into a slide" : "a tip-toe's low landing");
+  struct Case {
+    bool steep;
+    double seconds;  // to draw the stroke after the hesitation
+  };
+  for (Case c : {Case{false, 0.25}, Case{false, 1.5}, Case{true, 0.6}}) {
+    SCOPED_TRACE(c.steep ? "a jump landing into a slide"
+                         : "a tip-toe's low landing, its end in " + std::to_string(c.seconds) + " s");
     motion = {};
     t = 0;
     motion.stroke_starts = {0};
-    if (steep) {
+    if (c.steep) {
       draw([](double s) { return Vec2(1.5 * s, 1.2 * 4 * s * (1 - s) + 0.045 * s); }, 0.7);
     } else {
       // Up to 16 cm early, then a long low fall (tiptoe's apex ratio) to 4.5 cm.
@@ -111,14 +116,13 @@ TEST_F(GroundWords, ATipToesLowLandingInTwoStrokesIsOneTipToe) {
     Vec2 held = motion.points.back().position();
     draw([=](double) { return held; }, 0.12);
     // The last of the fall, or a slide drawn from there, 30 cm at most down to the ground.
-    const double run = steep ? 1.2 : 0.3, drop = steep ? 0.03 : held.y;
-    draw([=](double s) { return Vec2(held.x + run * s, held.y - drop * std::min(1.0, s * (steep ? 4.0 : 1.0))); },
-         steep ? 0.6 : 0.25);
+    const double run = c.steep ? 1.2 : 0.3, drop = c.steep ? 0.03 : held.y, steepness = c.steep ? 4.0 : 1.0;
+    draw([=](double s) { return Vec2(held.x + run * s, held.y - drop * std::min(1.0, s * steepness)); }, c.seconds);
     Recognition r = recognize(motion, *vocabulary, vocabulary->thresholds);
     std::string types;
     for (const Motion& m : r.motions) types += (types.empty() ? "" : " ") + m.type;
-    EXPECT_EQ(types, steep ? "jump slide" : "tiptoe");
-    if (!steep && !r.motions.empty()) {
+    EXPECT_EQ(types, c.steep ? "jump slide" : "tiptoe");
+    if (!c.steep && !r.motions.empty()) {
       EXPECT_NEAR(r.motions.back().end.x, held.x + run, 0.02) << "it lands where the fall ends";
     }
   }
