@@ -62,5 +62,22 @@ TEST(AnnotationFollow, RemovingTheStrokeRemovesItsFollow) {
   EXPECT_TRUE(parse_sketch(write_sketch(document.content().sketch)));
 }
 
+TEST(AnnotationFollow, SwitchingToAKindWithMoreLinksDropsTheFollowOfAStrokeThatBecomesALink) {
+  Document document;
+  ASSERT_TRUE(document.apply(edit::SetVocabulary{"mechbot", "", true}));
+  ASSERT_TRUE(document.scene().character.skeleton) << document.scene().character.status;
+  draw_ponytail(document);  // the mech-bot's five links and an annotation, stroke 6
+  ASSERT_EQ(document.content().sketch.character.strokes.size(), 6u);
+  ASSERT_TRUE(document.apply(edit::SetAnnotationFollow{5, true}));
+  // Keeping the strokes, stroke 6 is one of the human's seven links.
+  ASSERT_TRUE(document.apply(edit::SetVocabulary{"human", ""}));
+  EXPECT_EQ(document.content().sketch.character.strokes.size(), 6u);
+  EXPECT_TRUE(document.content().sketch.character.follow.empty());
+  auto back = parse_sketch(write_sketch(document.content().sketch));
+  EXPECT_TRUE(back) << "the file saved must load: " << back.error().text();
+  ASSERT_TRUE(document.undo());
+  EXPECT_EQ(document.content().sketch.character.follow.size(), 1u) << "undo gives the follow back with the mech-bot";
+}
+
 }  // namespace
 }  // namespace doodle::editor

@@ -254,6 +254,8 @@ bool apply_to(DocumentContent& content, const EditCommand& command, std::string*
       sketch.character.preset = c->preset;
       changed = true;
     }
+    // A mech-bot's annotation is a human's sixth link: a file that let it follow would not load.
+    changed |= std::erase_if(sketch.character.follow, [&](const StrokeFollow& one) { return one.stroke < c->links; }) > 0;
     return changed;
   }
   return false;

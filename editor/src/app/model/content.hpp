@@ -46,11 +46,14 @@ struct SetThreshold { std::string name; double value = 0; };
 struct ResetThresholds {};                          // drop every override
 // A preset character follows the vocabulary: `preset` is the new vocabulary's preset (the
 // Document fills it in); empty keeps the character as it is. use_preset: a sketched character is
-// replaced by that preset in the same step (a human's strokes do not make a mech-bot).
+// replaced by that preset in the same step (a human's strokes do not make a mech-bot). links: the
+// new vocabulary's link strokes (the Document fills it in): a sketched character's strokes below it
+// are links there, so none of them may stay marked to follow.
 struct SetVocabulary {
   std::string name;
   std::string preset;
   bool use_preset = false;
+  size_t links = 0;
 };
 struct RemoveLastCharacterStroke {};
 // One stroke of a sketched character drawn again in its place (index from 0), so that the links

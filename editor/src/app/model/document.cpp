@@ -65,6 +65,7 @@ bool Document::apply(const EditCommand& original, bool merge) {
       return false;
     }
     if (c->preset.empty()) c->preset = vocabulary.value()->character_preset;
+    c->links = size_t(link_count(vocabulary.value()->kind));
   }
   // A stroke on a preset is an annotation of it: the preset's own strokes go into the sketch first.
   if (auto* c = std::get_if<edit::AddCharacterStroke>(&command);
