@@ -207,9 +207,9 @@ TEST(SketchFile, AKeyGivenTwiceIsRefusedWithItsPlace) {
             "character.preset: key given twice in one object");
   // Far into a long array of objects (a unknown key may hold anything), still found where it is.
   std::string many = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0]]],"extra":[)";
-  for (int i = 0; i < 200000; ++i) many += R"({"a":1},)";
+  for (int i = 0; i < 90000; ++i) many += R"({"a":1},)";
   many += R"({"a":1,"a":2}]})";
-  EXPECT_EQ(error_of(many), "extra[200000].a: key given twice in one object");
+  EXPECT_EQ(error_of(many), "extra[90000].a: key given twice in one object");
 }
 
 TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
@@ -335,6 +335,29 @@ TEST(SketchFile, MillionsOfEmptyArraysAreRefusedBeforeTheyAreParsed) {
   auto sketch = parse_sketch(hundred_thousand_strokes + "]}");
   ASSERT_TRUE(sketch) << sketch.error().text();
   EXPECT_EQ(sketch->motion.size(), 100000u);
+}
+
+// Strings and numbers cost the DOM fifty and sixteen bytes each for a few bytes of text: more
+// than a sketch may hold are refused before the DOM is built, and a sketch at the limits is read.
+TEST(SketchFile, MillionsOfStringsOrNumbersAreRefusedBeforeTheyAreParsed) {
+  const std::string head = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"extra":[)";
+  std::string strings = head;
+  for (int i = 0; i < 3000000; ++i) strings += i ? ",\"\"" : "\"\"";
+  EXPECT_EQ(error_of(strings + "]}"), "3000007 strings and keys (a sketch holds at most 100000)");
+  std::string numbers = head;
+  for (int i = 0; i < 17000000; ++i) numbers += i ? ",0" : "0";
+  EXPECT_EQ(error_of(numbers + "]}"),
+            "at least 17000003 values (a sketch has at most 5000000 points of three numbers and 100000 strokes)");
+  // Five thousand strokes of a thousand points each: as many numbers as a long doodle has.
+  std::string doodle = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[)";
+  for (int s = 0; s < 5000; ++s) {
+    doodle += s ? ",[" : "[";
+    for (int p = 0; p < 1000; ++p) doodle += (p ? ",[" : "[") + std::to_string(p) + ",0," + std::to_string(s * 1000 + p) + "]";
+    doodle += "]";
+  }
+  auto sketch = parse_sketch(doodle + "]}");
+  ASSERT_TRUE(sketch) << sketch.error().text();
+  EXPECT_EQ(sketch->motion.size(), 5000u);
 }
 
 // Brackets inside strings are text, however the strings escape their quotes and backslashes: a

@@ -24,6 +24,8 @@ struct JsonShape {
   int depth = 0;           // how deep arrays and objects nest
   size_t containers = 0;   // arrays and objects
   size_t bare_arrays = 0;  // arrays holding no value of their own but arrays and objects (an empty one too)
+  size_t strings = 0;      // string values and keys, each of which the DOM spends fifty bytes on
+  size_t commas = 0;       // between values and members: a container of n holds n - 1
 };
 // One pass over the text (strings skipped), allocating only as deep as it nests.
 JsonShape scan_json_shape(std::string_view text);

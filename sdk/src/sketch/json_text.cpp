@@ -99,11 +99,12 @@ class PlaceTrackingSax {
 };
 
 // What each byte is to the shape scan: most of a sketch is digits, which only mark their array.
-enum ByteClass : unsigned char { kSpace, kValue, kOpenArray, kOpenObject, kClose, kQuote };
+enum ByteClass : unsigned char { kSpace, kComma, kValue, kOpenArray, kOpenObject, kClose, kQuote };
 constexpr std::array<unsigned char, 256> kByteClasses = [] {
   std::array<unsigned char, 256> classes{};
   classes.fill(kValue);
-  for (unsigned char c : {' ', '\t', '\n', '\r', ',', ':'}) classes[c] = kSpace;
+  for (unsigned char c : {' ', '\t', '\n', '\r', ':'}) classes[c] = kSpace;
+  classes[','] = kComma;
   classes['['] = kOpenArray;
   classes['{'] = kOpenObject;
   classes[']'] = classes['}'] = kClose;
@@ -121,6 +122,12 @@ constexpr uint64_t bytes_equal(uint64_t word, unsigned char byte) {
 constexpr uint64_t structural_bytes(uint64_t word) {
   return bytes_equal(word, '[') | bytes_equal(word, ']') | bytes_equal(word, '{') | bytes_equal(word, '}') |
          bytes_equal(word, '"');
+}
+// Exactly the bytes of `word` that equal `byte` (no borrow between bytes), for counting them.
+constexpr uint64_t bytes_exactly_equal(uint64_t word, unsigned char byte) {
+  constexpr uint64_t kLowBits = ~kHighBits;
+  const uint64_t x = word ^ (kOnes * byte);
+  return ~(((x & kLowBits) + kLowBits) | x | kLowBits);
 }
 // The first flagged byte's place in the text (memcpy'd words are little-endian on every target we build for).
 size_t first_flagged_byte(uint64_t flags) {
@@ -155,13 +162,17 @@ JsonShape scan_json_shape(std::string_view text) {
   for (size_t i = 0; i < text.size();) {
     // Inside a container already known not to be bare only brackets and quotes matter: skipped
     // to eight bytes at a time (a sketch is mostly the digits of its points).
+    // Commas are counted on the way (none is inside a string: strings are skipped whole).
     if (!bare && i + 8 <= text.size()) {
       uint64_t word;
       std::memcpy(&word, data + i, 8);
+      const uint64_t commas = bytes_exactly_equal(word, ',');
       if (uint64_t found = structural_bytes(word); found == 0) {
+        shape.commas += size_t(__builtin_popcountll(commas));
         i += 8;
         continue;
       } else if (size_t skip = first_flagged_byte(found); skip > 0) {
+        shape.commas += size_t(__builtin_popcountll(commas & ((uint64_t(1) << (8 * skip)) - 1)));
         i += skip;
         continue;
       }
@@ -172,8 +183,10 @@ JsonShape scan_json_shape(std::string_view text) {
       ++i;
       continue;
     }
+    if (byte_class == kComma) ++shape.commas;
     if (byte_class == kQuote) {
       bare = false;  // a string of its own, or a key: an object
+      ++shape.strings;
       i = end_of_string(text, i + 1);
       continue;
     }

@@ -257,6 +257,11 @@ Result<bool> read_tail(const json& root, SketchFile& sketch) {
 // Arrays and objects a valid sketch opens besides one per point and per stroke: the root, the
 // character, the lists of strokes, and what unknown keys hold.
 constexpr size_t kOtherContainers = 1024;
+// Strings and keys a sketch may hold: it names a few things (format, vocabulary, preset, scene, the
+// follow entries' keys); what unknown keys hold is kept only up to kMaxKeptExtraValues anyway.
+constexpr size_t kMostStrings = kMaxKeptExtraValues;
+// Values besides three numbers a point and a stroke each: characters, follow entries, unknown keys.
+constexpr size_t kOtherValues = 1'000'000;
 
 // The bounds of SketchLimits that the text's shape shows before it is parsed: a file of a few
 // megabytes of "[]" would otherwise cost the DOM reader some fifty times its size.
@@ -268,6 +273,14 @@ Result<bool> check_shape(std::string_view text, const SketchLimits& limits) {
   if (shape.containers > limits.max_points + limits.max_strokes + kOtherContainers)
     return make_error("", std::to_string(shape.containers) + " arrays and objects (a sketch has at most " +
                               std::to_string(limits.max_points) + " points and " +
+                              std::to_string(limits.max_strokes) + " strokes)");
+  // Scalars are refused by count too: 30 million empty strings cost the DOM 4 GB.
+  if (shape.strings > kMostStrings)
+    return make_error("", std::to_string(shape.strings) + " strings and keys (a sketch holds at most " +
+                              std::to_string(kMostStrings) + ")");
+  if (shape.commas > 3 * limits.max_points + limits.max_strokes + kOtherValues)
+    return make_error("", "at least " + std::to_string(shape.commas + 1) + " values (a sketch has at most " +
+                              std::to_string(limits.max_points) + " points of three numbers and " +
                               std::to_string(limits.max_strokes) + " strokes)");
   return true;
 }
