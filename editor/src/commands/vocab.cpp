@@ -42,6 +42,7 @@ nlohmann::json vocabulary_json(const Vocabulary& vocabulary) {
   for (const auto& motion : vocabulary.motions) {
     nlohmann::json item = {{"name", motion->name}, {"plugin", motion->plugin}, {"backward", motion->has_backward}};
     if (!motion->expression.empty()) item["expression"] = motion->expression;
+    if (!motion->source.empty()) item["source"] = motion->source;
     item["program"] = motion->program;
     item["summary"] = motion->summary;
     motions.push_back(std::move(item));
@@ -88,7 +89,8 @@ int show(const Args& args) {
     for (const auto& motion : v.motions)
       std::cout << "  " << printable_line(motion->name) << (motion->has_backward ? " (+backward)" : "") << "  ["
                 << printable_line(motion->plugin) << "]  " << printable_line(motion->expression) << "  "
-                << printable_line(motion->summary) << "\n";
+                << printable_line(motion->summary)
+                << (motion->source.empty() ? "" : "  (declared at " + printable_line(motion->source) + ")") << "\n";
     if (!v.left_out.empty()) {
       std::cout << "\nleft out (registered by its plugins, not used):";
       for (const auto& name : v.left_out) std::cout << " " << printable_line(name);

@@ -25,6 +25,7 @@ struct LoadedPlugin;
 // A motion as a plugin registered it, with its compiled expression.
 struct RegisteredMotion {
   std::string name, plugin, expression, program, summary;
+  std::string source;  // where a gesture declared as data was declared ("FILE:LINE"), else empty
   bool has_backward = false;
   int priority = 0;
   doodle_identify_fn identify = nullptr;
@@ -32,6 +33,7 @@ struct RegisteredMotion {
   TokenRegex regex;
   // The plugin stays initialised (no deinit) while a motion that calls into it exists.
   std::shared_ptr<const LoadedPlugin> loaded_plugin;
+  std::shared_ptr<const void> user_data;  // what `user` points into, when the host owns it (a rule)
 };
 
 // What recognition reads of a vocabulary. The vocabulary stage's Vocabulary is one (it loads the

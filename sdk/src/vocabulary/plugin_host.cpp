@@ -74,15 +74,15 @@ struct LoadedPlugin {
   ~LoadedPlugin();
 };
 
-namespace {
-
-bool valid_name(const char* name) {
+bool is_motion_name(const char* name) {
   if (!name || !*name) return false;
   for (const char* c = name; *c; ++c)
     if (!(std::islower(static_cast<unsigned char>(*c)) || std::isdigit(static_cast<unsigned char>(*c)) || *c == '_'))
       return false;
   return std::strlen(name) < 64;
 }
+
+namespace {
 
 LoadedPlugin& plugin_of(void* host_data) { return *static_cast<LoadedPlugin*>(host_data); }
 
@@ -138,7 +138,7 @@ int register_motion(void* host_data, const doodle_motion_desc* desc) {
   if (!DOODLE_HAS_FIELD(desc, doodle_motion_desc, summary))
     return refuse("motion description too small (struct_size " + std::to_string(desc->struct_size) +
                   ", at least " + std::to_string(sizeof(doodle_motion_desc)) + ")");
-  if (!valid_name(desc->name))
+  if (!is_motion_name(desc->name))
     return refuse(std::string("motion name '") + (desc->name ? desc->name : "(null)") +
                   "' is not a lower_case identifier");
   std::string name = desc->name;

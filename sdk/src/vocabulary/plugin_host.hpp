@@ -27,6 +27,9 @@ struct PluginAbi {
   uint32_t minor = DOODLE_PLUGIN_ABI_MINOR;
 };
 
+// A motion's name as a plugin or a rules file may register it: a lower_case identifier, under 64.
+bool is_motion_name(const char* name);
+
 // Finds <name>.so on the plugin search path: the module's path, or an error that says where it
 // was looked for. `name` must be a valid name (is_valid_name).
 Result<std::string> find_plugin_module(const std::string& name);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "vocabulary/gesture_rules.hpp"
 #include "vocabulary/plugin_host.hpp"
 
 namespace doodle {
@@ -291,6 +292,18 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
     std::string name = plugin.get<std::string>();
     vocabulary->plugin_names.push_back(name);
     load_named_plugin(*vocabulary, name, file.string(), policy, taken);
+  }
+  // "rules": gestures declared as data (default rules.json, when there is one), after the plugins'.
+  bool rules_named = root->contains("rules") && (*root)["rules"].is_string();
+  std::string rules = rules_named ? (*root)["rules"].get<std::string>() : "rules.json";
+  if (root->contains("rules") && !rules_named)
+    vocabulary->errors.push_back(make_error(file.string(), "rules: must be a file name in the vocabulary's folder"));
+  else if (!is_plain_file_name(rules))
+    vocabulary->errors.push_back(make_error(file.string(), "rules: \"" + rules + "\" is not a file name in the vocabulary's folder"));
+  else if (std::error_code missing; rules_named || fs::exists(dir / rules, missing)) {
+    auto text = read_text_file((dir / rules).string(), SketchLimits{}.max_bytes, "rules file");
+    if (text) add_rule_motions(*vocabulary, parse_gesture_rules(*text, (dir / rules).string()), taken);
+    else vocabulary->errors.push_back(text.error());
   }
   leave_out_motions(*vocabulary, *root, file.string());
   // "programs": one folder, or a list of them, the first to hold a program giving it (a
