@@ -160,24 +160,14 @@ TEST_F(ExportCommand, ExampleIsCleanForKhronosValidatorAndPlaysInThreeJs) {
   const double fps = 30;
   const std::string out = dir_ + "/walk.glb";
   ASSERT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(out) + " --fps 30"), 0);
-  std::string report_text, err;
-  ASSERT_EQ(run_command("node " + quoted(source_path("tests/export/tools/validate_gltf.mjs")) + " " + quoted(tools) + " " +
-                            quoted(out),
-                        &report_text, &err),
-            0)
-      << err;
-  auto report = nlohmann::json::parse(report_text);
+  auto report = validate_gltf(tools, out);
+  ASSERT_TRUE(report.is_object());
   EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(2);
   EXPECT_EQ(report["numWarnings"], 0) << report["messages"].dump(2);
 
   const auto frames = bake(animated()->animation, fps);
-  std::string played_text;
-  ASSERT_EQ(run_command("node " + quoted(source_path("tests/export/tools/three_replay.mjs")) + " " + quoted(tools) + " " +
-                            quoted(out) + " 30 " + std::to_string(frames.size()),
-                        &played_text, &err),
-            0)
-      << err;
-  auto played = nlohmann::json::parse(played_text);
+  auto played = play_in_three(tools, out, fps, frames.size());
+  ASSERT_TRUE(played.is_object());
   std::vector<std::string> names = played["joints"];
   double worst = 0;
   for (size_t k = 0; k < frames.size(); ++k)

@@ -10,6 +10,7 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/gtc/type_ptr.hpp>
 #include <glm/mat4x4.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -225,5 +226,28 @@ inline std::string node_tools_with(const std::string& package) {
 }
 
 inline std::string quoted(const std::string& text) { return "'" + text + "'"; }
+
+// Khronos' validator's report on one file (tools/validate_gltf.mjs; `tools` from node_tools_with),
+// or null, with a test failure, when it could not run.
+inline nlohmann::json validate_gltf(const std::string& tools, const std::string& file) {
+  std::string out, err;
+  const int status = run_command(
+      "node " + quoted(source_path("tests/export/tools/validate_gltf.mjs")) + " " + quoted(tools) + " " + quoted(file),
+      &out, &err);
+  EXPECT_EQ(status, 0) << err;
+  return status == 0 ? nlohmann::json::parse(out, nullptr, false) : nlohmann::json();
+}
+
+// three.js playing one file at t = k / fps for k < frames (tools/three_replay.mjs: joint names,
+// their world positions per frame, skinned stroke vertices), or null, with a test failure.
+inline nlohmann::json play_in_three(const std::string& tools, const std::string& file, double fps, size_t frames) {
+  std::string out, err;
+  const int status =
+      run_command("node " + quoted(source_path("tests/export/tools/three_replay.mjs")) + " " + quoted(tools) + " " +
+                      quoted(file) + " " + std::to_string(fps) + " " + std::to_string(frames),
+                  &out, &err);
+  EXPECT_EQ(status, 0) << err;
+  return status == 0 ? nlohmann::json::parse(out, nullptr, false) : nlohmann::json();
+}
 
 }  // namespace doodle::test

@@ -174,15 +174,6 @@ TEST(GltfExport, BareSkeletonStillGetsAVisibleSkinnedMesh) {
 
 // ---- Khronos' validator: no errors, no warnings. ----
 
-nlohmann::json validate(const std::string& tools, const std::string& file) {
-  std::string out, err;
-  int status = run_command("node " + quoted(source_path("tests/export/tools/validate_gltf.mjs")) + " " + quoted(tools) +
-                               " " + quoted(file),
-                           &out, &err);
-  EXPECT_EQ(status, 0) << err;
-  return status == 0 ? nlohmann::json::parse(out, nullptr, false) : nlohmann::json();
-}
-
 void expect_clean_report(const nlohmann::json& report) {
   ASSERT_TRUE(report.is_object());
   EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(2);
@@ -203,13 +194,13 @@ TEST(GltfValidator, GlbAndGltfHaveNoErrorsAndNoWarnings) {
   for (auto [container, name] : {std::pair{GltfContainer::binary, "walk.glb"}, std::pair{GltfContainer::json, "walk.gltf"}}) {
     SCOPED_TRACE(name);
     write_file(dir + "/" + name, serialize_gltf(*model, container).value());
-    expect_clean_report(validate(tools, dir + "/" + name));
+    expect_clean_report(validate_gltf(tools, dir + "/" + name));
   }
   // A bare skeleton (bones drawn as sticks) and a one-frame clip are clean too.
   const Skeleton mechbot = make_preset_mechbot();
   write_file(dir + "/mechbot.glb", serialize_gltf(build_gltf_model(mechbot, moving_clip(mechbot, 24, 0.0)).value(),
                                                   GltfContainer::binary).value());
-  expect_clean_report(validate(tools, dir + "/mechbot.glb"));
+  expect_clean_report(validate_gltf(tools, dir + "/mechbot.glb"));
 }
 
 // ---- three.js plays it: joint world positions and the skinned strokes. ----
@@ -223,13 +214,8 @@ TEST(GltfInThreeJs, PlaysTheJointsAndSkinsTheStrokes) {
   Skeleton skeleton = make_stroked_human();
   ExportClip clip = moving_clip(skeleton);
   write_file(dir + "/walk.glb", serialize_gltf(build_gltf_model(skeleton, clip).value(), GltfContainer::binary).value());
-  std::string out, err;
-  int status = run_command("node " + quoted(source_path("tests/export/tools/three_replay.mjs")) + " " + quoted(tools) +
-                               " " + quoted(dir + "/walk.glb") + " " + std::to_string(clip.fps) + " " +
-                               std::to_string(clip.frame_count),
-                           &out, &err);
-  ASSERT_EQ(status, 0) << err;
-  auto played = nlohmann::json::parse(out);
+  auto played = play_in_three(tools, dir + "/walk.glb", clip.fps, clip.frame_count);
+  ASSERT_TRUE(played.is_object());
   EXPECT_NEAR(played["duration"].get<double>(), clip.duration, 1e-6);
   std::vector<std::string> names = played["joints"];
   double worst = 0;

@@ -88,15 +88,5 @@ TEST(SceneCommands, HostileAndBrokenScenesAreRefused) {
   }
 }
 
-TEST(SceneCommands, TwoDimensionalOnlyCommandsRefuseASceneSketch) {
-  int status = 0;
-  std::string err;
-  fs::path out = scratch_folder("scene-export") / "out.bvh";
-  doodle("export " + source_path("examples/figure1c.json") + " -o " + out.string(), status, &err);
-  EXPECT_EQ(status, 1) << err;
-  EXPECT_NE(err.find("drawn over a scene"), std::string::npos) << err;
-  EXPECT_FALSE(fs::exists(out));
-}
-
 }  // namespace
 }  // namespace doodle::test

@@ -3,33 +3,21 @@
 // errors that leave no file. Run without a shell (test::run_argv).
 #include <doodle/render.hpp>
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
 
+#include "png_image.hpp"
 #include "test_support.hpp"
 
 namespace doodle {
 namespace {
 namespace fs = std::filesystem;
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;
-  const uint8_t* at(int x, int y) const { return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3]; }
-};
-
-Image load_png(const fs::path& path) {
-  Image image;
-  int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &image.width, &image.height, &channels, 3);
-  if (data) image.rgb.assign(data, data + size_t(image.width) * size_t(image.height) * 3);
-  stbi_image_free(data);
-  return image;
-}
+using test::Image;
+using test::load_png;
 
 // Pixels of the character's ink, solid or ghost: greys (the doodle's token colours and the jump
 // line are saturated) darker than the paper and the earth below the ground.

@@ -1,6 +1,6 @@
 // The Figure 1(c) example seen from its scene camera: the proxies are drawn where the camera sees
-// them, the character stands where it was placed, and a headless render shows the building on the
-// sky. The picture is written to <build>/test_output/render/scene_view.ppm for looking at.
+// them, the character stands where it was placed (hidden where a proxy comes before it), and a
+// headless render shows the building on the sky. The picture is written to <build>/test_output/render/scene_view.ppm for looking at.
 #include <doodle/gl_renderer.hpp>
 #include <doodle/scene_view.hpp>
 #include <gtest/gtest.h>
@@ -71,6 +71,40 @@ TEST(SceneView, DrawsTheProxiesWhereTheCameraSeesThemAndTheCharacterOnTop) {
   EXPECT_NEAR(glm::length(list.path_points(*bones.front()).front() - hip), 0, 1e-9);
   // The character is drawn after every proxy face: on top of them.
   EXPECT_EQ(list.paths_with(DrawRole::doodle).size(), f.sketch.motion.size());
+}
+
+// A character standing at the origin, seen from a camera 8 m in front of it: behind a box that
+// covers it all, behind one that covers its legs, and with the box beside it.
+TEST(SceneView, ALimbBehindAProxyIsNotDrawnOverIt) {
+  const Fixture& f = figure1c();
+  ASSERT_FALSE(f.frames.empty());
+  PlacedFrame standing = f.frames.front();
+  const Vec3 hip = standing.joints[size_t(JointId::hip)];
+  for (Vec3& joint : standing.joints) joint += Vec3{-hip.x, 0, -hip.z};  // hip over the origin
+  const Vec3 camera{0, 1.5, 8}, target{0, 1, 0};
+  auto view = [&](const std::string& box) {
+    auto scene = parse_scene(test::scene_text(camera, target, box));
+    EXPECT_TRUE(scene) << scene.error().text();
+    DrawList list;
+    if (scene) build_scene_view(*scene, &standing, f.joints, {}, double(kWidth) / kHeight, list);
+    return std::pair{scene ? *scene : Scene{}, list};
+  };
+  // Is the joint drawn: an end of some character path at its image point?
+  auto drawn = [&](const std::pair<Scene, DrawList>& seen, JointId id) {
+    const Vec2 at = seen.first.camera.project(standing.joints[size_t(id)]);
+    for (const DrawPath* path : seen.second.paths_with(DrawRole::character))
+      for (Vec2 p : seen.second.path_points(*path))
+        if (glm::length(p - at) < 1e-9) return true;
+    return false;
+  };
+  auto beside = view(R"({"type": "box", "min": [3, 0, 2], "max": [5, 2.5, 2.5]})");
+  EXPECT_TRUE(drawn(beside, JointId::head_top));
+  EXPECT_TRUE(drawn(beside, JointId::right_ankle));
+  auto all = view(R"({"type": "box", "min": [-1, 0, 2], "max": [1, 2.5, 2.5]})");
+  EXPECT_TRUE(all.second.paths_with(DrawRole::character).empty()) << "a box between the camera and the character hides it";
+  auto legs = view(R"({"type": "box", "min": [-1, 0, 2], "max": [1, 0.8, 2.5]})");
+  EXPECT_TRUE(drawn(legs, JointId::head_top));
+  EXPECT_FALSE(drawn(legs, JointId::right_ankle)) << "the feet are behind the low box";
 }
 
 TEST(SceneView, RendersHeadless) {

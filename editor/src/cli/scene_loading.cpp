@@ -75,8 +75,8 @@ std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std
                                                      const SketchFile& sketch, int& exit_code) {
   if (!sketch.scene.empty()) {
     exit_code = report_error(args, path,
-                             "scene: this sketch is drawn over a scene (3D), and this command draws and writes 2D "
-                             "only so far; `doodle bake` and `doodle recognize` place it in its scene");
+                             "scene: this sketch is drawn over a scene (3D), and this command is 2D only; `doodle "
+                             "bake`, `recognize`, `render` and `export` place it in its scene");
     return std::nullopt;
   }
   auto animated = animate_scene(sketch, plugin_policy(args));

@@ -29,7 +29,7 @@ void print_plugin_messages(const Vocabulary& vocabulary);
 // code in exit_code), what of the vocabulary failed to load is warned about on stderr.
 std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
                                                 int& exit_code);
-// (A sketch with a scene is refused here: the commands that use these draw and write 2D only.)
+// (A sketch with a scene is refused here: the commands send it to animate_in_scene_or_report.)
 std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,
                                                      const SketchFile& sketch, int& exit_code);
 // For a sketch with a scene (docs/scene.md): resolves and reads the scene beside the sketch at

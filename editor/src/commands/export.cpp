@@ -1,7 +1,7 @@
 // `doodle export FILE -o OUT [--fps N]`: writes the animation as glTF 2.0 (.glb, or .gltf with the
 // buffer embedded) or BVH, sampled at N frames per second (default 60, the same as `bake`, so
-// that an export and a bake with the same --fps have their frames at the same times). The work is
-// the SDK's export job (doodle/output.hpp).
+// that an export and a bake with the same --fps have their frames at the same times); a sketch
+// over a scene in 3D, as `bake` places it. The work is the SDK's export job (doodle/output.hpp).
 #include <doodle/export.hpp>
 #include <doodle/output.hpp>
 
@@ -28,6 +28,13 @@ int run(const Args& args) {
 
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
+  if (!sketch->scene.empty()) {  // 3D: every joint where bake places it in the scene
+    auto in_scene = animate_in_scene_or_report(args, *path, *sketch, code);
+    if (!in_scene) return code;
+    if (auto written = export_animation_file(*in_scene, *path, out, *fps); !written)
+      return report_error(args, "", written.error().text());
+    return kExitOk;
+  }
   auto scene = animate_scene_or_report(args, *path, *sketch, code);
   if (!scene) return code;
   if (auto written = export_animation_file(scene->animation, *path, out, *fps); !written)

@@ -1,6 +1,7 @@
 // `doodle render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]`:
 // the animation rendered headless into an .mp4, a .gif or a folder of PNG frames, or with
-// `--onion N -o OUT.png` one still with N ghost poses. The work is the SDK's render job
+// `--onion N -o OUT.png` one still with N ghost poses; a sketch over a scene is seen from the
+// scene's camera (docs/scene.md). The work is the SDK's render job
 // (doodle/output.hpp); this file reads the options, shows progress and turns an interrupt into
 // the job's cancellation.
 #include <doodle/output.hpp>
@@ -101,8 +102,16 @@ int run(const Args& args) {
 
   auto sketch = read_sketch_or_report(args, *file, exit_code);
   if (!sketch) return exit_code;
-  auto scene = animate_scene_or_report(args, *file, *sketch, exit_code);
-  if (!scene) return exit_code;
+  // A sketch over a scene (3D) is seen from the scene's camera; others are 2D.
+  std::optional<AnimatedInScene> in_scene;
+  std::optional<AnimatedScene> scene;
+  if (!sketch->scene.empty()) {
+    in_scene = animate_in_scene_or_report(args, *file, *sketch, exit_code);
+    if (!in_scene) return exit_code;
+  } else {
+    scene = animate_scene_or_report(args, *file, *sketch, exit_code);
+    if (!scene) return exit_code;
+  }
 
   ProgressBar progress(args.has("--progress-lines"));
   JobControl control;
@@ -111,7 +120,8 @@ int run(const Args& args) {
   auto previous_sigint = std::signal(SIGINT, on_interrupt);
   auto previous_sigterm = std::signal(SIGTERM, on_interrupt);
   auto previous_sighup = std::signal(SIGHUP, on_interrupt);
-  auto rendered = render_animation(*scene, *file, out, settings, control);
+  auto rendered = in_scene ? render_animation(*in_scene, *file, out, settings, control)
+                           : render_animation(*scene, *file, out, settings, control);
   std::signal(SIGINT, previous_sigint);
   std::signal(SIGTERM, previous_sigterm);
   std::signal(SIGHUP, previous_sighup);

@@ -5,6 +5,7 @@
 #include <doodle/diagnostics.hpp>
 #include <doodle/synthesis.hpp>
 
+#include <array>
 #include <glm/vec3.hpp>
 #include <optional>
 #include <span>
@@ -21,6 +22,9 @@ struct ExportOptions {
   double far_limb_depth = -0.05;
   double ribbon_width = 0.008;  // metres: each sketched stroke becomes a ribbon this wide
   bool far_limb_strokes = true;  // also draw the right limbs' strokes on the far (left) limbs
+  // 3D (a sketch over a scene): how far each joint sits to the character's right of its plane
+  // (the rig's +z; left limbs negative), as placement puts them, in place of far_limb_depth.
+  std::optional<std::array<double, size_t(JointId::count)>> joint_sides;
 };
 
 // The animation sampled for export: frames at bake's times t = k / fps (k < frame_count, the
@@ -32,11 +36,15 @@ struct ExportClip {
   size_t frame_count = 0;
   std::vector<double> times;
   std::vector<Pose> poses;  // per time
+  // 3D (a sketch over a scene; empty in 2D): per time, the hip in the scene and the heading
+  // (radians about +y, 0 facing +x), so that the rig turns and travels as placement places it.
+  std::vector<Vec3> placed_hips;
+  std::vector<double> headings;
 };
 ExportClip sample_clip(const Animation& animation, double fps);
 
 // The joint hierarchy both formats share. Every joint rotates only about z; the root (hip) also
-// translates. A joint sits where a bone starts and rotates that bone ("carries" it), so its
+// translates and, in 3D, turns about y with the heading. A joint sits where a bone starts and rotates that bone ("carries" it), so its
 // offsets from its parent are constant: the reference pose has every rotation at zero. Joints are
 // the ones `bake` reports, named alike, plus the two hip sockets (right_hip, left_hip) where the
 // thighs start: three bones leave the hip and one joint can carry only one of them; then one
@@ -64,10 +72,12 @@ struct ExportRig {
 // Fails when the skeleton's bones are inconsistent (a parent after its child, no bones).
 Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions& options = {});
 
-// Per sample of a clip: the hip's translation and every joint's rotation about z relative to
-// its parent (radians), unwrapped over time so consecutive samples differ by less than pi.
+// Per sample of a clip: the hip's translation, the heading (the whole rig's turn about y, 0 in
+// 2D) and every joint's rotation about z relative to its parent (radians), unwrapped over time so
+// consecutive samples differ by less than pi. The root turns by the heading, then about z.
 struct RigMotion {
   std::vector<Vec3> root_translation;          // per sample
+  std::vector<double> root_heading;            // per sample
   std::vector<std::vector<double>> local_angles;  // [sample][joint]
 };
 RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const ExportClip& clip);
@@ -75,14 +85,15 @@ RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const Expor
 // Forward kinematics of the rig: world position of every joint (tests and tools check exports
 // with it against `bake`).
 std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translation,
-                                      std::span<const double> local_angles);
+                                      std::span<const double> local_angles, double heading = 0);
 
 // glTF 2.0 (build_gltf_model, serialize_gltf) is built as tinygltf's model, declared in
 // sdk/src/export/gltf_model.hpp: the export stage's own, so that no public header includes
 // <tiny_gltf.h>. export_animation below gives its bytes.
 
 // BVH: ROOT hip (OFFSET 0: its position channels are absolute) with channels Xposition
-// Yposition Zposition Zrotation Xrotation Yrotation, every other joint Zrotation Xrotation
+// Yposition Zposition Yrotation Xrotation Zrotation (the heading, then the turn about z: the
+// order a BVH reader composes them in), every other joint Zrotation Xrotation
 // Yrotation in degrees, OFFSETs of the reference pose, an End Site past every leaf; one motion
 // line per frame of the clip (frame_count lines), Frame Time 1/fps.
 Result<std::string> build_bvh(const Skeleton& skeleton, const ExportClip& clip, const ExportOptions& options = {});
@@ -92,7 +103,11 @@ enum class ExportFormat { glb, gltf, bvh };
 std::optional<ExportFormat> export_format_for_path(const std::string& path);
 const char* supported_export_extensions();  // ".glb, .gltf, .bvh"
 
-// The whole export: sample the animation at fps and build the file's bytes.
+// A sampled (and in 3D placed) clip as the file's bytes. Fails on a non-finite or far-off pose
+// or placement, and as build_bvh and the glTF model do.
+Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
+                                const ExportOptions& options = {});
+// The whole 2D export: sample the animation at fps and build the file's bytes.
 Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
                                      const ExportOptions& options = {});
 

@@ -6,6 +6,7 @@
 #pragma once
 #include <doodle/diagnostics.hpp>
 #include <doodle/pipeline.hpp>
+#include <doodle/placement.hpp>
 #include <doodle/render.hpp>
 
 #include <atomic>
@@ -51,11 +52,19 @@ Result<bool> check_render_request(const std::string& out_path, const RenderSetti
 // ffmpeg fails; the job is cancelled.
 Result<bool> render_animation(const AnimatedScene& scene, const std::string& source, const std::string& out_path,
                               const RenderSettings& settings, const JobControl& control = {});
+// The same for a sketch over a scene (docs/scene.md): every frame seen from the scene's camera
+// (build_scene_view); settings.camera does not apply. The onion still has the ghosts in the scene.
+Result<bool> render_animation(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
+                              const RenderSettings& settings, const JobControl& control = {});
 
 // Exports `animation` to out_path as glTF 2.0 (.glb, .gltf) or BVH by its extension, sampled at
 // fps, written atomically. Fails when the extension is none of those, the animation cannot be
 // exported (located at `source`), the write fails, or the job is cancelled before the write.
 Result<bool> export_animation_file(const Animation& animation, const std::string& source, const std::string& out_path,
+                                   double fps, const JobControl& control = {});
+// The same for a sketch over a scene: every joint where placement puts it (bake's [x, y, z]), the
+// rig turning about y with the heading and its limbs to either side of the plane.
+Result<bool> export_animation_file(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
                                    double fps, const JobControl& control = {});
 
 }  // namespace doodle

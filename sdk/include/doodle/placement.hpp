@@ -39,6 +39,17 @@ struct PlacedFrame {
   std::array<Vec3, size_t(JointId::count)> joints{};
   Vec3 com{0, 0, 0};
 };
+// How far each joint sits to the character's right of its plane (left limbs negative): legs
+// foot_offset, arms shoulder_offset, the body 0.
+std::array<double, size_t(JointId::count)> joint_sides(const SceneThresholds& thresholds);
+// Where a 2D pose's hip (`hip`, in the unrolled frame) is in the scene at time t, and the heading
+// then: the root every placed joint hangs from.
+struct PlacedRoot {
+  Vec3 hip{0, 0, 0};
+  double heading = 0;
+};
+PlacedRoot place_root(const ScenePlacement& placement, const SceneDoodle& doodle, double t, Vec2 hip);
+
 // The baked 2D frames in the scene: a joint's offset from the hip along the plane turns with the
 // heading, its height rides on the ground, right limbs go right of the plane and left limbs left.
 std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, const ScenePlacement& placement,
@@ -56,6 +67,7 @@ struct AnimatedInScene {
   Scene scene;
   SceneDoodle doodle;
   ScenePlacement placement;
+  std::vector<TimedStroke> drawn;  // the doodle as drawn over the camera's view (image coordinates)
   std::vector<PlacedFrame> frames(double fps) const;
 };
 // Fails as animate_scene does, and with back_project's located errors.

@@ -33,7 +33,8 @@ struct BvhWriter {
     // The root's OFFSET is zero: its position channels are absolute, whichever way a reader
     // combines the two.
     out += indent + "  OFFSET " + vector_text(joint.parent < 0 ? Vec3{0, 0, 0} : joint.offset) + "\n";
-    out += indent + (joint.parent < 0 ? "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+    // The root turns by the heading about y, then about z: readers compose channels in order.
+    out += indent + (joint.parent < 0 ? "  CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
                                       : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
     channel_order.push_back(j);
     for (int child : children[size_t(j)]) this->joint(child, depth + 1);
@@ -71,7 +72,10 @@ Result<std::string> build_bvh(const Skeleton& skeleton, const ExportClip& clip, 
   const double degrees = 180.0 / kPi;
   for (size_t k = 0; k < clip.frame_count; ++k) {
     out += vector_text(motion.root_translation[k]);
-    for (int j : writer.channel_order) out += " " + number(motion.local_angles[k][size_t(j)] * degrees) + " 0 0";
+    for (int j : writer.channel_order) {
+      const std::string angle = number(motion.local_angles[k][size_t(j)] * degrees);
+      out += j == 0 ? " " + number(motion.root_heading[k] * degrees) + " 0 " + angle : " " + angle + " 0 0";
+    }
     out += "\n";
   }
   return out;

@@ -25,25 +25,31 @@ std::optional<ExportFormat> export_format_for_path(const std::string& path) {
 
 const char* supported_export_extensions() { return ".glb, .gltf, .bvh"; }
 
-Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
-                                     const ExportOptions& options) {
-  if (!(fps > 0)) return make_error("fps", "must be positive");
-  const ExportClip clip = sample_clip(animation, fps);
+Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
+                                const ExportOptions& options) {
   // Non-finite numbers would make a .glb the validator refuses and a .bvh with "-nan".
+  auto far_off = [](double v) { return !std::isfinite(v) || std::abs(v) > 1e7; };
   for (size_t i = 0; i < clip.poses.size(); ++i) {
     const Pose& pose = clip.poses[i];
-    bool ok = std::isfinite(pose.hip.x) && std::isfinite(pose.hip.y) && std::abs(pose.hip.x) <= 1e7 &&
-              std::abs(pose.hip.y) <= 1e7;
+    bool ok = !far_off(pose.hip.x) && !far_off(pose.hip.y);
     for (double angle : pose.world_angles) ok = ok && std::isfinite(angle);
+    if (i < clip.placed_hips.size())
+      ok = ok && !far_off(clip.placed_hips[i].x) && !far_off(clip.placed_hips[i].y) && !far_off(clip.placed_hips[i].z);
+    if (i < clip.headings.size()) ok = ok && !far_off(clip.headings[i]);
     if (!ok)
       return make_error("animation", "a non-finite or far-off pose at t = " + std::to_string(clip.times[i]) +
                                          " s: a plugin or keyframe program gave an impossible value");
   }
-  const Skeleton& skeleton = animation.skeleton();
   if (format == ExportFormat::bvh) return build_bvh(skeleton, clip, options);
   auto model = build_gltf_model(skeleton, clip, options);
   if (!model) return model.error();
   return serialize_gltf(model.value(), format == ExportFormat::glb ? GltfContainer::binary : GltfContainer::json);
+}
+
+Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
+                                     const ExportOptions& options) {
+  if (!(fps > 0)) return make_error("fps", "must be positive");
+  return export_clip(animation.skeleton(), sample_clip(animation, fps), format, options);
 }
 
 }  // namespace doodle

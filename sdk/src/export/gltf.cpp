@@ -294,10 +294,12 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
   for (size_t j = 0; j < joint_count; ++j) {
     if (rig.joints[j].bone < 0 && rig.joints[j].stroke < 0) continue;  // carries nothing: never turns
     std::vector<float> rotation;
-    for (const auto& angles : motion.local_angles) {
-      // About z; the angles are unwrapped, so consecutive quaternions never flip sign.
-      const double half = angles[j] / 2;
-      rotation.insert(rotation.end(), {0.0f, 0.0f, float(std::sin(half)), float(std::cos(half))});
+    for (size_t k = 0; k < motion.local_angles.size(); ++k) {
+      // About z, the root first turned about y by the heading: q = q_y(heading) * q_z(angle). Both
+      // angles are unwrapped, so consecutive quaternions never flip sign.
+      const double half = motion.local_angles[k][j] / 2, half_heading = j == 0 ? motion.root_heading[k] / 2 : 0.0;
+      const double cz = std::cos(half), sz = std::sin(half), cy = std::cos(half_heading), sy = std::sin(half_heading);
+      rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
     }
     add_channel(int(j), "rotation",
                 writer.add_accessor(writer.add_view(rotation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),

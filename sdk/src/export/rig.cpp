@@ -88,19 +88,25 @@ Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions
   ExportRig rig;
   rig.carrier_of_bone.assign(bones.size(), -1);
   std::vector<int> joint_of_id(size_t(JointId::count), -1);
-  auto add_joint = [&](std::string name, JointId id, int parent, Vec2 at, bool far) {
+  // z: in 2D the far limbs behind the near ones; in 3D every joint to its side of the plane, a
+  // helper or shoulder on the side of the bone it carries.
+  auto depth_of = [&](JointId side_of, bool far) {
+    if (options.joint_sides) return side_of == JointId::count ? 0.0 : (*options.joint_sides)[size_t(side_of)];
+    return far ? options.far_limb_depth : 0.0;
+  };
+  auto add_joint = [&](std::string name, JointId id, int parent, Vec2 at, bool far, JointId side_of) {
     RigJoint joint;
     joint.name = std::move(name);
     joint.id = id;
     joint.parent = parent;
     joint.far = far;
-    joint.reference = {at.x, at.y, far ? options.far_limb_depth : 0.0};
+    joint.reference = {at.x, at.y, depth_of(side_of, far)};
     joint.offset = parent < 0 ? joint.reference : joint.reference - rig.joints[size_t(parent)].reference;
     rig.joints.push_back(joint);
     if (id != JointId::count) joint_of_id[size_t(id)] = int(rig.joints.size()) - 1;
     return int(rig.joints.size()) - 1;
   };
-  add_joint(to_string(JointId::hip), JointId::hip, -1, reference.hip, false);
+  add_joint(to_string(JointId::hip), JointId::hip, -1, reference.hip, false, JointId::hip);
 
   for (size_t b = 0; b < bones.size(); ++b) {
     const Bone& bone = bones[b];
@@ -111,18 +117,19 @@ Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions
     } else if (is_elbow(bone.end)) {
       // The upper arm starts at the shoulder, a point on a torso bone: a child of that bone's carrier.
       JointId shoulder = shoulder_of(bone.end);
-      start = add_joint(to_string(shoulder), shoulder, rig.carrier_of_bone[size_t(bone.parent)], starts[b], far);
+      start = add_joint(to_string(shoulder), shoulder, rig.carrier_of_bone[size_t(bone.parent)], starts[b], far,
+                        shoulder);
     } else if (std::abs(bone.attach_fraction - 1) < 1e-9) {
       start = joint_of_id[size_t(bones[size_t(bone.parent)].end)];
     } else {
       start = add_joint(helper_name(bone.end, false), JointId::count, rig.carrier_of_bone[size_t(bone.parent)],
-                        starts[b], far);
+                        starts[b], far, bone.end);
     }
     if (rig.joints[size_t(start)].bone >= 0)  // already carries a bone: a helper at the same place
-      start = add_joint(helper_name(bone.end, bone.parent < 0), JointId::count, start, starts[b], far);
+      start = add_joint(helper_name(bone.end, bone.parent < 0), JointId::count, start, starts[b], far, bone.end);
     rig.joints[size_t(start)].bone = int(b);
     rig.carrier_of_bone[b] = start;
-    add_joint(to_string(bone.end), bone.end, start, positions[size_t(bone.end)], far);
+    add_joint(to_string(bone.end), bone.end, start, positions[size_t(bone.end)], far, bone.end);
   }
   // Following annotations: a joint at the pivot, after every joint the bake reports.
   for (size_t i = 0; i < skeleton.strokes.size(); ++i) {
@@ -133,7 +140,9 @@ Result<ExportRig> build_export_rig(const Skeleton& skeleton, const ExportOptions
     const Vec2 pivot = starts[b] + Vec2{c * stroke.pivot.x - s * stroke.pivot.y, s * stroke.pivot.x + c * stroke.pivot.y};
     const int carrier = rig.carrier_of_bone[b];
     const int joint = add_joint("follow_" + std::to_string(stroke.stroke), JointId::count, carrier, pivot,
-                                rig.joints[size_t(carrier)].far);
+                                rig.joints[size_t(carrier)].far, JointId::count);
+    rig.joints[size_t(joint)].reference.z = rig.joints[size_t(carrier)].reference.z;  // on its carrier's side
+    rig.joints[size_t(joint)].offset.z = 0;
     rig.joints[size_t(joint)].stroke = int(i);
   }
   return rig;
@@ -143,11 +152,14 @@ RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const Expor
   RigMotion motion;
   const size_t n = rig.joints.size();
   motion.root_translation.reserve(clip.poses.size());
+  motion.root_heading.reserve(clip.poses.size());
   motion.local_angles.reserve(clip.poses.size());
+  const bool placed = clip.placed_hips.size() == clip.poses.size() && clip.headings.size() == clip.poses.size();
   std::vector<double> world(n, 0.0);
   for (size_t k = 0; k < clip.poses.size(); ++k) {
     const Pose& pose = clip.poses[k];
-    motion.root_translation.push_back({pose.hip.x, pose.hip.y, 0.0});
+    motion.root_translation.push_back(placed ? clip.placed_hips[k] : Vec3{pose.hip.x, pose.hip.y, 0.0});
+    motion.root_heading.push_back(placed ? clip.headings[k] : 0.0);
     std::vector<double> local(n, 0.0);
     for (size_t j = 0; j < n; ++j) {
       const RigJoint& joint = rig.joints[j];
@@ -168,15 +180,16 @@ RigMotion rig_motion(const ExportRig& rig, const Skeleton& skeleton, const Expor
   return motion;
 }
 
-std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translation, std::span<const double> local_angles) {
+std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translation, std::span<const double> local_angles,
+                                      double heading) {
   const size_t n = rig.joints.size();
-  std::vector<Vec3> positions(n, root_translation);
+  // The rig in the character's own frame (root at the origin), then turned about y by the heading.
+  std::vector<Vec3> positions(n, Vec3{0, 0, 0});
   std::vector<double> world(n, 0.0);
   for (size_t j = 0; j < n; ++j) {
     const RigJoint& joint = rig.joints[j];
     const double angle = j < local_angles.size() ? local_angles[j] : 0.0;
     if (joint.parent < 0) {
-      positions[j] = root_translation;
       world[j] = angle;
       continue;
     }
@@ -186,6 +199,8 @@ std::vector<Vec3> rig_world_positions(const ExportRig& rig, Vec3 root_translatio
                                        joint.offset.z};
     world[j] = world[p] + angle;
   }
+  const double c = std::cos(heading), s = std::sin(heading);
+  for (Vec3& p : positions) p = root_translation + Vec3{c * p.x + s * p.z, p.y, -s * p.x + c * p.z};
   return positions;
 }
 

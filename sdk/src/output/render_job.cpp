@@ -1,16 +1,18 @@
-// The render job: the animated scene's frames planned (FrameSequence), drawn with the GL renderer
-// in an offscreen EGL context of the asked size, and handed to a frame sink; or one onion-skin
-// still written atomically. Progress after every frame, cancellation checked between frames.
+// The render job: the animated scene's frames planned (FrameSequence), or in 3D seen from the
+// scene's camera (build_scene_view), drawn with the GL renderer in an offscreen EGL context of the
+// asked size and handed to a frame sink; or one onion-skin still written atomically. Progress
+// after every frame, cancellation checked between frames.
 #include <doodle/files.hpp>
 #include <doodle/gl_renderer.hpp>
 #include <doodle/output.hpp>
 #include <doodle/process.hpp>
+#include <doodle/scene_view.hpp>
 #include <doodle/synthesis.hpp>
 
 #include <cctype>
 #include <filesystem>
+#include <functional>
 #include <memory>
-#include <optional>
 
 #include "output/frame_sinks.hpp"
 
@@ -26,29 +28,30 @@ std::string lower_extension(const std::string& path) {
 
 Diagnostic cancelled_at(const std::string& out_path) { return make_error(out_path, "cancelled"); }
 
-// What every render shares: an offscreen GL context of the asked size with its renderer, and the
-// frames' scene with the camera planned (borrowing the animated scene).
-struct Drawing {
+// What every render draws with: an offscreen GL context of the asked size and its renderer.
+struct Device {
   std::unique_ptr<OffscreenContext> context;
   std::unique_ptr<GlRenderer> renderer;
-  std::optional<FrameSequence> frames;
 };
 
-Result<std::unique_ptr<Drawing>> start_drawing(const AnimatedScene& scene, const std::string& source,
-                                               const std::string& out_path, const RenderSettings& settings,
-                                               CameraMode camera) {
-  // A pose with impossible numbers (a broken plugin's program) is refused before anything is
-  // drawn, as bake and export refuse it: a render of garbage is not a render.
-  if (auto finite = check_frames_finite(bake(scene.animation, settings.fps)); !finite)
-    return make_error(source, finite.error().text());
-  auto drawing = std::make_unique<Drawing>();
+Result<Device> start_device(const std::string& out_path, const RenderSettings& settings) {
+  Device device;
   auto context = OffscreenContext::create(settings.width, settings.height);
   if (!context) return make_error(out_path, context.error().text());
-  drawing->context = std::move(context.value());
+  device.context = std::move(context.value());
   auto renderer = GlRenderer::create();
   if (!renderer) return make_error(out_path, renderer.error().text());
-  drawing->renderer = std::move(renderer.value());
+  device.renderer = std::move(renderer.value());
+  return device;
+}
 
+// The 2D frames' scene with the camera planned (borrowing the animated scene). A pose with
+// impossible numbers (a broken plugin's program) is refused before anything is drawn, as bake and
+// export refuse it: a render of garbage is not a render.
+Result<FrameSequence> plan_frames(const AnimatedScene& scene, const std::string& source, const RenderSettings& settings,
+                                  CameraMode camera) {
+  if (auto finite = check_frames_finite(bake(scene.animation, settings.fps)); !finite)
+    return make_error(source, finite.error().text());
   AnimatedSceneView view;
   view.skeleton = &scene.scene.skeleton;
   view.duration = scene.animation.duration();
@@ -65,29 +68,71 @@ Result<std::unique_ptr<Drawing>> start_drawing(const AnimatedScene& scene, const
   frame_settings.fps = settings.fps;
   frame_settings.camera = camera;
   frame_settings.show_skeleton = settings.show_skeleton;
-  drawing->frames.emplace(view, frame_settings);
-  return drawing;
+  return FrameSequence(view, frame_settings);
 }
 
-// One still, seen by a camera that holds every pose, written whole or not at all.
-Result<bool> render_onion_still(const AnimatedScene& scene, const std::string& source, const std::string& out_path,
-                                const RenderSettings& settings, const JobControl& control) {
-  auto drawing = start_drawing(scene, source, out_path, settings, CameraMode::fit);
-  if (!drawing) return drawing.error();
-  Drawing& d = *drawing.value();
-  DrawList list;
-  d.frames->build_onion(settings.onion_ghosts, list);
-  d.context->bind_framebuffer();
-  d.renderer->draw(list, d.frames->camera(d.frames->count() - 1),
-                   d.context->full_view(d.frames->settings().pixel_ratio()));
+// Widths are given for 720 pixels of height (FrameSettings::pixel_ratio).
+View full_view(const Device& device, const RenderSettings& settings) {
+  return device.context->full_view(settings.height > 0 ? float(settings.height) / 720.0f : 1.0f);
+}
+
+// One still, drawn and written whole or not at all.
+Result<bool> write_still(Device& device, const DrawList& list, const Camera2D& camera, const std::string& out_path,
+                         const RenderSettings& settings, const JobControl& control) {
+  device.context->bind_framebuffer();
+  device.renderer->draw(list, camera, full_view(device, settings));
   std::vector<uint8_t> rgba;
-  d.context->read_rgba(rgba);
+  device.context->read_rgba(rgba);
   std::string png;
   if (!output::encode_png(rgba, settings.width, settings.height, png))
     return make_error(out_path, "cannot encode the PNG");
   if (control.cancelled()) return cancelled_at(out_path);
   if (auto written = write_file_atomically(out_path, png); !written) return written.error();
   if (control.progress) control.progress(1, 1);
+  return true;
+}
+
+// What an animation's render checks before any drawing: its size, and ffmpeg for a video ("" for
+// a folder of PNG frames).
+Result<std::string> check_animation_render(const Animation& animation, const std::string& source,
+                                           const std::string& out_path, const RenderSettings& settings) {
+  if (auto size = check_output_size(animation, settings.fps); !size) return make_error(source, size.error().text());
+  if (render_output_kind(out_path).value() == RenderOutput::png_folder) return std::string();
+  std::string ffmpeg = find_on_path("ffmpeg");
+  if (ffmpeg.empty())
+    return make_error(out_path,
+                      "ffmpeg is not on PATH; install it (apt-get install ffmpeg) or render PNG frames into a folder");
+  return ffmpeg;
+}
+
+// `count` frames, each built by `build` (which fills the list and gives its camera), drawn and
+// handed to the sink OUT asks for; progress after every frame, cancellation between frames.
+Result<bool> write_frames(Device& device, const std::string& ffmpeg, int count,
+                          const std::function<Camera2D(int frame, DrawList& list)>& build, const std::string& out_path,
+                          const RenderSettings& settings, const JobControl& control) {
+  if (control.cancelled()) return cancelled_at(out_path);
+  const RenderOutput kind = render_output_kind(out_path).value();
+  auto sink = kind == RenderOutput::png_folder
+                  ? output::start_png_folder_sink(out_path, settings.width, settings.height)
+                  : output::start_video_sink(ffmpeg, out_path, kind, settings.width, settings.height, settings.fps);
+  if (!sink) return sink.error();
+  DrawList list;
+  std::vector<uint8_t> rgba;
+  std::string failure;
+  const View gl_view = full_view(device, settings);
+  for (int i = 0; i < count && failure.empty(); ++i) {
+    const Camera2D camera = build(i, list);
+    device.context->bind_framebuffer();
+    device.renderer->draw(list, camera, gl_view);
+    device.context->read_rgba(rgba);
+    failure = control.cancelled() ? "cancelled" : (*sink)->write(rgba);
+    if (failure.empty() && control.progress) control.progress(i + 1, count);
+  }
+  if (failure.empty()) failure = control.cancelled() ? "cancelled" : (*sink)->finish();
+  if (!failure.empty()) {
+    (*sink)->abandon();
+    return make_error(out_path, failure);
+  }
   return true;
 }
 
@@ -127,45 +172,70 @@ Result<bool> check_render_request(const std::string& out_path, const RenderSetti
 Result<bool> render_animation(const AnimatedScene& scene, const std::string& source, const std::string& out_path,
                               const RenderSettings& settings, const JobControl& control) {
   if (auto request = check_render_request(out_path, settings); !request) return request.error();
-  if (settings.onion_ghosts > 0) return render_onion_still(scene, source, out_path, settings, control);
-  if (auto size = check_output_size(scene.animation, settings.fps); !size)
-    return make_error(source, size.error().text());
-  RenderOutput kind = render_output_kind(out_path).value();
+  const bool still = settings.onion_ghosts > 0;
   std::string ffmpeg;
-  if (kind != RenderOutput::png_folder) {
-    ffmpeg = find_on_path("ffmpeg");
-    if (ffmpeg.empty())
-      return make_error(
-          out_path, "ffmpeg is not on PATH; install it (apt-get install ffmpeg) or render PNG frames into a folder");
+  if (!still) {
+    auto checked = check_animation_render(scene.animation, source, out_path, settings);
+    if (!checked) return checked.error();
+    ffmpeg = checked.value();
   }
-  auto drawing = start_drawing(scene, source, out_path, settings, settings.camera);
-  if (!drawing) return drawing.error();
-  Drawing& d = *drawing.value();
-  if (control.cancelled()) return cancelled_at(out_path);
+  // A still is seen by a camera that holds every pose.
+  auto frames = plan_frames(scene, source, settings, still ? CameraMode::fit : settings.camera);
+  if (!frames) return frames.error();
+  auto device = start_device(out_path, settings);
+  if (!device) return device.error();
+  FrameSequence& sequence = frames.value();
+  if (still) {
+    DrawList list;
+    sequence.build_onion(settings.onion_ghosts, list);
+    return write_still(device.value(), list, sequence.camera(sequence.count() - 1), out_path, settings, control);
+  }
+  return write_frames(
+      device.value(), ffmpeg, sequence.count(),
+      [&](int i, DrawList& list) {
+        sequence.build(i, list);
+        return sequence.camera(i);
+      },
+      out_path, settings, control);
+}
 
-  auto sink = kind == RenderOutput::png_folder
-                  ? output::start_png_folder_sink(out_path, settings.width, settings.height)
-                  : output::start_video_sink(ffmpeg, out_path, kind, settings.width, settings.height, settings.fps);
-  if (!sink) return sink.error();
-  FrameSequence& frames = *d.frames;
-  DrawList list;
-  std::vector<uint8_t> rgba;
-  std::string failure;
-  const View gl_view = d.context->full_view(frames.settings().pixel_ratio());
-  for (int i = 0; i < frames.count() && failure.empty(); ++i) {
-    frames.build(i, list);
-    d.context->bind_framebuffer();
-    d.renderer->draw(list, frames.camera(i), gl_view);
-    d.context->read_rgba(rgba);
-    failure = control.cancelled() ? "cancelled" : (*sink)->write(rgba);
-    if (failure.empty() && control.progress) control.progress(i + 1, frames.count());
+Result<bool> render_animation(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
+                              const RenderSettings& settings, const JobControl& control) {
+  if (auto request = check_render_request(out_path, settings); !request) return request.error();
+  const Animation& animation = scene.animated.animation;
+  const bool still = settings.onion_ghosts > 0;
+  std::string ffmpeg;
+  if (!still) {
+    auto checked = check_animation_render(animation, source, out_path, settings);
+    if (!checked) return checked.error();
+    ffmpeg = checked.value();
   }
-  if (failure.empty()) failure = control.cancelled() ? "cancelled" : (*sink)->finish();
-  if (!failure.empty()) {
-    (*sink)->abandon();
-    return make_error(out_path, failure);
+  const std::vector<BakedFrame> baked = bake(animation, settings.fps);
+  if (auto finite = check_frames_finite(baked); !finite) return make_error(source, finite.error().text());
+  const std::vector<PlacedFrame> placed =
+      place_frames(baked, scene.placement, scene.doodle, scene.animated.scene.vocabulary->scene_thresholds);
+  const std::vector<JointId> joints = baked_joint_ids(animation.skeleton());
+  auto device = start_device(out_path, settings);
+  if (!device) return device.error();
+  const Camera2D camera = image_camera(settings.width, settings.height);
+  const double aspect = double(settings.width) / settings.height;
+  if (still) {
+    // Ghosts evenly spaced in time before the last frame, as sample_onion_ghosts spaces the 2D ones.
+    std::vector<PlacedFrame> poses;
+    const size_t ghosts = size_t(settings.onion_ghosts), last = placed.size() - 1;
+    for (size_t i = 0; i < ghosts && last > 0; ++i) poses.push_back(placed[i * last / ghosts]);
+    poses.push_back(placed.back());
+    DrawList list;
+    build_scene_onion(scene.scene, poses, joints, scene.drawn, aspect, list);
+    return write_still(device.value(), list, camera, out_path, settings, control);
   }
-  return true;
+  return write_frames(
+      device.value(), ffmpeg, int(placed.size()),
+      [&](int i, DrawList& list) {
+        build_scene_view(scene.scene, &placed[size_t(i)], joints, scene.drawn, aspect, list);
+        return camera;
+      },
+      out_path, settings, control);
 }
 
 }  // namespace doodle

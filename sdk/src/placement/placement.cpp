@@ -38,7 +38,6 @@ std::optional<std::pair<double, double>> flight_of(const Animation& animation, d
   return flight;
 }
 
-// How far a joint sits to the character's right of its plane (negative: left).
 double side_offset(JointId id, const SceneThresholds& thresholds) {
   const char* name = to_string(id);
   double sign = std::strncmp(name, "right_", 6) == 0 ? 1 : std::strncmp(name, "left_", 5) == 0 ? -1 : 0;
@@ -103,21 +102,35 @@ ScenePlacement plan_placement(const Animation& animation, const std::vector<Moti
   return plan;
 }
 
+std::array<double, size_t(JointId::count)> joint_sides(const SceneThresholds& thresholds) {
+  std::array<double, size_t(JointId::count)> sides{};
+  for (size_t j = 0; j < sides.size(); ++j) sides[j] = side_offset(JointId(j), thresholds);
+  return sides;
+}
+
+PlacedRoot place_root(const ScenePlacement& placement, const SceneDoodle& doodle, double t, Vec2 hip) {
+  PlacedRoot root;
+  root.hip = doodle.route_point(hip.x);
+  root.hip.y = placement.ground(t) + hip.y;
+  root.heading = placement.heading(t);
+  return root;
+}
+
 std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, const ScenePlacement& placement,
                                       const SceneDoodle& doodle, const SceneThresholds& thresholds) {
   std::vector<PlacedFrame> placed;
   placed.reserve(frames.size());
-  std::array<double, size_t(JointId::count)> sides{};
-  for (size_t j = 0; j < sides.size(); ++j) sides[j] = side_offset(JointId(j), thresholds);
+  const auto sides = joint_sides(thresholds);
   for (const BakedFrame& frame : frames) {
     PlacedFrame out;
     out.t = frame.t, out.motion = frame.motion;
     const Vec2 hip = frame.joints[size_t(JointId::hip)];
-    Vec3 base = doodle.route_point(hip.x);
-    base.y = placement.ground(frame.t);
-    Vec3 ahead = heading_vector(placement.heading(frame.t));
+    const PlacedRoot root = place_root(placement, doodle, frame.t, hip);
+    Vec3 ahead = heading_vector(root.heading);
     Vec3 right = glm::cross(ahead, Vec3{0, 1, 0});
-    auto place = [&](Vec2 p, double side) { return base + (p.x - hip.x) * ahead + Vec3{0, p.y, 0} + side * right; };
+    auto place = [&](Vec2 p, double side) {
+      return root.hip + (p.x - hip.x) * ahead + Vec3{0, p.y - hip.y, 0} + side * right;
+    };
     for (size_t j = 0; j < out.joints.size(); ++j) out.joints[j] = place(frame.joints[j], sides[j]);
     out.com = place(frame.com, 0);
     placed.push_back(out);
@@ -176,6 +189,7 @@ Result<AnimatedInScene> animate_in_scene(const SketchFile& sketch, const Scene& 
   out.doodle = std::move(doodle.value());
   out.animated.scene = std::move(loaded.value());
   out.animated.scene.motion = out.doodle.unrolled;
+  out.drawn = sketch.motion;
   out.animated.recognition =
       recognize(out.animated.scene.motion, *out.animated.scene.vocabulary, out.animated.scene.thresholds);
   auto animation = animate_recognition(out.animated.scene, out.animated.recognition);

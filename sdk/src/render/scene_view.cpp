@@ -10,6 +10,12 @@ namespace {
 
 // Faces are cut this far in front of the camera so that nothing behind it is projected.
 constexpr double kNearDepth = 0.05;
+// Bones are tested for being hidden in pieces this long (metres): fine enough that a limb
+// reaching out of a window is cut near the window's edge.
+constexpr double kVisibilityStep = 0.02;
+// A piece counts as hidden only when a proxy surface is this much nearer the camera (metres), so
+// that a foot on a roof or a hand touching a wall stays drawn.
+constexpr double kHiddenMargin = 0.03;
 // Light from above and in front; faces turned from it keep this much of their colour.
 const Vec3 kLight = glm::normalize(Vec3{0.35, 1.0, 0.55});
 constexpr float kAmbient = 0.55f;
@@ -44,18 +50,46 @@ std::vector<Vec3> in_front(const SceneCamera& camera, const std::vector<Vec3>& p
   return out;
 }
 
-}  // namespace
-
-Camera2D image_camera(int width, int height) {
-  (void)width;
-  Camera2D camera;
-  camera.center = {0, 0};
-  camera.pixels_per_metre = height / 2.0;
-  return camera;
+// Is the point seen from the camera, or does a proxy surface come before it?
+bool seen(const Scene& scene, const Vec3& point) {
+  const Vec3 to = point - scene.camera.position;
+  const double distance = glm::length(to);
+  if (distance < 1e-9) return true;
+  auto hit = cast_ray(scene, scene.camera.position, to / distance);
+  return !hit || hit->distance > distance - kHiddenMargin;
 }
 
-void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
-                      std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style) {
+// The character's bones between its placed joints, each in the visible runs of its pieces.
+void add_character(const Scene& scene, const PlacedFrame& frame, std::span<const JointId> joints, Rgba color,
+                   float width, DrawRole role, DrawList& out) {
+  const SceneCamera& camera = scene.camera;
+  auto has = [&](JointId id) { return std::find(joints.begin(), joints.end(), id) != joints.end(); };
+  std::vector<Vec2> run;
+  auto flush = [&] {
+    if (run.size() >= 2) out.add_path(run, color, width, role);
+    run.clear();
+  };
+  for (const auto& [from, to] : kBones) {
+    if (!has(from) || !has(to)) continue;
+    const Vec3 a = frame.joints[size_t(from)], b = frame.joints[size_t(to)];
+    const int pieces = std::max(1, int(std::ceil(glm::length(b - a) / kVisibilityStep)));
+    for (int i = 0; i < pieces; ++i) {
+      const Vec3 p0 = a + (b - a) * (double(i) / pieces), p1 = a + (b - a) * (double(i + 1) / pieces);
+      double d0 = 0, d1 = 0;
+      const Vec2 q0 = camera.project(p0, &d0), q1 = camera.project(p1, &d1);
+      if (d0 <= kNearDepth || d1 <= kNearDepth || !seen(scene, (p0 + p1) / 2.0)) {
+        flush();
+        continue;
+      }
+      if (run.empty()) run.push_back(q0);
+      run.push_back(q1);
+    }
+    flush();
+  }
+}
+
+// The sky, the ground below the horizon and the proxy faces, far to near.
+void add_proxies(const Scene& scene, double aspect, DrawList& out, const SceneViewStyle& style) {
   out.clear();
   out.background = style.sky;
   const SceneCamera& camera = scene.camera;
@@ -94,22 +128,47 @@ void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<co
     outline.push_back(face.points.front());
     out.add_path(outline, style.outline, style.outline_width, DrawRole::ground);
   }
+}
 
-  if (frame) {
-    auto has = [&](JointId id) { return std::find(joints.begin(), joints.end(), id) != joints.end(); };
-    for (const auto& [from, to] : kBones) {
-      if (!has(from) || !has(to)) continue;
-      double d0 = 0, d1 = 0;
-      Vec2 bone[] = {camera.project(frame->joints[size_t(from)], &d0), camera.project(frame->joints[size_t(to)], &d1)};
-      if (d0 > kNearDepth && d1 > kNearDepth) out.add_path(bone, style.character, style.character_width, DrawRole::character);
-    }
-  }
+void add_doodle(std::span<const TimedStroke> doodle, DrawList& out, const SceneViewStyle& style) {
   std::vector<Vec2> line;
   for (const TimedStroke& stroke : doodle) {
     line.clear();
     for (const TimedPoint& p : stroke) line.push_back(p.position());
     out.add_path(line, style.doodle, style.doodle_width, DrawRole::doodle);
   }
+}
+
+}  // namespace
+
+Camera2D image_camera(int width, int height) {
+  (void)width;
+  Camera2D camera;
+  camera.center = {0, 0};
+  camera.pixels_per_metre = height / 2.0;
+  return camera;
+}
+
+void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
+                      std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style) {
+  add_proxies(scene, aspect, out, style);
+  if (frame) add_character(scene, *frame, joints, style.character, style.character_width, DrawRole::character, out);
+  add_doodle(doodle, out, style);
+}
+
+void build_scene_onion(const Scene& scene, std::span<const PlacedFrame> poses, std::span<const JointId> joints,
+                       std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style) {
+  add_proxies(scene, aspect, out, style);
+  const size_t ghosts = poses.empty() ? 0 : poses.size() - 1;
+  for (size_t i = 0; i < ghosts; ++i) {
+    const float age = ghosts > 1 ? float(i) / float(ghosts - 1) : 1.0f;
+    const Rgba ink = mix(style.ghost, style.sky,
+                         style.ghost_fade_oldest + (style.ghost_fade_newest - style.ghost_fade_oldest) * age);
+    add_character(scene, poses[i], joints, ink, style.ghost_width, DrawRole::ghost, out);
+  }
+  if (!poses.empty())
+    add_character(scene, poses.back(), joints, style.character, style.character_width, DrawRole::character, out);
+  add_doodle(doodle, out, style);
 }
 
 }  // namespace doodle
