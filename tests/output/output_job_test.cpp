@@ -1,6 +1,6 @@
 // The SDK's output jobs alone (doodle/output.hpp), as the command line and the editor call them:
-// progress frame by frame, cancellation that leaves no output and no earlier file damaged, and a
-// full disk that is an error with the earlier file untouched.
+// progress frame by frame, cancellation that leaves no output and no earlier file damaged (for a
+// sketch over a scene too), and a full disk that is an error with the earlier file untouched.
 #include <doodle/output.hpp>
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "full_disk.hpp"
+#include "scene_doodles.hpp"
 #include "test_support.hpp"
 
 namespace doodle {
@@ -123,6 +124,40 @@ TEST_F(OutputJob, ACancelledExportKeepsTheEarlierFile) {
   EXPECT_EQ(written.error().message, "cancelled");
   EXPECT_EQ(content(dir_ / "walk.glb"), "earlier output");
   EXPECT_EQ(listing(dir_), std::vector<std::string>{"walk.glb"});
+}
+
+// The same jobs for a sketch over a scene (docs/scene.md): frame by frame progress, and a cancel
+// that leaves nothing of the render and the earlier export as it was.
+TEST_F(OutputJob, JobsOverASceneReportProgressAndCancelCleanly) {
+  const test::SceneExample example = test::animate_sketch_in_scene(test::source_path("examples/figure1c.json"), 10);
+  ASSERT_EQ(example.error, "");
+  std::vector<std::pair<int, int>> calls;
+  JobControl control;
+  control.progress = [&](int done, int total) { calls.emplace_back(done, total); };
+  const fs::path frames = dir_ / "frames";
+  auto rendered = render_animation(example.animated, "figure1c.json", frames.string(), settings_, control);
+  if (no_opengl(rendered)) DOODLE_SKIP_WITHOUT_TOOL("no headless OpenGL: " + rendered.error().text());
+  ASSERT_TRUE(rendered) << rendered.error().text();
+  const int expected = int(example.frames.size());
+  ASSERT_EQ(int(calls.size()), expected);
+  EXPECT_EQ(calls.back(), std::make_pair(expected, expected));
+  EXPECT_EQ(int(listing(frames).size()), expected);
+
+  std::atomic<bool> cancel{false};
+  control.cancel = &cancel;
+  control.progress = [&](int done, int) { cancel = done == 2; };
+  rendered = render_animation(example.animated, "figure1c.json", (dir_ / "again").string(), settings_, control);
+  ASSERT_FALSE(rendered);
+  EXPECT_EQ(rendered.error().message, "cancelled");
+  EXPECT_EQ(listing(dir_), std::vector<std::string>{"frames"}) << "a cancelled render left files behind";
+
+  std::ofstream(dir_ / "figure1c.glb") << "earlier output";
+  cancel = true;
+  auto written =
+      export_animation_file(example.animated, "figure1c.json", (dir_ / "figure1c.glb").string(), 60, control);
+  ASSERT_FALSE(written);
+  EXPECT_EQ(written.error().message, "cancelled");
+  EXPECT_EQ(content(dir_ / "figure1c.glb"), "earlier output");
 }
 
 TEST_F(OutputJob, AnExportOntoAFullDiskIsAnErrorAndKeepsTheEarlierFile) {

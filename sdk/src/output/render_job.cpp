@@ -211,6 +211,7 @@ Result<bool> render_animation(const AnimatedInScene& scene, const std::string& s
     ffmpeg = checked.value();
   }
   const std::vector<BakedFrame> baked = bake(animation, settings.fps);
+  if (baked.empty()) return make_error(source, "nothing to render: the animation has no frames");
   if (auto finite = check_frames_finite(baked); !finite) return make_error(source, finite.error().text());
   const std::vector<PlacedFrame> placed =
       place_frames(baked, scene.placement, scene.doodle, scene.animated.scene.vocabulary->scene_thresholds);
