@@ -107,6 +107,24 @@ TEST(SceneView, ALimbBehindAProxyIsNotDrawnOverIt) {
   EXPECT_FALSE(drawn(legs, JointId::right_ankle)) << "the feet are behind the low box";
 }
 
+// As a 2D render plays it: the doodle drawn so far in full, the rest faded, with no gap between.
+TEST(SceneView, TheDoodleIsPlayedUpToTheFrame) {
+  const Fixture& f = figure1c();
+  ASSERT_FALSE(f.sketch.motion.empty());
+  const TimedStroke& first = f.sketch.motion.front();
+  ASSERT_GE(first.size(), 3u);
+  const TimedPoint middle = first[first.size() / 2];
+  DrawList list;
+  SceneViewStyle style;
+  build_scene_view(f.animated.scene, nullptr, f.joints, f.sketch.motion, double(kWidth) / kHeight, list, style, middle.t);
+  auto paths = list.paths_with(DrawRole::doodle);
+  ASSERT_GE(paths.size(), 2u);
+  EXPECT_EQ(paths[0]->color, style.doodle);
+  EXPECT_NE(paths[1]->color, style.doodle) << "the part not yet drawn is faded";
+  EXPECT_EQ(list.path_points(*paths[0]).back(), list.path_points(*paths[1]).front()) << "no gap where they meet";
+  EXPECT_EQ(list.path_points(*paths[0]).back(), middle.position());
+}
+
 TEST(SceneView, RendersHeadless) {
   auto context = OffscreenContext::create(kWidth, kHeight);
   if (!context) DOODLE_SKIP_WITHOUT_TOOL("no headless OpenGL here: " << context.error().text());

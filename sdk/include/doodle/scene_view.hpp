@@ -5,6 +5,7 @@
 #include <doodle/placement.hpp>
 #include <doodle/render.hpp>
 
+#include <limits>
 #include <span>
 
 namespace doodle {
@@ -17,6 +18,7 @@ struct SceneViewStyle {
   // ghost_fade_newest (the last), opaque so that crossing limbs do not darken.
   Rgba ghost = rgb_hex(0x56648a);
   float ghost_fade_oldest = 0.75f, ghost_fade_newest = 0.35f, ghost_width = 2.6f;
+  float unplayed_fade = 0.55f;  // the doodle not yet played is mixed this much towards the sky
 };
 
 // Maps image coordinates (origin at the centre, y up, one unit = half the height) to the pixels
@@ -26,10 +28,12 @@ Camera2D image_camera(int width, int height);
 // The proxies (faces towards the camera, cut at the near plane, painted far to near and lit from
 // above), then the character of `frame` (joints in `joints`; nothing when frame is null) as lines
 // on top, where no proxy face nearer to the camera hides them (a limb behind a wall is not drawn
-// over it), then the doodle. `aspect` = width / height of the picture.
+// over it), then the doodle: in full up to sketch time `played_until`, faded after it, as a 2D
+// render plays it. `aspect` = width / height of the picture.
 void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
                       std::span<const TimedStroke> doodle, double aspect, DrawList& out,
-                      const SceneViewStyle& style = {});
+                      const SceneViewStyle& style = {},
+                      double played_until = std::numeric_limits<double>::infinity());
 // One still of the whole motion: as build_scene_view, with `poses` (oldest first) all drawn, the
 // last in the character's ink and the others as fading ghosts.
 void build_scene_onion(const Scene& scene, std::span<const PlacedFrame> poses, std::span<const JointId> joints,

@@ -233,7 +233,8 @@ Result<bool> render_animation(const AnimatedInScene& scene, const std::string& s
   return write_frames(
       device.value(), ffmpeg, int(placed.size()),
       [&](int i, DrawList& list) {
-        build_scene_view(scene.scene, &placed[size_t(i)], joints, scene.drawn, aspect, list);
+        const PlacedFrame& frame = placed[size_t(i)];
+        build_scene_view(scene.scene, &frame, joints, scene.drawn, aspect, list, {}, animation.start_time() + frame.t);
         return camera;
       },
       out_path, settings, control);

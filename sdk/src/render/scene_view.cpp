@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace doodle {
 namespace {
@@ -130,12 +131,24 @@ void add_proxies(const Scene& scene, double aspect, DrawList& out, const SceneVi
   }
 }
 
-void add_doodle(std::span<const TimedStroke> doodle, DrawList& out, const SceneViewStyle& style) {
-  std::vector<Vec2> line;
+// Each stroke in two parts: drawn up to `played_until` (sketch time), faded after it; the parts
+// share the point where they meet, so that the line has no gap.
+void add_doodle(std::span<const TimedStroke> doodle, double played_until, DrawList& out, const SceneViewStyle& style) {
+  const Rgba unplayed = mix(style.doodle, style.sky, style.unplayed_fade);
+  std::vector<Vec2> played, rest;
   for (const TimedStroke& stroke : doodle) {
-    line.clear();
-    for (const TimedPoint& p : stroke) line.push_back(p.position());
-    out.add_path(line, style.doodle, style.doodle_width, DrawRole::doodle);
+    played.clear();
+    rest.clear();
+    for (const TimedPoint& p : stroke) {
+      if (p.t <= played_until) {
+        played.push_back(p.position());
+      } else {
+        if (rest.empty() && !played.empty()) rest.push_back(played.back());
+        rest.push_back(p.position());
+      }
+    }
+    if (!played.empty()) out.add_path(played, style.doodle, style.doodle_width, DrawRole::doodle);
+    if (!rest.empty()) out.add_path(rest, unplayed, style.doodle_width, DrawRole::doodle);
   }
 }
 
@@ -150,10 +163,11 @@ Camera2D image_camera(int width, int height) {
 }
 
 void build_scene_view(const Scene& scene, const PlacedFrame* frame, std::span<const JointId> joints,
-                      std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style) {
+                      std::span<const TimedStroke> doodle, double aspect, DrawList& out, const SceneViewStyle& style,
+                      double played_until) {
   add_proxies(scene, aspect, out, style);
   if (frame) add_character(scene, *frame, joints, style.character, style.character_width, DrawRole::character, out);
-  add_doodle(doodle, out, style);
+  add_doodle(doodle, played_until, out, style);
 }
 
 void build_scene_onion(const Scene& scene, std::span<const PlacedFrame> poses, std::span<const JointId> joints,
@@ -168,7 +182,7 @@ void build_scene_onion(const Scene& scene, std::span<const PlacedFrame> poses, s
   }
   if (!poses.empty())
     add_character(scene, poses.back(), joints, style.character, style.character_width, DrawRole::character, out);
-  add_doodle(doodle, out, style);
+  add_doodle(doodle, std::numeric_limits<double>::infinity(), out, style);
 }
 
 }  // namespace doodle
