@@ -16,7 +16,7 @@ TEST(BvhExport, HierarchyChannelsFramesAndFrameTime) {
   EXPECT_EQ(bvh.roots, 1);
   EXPECT_EQ(bvh.joints[0].name, "hip");
   EXPECT_EQ(bvh.joints[0].channels,
-            (std::vector<std::string>{"Xposition", "Yposition", "Zposition", "Yrotation", "Xrotation", "Zrotation"}));
+            (std::vector<std::string>{"Xposition", "Yposition", "Zposition", "Zrotation", "Xrotation", "Yrotation"}));
   for (size_t j = 1; j < bvh.joints.size(); ++j)
     EXPECT_EQ(bvh.joints[j].channels, (std::vector<std::string>{"Zrotation", "Xrotation", "Yrotation"}))
         << bvh.joints[j].name;

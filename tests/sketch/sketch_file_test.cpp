@@ -207,9 +207,9 @@ TEST(SketchFile, AKeyGivenTwiceIsRefusedWithItsPlace) {
             "character.preset: key given twice in one object");
   // Far into a long array of objects (a unknown key may hold anything), still found where it is.
   std::string many = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"motion":[[[0,0,0]]],"extra":[)";
-  for (int i = 0; i < 90000; ++i) many += R"({"a":1},)";
+  for (int i = 0; i < 200000; ++i) many += R"({"a":1},)";
   many += R"({"a":1,"a":2}]})";
-  EXPECT_EQ(error_of(many), "extra[90000].a: key given twice in one object");
+  EXPECT_EQ(error_of(many), "extra[200000].a: key given twice in one object");
 }
 
 TEST(AtomicWriter, ADirectoryInTheWayOrAMissingFolderFailsAndKeepsTheOldFile) {
@@ -343,7 +343,7 @@ TEST(SketchFile, MillionsOfStringsOrNumbersAreRefusedBeforeTheyAreParsed) {
   const std::string head = R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},"extra":[)";
   std::string strings = head;
   for (int i = 0; i < 3000000; ++i) strings += i ? ",\"\"" : "\"\"";
-  EXPECT_EQ(error_of(strings + "]}"), "3000007 strings and keys (a sketch holds at most 100000)");
+  EXPECT_EQ(error_of(strings + "]}"), "3000007 strings and keys (a sketch holds at most 2000000)");
   std::string numbers = head;
   for (int i = 0; i < 17000000; ++i) numbers += i ? ",0" : "0";
   EXPECT_EQ(error_of(numbers + "]}"),

@@ -95,12 +95,14 @@ TEST(GestureRules, BrokenDeclarationsAreNamedWithTheirLineAndPlaceAndTheOthersLo
     {"motion": "bad_regex", "expression": "a(b", "when": []},
     {"motion": "Bad Name", "expression": "ab", "when": []},
     {"motion": "wrong_op", "expression": "ab", "when": [{"measure": "flat_top", "above": 1}]},
-    {"motion": "no_when", "expression": "ab"}
+    {"motion": "no_when", "expression": "ab"},
+    {"motion": "typo_key", "expression": "ab", "when": [{"measure": "height", "above": "h_walk", "time": 1.5}]},
+    {"motion": "huge", "expression": "ab", "priority": 18446744073709551615, "when": []}
   ]})",
                                                  "r.json");
   ASSERT_EQ(rules.rules.size(), 1u);
   EXPECT_EQ(rules.rules[0].motion, "a_ok");
-  ASSERT_EQ(rules.errors.size(), 7u);
+  ASSERT_EQ(rules.errors.size(), 9u);
   auto error = [&](size_t k) { return rules.errors.at(k).text(); };
   EXPECT_EQ(error(0).rfind("r.json:3: gestures[1].when[0].measure: unknown measure \"heigth\" (one of height,", 0), 0u)
       << error(0);
@@ -111,8 +113,18 @@ TEST(GestureRules, BrokenDeclarationsAreNamedWithTheirLineAndPlaceAndTheOthersLo
   EXPECT_EQ(error(4).rfind("r.json:7: gestures[5].motion: needs a motion name", 0), 0u) << error(4);
   EXPECT_EQ(error(5).rfind("r.json:8: gestures[6].when[0]: \"flat_top\" is compared with is", 0), 0u) << error(5);
   EXPECT_EQ(error(6).rfind("r.json:9: gestures[7].when: needs a list of conditions", 0), 0u) << error(6);
+  EXPECT_EQ(error(7).rfind("r.json:10: gestures[8].when[0].\"time\": unknown key", 0), 0u) << error(7);
+  EXPECT_EQ(error(8).rfind("r.json:11: gestures[9].priority: must be a whole number from -1000 to 1000", 0), 0u)
+      << error(8);
   for (size_t k = 0; k < rules.errors.size(); ++k) EXPECT_NE(error(k).find("; skipped"), std::string::npos) << error(k);
   // Not JSON at all: one error with its line and column.
+  // Thousands of declarations: refused whole, with the bound.
+  std::string many = R"({"gestures": [)";
+  for (int i = 0; i < 300; ++i)
+    many += std::string(i ? "," : "") + R"({"motion": "m", "expression": "ab", "when": []})";
+  const GestureRules too_many = parse_gesture_rules(many + "]}", "r.json");
+  ASSERT_EQ(too_many.errors.size(), 1u);
+  EXPECT_EQ(too_many.errors[0].text(), "r.json: 300 gestures (a rules file declares at most 256); none loaded");
   const GestureRules broken = parse_gesture_rules("{\"gestures\": [\n  {\"motion\": }]}", "r.json");
   ASSERT_EQ(broken.errors.size(), 1u);
   EXPECT_NE(broken.errors[0].text().find("line 2"), std::string::npos) << broken.errors[0].text();
@@ -137,7 +149,8 @@ const char* kPogoRules = R"({"gestures": [
    "summary": "straight up over the jump line and down on the spot",
    "when": [{"measure": "length", "at_most": "in_place_max", "else": "it travels"},
             {"measure": "height", "above": "h_walk", "else": "it stays below the jump line"}]},
-  {"motion": "walk", "expression": "ab", "when": []}
+  {"motion": "walk", "expression": "ab", "when": []},
+  {"motion": "tuck_jump", "expression": "ab", "when": [{"measure": "loops", "at_least": 5}]}
 ]})";
 
 MotionPoints example_of(const Vocabulary& human, const std::string& motion) {
@@ -161,6 +174,10 @@ TEST(GestureRules, AVocabularysRulesFileRecognizesItsMotionWithNoPlugin) {
   for (const auto& e : v.errors) errors += e.text() + "\n";
   EXPECT_NE(errors.find((temp.dir / "rules.json").string() + ":6: motion 'walk': duplicate name"), std::string::npos)
       << errors;
+  // A name the vocabulary leaves out is free for a rule.
+  auto tuck = std::find_if(v.motions.begin(), v.motions.end(), [](const auto& m) { return m->name == "tuck_jump"; });
+  ASSERT_NE(tuck, v.motions.end()) << errors;
+  EXPECT_EQ((*tuck)->plugin, "rules");
 
   auto human = load_vocabulary("human");
   ASSERT_TRUE(human) << human.error().text();

@@ -22,6 +22,7 @@ std::string vector_text(Vec3 v) { return number(v.x) + " " + number(v.y) + " " +
 
 struct BvhWriter {
   const ExportRig& rig;
+  bool turns_with_heading = false;  // 3D: the root turns about y first; a 2D root keeps ZXY as every joint
   std::vector<std::vector<int>> children;
   std::vector<int> channel_order;  // joints in the order their channels appear
   std::string out;
@@ -33,9 +34,12 @@ struct BvhWriter {
     // The root's OFFSET is zero: its position channels are absolute, whichever way a reader
     // combines the two.
     out += indent + "  OFFSET " + vector_text(joint.parent < 0 ? Vec3{0, 0, 0} : joint.offset) + "\n";
-    // The root turns by the heading about y, then about z: readers compose channels in order.
-    out += indent + (joint.parent < 0 ? "  CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
-                                      : "  CHANNELS 3 Zrotation Xrotation Yrotation\n");
+    // In 3D the root turns by the heading about y, then about z: readers compose channels in
+    // order. In 2D every joint keeps one order, ZXY, which readers that assume one order read too.
+    const bool heading_first = joint.parent < 0 && turns_with_heading;
+    out += indent + (joint.parent >= 0 ? "  CHANNELS 3 Zrotation Xrotation Yrotation\n"
+                     : heading_first   ? "  CHANNELS 6 Xposition Yposition Zposition Yrotation Xrotation Zrotation\n"
+                                       : "  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n");
     channel_order.push_back(j);
     for (int child : children[size_t(j)]) this->joint(child, depth + 1);
     if (children[size_t(j)].empty()) {
@@ -61,7 +65,8 @@ Result<std::string> build_bvh(const Skeleton& skeleton, const ExportClip& clip, 
   const ExportRig& rig = built.value();
   const RigMotion motion = rig_motion(rig, skeleton, clip);
 
-  BvhWriter writer{rig, std::vector<std::vector<int>>(rig.joints.size()), {}, "HIERARCHY\n"};
+  const bool heading = clip.headings.size() == clip.poses.size() && clip.placed_hips.size() == clip.poses.size();
+  BvhWriter writer{rig, heading, std::vector<std::vector<int>>(rig.joints.size()), {}, "HIERARCHY\n"};
   for (size_t j = 1; j < rig.joints.size(); ++j) writer.children[size_t(rig.joints[j].parent)].push_back(int(j));
   writer.joint(0, 0);
 
@@ -74,7 +79,8 @@ Result<std::string> build_bvh(const Skeleton& skeleton, const ExportClip& clip, 
     out += vector_text(motion.root_translation[k]);
     for (int j : writer.channel_order) {
       const std::string angle = number(motion.local_angles[k][size_t(j)] * degrees);
-      out += j == 0 ? " " + number(motion.root_heading[k] * degrees) + " 0 " + angle : " " + angle + " 0 0";
+      out += j != 0 || !writer.turns_with_heading ? " " + angle + " 0 0"
+                                                  : " " + number(motion.root_heading[k] * degrees) + " 0 " + angle;
     }
     out += "\n";
   }

@@ -299,7 +299,9 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
       // angles are unwrapped, so consecutive quaternions never flip sign.
       const double half = motion.local_angles[k][j] / 2, half_heading = j == 0 ? motion.root_heading[k] / 2 : 0.0;
       const double cz = std::cos(half), sz = std::sin(half), cy = std::cos(half_heading), sy = std::sin(half_heading);
-      rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
+      // No heading (2D, and every joint but the root): exactly {0, 0, sin, cos}, never a -0.0.
+      if (half_heading == 0) rotation.insert(rotation.end(), {0.0f, 0.0f, float(sz), float(cz)});
+      else rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
     }
     add_channel(int(j), "rotation",
                 writer.add_accessor(writer.add_view(rotation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),

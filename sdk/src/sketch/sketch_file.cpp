@@ -257,9 +257,10 @@ Result<bool> read_tail(const json& root, SketchFile& sketch) {
 // Arrays and objects a valid sketch opens besides one per point and per stroke: the root, the
 // character, the lists of strokes, and what unknown keys hold.
 constexpr size_t kOtherContainers = 1024;
-// Strings and keys a sketch may hold: it names a few things (format, vocabulary, preset, scene, the
-// follow entries' keys); what unknown keys hold is kept only up to kMaxKeptExtraValues anyway.
-constexpr size_t kMostStrings = kMaxKeptExtraValues;
+// Strings and keys a sketch may hold, a memory budget (the DOM spends some fifty bytes on each, so
+// 100 MB): a sketch names a few things itself, and unknown keys another tool wrote are read past
+// (kept up to kMaxKeptExtraValues) as long as they fit in it.
+constexpr size_t kMostStrings = 2'000'000;
 // Values besides three numbers a point and a stroke each: characters, follow entries, unknown keys.
 constexpr size_t kOtherValues = 1'000'000;
 

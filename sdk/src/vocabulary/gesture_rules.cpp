@@ -64,6 +64,16 @@ constexpr CompareName kCompares[] = {
     {"not_in", Compare::not_in, "none of"},
 };
 constexpr size_t kMostRefusalLength = 120;  // a few words, shown inside an unknown's reason
+// Bounds on what a rules file may cost: every word is matched against every rule's automaton.
+constexpr size_t kMostRules = 256;
+constexpr size_t kMostErrors = 64;
+constexpr size_t kMostQuoted = 60;  // characters of a value from the file quoted in a message
+
+// A value from the file as a message quotes it: JSON, printable, cut short.
+std::string quoted(const json& value) {
+  std::string text = printable_line(dump_json(value));
+  return text.size() > kMostQuoted ? text.substr(0, kMostQuoted) + "..." : text;
+}
 
 bool compare_fits(Kind kind, Compare compare) {
   switch (kind) {
@@ -135,6 +145,16 @@ Result<GestureCondition> read_condition(const json& item, const std::string& whe
   if (measure == std::end(kMeasures))
     return make_error(where + ".measure",
                       "unknown measure " + dump_json(item["measure"]) + " (one of " + list_of_measures() + ")");
+  for (const auto& [key, unused] : item.items()) {
+    (void)unused;
+    bool known =
+        key == "measure" || key == "times" || key == "else" ||
+        std::any_of(std::begin(kCompares), std::end(kCompares), [&](const CompareName& c) { return key == c.key; });
+    if (!known)
+      return make_error(where + "." + quoted(json(key)),
+                        "unknown key (measure, above, below, at_least, at_most, equals, "
+                        "is, in, not_in, times, else)");
+  }
   GestureCondition condition;
   condition.measure = measure->measure;
   const CompareName* compare = nullptr;
@@ -160,15 +180,17 @@ Result<GestureCondition> read_condition(const json& item, const std::string& whe
   } else if (measure->kind == Kind::motion) {
     if (!value.is_array()) return make_error(at, "must be a list of motion names");
     for (size_t k = 0; k < value.size(); ++k) {
-      if (!value[k].is_string() || !is_motion_name(value[k].get_ref<const std::string&>().c_str()))
-        return make_error(at + "[" + std::to_string(k) + "]", dump_json(value[k]) + " is not a motion name");
+      // "" is the start of the doodle: nothing before it.
+      if (!value[k].is_string() || (!value[k].get_ref<const std::string&>().empty() &&
+                                    !is_motion_name(value[k].get_ref<const std::string&>().c_str())))
+        return make_error(at + "[" + std::to_string(k) + "]", quoted(value[k]) + " is not a motion name");
       condition.motions.push_back(value[k].get<std::string>());
       against += (k ? ", " : "") + condition.motions.back();
     }
   } else if (value.is_string()) {
     condition.threshold = value.get<std::string>();
     if (!is_recognition_threshold(condition.threshold))
-      return make_error(at, dump_json(value) + " is no threshold of recognition (`doodle vocab show` lists them)");
+      return make_error(at, quoted(value) + " is no threshold of recognition (`doodle vocab show` lists them)");
     condition.number = 1;
     if (item.contains("times")) {
       if (!item["times"].is_number() || !std::isfinite(item["times"].get<double>()) ||
@@ -177,6 +199,8 @@ Result<GestureCondition> read_condition(const json& item, const std::string& whe
       condition.number = item["times"].get<double>();
     }
     against = (condition.number == 1 ? "" : dump_json(item["times"]) + " x ") + condition.threshold;
+  } else if (item.contains("times")) {
+    return make_error(where + ".times", "scales a threshold's name, not a number");
   } else if (value.is_number() && measure->kind == Kind::count && std::isfinite(value.get<double>())) {
     condition.number = value.get<double>();
     against = dump_json(value);
@@ -216,8 +240,9 @@ Result<GestureRule> read_rule(const json& item, const std::string& where, const 
   if (!item.contains("expression") || !item["expression"].is_string())
     return make_error(where + ".expression", "needs a token expression (a b e f g h; ( ) | * + ? [ ] {n,m})");
   rule.expression = item["expression"].get<std::string>();
-  if (auto regex = TokenRegex::compile(rule.expression); !regex)
-    return make_error(where + ".expression", regex.error().text());
+  auto regex = TokenRegex::compile(rule.expression);
+  if (!regex) return make_error(where + ".expression", regex.error().text());
+  rule.regex = std::move(regex.value());
   for (const char* key : {"program", "summary"}) {
     if (!item.contains(key)) continue;
     if (!item[key].is_string()) return make_error(where + "." + key, "must be a string");
@@ -232,8 +257,12 @@ Result<GestureRule> read_rule(const json& item, const std::string& where, const 
   rule.backward = item.value("backward", false);
   rule.in_place = item.value("in_place", false);
   if (item.contains("priority")) {
-    if (!item["priority"].is_number_integer() || std::abs(item["priority"].get<long long>()) > 1000)
-      return make_error(where + ".priority", "must be a whole number from -1000 to 1000");
+    const json& priority = item["priority"];
+    const bool in_range = priority.is_number_unsigned() ? priority.get<uint64_t>() <= 1000
+                          : priority.is_number_integer()
+                              ? priority.get<int64_t>() >= -1000 && priority.get<int64_t>() <= 1000
+                              : false;
+    if (!in_range) return make_error(where + ".priority", "must be a whole number from -1000 to 1000");
     rule.priority = item["priority"].get<int>();
   }
   if (!item.contains("when") || !item["when"].is_array())
@@ -317,12 +346,20 @@ GestureRules parse_gesture_rules(std::string_view text, const std::string& file)
     return result;
   }
   const json& list = (*root)["gestures"];
+  if (list.size() > kMostRules) {
+    result.errors.push_back(make_error(file, std::to_string(list.size()) + " gestures (a rules file declares at most " +
+                                                 std::to_string(kMostRules) + "); none loaded"));
+    return result;
+  }
   const std::vector<size_t> lines = gesture_lines(text);
   for (size_t i = 0; i < list.size(); ++i) {
     const std::string source = file + ":" + (i < lines.size() ? std::to_string(lines[i]) : std::string("?"));
     auto rule = read_rule(list[i], "gestures[" + std::to_string(i) + "]", source);
     if (!rule) {
-      result.errors.push_back(make_error(source, rule.error().text() + "; skipped"));
+      if (result.errors.size() < kMostErrors)
+        result.errors.push_back(make_error(source, rule.error().text() + "; skipped"));
+      else if (result.errors.size() == kMostErrors)
+        result.errors.push_back(make_error(file, "more broken gestures, not listed"));
       continue;
     }
     result.rules.push_back(std::move(rule.value()));
@@ -356,7 +393,7 @@ void add_rule_motions(Vocabulary& vocabulary, GestureRules rules, std::vector<st
     motion->priority = owned->priority;
     motion->identify = &identify_by_rule;
     motion->user = const_cast<GestureRule*>(owned.get());  // read only, by identify_by_rule
-    motion->regex = std::move(TokenRegex::compile(owned->expression).value());
+    motion->regex = owned->regex;
     motion->user_data = owned;
     taken.push_back(motion->name);
     vocabulary.motions.push_back(std::move(motion));

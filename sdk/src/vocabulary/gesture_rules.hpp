@@ -4,6 +4,7 @@
 #pragma once
 #include <doodle/diagnostics.hpp>
 #include <doodle/plugin.h>
+#include <doodle/token_regex.hpp>
 
 #include <string>
 #include <string_view>
@@ -50,6 +51,7 @@ struct GestureRule {
   bool backward = false, in_place = false;
   int priority = 0;
   std::vector<GestureCondition> when;  // all must hold
+  TokenRegex regex;                    // the expression, compiled
 };
 
 struct GestureRules {

@@ -22,6 +22,8 @@ using nlohmann::json;
 
 // A leg length far outside a character's scales every jump line to nothing or to the sky.
 constexpr NumberRange kPresetLegLengthRange{0.05, 10, "m"};
+// A rules file (gesture_rules.hpp) of a few hundred declarations is tens of kilobytes.
+constexpr size_t kMostRulesBytes = 1u << 20;
 
 // A vocabulary's JSON files are bounded as a sketch file is (a hostile gestures.json of 300 MB
 // would otherwise be read whole), and a folder, a pipe or a device is refused unopened.
@@ -293,6 +295,11 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
     vocabulary->plugin_names.push_back(name);
     load_named_plugin(*vocabulary, name, file.string(), policy, taken);
   }
+  leave_out_motions(*vocabulary, *root, file.string());
+  // A motion left out gives its name up: a rule may take it (and its drawings).
+  std::erase_if(taken, [&](const std::string& name) {
+    return std::find(vocabulary->left_out.begin(), vocabulary->left_out.end(), name) != vocabulary->left_out.end();
+  });
   // "rules": gestures declared as data (default rules.json, when there is one), after the plugins'.
   bool rules_named = root->contains("rules") && (*root)["rules"].is_string();
   std::string rules = rules_named ? (*root)["rules"].get<std::string>() : "rules.json";
@@ -301,11 +308,10 @@ Result<std::shared_ptr<Vocabulary>> load_vocabulary_at(const fs::path& dir, cons
   else if (!is_plain_file_name(rules))
     vocabulary->errors.push_back(make_error(file.string(), "rules: \"" + rules + "\" is not a file name in the vocabulary's folder"));
   else if (std::error_code missing; rules_named || fs::exists(dir / rules, missing)) {
-    auto text = read_text_file((dir / rules).string(), SketchLimits{}.max_bytes, "rules file");
+    auto text = read_text_file((dir / rules).string(), kMostRulesBytes, "rules file");
     if (text) add_rule_motions(*vocabulary, parse_gesture_rules(*text, (dir / rules).string()), taken);
     else vocabulary->errors.push_back(text.error());
   }
-  leave_out_motions(*vocabulary, *root, file.string());
   // "programs": one folder, or a list of them, the first to hold a program giving it (a
   // vocabulary's own programs before those it borrows from a sibling).
   json folders = root->contains("programs") ? (*root)["programs"] : json("programs");
