@@ -247,9 +247,13 @@ Apex highest_point(std::span<const TimedPoint> points, size_t first, size_t last
 
 // Turning (radians) of the pen at points[at], between the chords from `reach` metres of path
 // before it and to `reach` metres after it: a corner turns sharply, a smooth arc's top barely.
-double turn_at(std::span<const TimedPoint> points, size_t first, size_t last, size_t at, double reach) {
-  auto walk = [&](int step) {
-    size_t i = at;
+// between_samples: a corner that falls between two samples (a mouse at 60 Hz puts 2-5 cm between
+// them) turns at both, so the turn is also taken across each pair of samples at `at`, from the
+// chord that ends at the first to the chord that starts at the second.
+double turn_at(std::span<const TimedPoint> points, size_t first, size_t last, size_t at, double reach,
+               bool between_samples = false) {
+  auto walk = [&](size_t from, int step) {
+    size_t i = from;
     double travelled = 0;
     while ((step < 0 ? i > first : i < last) && travelled < reach) {
       size_t next = step < 0 ? i - 1 : i + 1;
@@ -258,9 +262,15 @@ double turn_at(std::span<const TimedPoint> points, size_t first, size_t last, si
     }
     return points[i].position();
   };
-  Vec2 here = points[at].position(), in = here - walk(-1), out = walk(+1) - here;
-  if (glm::length(in) < 1e-9 || glm::length(out) < 1e-9) return 0;
-  return std::abs(std::atan2(in.x * out.y - in.y * out.x, glm::dot(in, out)));
+  auto turn = [&](size_t in_end, size_t out_start) {
+    Vec2 in = points[in_end].position() - walk(in_end, -1), out = walk(out_start, +1) - points[out_start].position();
+    if (glm::length(in) < 1e-9 || glm::length(out) < 1e-9) return 0.0;
+    return std::abs(std::atan2(in.x * out.y - in.y * out.x, glm::dot(in, out)));
+  };
+  double most = turn(at, at);
+  if (between_samples && at > first) most = std::max(most, turn(at - 1, at));
+  if (between_samples && at < last) most = std::max(most, turn(at, at + 1));
+  return most;
 }
 
 // Straight, or curved so little that a hand meant it straight (a bowed side of an inverted V),
@@ -576,9 +586,13 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
     // can keep a corner there.
     if (i < word.last_token) {
       const Token& u = tokens[i + 1];
+      // A corner between two samples is looked for only at a balanced top: a tip-toe's early apex
+      // is tight enough to turn as much across two samples.
+      const bool balanced = g.alpha >= thresholds.tiptoe_alpha && g.alpha <= thresholds.stomp_alpha;
       bool kept_or_sharp =
           t.corner_after || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds) &&
-                             turn_at(points, p0, p1, t.last, thresholds.corner_reach) >= thresholds.corner_turn_deg * kPi / 180);
+                             turn_at(points, p0, p1, t.last, thresholds.corner_reach, balanced) >=
+                                 thresholds.corner_turn_deg * kPi / 180);
       // Two curved sides meet at a corner only where neither bows like a rounded step (below).
       bool one_straight = !t.curved() || !u.curved();
       bool could_be_v = one_straight || (nearly_straight(t, thresholds) && nearly_straight(u, thresholds));
