@@ -159,29 +159,52 @@ TEST(Animation, ALandingBendsDeeperTheHigherTheFall) {
   }
 }
 
+// How far the neck is ahead of the hip at t: the body's lean, forward positive.
+double lean_at(const Skeleton& skeleton, const Motion& m, double t) {
+  auto joints = joints_at(make(skeleton, {m}), t);
+  return joints[size_t(JointId::neck)].x - joints[size_t(JointId::hip)].x;
+}
+
 // A backward variant plays its program's "backward" keys: the body leans the other way (into
 // its travel), and a backward walk swings the arms the other way round.
 TEST(Animation, BackwardVariantsLeanTheOtherWay) {
   Skeleton human = make_preset_human();
-  auto lean_at = [&](const Motion& m, double t) {
-    Animation animation = make(human, {m});
-    auto joints = joints_at(animation, t);
-    return joints[size_t(JointId::neck)].x - joints[size_t(JointId::hip)].x;
-  };
   // The jump in mid-rise, the walk at its push off.
   Motion jump = make_motion("jump", 0, 1.2, 0, 1.4, 0.9), back_jump = make_motion("jump", 0, -1.2, 0, 1.4, 0.9);
   double rise = 0.5 * jump.t_apex;
-  EXPECT_GT(lean_at(jump, rise), 0.02) << "a jump forward leans forward";
-  EXPECT_LT(lean_at(back_jump, rise), -0.02) << "a jump backward leans backward";
+  EXPECT_GT(lean_at(human, jump, rise), 0.02) << "a jump forward leans forward";
+  EXPECT_LT(lean_at(human, back_jump, rise), -0.02) << "a jump backward leans backward";
   Motion walk = make_motion("walk", 0, 0.7, 0, 0.8, 0.15), back_walk = make_motion("walk", 0, -0.7, 0, 0.8, 0.15);
-  EXPECT_GT(lean_at(walk, 0.1), 0.0);
-  EXPECT_LT(lean_at(back_walk, 0.1), 0.0);
+  EXPECT_GT(lean_at(human, walk, 0.1), 0.0);
+  EXPECT_LT(lean_at(human, back_walk, 0.1), 0.0);
   auto wrist_ahead = [&](const Motion& m) {
     Animation animation = make(human, {m});
     auto joints = joints_at(animation, 0.1);
     return joints[size_t(JointId::right_wrist)].x - joints[size_t(JointId::right_shoulder)].x;
   };
   EXPECT_LT(wrist_ahead(walk) * wrist_ahead(back_walk), 0) << "the arms swing the other way round";
+}
+
+// The flips and the handspring drawn backward push off leaning into their travel (towards -x)
+// while they still turn the way their loop says; a moonwalk leans against its travel, the
+// illusion of walking the other way, so its two directions lean opposite ways.
+TEST(Animation, FlipsHandspringsAndMoonwalksDrawnBackwardLeanTheOtherWay) {
+  Skeleton human = make_preset_human();
+  for (const char* type : {"front_flip", "back_flip", "front_handspring"}) {
+    SCOPED_TRACE(type);
+    Motion forward = make_motion(type, 0, 1.2, 0, 1.6, 1.8, 0.5, 1), backward = make_motion(type, 0, -1.2, 0, 1.6, 1.8, 0.5, 1);
+    const double push = 0.45 * forward.t_apex;  // in the push, before take-off
+    const double ahead = lean_at(human, forward, push), behind = lean_at(human, backward, push);
+    EXPECT_LT(behind, ahead - 0.05) << "the backward variant leans further towards its travel";
+    if (std::string(type) != "front_handspring") {
+      EXPECT_LT(behind, -0.02) << "a flip drawn backward leans back";
+    }
+    auto turn_at_end = [&](const Motion& m) { return make(human, {m}).body_turn(m.t1); };
+    EXPECT_DOUBLE_EQ(turn_at_end(forward), turn_at_end(backward)) << "and turns the same way";
+  }
+  Motion glide_back = make_motion("moonwalk", 0, -0.4, 0, 0.8, 0.1), glide_on = make_motion("moonwalk", 0, 0.4, 0, 0.8, 0.1);
+  EXPECT_GT(lean_at(human, glide_back, 0.5), 0.01) << "a moonwalk gliding back leans forward";
+  EXPECT_LT(lean_at(human, glide_on, 0.5), -0.01) << "one gliding forward leans back";
 }
 
 TEST(StageTiming, AJumpDrawnTooFastIsCompressedAndSaysSoOneDrawnSlowlyIsNot) {
