@@ -61,6 +61,14 @@ TEST(Programs, StageTimingFieldsAreCheckedWithTheirPlace) {
   bad_backward_key["backward"] = {{"rise", {{"pitch", "back"}}}};
   EXPECT_NE(first_problem(bad_backward_key, "jump").find("programs.jump.backward.rise"), std::string::npos)
       << first_problem(bad_backward_key, "jump");
+  json bad_hands = jump;
+  bad_hands["stages"][2]["hands"] = "down";
+  EXPECT_EQ(first_problem(bad_hands, "jump"), "programs.jump.stages[2].hands: expected \"planted\" or \"air\"");
+  json hands_at_the_end = jump;
+  hands_at_the_end["stages"][5]["hands"] = "planted";  // "recover", the last stage
+  EXPECT_NE(first_problem(hands_at_the_end, "jump").find("programs.jump.stages[5].hands: the first and the last stage"),
+            std::string::npos)
+      << first_problem(hands_at_the_end, "jump");
   json bad_absorb = jump;
   bad_absorb["stages"][4]["absorb"] = -0.5;
   EXPECT_NE(first_problem(bad_absorb, "jump").find("programs.jump.stages[4].absorb: -0.5 is outside"), std::string::npos)

@@ -61,6 +61,9 @@ class Animation {
   void sample_into(double t, Pose& pose) const;  // same, reusing pose's storage
   int motion_at(double t) const;           // index into the motions, -1 between motions
   FootState foot_state(double t, int leg) const;  // leg 0: right (sketched), 1: left
+  // Both hands on the ground (a program's "hands": "planted" stages, the handspring's vault):
+  // each wrist held at its contact point. Always false for a character without arms.
+  bool hands_planted(double t) const;
   // Whole-body turn of flips at t, degrees, clockwise positive, accumulated over the doodle (the
   // keyframed lean, `pitch`, comes on top): how far the body has rotated as one piece.
   double body_turn(double t) const;

@@ -85,6 +85,12 @@ FootState Animation::foot_state(double t, int leg) const {
   return (it == intervals.begin() ? intervals.front() : *(it - 1)).state;
 }
 
+bool Animation::hands_planted(double t) const {
+  if (!data || data->rig.arms[0].upper < 0) return false;
+  double weight = 0;
+  return synthesis::hand_contact(*data, t, weight) && weight >= 1;
+}
+
 std::vector<BakedFrame> bake(const Animation& animation, double fps) {
   std::vector<BakedFrame> frames;
   if (!(fps > 0) || !std::isfinite(fps)) return frames;

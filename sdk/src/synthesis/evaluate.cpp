@@ -1,6 +1,7 @@
 // Evaluation of a compiled animation at time t (paper 4.3): interpolate the keys, place the root
 // (stance: between the feet; flight: COM on its parabolas), apply the stage modifiers, IK the legs
-// on ground contact, blend the feet in and out of flight, keep the body above the ground.
+// on ground contact, blend the feet in and out of flight, IK the arms on planted hands, keep the
+// body above the ground.
 #include "synthesis/timeline.hpp"
 
 #include <algorithm>
@@ -60,7 +61,67 @@ Vec2 modifier_offset(const Segment& segment, double t) {
   return offset;
 }
 
+// The elbow bends the way a positive `elbow` channel turns the forearm (counter-clockwise from
+// the upper arm: keyframe_angles), whichever way the body is turned.
+constexpr int kElbowSide = -1;
+
+// Hands on their contact points (weight 0..1: 1 on the ground). In flight the body is first moved
+// (by the weight of the way) so that the shoulders are the supporting arms' reach from the points:
+// it turns over straight arms, the wrists stay exactly on their points. On the ground the feet
+// carry it.
+Vec2 shift_to_hands(const Rig& rig, const HandContact& contact, double weight, Vec2 hip, const BoneAngles& angles) {
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, hip, angles, starts, ends);
+  Vec2 shift{0, 0};
+  for (int side = 0; side < 2; ++side) {
+    const ArmBones& arm = rig.arms[size_t(side)];
+    const double reach = kHandReach * (rig.length[size_t(arm.upper)] + rig.length[size_t(arm.lower)]);
+    const Vec2 from_point = starts[size_t(arm.upper)] + shift - contact.point[size_t(side)];
+    const double distance = glm::length(from_point);
+    if (distance > 1e-9) shift -= from_point * (1 - reach / distance);
+  }
+  return shift * weight;
+}
+
+// The arms solved by IK onto the points, blended with their keyframed (free) angles by the weight,
+// in bone angles (the wrist never passes through the shoulder). The IK angles are counted from
+// the keyframed arms at the contact's start (reaching for the ground) or end (leaving it), so that
+// they never jump a turn while they count.
+void solve_arms(const Rig& rig, const HandContact& contact, double t, double weight, Vec2 hip,
+                const std::array<double, 4>& free, BoneAngles& angles) {
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, hip, angles, starts, ends);
+  const std::array<double, 4>& reference = t <= 0.5 * (contact.t0 + contact.t1) ? contact.arms_at_t0 : contact.arms_at_t1;
+  for (int side = 0; side < 2; ++side) {
+    const ArmBones& arm = rig.arms[size_t(side)];
+    auto ik = solve_two_link_ik(starts[size_t(arm.upper)], contact.point[size_t(side)], rig.length[size_t(arm.upper)],
+                                rig.length[size_t(arm.lower)], kElbowSide);
+    const size_t u = size_t(2 * side), l = u + 1;
+    const double upper = reference[u] + wrap_angle(ik.upper_angle - reference[u]);
+    const double lower = reference[l] + wrap_angle(ik.lower_angle - reference[l]);
+    angles[size_t(arm.upper)] = free[u] + (upper - free[u]) * weight;
+    angles[size_t(arm.lower)] = free[l] + (lower - free[l]) * weight;
+  }
+}
+
+std::array<double, 4> arm_angles(const Rig& rig, const BoneAngles& angles) {
+  return {angles[size_t(rig.arms[0].upper)], angles[size_t(rig.arms[0].lower)], angles[size_t(rig.arms[1].upper)],
+          angles[size_t(rig.arms[1].lower)]};
+}
+
 }  // namespace
+
+const HandContact* hand_contact(const Data& data, double t, double& weight) {
+  weight = 0;
+  for (const HandContact& contact : data.hands) {
+    if (t < contact.blend_from || t > contact.blend_to) continue;
+    weight = t < contact.t0   ? smoothstep((t - contact.blend_from) / std::max(contact.t0 - contact.blend_from, 1e-9))
+             : t > contact.t1 ? smoothstep((contact.blend_to - t) / std::max(contact.blend_to - contact.t1, 1e-9))
+                              : 1.0;
+    return &contact;
+  }
+  return nullptr;
+}
 
 size_t segment_index(const Data& data, double t) {
   const auto& segments = data.segments;
@@ -173,9 +234,12 @@ void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
   double turn = flight ? flight_turn(*flight, t) : segment.turn_base;
   keyframe_angles(rig, ch, ch[kPitch] + turn, angles);
   FootSample feet[2] = {sample_foot(data, 0, t, ch), sample_foot(data, 1, t, ch)};
+  double hands_weight = 0;
+  const HandContact* hands = rig.arms[0].upper >= 0 && rig.arms[1].upper >= 0 ? hand_contact(data, t, hands_weight) : nullptr;
   if (!flight) {
     hip = stance_root(data, segment, t, ch, feet, true);
     for (int leg = 0; leg < 2; ++leg) solve_leg(rig, leg, hip, feet[leg].ball, feet[leg].foot_angle, feet[leg].toe_angle, angles);
+    if (hands && hands_weight > 0) solve_arms(rig, *hands, t, hands_weight, hip, arm_angles(rig, angles), angles);
     return;
   }
   hip = flight->com.position(t) - com_offset(rig, angles);
@@ -208,9 +272,17 @@ void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
       solve_leg(rig, leg, hip, ball, foot, toe, angles, smoothstep(4 * free) * smoothstep(4 * (1 - free)));
     }
   }
+  std::array<double, 4> free_arms{};
+  if (hands && hands_weight > 0) {
+    free_arms = arm_angles(rig, angles);
+    hip += shift_to_hands(rig, *hands, hands_weight, hip, angles);
+    solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
+  }
   // Ground guard: whatever reaches below the ground lifts the body (short legs, long torsos).
   double clearance = lowest_clearance(rig, hip, angles);
   if (clearance < 0) hip.y -= clearance;
+  // Lifted off the ground by the feet still leaving it, the arms reach down the rest of the way.
+  if (hands && hands_weight > 0 && clearance < 0) solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
 }
 
 }  // namespace doodle::synthesis

@@ -164,6 +164,12 @@ std::optional<Diagnostic> parse_stage(StageSpec& stage, const json& data, const 
     if (!data["optional"].is_boolean()) return make_error(where + ".optional", "expected true or false");
     stage.optional = data["optional"].get<bool>();
   }
+  if (data.contains("hands")) {
+    const json& hands = data["hands"];
+    if (!hands.is_string() || (hands.get<std::string>() != "planted" && hands.get<std::string>() != "air"))
+      return make_error(where + ".hands", "expected \"planted\" or \"air\"");
+    stage.hands_planted = hands.get<std::string>() == "planted";
+  }
   if (stage.root == RootMode::flight && (stage.contact[0] != FootState::air || stage.contact[1] != FootState::air))
     return make_error(where + ".contact", "a flight stage needs both feet in the air");
   stage.key = base;
@@ -261,6 +267,11 @@ Result<ProgramSpec> parse_program(const json& data, const std::string& name, con
                                              std::to_string(sums[2]) + "; each must sum to 1");
   if (program.stages.front().root != RootMode::stance || program.stages.back().root != RootMode::stance)
     return make_error(where + ".stages", "the first and the last stage must have root \"stance\"");
+  // Hands blend onto the ground in the stage before a contact and off it in the stage after.
+  if (program.stages.front().hands_planted || program.stages.back().hands_planted)
+    return make_error(where + ".stages[" + std::to_string(program.stages.front().hands_planted ? 0 : program.stages.size() - 1) +
+                          "].hands",
+                      "the first and the last stage must have the hands in the air (they blend onto the ground and off it)");
   // A dropped key hands its move to the next stage of its time group: the last of a group has none.
   for (size_t i = 0; i < program.stages.size(); ++i)
     if (program.stages[i].optional &&

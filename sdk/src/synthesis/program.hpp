@@ -55,6 +55,10 @@ struct StageSpec {
   // departure from the rest pose scales with the drawn fall (a hop barely bends, a big leap
   // drops the hip and bends the knees deep), and the next key recovers from it.
   double absorb = 0;
+  // Both hands planted on the ground (the handspring): the contact point is fixed where the
+  // hands are when the first such stage starts, the arms are solved by IK to it, and the body is
+  // brought within their reach; the neighbouring stages blend into and out of it.
+  bool hands_planted = false;
   // The key of the motion's backward variant (the program's "backward", by stage name), where
   // it leans the other way; else the backward variant plays `key` too.
   std::optional<Channels> backward_key;

@@ -186,6 +186,20 @@ class Builder {
       data_.segments.push_back(segment);
       if (plan.kept[s]) add_key(ends[s], plan.keys[s]);
     }
+    // Hand contacts: consecutive stages with the hands planted make one (never the first or the
+    // last stage: parse_program), blended into over the stage before and out of over the one after.
+    const size_t count = program.stages.size();
+    for (size_t s = 1; s + 1 < count; ++s) {
+      if (!program.stages[s].hands_planted || program.stages[s - 1].hands_planted) continue;
+      size_t e = s;
+      while (program.stages[e + 1].hands_planted) ++e;
+      HandContact contact;
+      contact.t0 = ends[s - 1];
+      contact.t1 = ends[e];
+      contact.blend_from = contact.t0 - kHandsBlend * (ends[s - 1] - (s >= 2 ? ends[s - 2] : start));
+      contact.blend_to = contact.t1 + kHandsBlend * (ends[e + 1] - ends[e]);
+      data_.hands.push_back(contact);
+    }
     last_swing_ = swing;
     travel_ = dir;
     cursor_ = start + length;
@@ -216,6 +230,60 @@ Vec2 raw_stance_root(const Data& data, const Segment& segment, double t) {
   sample_channels(data, t, ch);
   FootSample feet[2] = {sample_foot(data, 0, t, ch), sample_foot(data, 1, t, ch)};
   return stance_root(data, segment, t, ch, feet, false);
+}
+
+// Fixes each hand contact's points on the ground below the wrists of the pose at its start, as
+// it would be without the contact (needs the flights fitted: the pose in flight depends on them).
+void fix_hand_points(Data& data) {
+  const Rig& rig = data.rig;
+  std::vector<HandContact> contacts = std::move(data.hands);
+  data.hands.clear();
+  if (rig.arms[0].upper < 0 || rig.arms[1].upper < 0) return;  // no arms: no hands to plant
+  for (HandContact& contact : contacts) {
+    Vec2 hip;
+    BoneAngles angles;
+    auto arms = [&](std::array<double, 4>& out) {
+      for (int side = 0; side < 2; ++side) {
+        out[size_t(2 * side)] = angles[size_t(rig.arms[size_t(side)].upper)];
+        out[size_t(2 * side + 1)] = angles[size_t(rig.arms[size_t(side)].lower)];
+      }
+    };
+    evaluate(data, contact.t1, hip, angles);
+    arms(contact.arms_at_t1);
+    evaluate(data, contact.t0, hip, angles);
+    arms(contact.arms_at_t0);
+    std::array<Vec2, kMaxBones> starts, ends;
+    forward_kinematics(rig, hip, angles, starts, ends);
+    for (int side = 0; side < 2; ++side) contact.point[size_t(side)] = {ends[size_t(rig.arms[size_t(side)].lower)].x, 0};
+  }
+  data.hands = std::move(contacts);
+}
+
+// Hands planted in mid-flight pull the body down to them (the dip of the drawn m): each such
+// flight's arc is raised until the COM's highest point, on the humps either side, is the height
+// it was fitted for. Each pass closes most of what is left (the dip deepens as the arc rises);
+// the COM is sampled finely enough to find the humps' tops within a millimetre or so.
+constexpr int kHandDipPasses = 8;
+constexpr int kHandDipSamples = 96;
+void place_hands(Data& data) {
+  fix_hand_points(data);
+  for (int pass = 0; pass < kHandDipPasses && !data.hands.empty(); ++pass) {
+    for (FlightSpan& flight : data.flights) {
+      bool dips = false;
+      for (const HandContact& contact : data.hands) dips |= contact.t0 < flight.t1 && contact.t1 > flight.t0;
+      if (!dips) continue;
+      double top = -1e9;
+      for (int i = 0; i <= kHandDipSamples; ++i) {
+        Vec2 hip;
+        BoneAngles angles;
+        evaluate(data, flight.t0 + (flight.t1 - flight.t0) * i / kHandDipSamples, hip, angles);
+        top = std::max(top, (hip + com_offset(data.rig, angles)).y);
+      }
+      const ComFlight& com = flight.com;
+      flight.com = fit_com_flight(com.start, com.t0, com.apex_height + (flight.top - top), com.t_apex, com.end, com.t1);
+    }
+    fix_hand_points(data);
+  }
 }
 
 // Seconds the feet need at the limb speed limit to go between their ground spots at ground_t and
@@ -259,6 +327,7 @@ void fit_flights(Data& data, const MotionLimits& limits) {
     const BallisticFit fit = fit_ballistic(start.y, end.y, apex, flight.t1 - flight.t0, limits.gravity_min, limits.gravity_max);
     flight.t_apex = flight.t0 + fit.t_apex;
     flight.com = fit_com_flight(start, flight.t0, fit.apex_height, flight.t_apex, end, flight.t1);
+    flight.top = fit.apex_height;
     if (flight.motion >= 0) {
       MotionPlayback& playback = data.playback[size_t(flight.motion)];
       playback.implied_gravity = fit.implied_gravity;
@@ -272,6 +341,7 @@ void fit_flights(Data& data, const MotionLimits& limits) {
     flight.blend_out = std::clamp(feet_blend_time(data, flight, flight.t0, flight.t0 + nominal, limits), nominal, std::max(nominal, longest));
     flight.blend_in = std::clamp(feet_blend_time(data, flight, flight.t1, flight.t1 - nominal, limits), nominal, std::max(nominal, longest));
   }
+  place_hands(data);
   for (const FlightSpan& flight : data.flights) {
     size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
     Segment& takeoff = data.segments[before];

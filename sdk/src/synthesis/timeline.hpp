@@ -42,11 +42,27 @@ struct FlightSpan {
   double t0 = 0, t1 = 0, t_apex = 0;
   double wanted_apex = 0, min_rise = 0;
   ComFlight com;
+  double top = 0;  // the COM's highest point it is fitted for (hands on the ground dip below its arc)
   double turn_base = 0, turn_delta = 0;  // degrees, clockwise positive
   double blend = 0.3;                      // the program's flight.blend, a fraction of the flight
   double blend_out = 0, blend_in = 0;      // seconds over which the feet leave / reach the ground
   int motion = -1;
 };
+
+// Both hands on the ground over [t0, t1] (stages with "hands": "planted"), each wrist at its
+// contact point; the arms reach for them from blend_from on and let go by blend_to.
+struct HandContact {
+  double blend_from = 0, t0 = 0, t1 = 0, blend_to = 0;
+  std::array<Vec2, 2> point{};  // wrist positions on the ground, by side
+  // The keyframed arms' world angles (upper and lower, right then left) at t0 and at t1: the arms
+  // blend onto and off their IK solutions the way nearest to these, the same way all through.
+  std::array<double, 4> arms_at_t0{}, arms_at_t1{};
+};
+// Of the stage before and the stage after a hand contact: how much the hands take to reach the
+// ground and to leave it.
+constexpr double kHandsBlend = 0.8;
+// Of the arm's length: the straightest a supporting arm gets (kept off the singular straight arm).
+constexpr double kHandReach = 0.97;
 
 struct FootSample {
   Vec2 ball{0, 0};
@@ -75,6 +91,7 @@ struct Animation::Data {
   std::array<std::vector<synthesis::FootInterval>, 2> feet;
   std::vector<synthesis::Segment> segments;
   std::vector<synthesis::FlightSpan> flights;
+  std::vector<synthesis::HandContact> hands;  // in time order; their points set once the flights are fitted
   std::vector<MotionPlayback> playback;  // one per motion
   std::vector<synthesis::FollowTrack> follow;  // the lagging annotations; empty: all rigid
 };
@@ -98,6 +115,10 @@ Vec2 stance_root(const Data& data, const Segment& segment, double t, const Chann
 // keyframed pose's COM.
 Vec2 flight_root(const Data& data, const FlightSpan& flight, double t);
 Vec2 free_com_offset(const Data& data, double t, double turn_deg);
+
+// Hands on the ground at t (the contact whose blend covers t, its weight 0..1: 1 in contact), or
+// nullptr.
+const HandContact* hand_contact(const Data& data, double t, double& weight);
 
 // The whole evaluation: root placement, IK on contacts, feet blending in flight, ground guard.
 void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles);
