@@ -114,7 +114,13 @@ if(Python3_FOUND AND TARGET doodle)
   add_test(NAME outside_doodle_corpus_c
            COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/doodle_corpus_c.py --n 60 --seed 5
                    --doodle $<TARGET_FILE:doodle> --min-correct 98.2 --min-doodles 92.5 --max-scribbles-named 0)
+  # Corpus D (a fourth generator, written from the contract and the paper alone by someone who read
+  # neither the other generators nor the recognizer): floors from seed 21 (session 15: 100 %, 100 %,
+  # 0 of 20), a doodle or two below.
+  add_test(NAME outside_doodle_corpus_d
+           COMMAND Python3::Interpreter ${PROJECT_SOURCE_DIR}/tests/outside/doodle_corpus_d.py --n 60 --seed 21
+                   --doodle $<TARGET_FILE:doodle> --min-correct 99.0 --min-doodles 96.0 --max-scribbles-named 0)
   set_tests_properties(outside_motion_corpus outside_character_corpus outside_doodle_corpus_b outside_recorded_corpus
-                       outside_doodle_corpus_c
+                       outside_doodle_corpus_c outside_doodle_corpus_d
                        PROPERTIES TIMEOUT 600 LABELS outside)
 endif()

@@ -927,6 +927,9 @@ def main():
     ap.add_argument("--profile", default="all", help="all, or a comma list of: %s, mouse" % ", ".join(PROFILES))
     ap.add_argument("--keep", default=None, help="keep every sketch file in this folder")
     ap.add_argument("--json-out", default=None, help="write every result here")
+    ap.add_argument("--min-correct", type=float, default=None, help="fail (exit 1) below this % of motions right")
+    ap.add_argument("--min-doodles", type=float, default=None, help="fail below this % of doodles entirely right")
+    ap.add_argument("--max-scribbles-named", type=int, default=None, help="fail when more scribbles become motions")
     args = ap.parse_args()
     profs = PROFILES
     if args.profile != "all":
@@ -983,7 +986,18 @@ def main():
     print("confusions (intended -> got: count, examples; '<' backward, xN rotations):")
     for (a, b), names in sorted(conf.items(), key=lambda kv: -len(kv[1])):
         print("  %-16s -> %-16s %3d  %s" % (a, b, len(names), " ".join(names[:3])))
-    return 0
+    # Floors for ctest: an error running the binary, or a figure under its floor, fails the run.
+    failed = ["%d runs of the binary failed" % len(errs)] if errs else []
+    correct, whole = 100.0 * tot[1] / max(1, tot[0]), 100.0 * tot[3] / max(1, tot[2])
+    if args.min_correct is not None and correct < args.min_correct:
+        failed.append("%.1f %% of motions right < floor %.1f %%" % (correct, args.min_correct))
+    if args.min_doodles is not None and whole < args.min_doodles:
+        failed.append("%.1f %% of doodles entirely right < floor %.1f %%" % (whole, args.min_doodles))
+    if args.max_scribbles_named is not None and tot[4] > args.max_scribbles_named:
+        failed.append("%d scribbles named as motions > %d" % (tot[4], args.max_scribbles_named))
+    for line in failed:
+        print("FAILED: " + line)
+    return 1 if failed else 0
 
 
 if __name__ == "__main__":
