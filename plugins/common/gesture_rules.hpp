@@ -3,6 +3,7 @@
 #pragma once
 #include <doodle/plugin.h>
 
+#include <cmath>
 #include <cstddef>
 
 namespace doodle_rules {
@@ -105,6 +106,24 @@ inline bool is_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {
   return straight == 2 || g->corners >= 1;
 }
 
+// A step whose top comes early or late and whose long side runs flatter than angle_rule_deg (the
+// paper's tokens call such a stroke flat, 'h'): a tip-toe's or a stomp's long low stroke, however
+// sharply a trembling hand turned at its top. An inverted V's sides are both diagonal.
+inline bool is_lopsided_step(const doodle_gesture* g, const doodle_thresholds* t) {
+  if (g->alpha >= threshold(t, "tiptoe_alpha") && g->alpha <= threshold(t, "stomp_alpha")) return false;
+  const bool early = g->alpha < 0.5;
+  double run = (early ? 1 - g->alpha : g->alpha) * g->length;
+  double drop = g->height - (early ? g->end_y : g->start_y);
+  return drop < std::tan(threshold(t, "angle_rule_deg") * 3.14159265358979323846 / 180) * run;
+}
+// A step's arc, or a lopsided step whose tokens all came out straight (a tremor's wobble breaks
+// up a tip-toe's curves into a steep rise and flat strokes: "ehh", "ghh").
+inline bool is_step_arc(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
+  if (is_arc(g, t, out)) return true;
+  return g->loops == 0 && is_lopsided_step(g, t) && rise_above_ends(g, t) > threshold(t, "step_min_height") &&
+         has_arc_structure(g, t, out);
+}
+
 // Straight up and back down in place (stomp in place, tuck jump): two tokens of any straight or
 // curved kind, or a rise and a fall that a trembling hand split into more ("agb", "ggg"), with
 // no dip or loop on the way and no more sharp corners than a figure has (an in-place zigzag goes
@@ -147,11 +166,11 @@ inline double stomp_alpha(const doodle_thresholds* t) { return threshold(t, "sto
 // (plugins/mechbot), so a drawing means the same gesture in both.
 // A low arc whose apex comes early (alpha < tiptoe_alpha).
 inline bool is_early_apex_step(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
+  return is_step_arc(g, t, out) && is_low_step(g, t) && g->alpha < tiptoe_alpha(t);
 }
 // A low arc whose apex comes late (alpha > stomp_alpha).
 inline bool is_late_apex_step(const doodle_gesture* g, const doodle_thresholds* t, doodle_identification* out) {
-  return is_arc(g, t, out) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
+  return is_step_arc(g, t, out) && is_low_step(g, t) && g->alpha > stomp_alpha(t);
 }
 // A tall inverted V: two straight strokes meeting at a corner over the jump line, travelling.
 inline bool is_tall_inverted_v(const doodle_gesture* g, const doodle_thresholds* t) {

@@ -15,7 +15,7 @@ int stomp_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodl
   return is_late_apex_step(g, t, out);
 }
 int stiff_walk(void*, const doodle_gesture* g, const doodle_thresholds* t, doodle_identification*) {
-  return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g, t);
+  return is_low_step(g, t) && g->loops == 0 && is_inverted_v(g, t) && !is_lopsided_step(g, t);
 }
 // A loop needs room above the ground: one in a stroke lower than a step is a wobble of a shuffle
 // (a shaky hand, or a mouse's pixel rows turning back by a pixel).

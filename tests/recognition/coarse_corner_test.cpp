@@ -1,7 +1,12 @@
+// Corners a pen blurs, and corners it seems to make, through the real tokenizer and recognizer.
 // An inverted V drawn quickly with a 60 Hz pen: its corner falls anywhere between two samples,
 // 2-5 cm apart, so the turn at the corner is split over two of them, and a small hook at the
 // landing bows the falling side. It is still a stiff walk, whatever the samples' phase; a round
-// step's top drawn the same way is still a walk. Through the real tokenizer and recognizer.
+// step's top drawn the same way is still a walk.
+// Steps drawn by a trembling hand (a 4-5 mm wobble at 6 Hz, sampled at 150 Hz): a tip-toe's steep
+// rise and long low fall meet at a pointed top, yet it is a tip-toe (and a stomp, drawn the other
+// way round, a stomp walk), not a stiff walk; an inverted V whose top the wobble rounded over
+// several centimetres is still a stiff walk, and a round step with the same wobble still a walk.
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
@@ -44,6 +49,36 @@ double round_step(double x) {
   return height * (1 - u * u);
 }
 
+// `path` (x along, y up) from x = 0 to x = length, drawn at 0.9 m/s along x, sampled at 150 Hz,
+// with a wobble of `wobble` metres at 6 Hz across both axes (its phase `phase` of a turn).
+MotionPoints trembling(const std::function<double(double)>& path, double length, double wobble, double phase) {
+  MotionPoints motion;
+  const double speed = 0.9, rate = 150;
+  for (double t = 0; t * speed <= length; t += 1 / rate) {
+    const double x = t * speed, a = 2 * kPi * (6 * t + phase);
+    const double fade = std::sin(kPi * x / length);  // the ends stay on the ground
+    motion.points.push_back({x + wobble * fade * std::cos(a), path(x) + wobble * fade * std::sin(1.3 * a), t});
+  }
+  motion.points.push_back({length, path(length), length / speed});
+  return motion;
+}
+
+// Rises straight and steeply to 0.2 m within the first 0.12 m, then falls slowly to the ground at
+// 0.85 m (16 degrees), bowing a little: the top is pointed, the apex early (alpha 0.14).
+double pointed_tiptoe(double x) {
+  const double length = 0.85, top = 0.12, height = 0.2;
+  if (x < top) return height * x / top;
+  const double u = (x - top) / (length - top);
+  return height * (1 - u) * (1 + 0.3 * u);
+}
+double pointed_stomp(double x) { return pointed_tiptoe(0.85 - x); }
+
+// Sides at 38 degrees, meeting in a top rounded over 3 cm either side of it (a parabola there).
+double rounded_vee(double x) {
+  const double length = 0.6, round = 0.03, slope = 0.78;
+  const double d = std::abs(x - length / 2);
+  return d >= round ? slope * (length / 2 - d) : slope * (length / 2 - round / 2 - d * d / (2 * round));
+}
 class CoarseCorners : public test::WithHumanVocabulary {
  protected:
   std::string read(const MotionPoints& motion) {
@@ -65,6 +100,23 @@ TEST_F(CoarseCorners, ARoundStepDrawnAsQuicklyIsStillAWalk) {
   for (double speed : {2.0, 2.8})
     for (double phase : {0.0, 0.25, 0.5, 0.75})
       EXPECT_EQ(read(sampled(round_step, 0.7, speed, phase)), "walk") << speed << " m/s, phase " << phase;
+}
+
+TEST_F(CoarseCorners, APointedTipToeIsATipToeAndAPointedStompAStompWalk) {
+  for (double phase : {0.0, 0.25, 0.5, 0.75}) {
+    EXPECT_EQ(read(trembling(pointed_tiptoe, 0.85, 0.004, phase)), "tiptoe") << "phase " << phase;
+    EXPECT_EQ(read(trembling(pointed_stomp, 0.85, 0.004, phase)), "stomp_walk") << "phase " << phase;
+  }
+}
+
+TEST_F(CoarseCorners, AnInvertedVWithATopRoundedByTremorIsAStiffWalk) {
+  for (double phase : {0.0, 0.25, 0.5, 0.75})
+    EXPECT_EQ(read(trembling(rounded_vee, 0.6, 0.004, phase)), "stiff_walk") << "phase " << phase;
+}
+
+TEST_F(CoarseCorners, ARoundStepWithTheSameTremorIsAWalk) {
+  for (double phase : {0.0, 0.25, 0.5, 0.75})
+    EXPECT_EQ(read(trembling(round_step, 0.7, 0.005, phase)), "walk") << "phase " << phase;
 }
 
 }  // namespace

@@ -48,6 +48,11 @@ struct RecognitionThresholds {
                                     // sharp_turn_reach, straight sides) no deeper than this * the
                                     // height below the apex is a corner of the top (where a shaky
                                     // V's tokens need not meet); tremor's kinks lie far lower
+  double v_side_max_bow = 0.025;    // a low word whose sides, from its ends to its highest point,
+                                    // bow less than this (area / chord^2) and run diagonal has a
+                                    // corner at the top, however tremor rounded it (corpus C: a
+                                    // shaky V's sides bow under this in 97 %, round steps' diagonal
+                                    // halves 0.034 or more in 99 %)
   // The structure pass (words.cpp, measure_structure): the word's path walked with dividers.
   double structure_spacing = 0.01;   // the dividers' spacing (m)
   double sharp_turn_deg = 75;        // turning this much between the chords sharp_turn_reach before

@@ -27,6 +27,7 @@ const std::vector<RecognitionThresholdName>& recognition_threshold_table() {
       {"corner_turn_deg", "a junction turning this much is a corner (deg)", 10, 170, &R::corner_turn_deg},
       {"corner_reach", "the turn at a junction is measured over this much path (m)", 0.005, 0.2, &R::corner_reach},
       {"nearly_straight_bow", "sides bowing less than this meet at a corner", 0.0, 0.3, &R::nearly_straight_bow},
+      {"v_side_max_bow", "a low word whose sides (ends to highest point) bow less than this and run diagonal has a corner at its top", 0.0, 0.3, &R::v_side_max_bow},
       {"corner_wide_turn_deg", "a junction turning this much over corner_wide_reach, most of its sides' turn, is a corner however they bow (deg)", 10, 170, &R::corner_wide_turn_deg},
       {"corner_wide_reach", "... measured over this much path each side (m)", 0.005, 0.3, &R::corner_wide_reach},
       {"corner_concentration", "... when that turn is at least this * the turn between its sides' chords", 0.0, 1.0, &R::corner_concentration},

@@ -296,6 +296,22 @@ bool concentrated_corner(std::span<const TimedPoint> points, size_t first, size_
   return turn >= thresholds.corner_wide_turn_deg * kPi / 180 && turn >= thresholds.corner_concentration * sides;
 }
 
+// A side of an inverted V from one end of the word to its highest point: it runs straight (bows
+// less than v_side_max_bow from its chord, by the area between them) and diagonal (steeper than
+// angle_rule_deg).
+bool straight_diagonal_side(std::span<const TimedPoint> points, size_t from, size_t to, const RecognitionThresholds& thresholds) {
+  const Vec2 origin = points[from].position(), chord = points[to].position() - origin;
+  const double chord_squared = glm::dot(chord, chord);
+  if (to <= from + 1 || std::sqrt(chord_squared) < 2 * thresholds.corner_wide_reach) return false;
+  if (std::abs(chord.y) < std::tan(thresholds.tokenizer.angle_rule_deg * kPi / 180) * std::abs(chord.x)) return false;
+  double twice_area = 0;  // the polygon of the side closed by its chord
+  for (size_t i = from; i < to; ++i) {
+    Vec2 a = points[i].position() - origin, b = points[i + 1].position() - origin;
+    twice_area += a.x * b.y - a.y * b.x;
+  }
+  return std::abs(twice_area) / 2 < thresholds.v_side_max_bow * chord_squared;
+}
+
 // atan2 to within 2e-6 rad, several times faster than libm's: the structure pass takes one per
 // divider step of every word, and its turning sums need no more precision than that.
 double fast_atan2(double y, double x) {
@@ -660,6 +676,12 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
   bool could_be_v = g.straight_tokens > 0 ||
                     std::all_of(word_tokens.begin(), word_tokens.end(), [&](const Token& t) { return nearly_straight(t, thresholds); });
   if (g.corners == 0 && g.height > 0 && could_be_v && top_corner >= g.apex_y - thresholds.top_corner_depth * g.height) g.corners = 1;
+  // A trembling hand rounds a low V's top over several centimetres, where no turn is
+  // concentrated, and its tokens may come out curved; but both sides, from the ends to the
+  // highest point, still run straight and diagonal.
+  if (g.corners == 0 && g.height > 0 && g.height <= thresholds.h_walk && straight_diagonal_side(points, p0, apex.top, thresholds) &&
+      straight_diagonal_side(points, apex.top, p1, thresholds))
+    g.corners = 1;
   // Loop direction from the total turning: each clockwise loop adds -360 degrees and each
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {
