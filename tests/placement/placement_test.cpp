@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <sstream>
 
 #include "scene_doodles.hpp"
 #include "test_support.hpp"
@@ -211,6 +212,22 @@ TEST(Figure1c, FeetAreLeftAndRightOfThePlane) {
   Vec3 apart = standing.joints[size_t(JointId::right_ankle)] - standing.joints[size_t(JointId::left_ankle)];
   double offset = example.animated.animated.scene.vocabulary->scene_thresholds.foot_offset;
   EXPECT_NEAR(std::hypot(apart.x, apart.z), 2 * offset, 0.05);
+}
+
+TEST(PlacedFrames, TheExamplesFramesPassAndAFarOffOrNotANumberJointIsRefusedWithItsTime) {
+  std::vector<PlacedFrame> frames = figure1c().frames;
+  ASSERT_GT(frames.size(), 10u);
+  auto example = check_placed_frames(frames);
+  EXPECT_TRUE(example.ok()) << example.error().text();
+  for (double wrong : {2 * kFarthestPosition, double(NAN), double(INFINITY)}) {
+    std::vector<PlacedFrame> broken = frames;
+    broken[10].joints[size_t(JointId::left_wrist)].z = wrong;
+    auto checked = check_placed_frames(broken);
+    ASSERT_FALSE(checked) << wrong;
+    std::ostringstream t;
+    t << "t = " << broken[10].t << " s (motion " << broken[10].motion << ")";
+    EXPECT_NE(checked.error().text().find(t.str()), std::string::npos) << checked.error().text();
+  }
 }
 
 using test::SceneGesture;

@@ -54,6 +54,10 @@ PlacedRoot place_root(const ScenePlacement& placement, const SceneDoodle& doodle
 // heading, its height rides on the ground, right limbs go right of the plane and left limbs left.
 std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, const ScenePlacement& placement,
                                       const SceneDoodle& doodle, const SceneThresholds& thresholds);
+// An error naming the first placed frame (its time and motion) with a joint or centre of mass that
+// is not a finite position within kFarthestPosition. Placement adds the route and the heading to
+// frames check_frames_finite passed, so its results are checked again before they are drawn or printed.
+Result<bool> check_placed_frames(const std::vector<PlacedFrame>& frames);
 // `bake --json` in 3D: the 2D schema with [x, y, z] joints and com.
 nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector<PlacedFrame>& frames, double fps);
 // Adds the scene to recognition_json_text's output: every motion's "scene" (start, end on the

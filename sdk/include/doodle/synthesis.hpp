@@ -8,6 +8,7 @@
 #include <doodle/motion_limits.hpp>
 
 #include <array>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -99,8 +100,14 @@ constexpr size_t kMaxOutputJointPositions = 5'000'000;
 // An error when `animation` at `fps` is more frames x joints than kMaxOutputJointPositions, saying
 // how many frames that is and how many the limit allows.
 Result<bool> check_output_size(const Animation& animation, double fps);
+// The farthest from the origin, on any axis, that a result (a joint, a placed root) may lie, in
+// metres: ten times what a sketch may hold (SketchLimits::max_abs_coordinate), so only a plugin or
+// program gone wrong passes it. Bake, placement, render and export all hold results to it.
+constexpr double kFarthestPosition = 1e7;
+// Whether `v` is a finite number within kFarthestPosition of 0.
+inline bool within_farthest(double v) { return std::isfinite(v) && std::abs(v) <= kFarthestPosition; }
 // An error naming the first frame (its time and motion) with a joint that is not a finite number
-// within 1e7 m: what a plugin or program gone wrong gives must never be written as a result.
+// within kFarthestPosition: what a plugin or program gone wrong gives must never be written as a result.
 Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames);
 
 // The joints `bake --json` reports, in order: hip, neck, head_top, right/left knee, ankle, toe,

@@ -28,14 +28,15 @@ const char* supported_export_extensions() { return ".glb, .gltf, .bvh"; }
 Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
                                 const ExportOptions& options) {
   // Non-finite numbers would make a .glb the validator refuses and a .bvh with "-nan".
-  auto far_off = [](double v) { return !std::isfinite(v) || std::abs(v) > 1e7; };
   for (size_t i = 0; i < clip.poses.size(); ++i) {
     const Pose& pose = clip.poses[i];
-    bool ok = !far_off(pose.hip.x) && !far_off(pose.hip.y);
+    bool ok = within_farthest(pose.hip.x) && within_farthest(pose.hip.y);
     for (double angle : pose.world_angles) ok = ok && std::isfinite(angle);
-    if (i < clip.placed_hips.size())
-      ok = ok && !far_off(clip.placed_hips[i].x) && !far_off(clip.placed_hips[i].y) && !far_off(clip.placed_hips[i].z);
-    if (i < clip.headings.size()) ok = ok && !far_off(clip.headings[i]);
+    if (i < clip.placed_hips.size()) {
+      const Vec3& hip = clip.placed_hips[i];
+      ok = ok && within_farthest(hip.x) && within_farthest(hip.y) && within_farthest(hip.z);
+    }
+    if (i < clip.headings.size()) ok = ok && within_farthest(clip.headings[i]);
     if (!ok)
       return make_error("animation", "a non-finite or far-off pose at t = " + std::to_string(clip.times[i]) +
                                          " s: a plugin or keyframe program gave an impossible value");

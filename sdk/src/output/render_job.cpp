@@ -216,13 +216,7 @@ Result<bool> render_animation(const AnimatedInScene& scene, const std::string& s
   if (auto finite = check_frames_finite(baked); !finite) return make_error(source, finite.error().text());
   const std::vector<PlacedFrame> placed =
       place_frames(baked, scene.placement, scene.doodle, scene.animated.scene.vocabulary->scene_thresholds);
-  // Placement adds the route and the heading: its joints are checked as the baked ones were, so
-  // that nothing far off or not a number reaches the renderer.
-  for (const PlacedFrame& frame : placed)
-    for (const Vec3& p : frame.joints)
-      if (!(std::abs(p.x) <= 1e7 && std::abs(p.y) <= 1e7 && std::abs(p.z) <= 1e7))
-        return make_error(source, "the frame at t = " + std::to_string(frame.t) +
-                                      " s places a joint off in the scene (not a finite position)");
+  if (auto finite = check_placed_frames(placed); !finite) return make_error(source, finite.error().text());
   const std::vector<JointId> joints = baked_joint_ids(animation.skeleton());
   auto device = start_device(out_path, settings);
   if (!device) return device.error();

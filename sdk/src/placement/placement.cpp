@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <sstream>
 
 namespace doodle {
 namespace {
@@ -136,6 +137,22 @@ std::vector<PlacedFrame> place_frames(const std::vector<BakedFrame>& frames, con
     placed.push_back(out);
   }
   return placed;
+}
+
+Result<bool> check_placed_frames(const std::vector<PlacedFrame>& frames) {
+  auto fine = [](const Vec3& p) { return within_farthest(p.x) && within_farthest(p.y) && within_farthest(p.z); };
+  for (const PlacedFrame& frame : frames) {
+    bool ok = fine(frame.com);
+    for (const Vec3& joint : frame.joints) ok = ok && fine(joint);
+    if (!ok) {
+      std::ostringstream message;
+      message << "the frame at t = " << frame.t << " s (motion " << frame.motion
+              << ") places a joint off in the scene (not a finite position within " << size_t(kFarthestPosition)
+              << " m of its origin)";
+      return make_error("animation", message.str());
+    }
+  }
+  return true;
 }
 
 nlohmann::json placed_bake_to_json(const Animation& animation, const std::vector<PlacedFrame>& frames, double fps) {

@@ -132,8 +132,7 @@ Result<bool> check_output_size(const Animation& animation, double fps) {
 }
 
 Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames) {
-  constexpr double kFarthest = 1e7;  // metres; the sketch reader allows 1e6
-  auto fine = [](Vec2 p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::abs(p.x) <= kFarthest && std::abs(p.y) <= kFarthest; };
+  auto fine = [](Vec2 p) { return within_farthest(p.x) && within_farthest(p.y); };
   for (const BakedFrame& frame : frames) {
     bool ok = fine(frame.com);
     for (const Vec2& joint : frame.joints) ok = ok && fine(joint);
