@@ -45,6 +45,7 @@ int bake_in_scene(const Args& args, const std::string& path, const SketchFile& s
   if (auto finite = check_frames_finite(flat); !finite) return report_error(args, path, finite.error().text());
   std::vector<PlacedFrame> frames = place_frames(flat, animated->placement, animated->doodle,
                                                  animated->animated.scene.vocabulary->scene_thresholds);
+  if (auto placed = check_placed_frames(frames); !placed) return report_error(args, path, placed.error().text());
   if (!args.has("--json"))
     return print_summary(frames, animated->animated.recognition.motions, fps, animation.duration(), ", in the scene");
   nlohmann::json out = placed_bake_to_json(animation, frames, fps);
