@@ -247,6 +247,14 @@ enum class CameraMode {
 };
 Result<CameraMode> parse_camera_mode(const std::string& text);  // "auto", "fit", "follow"
 
+// Widths and dashes are given for a picture this many pixels high; a picture `height` pixels high
+// draws them pixel_ratio_for_height times as wide (View::pixel_ratio), so that a video looks alike
+// at any size.
+constexpr int kReferencePictureHeight = 720;
+inline float pixel_ratio_for_height(int height) {
+  return height > 0 ? float(height) / float(kReferencePictureHeight) : 1.0f;
+}
+
 struct FrameSettings {
   int width = 1280, height = 720;
   double fps = 30;
@@ -255,8 +263,7 @@ struct FrameSettings {
   double margin_fraction = 0.08;
   SceneStyle style;
   bool show_skeleton = false;
-  // Widths are given for 720 pixels of height; other sizes scale them (View::pixel_ratio).
-  float pixel_ratio() const { return height > 0 ? float(height) / 720.0f : 1.0f; }
+  float pixel_ratio() const { return pixel_ratio_for_height(height); }
 };
 
 // Frames at t = 0, 1/fps, ... up to the duration, as `bake` has them: floor(duration * fps) + 1.

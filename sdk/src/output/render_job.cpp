@@ -72,9 +72,8 @@ Result<FrameSequence> plan_frames(const AnimatedScene& scene, const std::string&
   return FrameSequence(view, frame_settings);
 }
 
-// Widths are given for 720 pixels of height (FrameSettings::pixel_ratio).
 View full_view(const Device& device, const RenderSettings& settings) {
-  return device.context->full_view(settings.height > 0 ? float(settings.height) / 720.0f : 1.0f);
+  return device.context->full_view(pixel_ratio_for_height(settings.height));
 }
 
 // One still, drawn and written whole or not at all.
