@@ -92,10 +92,13 @@ Result<bool> write_still(Device& device, const DrawList& list, const Camera2D& c
   return true;
 }
 
-// What an animation's render checks before any drawing: its size, and ffmpeg for a video ("" for
-// a folder of PNG frames).
-Result<std::string> check_animation_render(const Animation& animation, const std::string& source,
-                                           const std::string& out_path, const RenderSettings& settings) {
+// What every render checks before anything is planned or drawn: the request and, for an animation
+// (not a still), its size and ffmpeg for a video. Gives ffmpeg's path, "" for a still or a folder
+// of PNG frames.
+Result<std::string> check_render(const Animation& animation, const std::string& source, const std::string& out_path,
+                                 const RenderSettings& settings) {
+  if (auto request = check_render_request(out_path, settings); !request) return request.error();
+  if (settings.onion_ghosts > 0) return std::string();
   if (auto size = check_output_size(animation, settings.fps); !size) return make_error(source, size.error().text());
   if (render_output_kind(out_path).value() == RenderOutput::png_folder) return std::string();
   std::string ffmpeg = find_on_path("ffmpeg");
@@ -171,14 +174,9 @@ Result<bool> check_render_request(const std::string& out_path, const RenderSetti
 
 Result<bool> render_animation(const AnimatedScene& scene, const std::string& source, const std::string& out_path,
                               const RenderSettings& settings, const JobControl& control) {
-  if (auto request = check_render_request(out_path, settings); !request) return request.error();
+  auto ffmpeg = check_render(scene.animation, source, out_path, settings);
+  if (!ffmpeg) return ffmpeg.error();
   const bool still = settings.onion_ghosts > 0;
-  std::string ffmpeg;
-  if (!still) {
-    auto checked = check_animation_render(scene.animation, source, out_path, settings);
-    if (!checked) return checked.error();
-    ffmpeg = checked.value();
-  }
   // A still is seen by a camera that holds every pose.
   auto frames = plan_frames(scene, source, settings, still ? CameraMode::fit : settings.camera);
   if (!frames) return frames.error();
@@ -191,7 +189,7 @@ Result<bool> render_animation(const AnimatedScene& scene, const std::string& sou
     return write_still(device.value(), list, sequence.camera(sequence.count() - 1), out_path, settings, control);
   }
   return write_frames(
-      device.value(), ffmpeg, sequence.count(),
+      device.value(), ffmpeg.value(), sequence.count(),
       [&](int i, DrawList& list) {
         sequence.build(i, list);
         return sequence.camera(i);
@@ -201,15 +199,10 @@ Result<bool> render_animation(const AnimatedScene& scene, const std::string& sou
 
 Result<bool> render_animation(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
                               const RenderSettings& settings, const JobControl& control) {
-  if (auto request = check_render_request(out_path, settings); !request) return request.error();
   const Animation& animation = scene.animated.animation;
+  auto ffmpeg = check_render(animation, source, out_path, settings);
+  if (!ffmpeg) return ffmpeg.error();
   const bool still = settings.onion_ghosts > 0;
-  std::string ffmpeg;
-  if (!still) {
-    auto checked = check_animation_render(animation, source, out_path, settings);
-    if (!checked) return checked.error();
-    ffmpeg = checked.value();
-  }
   const std::vector<BakedFrame> baked = bake(animation, settings.fps);
   if (baked.empty()) return make_error(source, "nothing to render: the animation has no frames");
   if (auto finite = check_frames_finite(baked); !finite) return make_error(source, finite.error().text());
@@ -232,7 +225,7 @@ Result<bool> render_animation(const AnimatedInScene& scene, const std::string& s
     return write_still(device.value(), list, camera, out_path, settings, control);
   }
   return write_frames(
-      device.value(), ffmpeg, int(placed.size()),
+      device.value(), ffmpeg.value(), int(placed.size()),
       [&](int i, DrawList& list) {
         const PlacedFrame& frame = placed[size_t(i)];
         build_scene_view(scene.scene, &frame, joints, scene.drawn, aspect, list, {}, animation.start_time() + frame.t);
