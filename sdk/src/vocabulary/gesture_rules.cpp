@@ -381,8 +381,11 @@ void add_rule_motions(Vocabulary& vocabulary, GestureRules rules, std::vector<st
           rule.source, "motion '" + rule.motion + "': duplicate name (a plugin or an earlier rule has it); skipped"));
       continue;
     }
-    auto owned = std::make_shared<const GestureRule>(std::move(rule));
     auto motion = std::make_shared<RegisteredMotion>();
+    // The compiled expression moves to the motion, which recognition matches; the rule kept for
+    // identify_by_rule is read for its conditions only.
+    motion->regex = std::move(rule.regex);
+    auto owned = std::make_shared<const GestureRule>(std::move(rule));
     motion->name = owned->motion;
     motion->plugin = "rules";
     motion->source = owned->source;
@@ -393,7 +396,6 @@ void add_rule_motions(Vocabulary& vocabulary, GestureRules rules, std::vector<st
     motion->priority = owned->priority;
     motion->identify = &identify_by_rule;
     motion->user = const_cast<GestureRule*>(owned.get());  // read only, by identify_by_rule
-    motion->regex = owned->regex;
     motion->user_data = owned;
     taken.push_back(motion->name);
     vocabulary.motions.push_back(std::move(motion));
