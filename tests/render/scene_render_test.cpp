@@ -1,7 +1,7 @@
 // `doodle render` of a sketch over a scene (docs/scene.md), end to end on examples/figure1c.json:
 // one frame per baked frame, each seen from the scene's camera with the character where `bake`
 // places it (on the street, in the window as it flips through, on the roof), videos with the baked
-// frames, and an onion still that shows the earlier poses.
+// frames, and an onion still that shows the earlier poses; --camera and --skeleton refused.
 #include <doodle/scene.hpp>
 #include <doodle/scene_view.hpp>
 #include <gtest/gtest.h>
@@ -170,6 +170,24 @@ TEST_F(SceneRender, AnOnionStillShowsTheEarlierPosesInTheScene) {
   EXPECT_TRUE(inked(pixel(picture, torso_pixel(frames - 1))));
   EXPECT_TRUE(differ(pixel(picture, torso_pixel(0)), pixel(last, torso_pixel(0))))
       << "a ghost where the character started";
+}
+
+TEST_F(SceneRender, CameraAndSkeletonAreRefusedNamingTheOptionAndWhy) {
+  const std::string frames = (dir_ / "frames").string() + "/";
+  for (auto [option, why] : {std::pair{std::vector<std::string>{"--camera", "follow"}, "the scene's camera"},
+                             std::pair{std::vector<std::string>{"--camera", "auto"}, "the scene's camera"},
+                             std::pair{std::vector<std::string>{"--skeleton"}, "lines between its joints"}}) {
+    SCOPED_TRACE(option[0] + (option.size() > 1 ? " " + option[1] : ""));
+    std::vector<std::string> arguments = {"render", example_, "-o", frames, "--fps", std::to_string(kFps)};
+    arguments.insert(arguments.end(), option.begin(), option.end());
+    std::string err;
+    EXPECT_EQ(run(arguments, nullptr, &err), 2) << err;
+    const std::string first_line = err.substr(0, err.find('\n'));
+    EXPECT_NE(first_line.find(option[0] + " does not apply"), std::string::npos) << err;
+    EXPECT_NE(first_line.find("a sketch over a scene"), std::string::npos) << err;
+    EXPECT_NE(first_line.find(why), std::string::npos) << err;
+    EXPECT_FALSE(fs::exists(dir_ / "frames")) << "nothing is rendered";
+  }
 }
 
 }  // namespace

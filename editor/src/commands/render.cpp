@@ -1,7 +1,7 @@
 // `doodle render FILE -o OUT [--fps N] [--size WxH] [--camera auto|fit|follow] [--skeleton]`:
 // the animation rendered headless into an .mp4, a .gif or a folder of PNG frames, or with
 // `--onion N -o OUT.png` one still with N ghost poses; a sketch over a scene is seen from the
-// scene's camera (docs/scene.md). The work is the SDK's render job
+// scene's camera (docs/scene.md), so --camera and --skeleton are refused for it. The work is the SDK's render job
 // (doodle/output.hpp); this file reads the options, shows progress and turns an interrupt into
 // the job's cancellation.
 #include <doodle/output.hpp>
@@ -102,6 +102,16 @@ int run(const Args& args) {
 
   auto sketch = read_sketch_or_report(args, *file, exit_code);
   if (!sketch) return exit_code;
+  if (!sketch->scene.empty()) {
+    // Refused rather than ignored: one who asked for them would otherwise not know why nothing changed.
+    if (args.has("--camera"))
+      return report_usage("render", "--camera does not apply to " + *file +
+                                        ", a sketch over a scene: it is seen from the scene's camera (docs/scene.md)");
+    if (args.has("--skeleton"))
+      return report_usage("render", "--skeleton does not apply to " + *file +
+                                        ", a sketch over a scene: its character is drawn as lines between its "
+                                        "joints, with no strokes to draw the bones over");
+  }
   // A sketch over a scene (3D) is seen from the scene's camera; others are 2D.
   std::optional<AnimatedInScene> in_scene;
   std::optional<AnimatedScene> scene;
