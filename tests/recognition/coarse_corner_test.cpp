@@ -7,12 +7,14 @@
 // rise and long low fall meet at a pointed top, yet it is a tip-toe (and a stomp, drawn the other
 // way round, a stomp walk), not a stiff walk; an inverted V whose top the wobble rounded over
 // several centimetres is still a stiff walk, and a round step with the same wobble still a walk.
+// Where that hand hesitates in mid-air, the wobble draws a knot; the step or jump is still one.
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
 
 #include "test_support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <string>
@@ -61,6 +63,30 @@ MotionPoints trembling(const std::function<double(double)>& path, double length,
   }
   motion.points.push_back({length, path(length), length / speed});
   return motion;
+}
+
+// The same trembling hand hesitating in mid-air: the pen stops at x = `stop_at` for `stop_for`
+// seconds while the wobble (`wobble` metres at 9 Hz there) goes on, drawing a knot a centimetre or
+// two across.
+MotionPoints hesitating(const std::function<double(double)>& path, double length, double stop_at, double stop_for,
+                        double wobble, double phase) {
+  MotionPoints motion;
+  const double speed = 0.9, rate = 150;
+  const double duration = length / speed + stop_for;
+  for (double t = 0; t <= duration; t += 1 / rate) {
+    const double moving = t < stop_at / speed ? t : std::max(stop_at / speed, t - stop_for);
+    const double x = moving * speed, a = 2 * kPi * (9 * t + phase);
+    const double fade = std::sin(kPi * x / length);
+    motion.points.push_back({x + wobble * fade * std::cos(a), path(x) + wobble * fade * std::sin(1.3 * a), t});
+  }
+  motion.points.push_back({length, path(length), duration});
+  return motion;
+}
+
+// A jump: 1.2 m long and 0.55 m high, over the jump line.
+double round_jump(double x) {
+  const double u = 2 * x / 1.2 - 1;
+  return 0.55 * (1 - u * u);
 }
 
 // Rises straight and steeply to 0.2 m within the first 0.12 m, then falls slowly to the ground at
@@ -117,6 +143,28 @@ TEST_F(CoarseCorners, AnInvertedVWithATopRoundedByTremorIsAStiffWalk) {
 TEST_F(CoarseCorners, ARoundStepWithTheSameTremorIsAWalk) {
   for (double phase : {0.0, 0.25, 0.5, 0.75})
     EXPECT_EQ(read(trembling(round_step, 0.7, 0.005, phase)), "walk") << "phase " << phase;
+}
+
+// A 7 mm wobble while the pen stops for 80-140 ms, a third or nearly half-way along a step or a
+// jump: each knot's chords turn sharply two or three times. Counted as so many corners (as before
+// knot_max_path), they left the step or the jump `unknown` in 17 of these 48 drawings.
+TEST_F(CoarseCorners, AStepOrAJumpWhereTheTremblingHandHesitatedIsStillOne) {
+  RecognitionThresholds no_knots = vocabulary->thresholds;
+  no_knots.knot_max_path = 0;
+  int broken_without = 0;
+  for (double stop_for : {0.08, 0.11, 0.14})
+    for (double at : {0.3, 0.45})
+      for (double phase : {0.0, 0.25, 0.5, 0.75}) {
+        MotionPoints step = hesitating(round_step, 0.7, at * 0.7, stop_for, 0.007, phase);
+        MotionPoints jump = hesitating(round_jump, 1.2, at * 1.2, stop_for, 0.007, phase);
+        EXPECT_EQ(read(step), "walk") << "stopped " << stop_for << " s at " << at << ", phase " << phase;
+        EXPECT_EQ(read(jump), "jump") << "stopped " << stop_for << " s at " << at << ", phase " << phase;
+        for (const MotionPoints* drawn : {&step, &jump}) {
+          Recognition without = recognize(*drawn, *vocabulary, no_knots);
+          broken_without += without.motions.empty() || without.motions[0].type == "unknown";
+        }
+      }
+  EXPECT_GE(broken_without, 8) << "the knots should break readings when counted as corners";
 }
 
 }  // namespace

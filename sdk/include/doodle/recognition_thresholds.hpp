@@ -59,6 +59,9 @@ struct RecognitionThresholds {
   double sharp_turn_reach = 0.02;    // and after a point (m) is a sharp corner; the tangent is the chord twice that
   double sharp_turn_one_side_deg = 90;  // ... where both sides run nearly straight, or one for a turn this sharp
   double turning_run_deg = 45;       // turning one way this much before turning back is a run
+  double knot_max_path = 0.03;       // sharp corners at most this much path apart (m) are one: the
+                                     // knot a hesitating, trembling hand draws (corpus C's shaky
+                                     // hand: tangles of 1-2 cm); a scribble's corners lie far apart
   double arc_max_sharp_corners = 1;  // an arc and its loops (steps, jumps, flips) are smooth: at most this many sharp corners
   double figure_max_sharp_corners = 3;  // a flat top, a dip or a low loop (butterfly, handspring, moonwalk): at most this many
   double curl_max_turning_runs = 5;  // loops, dips and flat tops turn back and forth at most this often

@@ -37,6 +37,7 @@ const std::vector<RecognitionThresholdName>& recognition_threshold_table() {
       {"sharp_turn_reach", "... chords this long (m)", 0.005, 0.2, &R::sharp_turn_reach},
       {"sharp_turn_one_side_deg", "a turn this sharp needs one straight side only (deg)", 10, 180, &R::sharp_turn_one_side_deg},
       {"turning_run_deg", "turning one way this much before turning back is a run (deg)", 5, 180, &R::turning_run_deg},
+      {"knot_max_path", "sharp corners at most this much path apart are one knot (a hesitating, trembling hand) (m)", 0.0, 0.2, &R::knot_max_path},
       {"arc_max_sharp_corners", "an arc (step, jump, flip) has at most this many sharp corners", 0, 20, &R::arc_max_sharp_corners},
       {"figure_max_sharp_corners", "a flat top, dip or low loop has at most this many sharp corners", 0, 20, &R::figure_max_sharp_corners},
       {"curl_max_turning_runs", "loops, dips and flat tops turn back and forth at most this often", 0, 50, &R::curl_max_turning_runs},

@@ -25,6 +25,7 @@ class WordPathCache {
     size_t corner_next = 0;  // next divider point of the corner pass
     bool in_corner = false;
     size_t sharpest = 0;
+    size_t corner_end = 0;  // the last point of the latest sharp corner (0: none yet)
     int sharp_corners = 0;
     double top_corner = 0;
     size_t tangent_next = 1;  // next divider point of the tangent pass

@@ -341,6 +341,7 @@ double wrap_angle(double a) {
 struct StructureParams {
   size_t k;
   double cos_sharp, cos_half, cos_one_side, hysteresis;
+  size_t knot_steps;  // sharp corners this few divider steps apart are one knot (knot_max_path)
 };
 
 // The corner pass's steps up to `until`, on a path of `size` points.
@@ -359,9 +360,12 @@ void corner_steps(std::span<const Vec2> path, const std::vector<double>& cosine,
     size_t i = s.corner_next;
     bool corner = cosine[i] <= q.cos_sharp && straight_sides(i);
     if (corner && !s.in_corner) {
-      ++s.sharp_corners;
+      // A hesitating hand's tremor draws a knot, a tangle of a centimetre or two whose chords
+      // turn sharply again and again: corners that close together are one.
+      if (s.corner_end == 0 || i > s.corner_end + q.knot_steps) ++s.sharp_corners;
       s.sharpest = i;
     }
+    if (corner) s.corner_end = i;
     if (corner && cosine[i] < cosine[s.sharpest]) s.sharpest = i;
     if (!corner && s.in_corner) s.top_corner = std::max(s.top_corner, path[s.sharpest].y);
     s.in_corner = corner;
@@ -403,7 +407,8 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
   const size_t size = path.size();
   if (size < 2 * k + 1) return;
   const StructureParams q{k, std::cos(structure.sharp_turn_deg * kPi / 180), std::cos(structure.sharp_turn_deg * kPi / 360),
-                          std::cos(structure.sharp_turn_one_side_deg * kPi / 180), structure.turning_run_deg * kPi / 180};
+                          std::cos(structure.sharp_turn_one_side_deg * kPi / 180), structure.turning_run_deg * kPi / 180,
+                          size_t(std::lround(structure.knot_max_path / structure.structure_spacing))};
   // At each point, the cosine of the turn between the chords before and after it.
   std::vector<double>& cosine = cache.cosine;
   if (cosine.size() < k) cosine.assign(k, 1.0);
