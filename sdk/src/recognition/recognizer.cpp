@@ -536,7 +536,7 @@ struct StreamingRecognizer::State {
         if (cache.first == first_point) return &cache;
       Cache* taken = &caches[next];
       next = (next + 1) % caches.size();
-      *taken = Cache{};
+      taken->reset();
       return taken;
     }
   };

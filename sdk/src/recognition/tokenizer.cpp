@@ -56,6 +56,10 @@ class SlidingVector {
   T& operator[](size_t i) { return items_[i - base_]; }
   const T& operator[](size_t i) const { return items_[i - base_]; }
   const T& back() const { return items_.back(); }
+  // The first item still stored, and a pointer to item i (first_kept() <= i <= size()), for
+  // loops that index many times.
+  size_t first_kept() const { return base_; }
+  const T* from(size_t i) const { return items_.data() + (i - base_); }
   void push_back(const T& item) { items_.push_back(item); }
   void resize(size_t n, const T& fill) { items_.resize(n - base_, fill); }
   // Items before `i` will not be read again. They are dropped in bulk, once they outnumber the
@@ -381,22 +385,31 @@ struct StreamingTokenizer::State {
   // within speed_max_window of it (k in increasing order). Most samples are fast, and the
   // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
   bool slow_at(size_t k) {
-    double t = samples[k].t;
-    while (samples[max_window_lo].t < t - th.speed_max_window) ++max_window_lo;
-    max_window_hi = std::max(max_window_hi, max_window_lo);
-    for (; max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window; ++max_window_hi) {
-      double v = speed[max_window_hi];
+    // On locals: a store into `fastest` (size_t) may alias any size_t member for the compiler,
+    // which then reloaded the cursors and the windows' bases at every step.
+    const size_t sample_base = samples.first_kept(), speed_base = speed.first_kept();
+    const Sample* const sample = samples.from(sample_base);
+    const double* const speeds = speed.from(speed_base);
+    auto time_of = [&](size_t i) { return sample[i - sample_base].t; };
+    auto speed_of = [&](size_t i) { return speeds[i - speed_base]; };
+    const double t = time_of(k), window = th.speed_max_window;
+    size_t lo = max_window_lo;
+    while (time_of(lo) < t - window) ++lo;
+    size_t hi = std::max(max_window_hi, lo), head = fastest_head;
+    for (const size_t done = speed_done; hi < done && time_of(hi) <= t + window; ++hi) {
+      double v = speed_of(hi);
       if (std::isnan(v)) continue;  // as std::max would skip it
-      while (fastest.size() > fastest_head && speed[fastest.back()] <= v) fastest.pop_back();
-      fastest.push_back(max_window_hi);
+      while (fastest.size() > head && speed_of(fastest.back()) <= v) fastest.pop_back();
+      fastest.push_back(hi);
     }
-    while (fastest.size() > fastest_head && fastest[fastest_head] < max_window_lo) ++fastest_head;
-    if (fastest_head >= 1024 && 2 * fastest_head >= fastest.size()) {
-      fastest.erase(fastest.begin(), fastest.begin() + static_cast<std::ptrdiff_t>(fastest_head));
-      fastest_head = 0;
+    while (fastest.size() > head && fastest[head] < lo) ++head;
+    if (head >= 1024 && 2 * head >= fastest.size()) {
+      fastest.erase(fastest.begin(), fastest.begin() + static_cast<std::ptrdiff_t>(head));
+      head = 0;
     }
-    double best = fastest.size() == fastest_head ? 0.0 : std::max(0.0, speed[fastest[fastest_head]]);
-    return speed[k] <= th.corner_speed_fraction * best;
+    max_window_lo = lo, max_window_hi = hi, fastest_head = head;
+    double best = fastest.size() == head ? 0.0 : std::max(0.0, speed_of(fastest[head]));
+    return speed_of(k) <= th.corner_speed_fraction * best;
   }
 
   // ---- corners (IPAN99) -------------------------------------------------------------------

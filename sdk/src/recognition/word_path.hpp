@@ -43,6 +43,17 @@ class WordPathCache {
   std::vector<size_t> path_after;  // path.size() once points[first + j] was taken in
   std::vector<double> cosine;      // the structure pass's turn cosines, as far as the path allows
   Scan scan;                       // the structure pass's state, kStructureSlack behind
+
+  // Empty, as a new cache, but keeping the vectors' storage: each word starts one afresh, and
+  // regrowing them was a tenth of measuring a word.
+  void reset() {
+    std::vector<Vec2> kept_path = std::move(path);
+    std::vector<size_t> kept_after = std::move(path_after);
+    std::vector<double> kept_cosine = std::move(cosine);
+    *this = WordPathCache{};
+    kept_path.clear(), kept_after.clear(), kept_cosine.clear();
+    path = std::move(kept_path), path_after = std::move(kept_after), cosine = std::move(kept_cosine);
+  }
 };
 
 // The loop scan of a word's points (words.cpp, scan_loops) after some point: each run in which
@@ -76,6 +87,14 @@ class WordEndCache {
   // loop's start and the span's end: a ground tangle inside a loop asks at every token.
   double crossing_budget = 0;
   std::map<std::pair<size_t, size_t>, bool> crossings;
+
+  // Empty, as a new cache, keeping the prefixes' storage (as WordPathCache::reset).
+  void reset() {
+    std::vector<Prefix> kept = std::move(prefixes);
+    *this = WordEndCache{};
+    kept.clear();
+    prefixes = std::move(kept);
+  }
 };
 
 // word_ends_after with its scans kept in `cache` (null: computed afresh).

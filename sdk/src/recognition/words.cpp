@@ -184,7 +184,9 @@ void divider_step(std::span<const TimedPoint> points, size_t i, double spacing, 
   // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
   // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
   Vec2 a = points[i - 1].position();
-  if (double edge = glm::length(p - a); edge > spacing * kMaxVisitsPerEdge) {
+  // The square root only for an edge that may be that long (sqrt is monotonic: the same test).
+  const double absurd = spacing * kMaxVisitsPerEdge, near2 = 0.5 * absurd * absurd;
+  if ((glm::dot(p - a, p - a) > near2 || !(near2 < INFINITY)) && glm::length(p - a) > absurd) {
     for (double k = 1; k <= kMaxVisitsPerEdge; ++k) path.push_back(a + (p - a) * (k / kMaxVisitsPerEdge));
     at = p;
     return;
@@ -204,7 +206,7 @@ void divider_step(std::span<const TimedPoint> points, size_t i, double spacing, 
 std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t first, size_t last, double spacing,
                                    WordPathCache& cache) {
   if (cache.first != first || cache.spacing != spacing || cache.walked < first) {
-    cache = WordPathCache{};
+    cache.reset();
     cache.first = cache.walked = first;
     cache.spacing = spacing;
     cache.at = points[first].position();
@@ -443,7 +445,7 @@ WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoi
                                    const RecognitionThresholds& th) {
   const double backtrack = th.loop_min_backtrack, heading = th.loop_heading_back;
   if (cache.first != first || cache.prefixes.empty()) {
-    cache = WordEndCache{};
+    cache.reset();
     cache.first = first;
     cache.crossing_budget = kWordCrossingBudget;
     WordEndCache::Prefix start;
