@@ -162,7 +162,8 @@ struct StreamingTokenizer::State {
   std::vector<size_t> fastest;
   size_t fastest_head = 0;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
-  std::vector<Side> before_sides, after_sides;  // scratch
+  // Scratch, corner_span long (corner_sharpness); a fork makes its own.
+  NotCopied<std::vector<Side>> before_sides, after_sides;
 
   // vertical
   size_t vertical_done = 0;
@@ -416,7 +417,10 @@ struct StreamingTokenizer::State {
   // Sharpness of sample k: 180 - the smallest opening angle of an admissible triangle
   // (d_min <= |p - p-|, |p - p+| <= d_max, angle <= alpha_max), or 0.
   double corner_sharpness(size_t k) {
-    const Sample& c = samples[k];
+    // Samples through a local pointer and sides into plain arrays: a vector's push_back stores a
+    // pointer, which (for the compiler) may alias the samples' storage, reloaded at every step.
+    const Sample* const at = samples.from(k);  // at[m] is samples[k + m]
+    const Sample& c = *at;
     const double dmin2 = th.corner_min_distance * th.corner_min_distance;
     const double dmax2 = th.corner_max_distance * th.corner_max_distance;
     const size_t stride = static_cast<size_t>(std::max(1, th.corner_side_stride));
@@ -425,46 +429,54 @@ struct StreamingTokenizer::State {
     const size_t end = std::min(stroke_sample_end(c.stroke), samples.size());
     const size_t before_span = std::min(corner_span, k - first);
     const size_t after_span = std::min(corner_span, end - 1 - k);
+    if (before_sides.value.size() < corner_span) before_sides.value.resize(corner_span), after_sides.value.resize(corner_span);
     // Sides end on every stride-th sample (m a multiple of stride); a counter, not m % stride,
     // because an integer division per step was most of this function's time.
-    auto collect = [&](std::vector<Side>& sides, size_t span, bool backwards) {
-      sides.clear();
+    auto collect = [&](Side* sides, size_t span, std::ptrdiff_t direction) {
+      size_t count = 0;
       // A chord is never longer than its arc: samples nearer than d_min along the curve can be
       // neither a side nor too far, so the walk starts past them.
       const double near_arc = th.corner_min_distance - 1e-9;
       size_t m = 1;
-      while (m <= span && std::abs(samples[backwards ? k - m : k + m].arc - c.arc) < near_arc) ++m;
+      while (m <= span && std::abs(at[direction * static_cast<std::ptrdiff_t>(m)].arc - c.arc) < near_arc) ++m;
       size_t phase = m % stride;
       for (; m <= span; ++m, phase = phase + 1 == stride ? 0 : phase + 1) {
-        const Sample& o = samples[backwards ? k - m : k + m];
+        const Sample& o = at[direction * static_cast<std::ptrdiff_t>(m)];
         double dx = o.x - c.x, dy = o.y - c.y, d2 = dx * dx + dy * dy;
         if (d2 > dmax2) break;  // IPAN: the search stops at the first point too far
-        if (phase == 0 && d2 >= dmin2) sides.push_back({{dx, dy}, d2});
+        if (phase == 0 && d2 >= dmin2) sides[count++] = {{dx, dy}, d2};
       }
+      return count;
     };
-    collect(before_sides, before_span, true);
-    if (before_sides.empty()) return 0;
-    collect(after_sides, after_span, false);
-    if (after_sides.empty()) return 0;
+    Side* const before = before_sides.value.data();
+    Side* const after = after_sides.value.data();
+    const size_t before_count = collect(before, before_span, -1);
+    if (before_count == 0) return 0;
+    const size_t after_count = collect(after, after_span, +1);
+    if (after_count == 0) return 0;
     // Most samples lie on smooth stretches where every triangle is too open. Decide that without
     // square roots: cos >= c  <=>  compare dot^2 with c^2 |u|^2 |v|^2 by the signs. The bound is
     // loosened by 1e-9 so that no triangle the exact test below would take is missed.
     const double loose = cos_max_angle - 1e-9, loose2 = loose * loose;
     bool any = false;
-    for (const Side& u : before_sides) {
-      for (const Side& v : after_sides) {
-        double dot = u.d.x * v.d.x + u.d.y * v.d.y, scaled = loose2 * u.d2 * v.d2;
+    for (size_t i = 0; i < before_count && !any; ++i) {
+      const Side u = before[i];
+      const double scale = loose2 * u.d2;  // (loose2 |u|^2) |v|^2, as evaluated before
+      for (size_t j = 0; j < after_count; ++j) {
+        const Side& v = after[j];
+        double dot = u.d.x * v.d.x + u.d.y * v.d.y, scaled = scale * v.d2;
         any = loose < 0 ? (dot >= 0 || dot * dot <= scaled) : (dot >= 0 && dot * dot >= scaled);
         if (any) break;
       }
-      if (any) break;
     }
     if (!any) return 0;
-    for (auto* sides : {&before_sides, &after_sides})
-      for (Side& side : *sides) side.d *= 1.0 / std::sqrt(side.d2);
+    for (Side* sides : {before, after})
+      for (size_t i = 0, n = sides == before ? before_count : after_count; i < n; ++i)
+        sides[i].d *= 1.0 / std::sqrt(sides[i].d2);
     double best = -2;  // largest cosine = smallest opening angle
-    for (const Side& u : before_sides)
-      for (const Side& v : after_sides) best = std::max(best, u.d.x * v.d.x + u.d.y * v.d.y);
+    for (size_t i = 0; i < before_count; ++i)
+      for (size_t j = 0; j < after_count; ++j)
+        best = std::max(best, before[i].d.x * after[j].d.x + before[i].d.y * after[j].d.y);
     if (best < cos_max_angle) return 0;  // every admissible triangle is too open
     return 180.0 - std::acos(std::min(best, 1.0)) * 180.0 / kPi;
   }
