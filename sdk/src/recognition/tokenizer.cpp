@@ -346,31 +346,35 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on stroke s (linear in time between input points).
+  // Arc length travelled by time tau on the stroke of points first..last (linear in time between input points).
   // `cursor` is the last input point at or before the previous tau asked with it: taus asked
   // in increasing order on one stroke move it forwards only (amortized constant).
-  double arclen_at(uint32_t s, double tau, size_t& cursor) const {
-    size_t first = stroke_first[s], last = stroke_last(s);
-    size_t& j = cursor;
-    while (j < last && points[j + 1].t <= tau) ++j;
-    if (points[j].t > tau) return arclen[first];
-    if (j >= last) return arclen[last];
-    double dt = points[j + 1].t - points[j].t;
-    return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - points[j].t) / dt;
+  double arclen_at(size_t first, size_t last, double tau, size_t& cursor) const {
+    const TimedPoint* const p = points.data();
+    const double* const arc = arclen.data();
+    size_t j = cursor;  // a local: the loop's stores to it would otherwise go to memory
+    while (j < last && p[j + 1].t <= tau) ++j;
+    cursor = j;
+    if (p[j].t > tau) return arc[first];
+    if (j >= last) return arc[last];
+    double dt = p[j + 1].t - p[j].t;
+    return arc[j] + (arc[j + 1] - arc[j]) * (tau - p[j].t) / dt;
   }
 
   void run_speed() {
     while (speed_done < samples.size()) {
       const Sample& sm = samples[speed_done];
       uint32_t s = sm.stroke;
-      double t_first = points[stroke_first[s]].t, t_last = points[stroke_last(s)].t;
+      const size_t first = stroke_first[s], last = stroke_last(s);
+      double t_first = points[first].t, t_last = points[last].t;
       if (!closed(s) && t_last < sm.t + th.speed_window) break;
       if (s != speed_stroke) {  // the window's ends start over at the stroke's first point
         speed_stroke = s;
-        window_begin = window_end = stroke_first[s];
+        window_begin = window_end = first;
       }
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
-      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, window_end) - arclen_at(s, t0, window_begin)) / (t1 - t0) : 0.0;
+      double v = t1 - t0 > 1e-9 ? (arclen_at(first, last, t1, window_end) - arclen_at(first, last, t0, window_begin)) / (t1 - t0)
+                                : 0.0;
       speed.push_back(v);
       ++speed_done;
     }

@@ -43,6 +43,7 @@ class WordPathCache {
   std::vector<size_t> path_after;  // path.size() once points[first + j] was taken in
   std::vector<double> cosine;      // the structure pass's turn cosines, as far as the path allows
   Scan scan;                       // the structure pass's state, kStructureSlack behind
+  Scan scan_at_stable;             // ... and at the last measure's end of prefix-stable steps
 
   // Empty, as a new cache, but keeping the vectors' storage: each word starts one afresh, and
   // regrowing them was a tenth of measuring a word.

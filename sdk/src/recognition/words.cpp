@@ -418,8 +418,13 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
   // if it has not passed it (a measure ending earlier than the last), and is moved up to a
   // little before it.
   const size_t stable = size - 2 * k;
-  WordPathCache::Scan s = cache.scan;
-  if (!s.started || s.corner_next > stable || s.tangent_next > stable) {
+  auto usable = [&](const WordPathCache::Scan& kept) {
+    return kept.started && kept.corner_next <= stable && kept.tangent_next <= stable;
+  };
+  // The state at the last measure's `stable` when this measure is no shorter (as the growing
+  // word's are), else the one kStructureSlack before it.
+  WordPathCache::Scan s = usable(cache.scan_at_stable) ? cache.scan_at_stable : cache.scan;
+  if (!usable(s)) {
     s = WordPathCache::Scan{};
     s.started = true;
     s.corner_next = k;
@@ -427,11 +432,15 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
     s.before = path[2 * k] - path[0];
   }
   const size_t keep = stable > WordPathCache::kStructureSlack ? stable - WordPathCache::kStructureSlack : 0;
-  corner_steps(path, cosine, q, s, keep, size);
-  tangent_steps(path, q, s, keep);
-  cache.scan = s;
-  corner_steps(path, cosine, q, s, size - k, size);
+  if (s.corner_next <= keep && s.tangent_next <= keep) {
+    corner_steps(path, cosine, q, s, keep, size);
+    tangent_steps(path, q, s, keep);
+    cache.scan = s;
+  }
+  corner_steps(path, cosine, q, s, stable, size);
   tangent_steps(path, q, s, stable);
+  cache.scan_at_stable = s;
+  corner_steps(path, cosine, q, s, size - k, size);
   top_corner = s.in_corner ? std::max(s.top_corner, path[s.sharpest].y) : s.top_corner;
   g.sharp_corners = s.sharp_corners;
   g.turning_runs = s.turning_runs;
