@@ -191,15 +191,17 @@ void divider_step(std::span<const TimedPoint> points, size_t i, double spacing, 
     at = p;
     return;
   }
-  while (glm::dot(p - at, p - at) >= r2) {
-    Vec2 d = p - a, f = a - at;
+  Vec2 here = at;  // in registers across the path's stores
+  while (glm::dot(p - here, p - here) >= r2) {
+    Vec2 d = p - a, f = a - here;
     double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
     double disc = qb * qb - 4 * qa * qc;
     double u = qa > 0 && disc >= 0 ? (-qb + std::sqrt(disc)) / (2 * qa) : 1.0;
-    at = a + d * std::clamp(u, 0.0, 1.0);
-    path.push_back(at);
-    a = at;
+    here = a + d * std::clamp(u, 0.0, 1.0);
+    path.push_back(here);
+    a = here;
   }
+  at = here;
 }
 
 // The divider path of points[first..last] (first <= last), from the cache when it has one.
@@ -213,10 +215,12 @@ std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t fi
     cache.path.push_back(cache.at);
     cache.path_after.push_back(1);
   }
+  Vec2 at = cache.at;  // a local: the path's stores (doubles) could alias cache.at for the compiler
   for (size_t i = cache.walked + 1; i <= last; ++i) {
-    divider_step(points, i, spacing, cache.at, cache.path);
+    divider_step(points, i, spacing, at, cache.path);
     cache.path_after.push_back(cache.path.size());
   }
+  cache.at = at;
   cache.walked = std::max(cache.walked, last);
   return std::span<const Vec2>(cache.path.data(), cache.path_after[last - first]);
 }
