@@ -157,10 +157,19 @@ struct StreamingTokenizer::State {
   // The window's samples whose speed no later sample in it exceeds, in order (a monotone queue):
   // the front is the window's fastest. A scan of the window made a doodle whose points share one
   // time (every sample in every window) quadratic.
-  // Kept in a vector from `fastest_head` on (a deque's bookkeeping was a sixteenth of the
-  // tokenizer's time); the dropped front is erased in bulk.
-  std::vector<size_t> fastest;
-  size_t fastest_head = 0;
+  // Kept in a vector from `head` on (a deque's bookkeeping was a sixteenth of the tokenizer's
+  // time); the dropped front is erased in bulk. A copy (a fork's) takes only the live entries,
+  // with room to grow: copying the dropped front and regrowing was most of a fork's copying.
+  struct Queue {
+    std::vector<size_t> items;
+    size_t head = 0;
+    Queue() = default;
+    Queue(const Queue& other) {
+      items.reserve(other.items.size() - other.head + 64);
+      items.assign(other.items.begin() + static_cast<std::ptrdiff_t>(other.head), other.items.end());
+    }
+    Queue& operator=(const Queue&) = delete;
+  } fastest;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
   // Scratch, corner_span long (corner_sharpness); a fork makes its own.
   NotCopied<std::vector<Side>> before_sides, after_sides;
@@ -390,30 +399,31 @@ struct StreamingTokenizer::State {
   // within speed_max_window of it (k in increasing order). Most samples are fast, and the
   // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
   bool slow_at(size_t k) {
-    // On locals: a store into `fastest` (size_t) may alias any size_t member for the compiler,
+    // On locals: a store into the queue (size_t) may alias any size_t member for the compiler,
     // which then reloaded the cursors and the windows' bases at every step.
     const size_t sample_base = samples.first_kept(), speed_base = speed.first_kept();
     const Sample* const sample = samples.from(sample_base);
     const double* const speeds = speed.from(speed_base);
     auto time_of = [&](size_t i) { return sample[i - sample_base].t; };
     auto speed_of = [&](size_t i) { return speeds[i - speed_base]; };
+    std::vector<size_t>& queue = fastest.items;
     const double t = time_of(k), window = th.speed_max_window;
     size_t lo = max_window_lo;
     while (time_of(lo) < t - window) ++lo;
-    size_t hi = std::max(max_window_hi, lo), head = fastest_head;
+    size_t hi = std::max(max_window_hi, lo), head = fastest.head;
     for (const size_t done = speed_done; hi < done && time_of(hi) <= t + window; ++hi) {
       double v = speed_of(hi);
       if (std::isnan(v)) continue;  // as std::max would skip it
-      while (fastest.size() > head && speed_of(fastest.back()) <= v) fastest.pop_back();
-      fastest.push_back(hi);
+      while (queue.size() > head && speed_of(queue.back()) <= v) queue.pop_back();
+      queue.push_back(hi);
     }
-    while (fastest.size() > head && fastest[head] < lo) ++head;
-    if (head >= 1024 && 2 * head >= fastest.size()) {
-      fastest.erase(fastest.begin(), fastest.begin() + static_cast<std::ptrdiff_t>(head));
+    while (queue.size() > head && queue[head] < lo) ++head;
+    if (head >= 1024 && 2 * head >= queue.size()) {
+      queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
       head = 0;
     }
-    max_window_lo = lo, max_window_hi = hi, fastest_head = head;
-    double best = fastest.size() == head ? 0.0 : std::max(0.0, speed_of(fastest[head]));
+    max_window_lo = lo, max_window_hi = hi, fastest.head = head;
+    double best = queue.size() == head ? 0.0 : std::max(0.0, speed_of(queue[head]));
     return speed_of(k) <= th.corner_speed_fraction * best;
   }
 
@@ -749,11 +759,15 @@ struct StreamingTokenizer::State {
   // The earliest sample any stage may still read: corners compare up to corner_span back, with
   // sides reaching as far again; the speed window's start; the vertical extreme; the open
   // ground run; each stage's cursor.
+  size_t released_before = 0;
   void release_samples() {
     size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
     keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
     keep = std::min(keep, max_window_lo);
     if (run_open) keep = std::min(keep, run_start);
+    // The same bound again frees nothing more (it moves at one point in several).
+    if (keep == released_before) return;
+    released_before = keep;
     samples.release_before(keep);
     speed.release_before(keep);
     sharpness.release_before(keep);
