@@ -122,19 +122,22 @@ struct StreamingTokenizer::State {
   // state (a fork: provisional_tokens) shares it, and only reads it.
   struct Input {
     std::vector<TimedPoint> points;
-    std::vector<uint32_t> point_stroke;
-    std::vector<double> arclen;  // along the stroke from its first point (small numbers: exact
-                                 // enough in a doodle of any length)
-    std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
+    // Per point, kept only from where a segment may still begin or a stage still reads
+    // (release_input): a long doodle's memory, and the pages it faults in, were mostly these.
+    SlidingVector<uint32_t> point_stroke;
+    SlidingVector<double> arclen;  // along the stroke from its first point (small numbers: exact
+                                   // enough in a doodle of any length)
+    SlidingVector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
     std::vector<size_t> stroke_first;         // first point of each stroke
     std::vector<size_t> stroke_first_sample;  // first sample of each stroke
     std::vector<size_t> held;  // the points this tokenizer put in where a mouse rested (see add_point)
   };
   std::shared_ptr<Input> input = std::make_shared<Input>();
   std::vector<TimedPoint>& points = input->points;
-  std::vector<uint32_t>& point_stroke = input->point_stroke;
-  std::vector<double>& arclen = input->arclen;
-  std::vector<double>& cross = input->cross;
+  SlidingVector<uint32_t>& point_stroke = input->point_stroke;
+  SlidingVector<double>& arclen = input->arclen;
+  SlidingVector<double>& cross = input->cross;
+  bool owns_input = true;  // false in a fork (provisional_tokens), which must not release it
   std::vector<size_t>& stroke_first = input->stroke_first;
   std::vector<size_t>& stroke_first_sample = input->stroke_first_sample;
   bool finished = false;
@@ -360,14 +363,13 @@ struct StreamingTokenizer::State {
   // in increasing order on one stroke move it forwards only (amortized constant).
   double arclen_at(size_t first, size_t last, double tau, size_t& cursor) const {
     const TimedPoint* const p = points.data();
-    const double* const arc = arclen.data();
     size_t j = cursor;  // a local: the loop's stores to it would otherwise go to memory
     while (j < last && p[j + 1].t <= tau) ++j;
     cursor = j;
-    if (p[j].t > tau) return arc[first];
-    if (j >= last) return arc[last];
+    if (p[j].t > tau) return 0.0;  // arclen[first]: a stroke's arc length starts at 0 (maybe released)
+    if (j >= last) return arclen[last];
     double dt = p[j + 1].t - p[j].t;
-    return arc[j] + (arc[j + 1] - arc[j]) * (tau - p[j].t) / dt;
+    return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - p[j].t) / dt;
   }
 
   void run_speed() {
@@ -780,6 +782,20 @@ struct StreamingTokenizer::State {
     for (; decided != events.end() && decided->index < h; ++decided) consume(*decided);
     events.erase(events.begin(), decided);
     flush_decided_pending(h);
+    release_input();
+  }
+
+  // The per-point prefix arrays before the earliest index still read: the pending segment's or
+  // the next one's start (measure, tiny, the splits' distances), the speed window's cursors, the
+  // pause stage's cursor and open region. Not in a fork: it shares them with its original.
+  void release_input() {
+    if (!owns_input) return;
+    size_t keep = std::min({segment_start, window_begin, window_end, still_done});
+    if (pending) keep = std::min(keep, pending->a);
+    if (region_open) keep = std::min(keep, region_start);
+    point_stroke.release_before(keep);
+    arclen.release_before(keep);
+    cross.release_before(keep);
   }
 
   // A pending curved segment that ended on a turn of the vertical direction can only still take
@@ -867,7 +883,8 @@ struct StreamingTokenizer::State {
     bool curved = sh.chord <= 1e-9 || sh.length >= th.straightness_ratio * sh.chord || bows(sh);
     if (!curved && b > a + 2) {
       double half = 0.5 * (arclen[a] + arclen[b]);
-      size_t m = static_cast<size_t>(std::lower_bound(arclen.begin() + a, arclen.begin() + b, half) - arclen.begin());
+      const double* from = arclen.from(a);
+      size_t m = a + static_cast<size_t>(std::lower_bound(from, from + (b - a), half) - from);
       m = std::clamp(m, a + 1, b - 1);
       curved = bows(measure(a, m)) || bows(measure(m, b));
     }
@@ -980,10 +997,8 @@ StreamingTokenizer::StreamingTokenizer(const TokenizerThresholds& thresholds)
 void StreamingTokenizer::reserve(size_t count) {
   State& s = *state_;
   s.points.reserve(count);
-  s.point_stroke.reserve(count);
-  s.arclen.reserve(count);
-  s.cross.reserve(count);
-  // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
+  // The per-point prefixes, samples, speeds and sharpness are not reserved: they keep only a
+  // window (release_input, release_samples).
 }
 
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
@@ -1018,6 +1033,7 @@ std::vector<Token> StreamingTokenizer::provisional_tokens() const {
   // The tail as if the sketch ended now, from a fork that shares the input and copies only what
   // the stages may still read (and no tokens): its cost is that of the undecided tail.
   State fork = *state_;
+  fork.owns_input = false;
   fork.finish();
   return std::move(fork.tokens.value);
 }
