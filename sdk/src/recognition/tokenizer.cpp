@@ -514,9 +514,10 @@ struct StreamingTokenizer::State {
     while (corners_done < samples.size()) {
       size_t k = corners_done;
       uint32_t s = samples[k].stroke;
+      const size_t stroke_end = stroke_sample_end(s);
       // Every sample compared with k (up to corner_span after it) must have its triangle sides.
-      size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
-      size_t sides_need = need == stroke_sample_end(s) ? need : std::min(k + 2 * corner_span + 1, stroke_sample_end(s));
+      size_t need = std::min(k + corner_span + 1, stroke_end);
+      size_t sides_need = need == stroke_end ? need : std::min(k + 2 * corner_span + 1, stroke_end);
       if (sides_need > samples.size() || !speed_known_until(samples[k].t + th.speed_max_window)) break;
       bool slow = slow_at(k);
       double sharp = slow ? sharpness_of(k) : 0;
@@ -788,11 +789,14 @@ struct StreamingTokenizer::State {
   // The per-point prefix arrays before the earliest index still read: the pending segment's or
   // the next one's start (measure, tiny, the splits' distances), the speed window's cursors, the
   // pause stage's cursor and open region. Not in a fork: it shares them with its original.
+  size_t input_released = 0;
   void release_input() {
     if (!owns_input) return;
     size_t keep = std::min({segment_start, window_begin, window_end, still_done});
     if (pending) keep = std::min(keep, pending->a);
     if (region_open) keep = std::min(keep, region_start);
+    if (keep == input_released) return;  // as release_samples
+    input_released = keep;
     point_stroke.release_before(keep);
     arclen.release_before(keep);
     cross.release_before(keep);
