@@ -358,7 +358,8 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on the stroke of points first..last (linear in time between input points).
+  // Arc length travelled by time tau on the stroke of points first..last (linear in time between
+  // input points).
   // `cursor` is the last input point at or before the previous tau asked with it: taus asked
   // in increasing order on one stroke move it forwards only (amortized constant).
   double arclen_at(size_t first, size_t last, double tau, size_t& cursor) const {
@@ -384,8 +385,9 @@ struct StreamingTokenizer::State {
         window_begin = window_end = first;
       }
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
-      double v = t1 - t0 > 1e-9 ? (arclen_at(first, last, t1, window_end) - arclen_at(first, last, t0, window_begin)) / (t1 - t0)
-                                : 0.0;
+      double v = t1 - t0 > 1e-9
+                     ? (arclen_at(first, last, t1, window_end) - arclen_at(first, last, t0, window_begin)) / (t1 - t0)
+                     : 0.0;
       speed.push_back(v);
       ++speed_done;
     }
@@ -445,7 +447,8 @@ struct StreamingTokenizer::State {
     const size_t end = std::min(stroke_sample_end(c.stroke), samples.size());
     const size_t before_span = std::min(corner_span, k - first);
     const size_t after_span = std::min(corner_span, end - 1 - k);
-    if (before_sides.value.size() < corner_span) before_sides.value.resize(corner_span), after_sides.value.resize(corner_span);
+    if (before_sides.value.size() < corner_span)
+      before_sides.value.resize(corner_span), after_sides.value.resize(corner_span);
     // Sides end on every stride-th sample (m a multiple of stride); a counter, not m % stride,
     // because an integer division per step was most of this function's time.
     auto collect = [&](Side* sides, size_t span, std::ptrdiff_t direction) {
