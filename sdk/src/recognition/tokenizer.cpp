@@ -45,11 +45,12 @@ class SlidingVector {
  public:
   SlidingVector() = default;
   // A copy holds only the items that may still be read (from the last release_before on): a
-  // fork of the tokenizer copies the window, not the doodle.
-  SlidingVector(const SlidingVector& other)
-      : items_(other.items_.begin() + static_cast<std::ptrdiff_t>(other.live_from() - other.base_), other.items_.end()),
-        base_(other.live_from()),
-        floor_(other.floor_) {}
+  // fork of the tokenizer copies the window, not the doodle. With room for the items a fork
+  // adds as it finishes, which would otherwise copy the window again.
+  SlidingVector(const SlidingVector& other) : base_(other.live_from()), floor_(other.floor_) {
+    items_.reserve(other.size() - base_ + 64);
+    items_.assign(other.items_.begin() + static_cast<std::ptrdiff_t>(base_ - other.base_), other.items_.end());
+  }
   SlidingVector& operator=(const SlidingVector&) = delete;
   size_t size() const { return base_ + items_.size(); }
   bool empty() const { return size() == 0; }
