@@ -526,10 +526,12 @@ struct StreamingRecognizer::State {
 
   // Per-word caches of the words looked at lately, by their first point, the oldest replaced:
   // the open word is measured and judged at each live reading and at its commit, and a reading
-  // looks at the words after it too.
+  // looks at the words after it too. Four: with two, the words a reading looks at pushed out
+  // the scans of one still to be judged or committed, which were then redone (a fifth of the
+  // end scans on a mouse doodle); more cost their look-up.
   template <class Cache>
   struct RecentWords {
-    std::array<Cache, 2> caches;
+    std::array<Cache, 4> caches;
     size_t next = 0;
     Cache* for_word(size_t first_point) {
       for (Cache& cache : caches)
