@@ -45,17 +45,22 @@ class SlidingVector {
  public:
   SlidingVector() = default;
   // A copy holds only the items that may still be read (from the last release_before on): a
-  // fork of the tokenizer copies the window, not the doodle.
-  SlidingVector(const SlidingVector& other)
-      : items_(other.items_.begin() + static_cast<std::ptrdiff_t>(other.live_from() - other.base_), other.items_.end()),
-        base_(other.live_from()),
-        floor_(other.floor_) {}
+  // fork of the tokenizer copies the window, not the doodle. With room for the items a fork
+  // adds as it finishes, which would otherwise copy the window again.
+  SlidingVector(const SlidingVector& other) : base_(other.live_from()), floor_(other.floor_) {
+    items_.reserve(other.size() - base_ + 64);
+    items_.assign(other.items_.begin() + static_cast<std::ptrdiff_t>(base_ - other.base_), other.items_.end());
+  }
   SlidingVector& operator=(const SlidingVector&) = delete;
   size_t size() const { return base_ + items_.size(); }
   bool empty() const { return size() == 0; }
   T& operator[](size_t i) { return items_[i - base_]; }
   const T& operator[](size_t i) const { return items_[i - base_]; }
   const T& back() const { return items_.back(); }
+  // The first item still stored, and a pointer to item i (first_kept() <= i <= size()), for
+  // loops that index many times.
+  size_t first_kept() const { return base_; }
+  const T* from(size_t i) const { return items_.data() + (i - base_); }
   void push_back(const T& item) { items_.push_back(item); }
   void resize(size_t n, const T& fill) { items_.resize(n - base_, fill); }
   // Items before `i` will not be read again. They are dropped in bulk, once they outnumber the
@@ -118,19 +123,22 @@ struct StreamingTokenizer::State {
   // state (a fork: provisional_tokens) shares it, and only reads it.
   struct Input {
     std::vector<TimedPoint> points;
-    std::vector<uint32_t> point_stroke;
-    std::vector<double> arclen;  // along the stroke from its first point (small numbers: exact
-                                 // enough in a doodle of any length)
-    std::vector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
+    // Per point, kept only from where a segment may still begin or a stage still reads
+    // (release_input): a long doodle's memory, and the pages it faults in, were mostly these.
+    SlidingVector<uint32_t> point_stroke;
+    SlidingVector<double> arclen;  // along the stroke from its first point (small numbers: exact
+                                   // enough in a doodle of any length)
+    SlidingVector<double> cross;   // prefix over the stroke of cross(p_i - o, p_i+1 - o), o = its first point
     std::vector<size_t> stroke_first;         // first point of each stroke
     std::vector<size_t> stroke_first_sample;  // first sample of each stroke
     std::vector<size_t> held;  // the points this tokenizer put in where a mouse rested (see add_point)
   };
   std::shared_ptr<Input> input = std::make_shared<Input>();
   std::vector<TimedPoint>& points = input->points;
-  std::vector<uint32_t>& point_stroke = input->point_stroke;
-  std::vector<double>& arclen = input->arclen;
-  std::vector<double>& cross = input->cross;
+  SlidingVector<uint32_t>& point_stroke = input->point_stroke;
+  SlidingVector<double>& arclen = input->arclen;
+  SlidingVector<double>& cross = input->cross;
+  bool owns_input = true;  // false in a fork (provisional_tokens), which must not release it
   std::vector<size_t>& stroke_first = input->stroke_first;
   std::vector<size_t>& stroke_first_sample = input->stroke_first_sample;
   bool finished = false;
@@ -153,12 +161,22 @@ struct StreamingTokenizer::State {
   // The window's samples whose speed no later sample in it exceeds, in order (a monotone queue):
   // the front is the window's fastest. A scan of the window made a doodle whose points share one
   // time (every sample in every window) quadratic.
-  // Kept in a vector from `fastest_head` on (a deque's bookkeeping was a sixteenth of the
-  // tokenizer's time); the dropped front is erased in bulk.
-  std::vector<size_t> fastest;
-  size_t fastest_head = 0;
+  // Kept in a vector from `head` on (a deque's bookkeeping was a sixteenth of the tokenizer's
+  // time); the dropped front is erased in bulk. A copy (a fork's) takes only the live entries,
+  // with room to grow: copying the dropped front and regrowing was most of a fork's copying.
+  struct Queue {
+    std::vector<size_t> items;
+    size_t head = 0;
+    Queue() = default;
+    Queue(const Queue& other) {
+      items.reserve(other.items.size() - other.head + 64);
+      items.assign(other.items.begin() + static_cast<std::ptrdiff_t>(other.head), other.items.end());
+    }
+    Queue& operator=(const Queue&) = delete;
+  } fastest;
   struct Side { Vec2 d; double d2; };     // a triangle side from the corner sample, |d|^2
-  std::vector<Side> before_sides, after_sides;  // scratch
+  // Scratch, corner_span long (corner_sharpness); a fork makes its own.
+  NotCopied<std::vector<Side>> before_sides, after_sides;
 
   // vertical
   size_t vertical_done = 0;
@@ -341,31 +359,36 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on stroke s (linear in time between input points).
+  // Arc length travelled by time tau on the stroke of points first..last (linear in time between
+  // input points).
   // `cursor` is the last input point at or before the previous tau asked with it: taus asked
   // in increasing order on one stroke move it forwards only (amortized constant).
-  double arclen_at(uint32_t s, double tau, size_t& cursor) const {
-    size_t first = stroke_first[s], last = stroke_last(s);
-    size_t& j = cursor;
-    while (j < last && points[j + 1].t <= tau) ++j;
-    if (points[j].t > tau) return arclen[first];
+  double arclen_at(size_t first, size_t last, double tau, size_t& cursor) const {
+    const TimedPoint* const p = points.data();
+    size_t j = cursor;  // a local: the loop's stores to it would otherwise go to memory
+    while (j < last && p[j + 1].t <= tau) ++j;
+    cursor = j;
+    if (p[j].t > tau) return 0.0;  // arclen[first]: a stroke's arc length starts at 0 (maybe released)
     if (j >= last) return arclen[last];
-    double dt = points[j + 1].t - points[j].t;
-    return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - points[j].t) / dt;
+    double dt = p[j + 1].t - p[j].t;
+    return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - p[j].t) / dt;
   }
 
   void run_speed() {
     while (speed_done < samples.size()) {
       const Sample& sm = samples[speed_done];
       uint32_t s = sm.stroke;
-      double t_first = points[stroke_first[s]].t, t_last = points[stroke_last(s)].t;
+      const size_t first = stroke_first[s], last = stroke_last(s);
+      double t_first = points[first].t, t_last = points[last].t;
       if (!closed(s) && t_last < sm.t + th.speed_window) break;
       if (s != speed_stroke) {  // the window's ends start over at the stroke's first point
         speed_stroke = s;
-        window_begin = window_end = stroke_first[s];
+        window_begin = window_end = first;
       }
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
-      double v = t1 - t0 > 1e-9 ? (arclen_at(s, t1, window_end) - arclen_at(s, t0, window_begin)) / (t1 - t0) : 0.0;
+      double v = t1 - t0 > 1e-9
+                     ? (arclen_at(first, last, t1, window_end) - arclen_at(first, last, t0, window_begin)) / (t1 - t0)
+                     : 0.0;
       speed.push_back(v);
       ++speed_done;
     }
@@ -381,29 +404,42 @@ struct StreamingTokenizer::State {
   // within speed_max_window of it (k in increasing order). Most samples are fast, and the
   // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
   bool slow_at(size_t k) {
-    double t = samples[k].t;
-    while (samples[max_window_lo].t < t - th.speed_max_window) ++max_window_lo;
-    max_window_hi = std::max(max_window_hi, max_window_lo);
-    for (; max_window_hi < speed_done && samples[max_window_hi].t <= t + th.speed_max_window; ++max_window_hi) {
-      double v = speed[max_window_hi];
+    // On locals: a store into the queue (size_t) may alias any size_t member for the compiler,
+    // which then reloaded the cursors and the windows' bases at every step.
+    const size_t sample_base = samples.first_kept(), speed_base = speed.first_kept();
+    const Sample* const sample = samples.from(sample_base);
+    const double* const speeds = speed.from(speed_base);
+    auto time_of = [&](size_t i) { return sample[i - sample_base].t; };
+    auto speed_of = [&](size_t i) { return speeds[i - speed_base]; };
+    std::vector<size_t>& queue = fastest.items;
+    const double t = time_of(k), window = th.speed_max_window;
+    size_t lo = max_window_lo;
+    while (time_of(lo) < t - window) ++lo;
+    size_t hi = std::max(max_window_hi, lo), head = fastest.head;
+    for (const size_t done = speed_done; hi < done && time_of(hi) <= t + window; ++hi) {
+      double v = speed_of(hi);
       if (std::isnan(v)) continue;  // as std::max would skip it
-      while (fastest.size() > fastest_head && speed[fastest.back()] <= v) fastest.pop_back();
-      fastest.push_back(max_window_hi);
+      while (queue.size() > head && speed_of(queue.back()) <= v) queue.pop_back();
+      queue.push_back(hi);
     }
-    while (fastest.size() > fastest_head && fastest[fastest_head] < max_window_lo) ++fastest_head;
-    if (fastest_head >= 1024 && 2 * fastest_head >= fastest.size()) {
-      fastest.erase(fastest.begin(), fastest.begin() + static_cast<std::ptrdiff_t>(fastest_head));
-      fastest_head = 0;
+    while (queue.size() > head && queue[head] < lo) ++head;
+    if (head >= 1024 && 2 * head >= queue.size()) {
+      queue.erase(queue.begin(), queue.begin() + static_cast<std::ptrdiff_t>(head));
+      head = 0;
     }
-    double best = fastest.size() == fastest_head ? 0.0 : std::max(0.0, speed[fastest[fastest_head]]);
-    return speed[k] <= th.corner_speed_fraction * best;
+    max_window_lo = lo, max_window_hi = hi, fastest.head = head;
+    double best = queue.size() == head ? 0.0 : std::max(0.0, speed_of(queue[head]));
+    return speed_of(k) <= th.corner_speed_fraction * best;
   }
 
   // ---- corners (IPAN99) -------------------------------------------------------------------
   // Sharpness of sample k: 180 - the smallest opening angle of an admissible triangle
   // (d_min <= |p - p-|, |p - p+| <= d_max, angle <= alpha_max), or 0.
   double corner_sharpness(size_t k) {
-    const Sample& c = samples[k];
+    // Samples through a local pointer and sides into plain arrays: a vector's push_back stores a
+    // pointer, which (for the compiler) may alias the samples' storage, reloaded at every step.
+    const Sample* const at = samples.from(k);  // at[m] is samples[k + m]
+    const Sample& c = *at;
     const double dmin2 = th.corner_min_distance * th.corner_min_distance;
     const double dmax2 = th.corner_max_distance * th.corner_max_distance;
     const size_t stride = static_cast<size_t>(std::max(1, th.corner_side_stride));
@@ -412,46 +448,55 @@ struct StreamingTokenizer::State {
     const size_t end = std::min(stroke_sample_end(c.stroke), samples.size());
     const size_t before_span = std::min(corner_span, k - first);
     const size_t after_span = std::min(corner_span, end - 1 - k);
+    if (before_sides.value.size() < corner_span)
+      before_sides.value.resize(corner_span), after_sides.value.resize(corner_span);
     // Sides end on every stride-th sample (m a multiple of stride); a counter, not m % stride,
     // because an integer division per step was most of this function's time.
-    auto collect = [&](std::vector<Side>& sides, size_t span, bool backwards) {
-      sides.clear();
+    auto collect = [&](Side* sides, size_t span, std::ptrdiff_t direction) {
+      size_t count = 0;
       // A chord is never longer than its arc: samples nearer than d_min along the curve can be
       // neither a side nor too far, so the walk starts past them.
       const double near_arc = th.corner_min_distance - 1e-9;
       size_t m = 1;
-      while (m <= span && std::abs(samples[backwards ? k - m : k + m].arc - c.arc) < near_arc) ++m;
+      while (m <= span && std::abs(at[direction * static_cast<std::ptrdiff_t>(m)].arc - c.arc) < near_arc) ++m;
       size_t phase = m % stride;
       for (; m <= span; ++m, phase = phase + 1 == stride ? 0 : phase + 1) {
-        const Sample& o = samples[backwards ? k - m : k + m];
+        const Sample& o = at[direction * static_cast<std::ptrdiff_t>(m)];
         double dx = o.x - c.x, dy = o.y - c.y, d2 = dx * dx + dy * dy;
         if (d2 > dmax2) break;  // IPAN: the search stops at the first point too far
-        if (phase == 0 && d2 >= dmin2) sides.push_back({{dx, dy}, d2});
+        if (phase == 0 && d2 >= dmin2) sides[count++] = {{dx, dy}, d2};
       }
+      return count;
     };
-    collect(before_sides, before_span, true);
-    if (before_sides.empty()) return 0;
-    collect(after_sides, after_span, false);
-    if (after_sides.empty()) return 0;
+    Side* const before = before_sides.value.data();
+    Side* const after = after_sides.value.data();
+    const size_t before_count = collect(before, before_span, -1);
+    if (before_count == 0) return 0;
+    const size_t after_count = collect(after, after_span, +1);
+    if (after_count == 0) return 0;
     // Most samples lie on smooth stretches where every triangle is too open. Decide that without
     // square roots: cos >= c  <=>  compare dot^2 with c^2 |u|^2 |v|^2 by the signs. The bound is
     // loosened by 1e-9 so that no triangle the exact test below would take is missed.
     const double loose = cos_max_angle - 1e-9, loose2 = loose * loose;
     bool any = false;
-    for (const Side& u : before_sides) {
-      for (const Side& v : after_sides) {
-        double dot = u.d.x * v.d.x + u.d.y * v.d.y, scaled = loose2 * u.d2 * v.d2;
+    for (size_t i = 0; i < before_count && !any; ++i) {
+      const Side u = before[i];
+      const double scale = loose2 * u.d2;  // (loose2 |u|^2) |v|^2, as evaluated before
+      for (size_t j = 0; j < after_count; ++j) {
+        const Side& v = after[j];
+        double dot = u.d.x * v.d.x + u.d.y * v.d.y, scaled = scale * v.d2;
         any = loose < 0 ? (dot >= 0 || dot * dot <= scaled) : (dot >= 0 && dot * dot >= scaled);
         if (any) break;
       }
-      if (any) break;
     }
     if (!any) return 0;
-    for (auto* sides : {&before_sides, &after_sides})
-      for (Side& side : *sides) side.d *= 1.0 / std::sqrt(side.d2);
+    for (Side* sides : {before, after})
+      for (size_t i = 0, n = sides == before ? before_count : after_count; i < n; ++i)
+        sides[i].d *= 1.0 / std::sqrt(sides[i].d2);
     double best = -2;  // largest cosine = smallest opening angle
-    for (const Side& u : before_sides)
-      for (const Side& v : after_sides) best = std::max(best, u.d.x * v.d.x + u.d.y * v.d.y);
+    for (size_t i = 0; i < before_count; ++i)
+      for (size_t j = 0; j < after_count; ++j)
+        best = std::max(best, before[i].d.x * after[j].d.x + before[i].d.y * after[j].d.y);
     if (best < cos_max_angle) return 0;  // every admissible triangle is too open
     return 180.0 - std::acos(std::min(best, 1.0)) * 180.0 / kPi;
   }
@@ -473,9 +518,10 @@ struct StreamingTokenizer::State {
     while (corners_done < samples.size()) {
       size_t k = corners_done;
       uint32_t s = samples[k].stroke;
+      const size_t stroke_end = stroke_sample_end(s);
       // Every sample compared with k (up to corner_span after it) must have its triangle sides.
-      size_t need = std::min(k + corner_span + 1, stroke_sample_end(s));
-      size_t sides_need = need == stroke_sample_end(s) ? need : std::min(k + 2 * corner_span + 1, stroke_sample_end(s));
+      size_t need = std::min(k + corner_span + 1, stroke_end);
+      size_t sides_need = need == stroke_end ? need : std::min(k + 2 * corner_span + 1, stroke_end);
       if (sides_need > samples.size() || !speed_known_until(samples[k].t + th.speed_max_window)) break;
       bool slow = slow_at(k);
       double sharp = slow ? sharpness_of(k) : 0;
@@ -720,11 +766,15 @@ struct StreamingTokenizer::State {
   // The earliest sample any stage may still read: corners compare up to corner_span back, with
   // sides reaching as far again; the speed window's start; the vertical extreme; the open
   // ground run; each stage's cursor.
+  size_t released_before = 0;
   void release_samples() {
     size_t keep = std::min({speed_done, vertical_done, ground_done, extreme});
     keep = std::min(keep, corners_done > 2 * corner_span ? corners_done - 2 * corner_span : 0);
     keep = std::min(keep, max_window_lo);
     if (run_open) keep = std::min(keep, run_start);
+    // The same bound again frees nothing more (it moves at one point in several).
+    if (keep == released_before) return;
+    released_before = keep;
     samples.release_before(keep);
     speed.release_before(keep);
     sharpness.release_before(keep);
@@ -737,6 +787,23 @@ struct StreamingTokenizer::State {
     for (; decided != events.end() && decided->index < h; ++decided) consume(*decided);
     events.erase(events.begin(), decided);
     flush_decided_pending(h);
+    release_input();
+  }
+
+  // The per-point prefix arrays before the earliest index still read: the pending segment's or
+  // the next one's start (measure, tiny, the splits' distances), the speed window's cursors, the
+  // pause stage's cursor and open region. Not in a fork: it shares them with its original.
+  size_t input_released = 0;
+  void release_input() {
+    if (!owns_input) return;
+    size_t keep = std::min({segment_start, window_begin, window_end, still_done});
+    if (pending) keep = std::min(keep, pending->a);
+    if (region_open) keep = std::min(keep, region_start);
+    if (keep == input_released) return;  // as release_samples
+    input_released = keep;
+    point_stroke.release_before(keep);
+    arclen.release_before(keep);
+    cross.release_before(keep);
   }
 
   // A pending curved segment that ended on a turn of the vertical direction can only still take
@@ -824,7 +891,8 @@ struct StreamingTokenizer::State {
     bool curved = sh.chord <= 1e-9 || sh.length >= th.straightness_ratio * sh.chord || bows(sh);
     if (!curved && b > a + 2) {
       double half = 0.5 * (arclen[a] + arclen[b]);
-      size_t m = static_cast<size_t>(std::lower_bound(arclen.begin() + a, arclen.begin() + b, half) - arclen.begin());
+      const double* from = arclen.from(a);
+      size_t m = a + static_cast<size_t>(std::lower_bound(from, from + (b - a), half) - from);
       m = std::clamp(m, a + 1, b - 1);
       curved = bows(measure(a, m)) || bows(measure(m, b));
     }
@@ -937,10 +1005,8 @@ StreamingTokenizer::StreamingTokenizer(const TokenizerThresholds& thresholds)
 void StreamingTokenizer::reserve(size_t count) {
   State& s = *state_;
   s.points.reserve(count);
-  s.point_stroke.reserve(count);
-  s.arclen.reserve(count);
-  s.cross.reserve(count);
-  // Samples, speeds and sharpness are not reserved: they keep only a window (release_samples).
+  // The per-point prefixes, samples, speeds and sharpness are not reserved: they keep only a
+  // window (release_input, release_samples).
 }
 
 void StreamingTokenizer::add_point(const TimedPoint& point, bool pen_down) {
@@ -975,6 +1041,7 @@ std::vector<Token> StreamingTokenizer::provisional_tokens() const {
   // The tail as if the sketch ended now, from a fork that shares the input and copies only what
   // the stages may still read (and no tokens): its cost is that of the undecided tail.
   State fork = *state_;
+  fork.owns_input = false;
   fork.finish();
   return std::move(fork.tokens.value);
 }

@@ -184,37 +184,43 @@ void divider_step(std::span<const TimedPoint> points, size_t i, double spacing, 
   // Where the segment from the previous point to p leaves the circle of `spacing` around `at`:
   // |a + u (p - a) - at| = spacing for the largest u in [0, 1], repeatedly.
   Vec2 a = points[i - 1].position();
-  if (double edge = glm::length(p - a); edge > spacing * kMaxVisitsPerEdge) {
+  // The square root only for an edge that may be that long (sqrt is monotonic: the same test).
+  const double absurd = spacing * kMaxVisitsPerEdge, near2 = 0.5 * absurd * absurd;
+  if ((glm::dot(p - a, p - a) > near2 || !(near2 < INFINITY)) && glm::length(p - a) > absurd) {
     for (double k = 1; k <= kMaxVisitsPerEdge; ++k) path.push_back(a + (p - a) * (k / kMaxVisitsPerEdge));
     at = p;
     return;
   }
-  while (glm::dot(p - at, p - at) >= r2) {
-    Vec2 d = p - a, f = a - at;
+  Vec2 here = at;  // in registers across the path's stores
+  while (glm::dot(p - here, p - here) >= r2) {
+    Vec2 d = p - a, f = a - here;
     double qa = glm::dot(d, d), qb = 2 * glm::dot(f, d), qc = glm::dot(f, f) - r2;
     double disc = qb * qb - 4 * qa * qc;
     double u = qa > 0 && disc >= 0 ? (-qb + std::sqrt(disc)) / (2 * qa) : 1.0;
-    at = a + d * std::clamp(u, 0.0, 1.0);
-    path.push_back(at);
-    a = at;
+    here = a + d * std::clamp(u, 0.0, 1.0);
+    path.push_back(here);
+    a = here;
   }
+  at = here;
 }
 
 // The divider path of points[first..last] (first <= last), from the cache when it has one.
 std::span<const Vec2> divider_path(std::span<const TimedPoint> points, size_t first, size_t last, double spacing,
                                    WordPathCache& cache) {
   if (cache.first != first || cache.spacing != spacing || cache.walked < first) {
-    cache = WordPathCache{};
+    cache.reset();
     cache.first = cache.walked = first;
     cache.spacing = spacing;
     cache.at = points[first].position();
     cache.path.push_back(cache.at);
     cache.path_after.push_back(1);
   }
+  Vec2 at = cache.at;  // a local: the path's stores (doubles) could alias cache.at for the compiler
   for (size_t i = cache.walked + 1; i <= last; ++i) {
-    divider_step(points, i, spacing, cache.at, cache.path);
+    divider_step(points, i, spacing, at, cache.path);
     cache.path_after.push_back(cache.path.size());
   }
+  cache.at = at;
   cache.walked = std::max(cache.walked, last);
   return std::span<const Vec2>(cache.path.data(), cache.path_after[last - first]);
 }
@@ -421,8 +427,13 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
   // if it has not passed it (a measure ending earlier than the last), and is moved up to a
   // little before it.
   const size_t stable = size - 2 * k;
-  WordPathCache::Scan s = cache.scan;
-  if (!s.started || s.corner_next > stable || s.tangent_next > stable) {
+  auto usable = [&](const WordPathCache::Scan& kept) {
+    return kept.started && kept.corner_next <= stable && kept.tangent_next <= stable;
+  };
+  // The state at the last measure's `stable` when this measure is no shorter (as the growing
+  // word's are), else the one kStructureSlack before it.
+  WordPathCache::Scan s = usable(cache.scan_at_stable) ? cache.scan_at_stable : cache.scan;
+  if (!usable(s)) {
     s = WordPathCache::Scan{};
     s.started = true;
     s.corner_next = k;
@@ -430,11 +441,15 @@ void measure_structure(std::span<const Vec2> path, const RecognitionThresholds& 
     s.before = path[2 * k] - path[0];
   }
   const size_t keep = stable > WordPathCache::kStructureSlack ? stable - WordPathCache::kStructureSlack : 0;
-  corner_steps(path, cosine, q, s, keep, size);
-  tangent_steps(path, q, s, keep);
-  cache.scan = s;
-  corner_steps(path, cosine, q, s, size - k, size);
+  if (s.corner_next <= keep && s.tangent_next <= keep) {
+    corner_steps(path, cosine, q, s, keep, size);
+    tangent_steps(path, q, s, keep);
+    cache.scan = s;
+  }
+  corner_steps(path, cosine, q, s, stable, size);
   tangent_steps(path, q, s, stable);
+  cache.scan_at_stable = s;
+  corner_steps(path, cosine, q, s, size - k, size);
   top_corner = s.in_corner ? std::max(s.top_corner, path[s.sharpest].y) : s.top_corner;
   g.sharp_corners = s.sharp_corners;
   g.turning_runs = s.turning_runs;
@@ -448,7 +463,7 @@ WordEndCache::Prefix scanned_up_to(WordEndCache& cache, std::span<const TimedPoi
                                    const RecognitionThresholds& th) {
   const double backtrack = th.loop_min_backtrack, heading = th.loop_heading_back;
   if (cache.first != first || cache.prefixes.empty()) {
-    cache = WordEndCache{};
+    cache.reset();
     cache.first = first;
     cache.crossing_budget = kWordCrossingBudget;
     WordEndCache::Prefix start;
