@@ -359,16 +359,16 @@ struct StreamingTokenizer::State {
   }
 
   // ---- speed ------------------------------------------------------------------------------
-  // Arc length travelled by time tau on the stroke of points first..last (linear in time between
-  // input points).
+  // Arc length travelled by time tau on the stroke that ends at point `last` (linear in time
+  // between input points).
   // `cursor` is the last input point at or before the previous tau asked with it: taus asked
   // in increasing order on one stroke move it forwards only (amortized constant).
-  double arclen_at(size_t first, size_t last, double tau, size_t& cursor) const {
+  double arclen_at(size_t last, double tau, size_t& cursor) const {
     const TimedPoint* const p = points.data();
     size_t j = cursor;  // a local: the loop's stores to it would otherwise go to memory
     while (j < last && p[j + 1].t <= tau) ++j;
     cursor = j;
-    if (p[j].t > tau) return 0.0;  // arclen[first]: a stroke's arc length starts at 0 (maybe released)
+    if (p[j].t > tau) return 0.0;  // before the stroke's first point: its arc length starts at 0
     if (j >= last) return arclen[last];
     double dt = p[j + 1].t - p[j].t;
     return arclen[j] + (arclen[j + 1] - arclen[j]) * (tau - p[j].t) / dt;
@@ -387,7 +387,7 @@ struct StreamingTokenizer::State {
       }
       double t0 = std::max(t_first, sm.t - th.speed_window), t1 = std::min(t_last, sm.t + th.speed_window);
       double v = t1 - t0 > 1e-9
-                     ? (arclen_at(first, last, t1, window_end) - arclen_at(first, last, t0, window_begin)) / (t1 - t0)
+                     ? (arclen_at(last, t1, window_end) - arclen_at(last, t0, window_begin)) / (t1 - t0)
                      : 0.0;
       speed.push_back(v);
       ++speed_done;
