@@ -7,7 +7,7 @@
 // rise and long low fall meet at a pointed top, yet it is a tip-toe (and a stomp, drawn the other
 // way round, a stomp walk), not a stiff walk; an inverted V whose top the wobble rounded over
 // several centimetres is still a stiff walk, and a round step with the same wobble still a walk.
-// Where that hand hesitates in mid-air, the wobble draws a knot; the step or jump is still one.
+// Where that hand hesitates in mid-air, the wobble draws a knot; the step, jump or flip is still one.
 #include <doodle/recognizer.hpp>
 #include <doodle/vocabulary.hpp>
 #include <gtest/gtest.h>
@@ -89,6 +89,44 @@ double round_jump(double x) {
   return 0.55 * (1 - u * u);
 }
 
+// A back flip drawn forwards: an arc 1.6 m long and 1.2 m high with a counter-clockwise loop of
+// 13 cm radius past its apex, drawn at 2 m/s by a hand trembling 2 mm at 7 Hz that stops at the
+// top of the loop for `stop_for` seconds, where the tremor grows to 7 mm at 9 Hz (its phase
+// `phase` of a turn).
+MotionPoints hesitating_back_flip(double stop_for, double phase) {
+  std::vector<Vec2> line;  // the drawing, finely
+  auto arc = [](double u) { return Vec2(1.6 * u, 1.2 * 4 * u * (1 - u)); };
+  const double u0 = 0.62, radius = 0.13;
+  for (int i = 0; i <= 620; ++i) line.push_back(arc(u0 * i / 620));
+  Vec2 tangent = glm::normalize(arc(u0 + 1e-4) - arc(u0)), normal(-tangent.y, tangent.x);
+  Vec2 centre = arc(u0) + normal * radius;
+  const double start = std::atan2(-normal.y, -normal.x);
+  for (int i = 1; i <= 400; ++i) {
+    double a = start + 2 * kPi * i / 400;
+    line.push_back(centre + Vec2(std::cos(a), std::sin(a)) * radius);
+  }
+  for (int i = 1; i <= 380; ++i) line.push_back(arc(u0 + (1 - u0) * i / 380));
+  std::vector<double> along{0};
+  for (size_t i = 1; i < line.size(); ++i) along.push_back(along.back() + glm::length(line[i] - line[i - 1]));
+  const double loop_top = along[620] + kPi * radius;  // half-way round the loop
+  const double speed = 2.0, rate = 150, duration = along.back() / speed + stop_for;
+  MotionPoints motion;
+  size_t k = 0;
+  for (double t = 0; t <= duration; t += 1 / rate) {
+    double d = std::min(t < loop_top / speed ? t * speed : std::max(loop_top, (t - stop_for) * speed), along.back());
+    while (k + 1 < along.size() && along[k + 1] < d) ++k;
+    size_t next = std::min(k + 1, line.size() - 1);
+    double f = along[next] > along[k] ? (d - along[k]) / (along[next] - along[k]) : 0;
+    Vec2 p = line[k] + (line[next] - line[k]) * std::clamp(f, 0.0, 1.0);
+    bool stopped = d == loop_top;
+    double wobble = stopped ? 0.007 : 0.002, a = 2 * kPi * ((stopped ? 9 : 7) * t + phase);
+    double fade = std::min(1.0, std::min(d, along.back() - d) / 0.1);  // the ends stay on the ground
+    motion.points.push_back({p.x + wobble * fade * std::cos(a), p.y + wobble * fade * std::sin(1.3 * a), t});
+  }
+  motion.points.push_back({line.back().x, line.back().y, duration});
+  return motion;
+}
+
 // Rises straight and steeply to 0.2 m within the first 0.12 m, then falls slowly to the ground at
 // 0.85 m (16 degrees), bowing a little: the top is pointed, the apex early (alpha 0.14).
 double pointed_tiptoe(double x) {
@@ -165,6 +203,17 @@ TEST_F(CoarseCorners, AStepOrAJumpWhereTheTremblingHandHesitatedIsStillOne) {
         }
       }
   EXPECT_GE(broken_without, 8) << "the knots should break readings when counted as corners";
+}
+
+// The knot drawn where the hand stops on the loop turns the pen a whole turn either way at the
+// scale of a few centimetres: the loop's sense, from the pen's total turning, is measured on a
+// path coarse enough to pass over it (a back flip whose loop was cancelled by its knot was read as
+// a handspring, its arc's dip with no loop).
+TEST_F(CoarseCorners, ABackFlipWhoseLoopHasAKnotIsStillABackFlip) {
+  for (double stop_for : {0.1, 0.14})
+    for (double phase : {0.0, 0.25, 0.5, 0.75})
+      EXPECT_EQ(read(hesitating_back_flip(stop_for, phase)), "back_flip")
+          << "stopped " << stop_for << " s, phase " << phase;
 }
 
 }  // namespace

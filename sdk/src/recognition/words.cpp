@@ -706,7 +706,11 @@ doodle_gesture measure_word_cached(const Word& word, std::span<const Token> toke
   // counter-clockwise one +360 to the turning of the arc itself (start tangent to end tangent).
   if (g.loops > 0) {
     std::vector<Vec2> path;
-    for_each_resampled(points, p0, p1, 0.02, [&](Vec2 here) { path.push_back(here); });
+    // Resampled 4 cm apart: a knot a trembling hand draws where it stops on the loop (1-2 cm
+    // across) turns the pen a whole turn either way at 2 cm, and cancelled the loop it sits on;
+    // a loop of 5 cm radius still turns under 50 degrees a step.
+    constexpr double kTurningSpacing = 0.04;
+    for_each_resampled(points, p0, p1, kTurningSpacing, [&](Vec2 here) { path.push_back(here); });
     if (path.size() >= 3) {
       double turning = 0;
       for (size_t i = 2; i < path.size(); ++i) {
