@@ -52,34 +52,21 @@ double round_step(double x) {
 }
 
 // `path` (x along, y up) from x = 0 to x = length, drawn at 0.9 m/s along x, sampled at 150 Hz,
-// with a wobble of `wobble` metres at 6 Hz across both axes (its phase `phase` of a turn).
-MotionPoints trembling(const std::function<double(double)>& path, double length, double wobble, double phase) {
+// with a wobble of `wobble` metres at `hertz` across both axes (its phase `phase` of a turn). A
+// hesitating hand stops at x = `stop_at` for `stop_for` seconds while the wobble goes on, drawing
+// a knot a centimetre or two across.
+MotionPoints trembling(const std::function<double(double)>& path, double length, double wobble, double phase,
+                       double hertz = 6, double stop_at = 0, double stop_for = 0) {
   MotionPoints motion;
-  const double speed = 0.9, rate = 150;
-  for (double t = 0; t * speed <= length; t += 1 / rate) {
-    const double x = t * speed, a = 2 * kPi * (6 * t + phase);
+  const double speed = 0.9, rate = 150, stopped_from = stop_at / speed;
+  for (double t = 0;; t += 1 / rate) {
+    const double moving = t < stopped_from ? t : std::max(stopped_from, t - stop_for);
+    const double x = moving * speed, a = 2 * kPi * (hertz * t + phase);
+    if (x > length) break;
     const double fade = std::sin(kPi * x / length);  // the ends stay on the ground
     motion.points.push_back({x + wobble * fade * std::cos(a), path(x) + wobble * fade * std::sin(1.3 * a), t});
   }
-  motion.points.push_back({length, path(length), length / speed});
-  return motion;
-}
-
-// The same trembling hand hesitating in mid-air: the pen stops at x = `stop_at` for `stop_for`
-// seconds while the wobble (`wobble` metres at 9 Hz there) goes on, drawing a knot a centimetre or
-// two across.
-MotionPoints hesitating(const std::function<double(double)>& path, double length, double stop_at, double stop_for,
-                        double wobble, double phase) {
-  MotionPoints motion;
-  const double speed = 0.9, rate = 150;
-  const double duration = length / speed + stop_for;
-  for (double t = 0; t <= duration; t += 1 / rate) {
-    const double moving = t < stop_at / speed ? t : std::max(stop_at / speed, t - stop_for);
-    const double x = moving * speed, a = 2 * kPi * (9 * t + phase);
-    const double fade = std::sin(kPi * x / length);
-    motion.points.push_back({x + wobble * fade * std::cos(a), path(x) + wobble * fade * std::sin(1.3 * a), t});
-  }
-  motion.points.push_back({length, path(length), duration});
+  motion.points.push_back({length, path(length), length / speed + stop_for});
   return motion;
 }
 
@@ -193,8 +180,8 @@ TEST_F(CoarseCorners, AStepOrAJumpWhereTheTremblingHandHesitatedIsStillOne) {
   for (double stop_for : {0.08, 0.11, 0.14})
     for (double at : {0.3, 0.45})
       for (double phase : {0.0, 0.25, 0.5, 0.75}) {
-        MotionPoints step = hesitating(round_step, 0.7, at * 0.7, stop_for, 0.007, phase);
-        MotionPoints jump = hesitating(round_jump, 1.2, at * 1.2, stop_for, 0.007, phase);
+        MotionPoints step = trembling(round_step, 0.7, 0.007, phase, 9, at * 0.7, stop_for);
+        MotionPoints jump = trembling(round_jump, 1.2, 0.007, phase, 9, at * 1.2, stop_for);
         EXPECT_EQ(read(step), "walk") << "stopped " << stop_for << " s at " << at << ", phase " << phase;
         EXPECT_EQ(read(jump), "jump") << "stopped " << stop_for << " s at " << at << ", phase " << phase;
         for (const MotionPoints* drawn : {&step, &jump}) {

@@ -401,8 +401,8 @@ struct StreamingTokenizer::State {
   }
 
   // Step 3's test: the pen at sample k is slower than corner_speed_fraction of the largest speed
-  // within speed_max_window of it (k in increasing order). Most samples are fast, and the
-  // largest speed of the blocks the window touches, an upper bound, shows it without a scan.
+  // within speed_max_window of it (k in increasing order). The window's largest speed is the
+  // front of the monotone queue `fastest`, kept as the window slides: no scan of the window.
   bool slow_at(size_t k) {
     // On locals: a store into the queue (size_t) may alias any size_t member for the compiler,
     // which then reloaded the cursors and the windows' bases at every step.
