@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <cstddef>
+#include <numbers>
 
 namespace doodle_rules {
 
@@ -114,7 +115,7 @@ inline bool is_lopsided_step(const doodle_gesture* g, const doodle_thresholds* t
   const bool early = g->alpha < 0.5;
   double run = (early ? 1 - g->alpha : g->alpha) * g->length;
   double drop = g->height - (early ? g->end_y : g->start_y);
-  return drop < std::tan(threshold(t, "angle_rule_deg") * 3.14159265358979323846 / 180) * run;
+  return drop < std::tan(threshold(t, "angle_rule_deg") * std::numbers::pi / 180) * run;
 }
 // A step's arc, or a lopsided step whose tokens all came out straight (a tremor's wobble breaks
 // up a tip-toe's curves into a steep rise and flat strokes: "ehh", "ghh").

@@ -2,7 +2,8 @@
 // the preset mech-bot with its own programs (vocabularies/mechbot/programs) beside the human program
 // whose drawing the gait took, played by the same body: the spring jump crouches deep before it
 // springs, the quake stomp shakes the frame after the slam, the march settles into each step, the
-// skitter stays low, the thruster hop leaves and lands on both feet at once.
+// skitter stays low, the thruster hop leaves and lands on both feet at once; drawn backward, the
+// gaits that travel lean back.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -28,12 +29,12 @@ struct Track {
   double hip(size_t i) const { return joints[i][size_t(JointId::hip)].y; }
 };
 
-Track play(const std::string& recipe_type, const std::string& program) {
+Track play(const std::string& recipe_type, const std::string& program, bool backward = false) {
   Track track;
   const double scale = track.skeleton.leg_length / 0.84;
   const double com = center_of_mass(track.skeleton, reference_pose(track.skeleton)).y;
   for (const MotionRecipe& recipe : motion_recipes())
-    if (recipe.type == recipe_type) track.motion = motion_from(recipe, 0.2, 1.0, scale, false, com);
+    if (recipe.type == recipe_type) track.motion = motion_from(recipe, 0.2, 1.0, scale, backward, com);
   EXPECT_EQ(track.motion.type, recipe_type) << "no recipe";
   track.motion.type = track.motion.program = program;
   SynthesisOptions options;
@@ -163,6 +164,30 @@ TEST(MechbotGaitShapes, TheThrusterHopLeavesAndLandsOnBothFeet) {
   EXPECT_LE(std::abs(down[0] - down[1]), 1.0 / 60) << "both feet land together";
   EXPECT_TRUE(hop_down[0] < 0 || hop_down[1] < 0 || std::abs(hop_down[0] - hop_down[1]) > 0.1)
       << "the human's hop lands on one foot first";
+}
+
+// The body's lean at sample i: the neck ahead of the hip (towards +x), in metres.
+double lean(const Track& track, size_t i) {
+  return track.joints[i][size_t(JointId::neck)].x - track.joints[i][size_t(JointId::hip)].x;
+}
+
+// The gaits that travel lean into their travel (the character still faces +x): drawn backward they
+// play their programs' `backward` keys and lean back, as the human's walks and jumps do, instead of
+// stepping or taking off backwards bent forwards. Compared where the forward gait leans most before
+// the drawn apex (in its push, dip or flick; a landing keeps its nod whichever way it travels).
+TEST(MechbotGaitShapes, TheTravellingGaitsDrawnBackwardLeanBack) {
+  for (const char* gait : {"march", "skitter", "thruster_hop"}) {
+    const Track forward = play(gait, gait), backward = play(gait, gait, true);
+    ASSERT_FALSE(forward.t.empty() || backward.t.empty()) << gait;
+    ASSERT_LT(backward.motion.end.x, backward.motion.start.x) << gait << " travels backward";
+    size_t most = 0;
+    for (size_t i = 0; i < forward.t.size() && forward.t[i] <= forward.motion.t_apex - forward.motion.t0; ++i)
+      if (lean(forward, i) > lean(forward, most)) most = i;
+    std::printf("%s at %.2f s: lean forward %.3f m, backward %.3f m\n", gait, forward.t[most], lean(forward, most),
+                lean(backward, most));
+    EXPECT_GT(lean(forward, most), 0.02) << gait;
+    EXPECT_LT(lean(backward, most), -0.02) << gait;
+  }
 }
 
 }  // namespace

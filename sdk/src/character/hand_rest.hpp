@@ -26,7 +26,7 @@ inline bool hand_rests_on_body(const LinkAxes& torso, const LinkAxes& lower_arm,
   const bool elbow_clear = along < torso.major_min || along > torso.major_max || across < torso.minor_min ||
                            across > torso.minor_max;
   const double crossing_deg =
-      std::acos(std::min(1.0, std::abs(glm::dot(lower_arm.major, torso.major)))) * 180 / 3.14159265358979323846;
+      std::acos(std::min(1.0, std::abs(glm::dot(lower_arm.major, torso.major)))) * 180 / kPi;
   if (!elbow_clear && crossing_deg < thresholds.hand_rest_angle_deg) return false;
   if (glm::length(hand - elbow) < 0.5 * lower_arm.length()) return false;
   auto from_neck = [&](Vec2 p) { return std::abs(glm::dot(p - neck, torso.major)); };
