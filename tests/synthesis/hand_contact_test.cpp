@@ -1,6 +1,7 @@
-// Planted hands (a program's "hands": "planted" stages), on a handspring that plants them: the
-// hands are on the ground and do not slip while the body turns over them, at every drawing speed,
-// and reach the ground and leave it again; a character without arms plays the same program.
+// Planted hands (a program's "hands": "planted" stages), on the bundled handspring, which plants
+// them at the dip of the drawn m: the hands are on the ground and do not slip while the body turns
+// over them, at every drawing speed, and reach the ground and leave it again; a character without
+// arms plays the same program.
 #include <doodle/synthesis.hpp>
 #include <gtest/gtest.h>
 
@@ -18,39 +19,6 @@ namespace {
 constexpr double kStep = 1.0 / 500;
 constexpr double kHandOnGround = 0.01;  // metres: a planted wrist's distance from the ground
 constexpr double kHandSlip = 0.01;      // metres: how far a planted wrist may move along it
-
-// The bundled handspring with its hands planted at the dip of the drawn m, the top of its turn
-// (reach and vault): the machinery's test program. The bundled program does not plant them yet:
-// drawn quickly its arms whip past the motion quality bounds (docs/synthesis.md, Known limits).
-nlohmann::json programs_with_planted_hands() {
-  nlohmann::json programs = human_programs();
-  programs["front_handspring"] = nlohmann::json::parse(R"({
-  "summary": "The front handspring with its hands planted at the dip of the drawn m, the top of the turn: the body vaults over them.",
-  "feet": {"swing": {"to": "end", "lift": 0.12}, "stance": {"to": "end", "lift": 0.12}},
-  "flight": {"min_apex_rise": 0.3},
-  "rotation": {"turns": 1, "direction": "front"},
-  "backward": {"push": {"pitch": 5}, "rise": {"pitch": -8}, "reach": {"pitch": -8}, "vault": {"pitch": -6}, "fall": {"pitch": -4}},
-  "stages": [
-    {"name": "crouch", "duration": 0.3, "of": "ascent", "optional": true, "contact": "planted",
-     "key": {"hip_height": 0.74, "pitch": 35, "waist": 12, "neck": -10, "shoulder": 170, "elbow": 0}},
-    {"name": "push", "duration": 0.25, "of": "ascent", "contact": "planted",
-     "key": {"hip_height": 1.05, "pitch": 30, "heel": 35, "shoulder": 175, "elbow": 0}},
-    {"name": "rise", "duration": 0.35, "of": "ascent", "root": "flight", "contact": "air",
-     "key": {"pitch": 0, "waist": -15, "upper_back": -5, "hip": -20, "knee": 5, "ankle": -30, "shoulder": 175, "elbow": 0}},
-    {"name": "reach", "duration": 0.1, "of": "ascent", "root": "flight", "contact": "air", "hands": "planted",
-     "key": {"pitch": 0, "waist": -8, "upper_back": -5, "neck": 10, "hip": 5, "knee": 5, "ankle": -30, "shoulder": 178, "elbow": 0}},
-    {"name": "vault", "duration": 0.1, "of": "descent", "root": "flight", "contact": "air", "hands": "planted",
-     "key": {"pitch": 0, "waist": -12, "upper_back": -5, "neck": 5, "hip": 15, "knee": 15, "ankle": -20, "shoulder": 175, "elbow": 0}},
-    {"name": "fall", "duration": 0.35, "of": "descent", "root": "flight", "contact": "air",
-     "key": {"hip_height": 0.85, "pitch": 0, "waist": -15, "upper_back": -5, "hip": 25, "knee": 30, "ankle": -10, "shoulder": 170, "elbow": 5}},
-    {"name": "land", "absorb": 1.0, "duration": 0.3, "of": "descent", "contact": "planted",
-     "key": {"hip_height": 0.7, "pitch": 28, "waist": 12, "neck": -12, "shoulder": 160, "elbow": 5}},
-    {"name": "recover", "duration": 0.25, "of": "descent", "contact": "planted",
-     "key": {"hip_height": 0.95, "pitch": 6, "shoulder": 10, "elbow": 15}}
-  ]
-})");
-  return programs;
-}
 
 MotionRecipe handspring_recipe() {
   for (const MotionRecipe& recipe : motion_recipes())
@@ -109,14 +77,11 @@ TEST(HandContact, AHandspringPlantsItsHandsOnTheGroundWithoutSlipAtEverySpeed) {
       recipe.duration *= factor;
       const Motion handspring = motion_from(recipe, 0.2, 1.0, 1.0, backward);
       SCOPED_TRACE(std::to_string(recipe.duration) + " s" + (backward ? " backward" : ""));
-      auto animation = synthesize(human, std::vector<Motion>{handspring}, programs_with_planted_hands());
+      auto animation = synthesize(human, std::vector<Motion>{handspring}, human_programs());
       ASSERT_TRUE(animation.ok()) << animation.error().text();
       const HandFigures f = measure_hands(*animation);
-      auto bundled = synthesize(human, std::vector<Motion>{handspring}, human_programs());
-      ASSERT_TRUE(bundled.ok()) << bundled.error().text();
-      std::printf("handspring %.2f s %-8s: largest joint move a frame %.2f m (the bundled program's, hands free: %.2f m)\n",
-                  recipe.duration, backward ? "backward" : "forward", largest_frame_move(*animation),
-                  largest_frame_move(*bundled));
+      std::printf("handspring %.2f s %-8s: largest joint move a frame %.2f m\n", recipe.duration,
+                  backward ? "backward" : "forward", largest_frame_move(*animation));
       std::printf("handspring %.2f s %-8s: hands planted %.3f s, wrist height %.1f..%.1f mm, slip %.1f mm, body turns %.0f deg over them\n",
                   recipe.duration, backward ? "backward" : "forward", f.planted_samples * kStep, f.lowest * 1000,
                   f.highest * 1000, f.slip * 1000, f.turn_in_contact);
@@ -138,7 +103,7 @@ TEST(HandContact, AHandspringPlantsItsHandsOnTheGroundWithoutSlipAtEverySpeed) {
 TEST(HandContact, TheHandsReachTheGroundAndLeaveItAgain) {
   const Skeleton human = make_preset_human();
   const Motion handspring = motion_from(handspring_recipe(), 0.2, 1.0, 1.0);
-  auto animation = synthesize(human, std::vector<Motion>{handspring}, programs_with_planted_hands());
+  auto animation = synthesize(human, std::vector<Motion>{handspring}, human_programs());
   ASSERT_TRUE(animation.ok()) << animation.error().text();
   double first = -1, last = -1;
   for (double t = 0; t <= animation->duration(); t += kStep)
@@ -158,7 +123,7 @@ TEST(HandContact, TheHandsReachTheGroundAndLeaveItAgain) {
 TEST(HandContact, ACharacterWithoutArmsPlaysTheProgramWithNoHandsPlanted) {
   const Skeleton mechbot = make_preset_mechbot();
   const Motion handspring = motion_from(handspring_recipe(), 0.2, 1.0, mechbot.leg_length / 0.84);
-  auto animation = synthesize(mechbot, std::vector<Motion>{handspring}, programs_with_planted_hands());
+  auto animation = synthesize(mechbot, std::vector<Motion>{handspring}, human_programs());
   ASSERT_TRUE(animation.ok()) << animation.error().text();
   for (double t = 0; t <= animation->duration(); t += 0.01) EXPECT_FALSE(animation->hands_planted(t));
   const auto frames = bake(*animation, 60);

@@ -2,7 +2,8 @@
 // and backward, drawn quick, normal and slow) and on mixed sequences, for the preset human, the
 // mech-bot and characters of unusual proportions: planted feet do not slide, feet stay out of the
 // ground, land where the gesture ends, the COM apex matches the drawn height, each motion lasts as
-// long as its drawing, and no limb whips from one 60 fps frame to the next.
+// long as its drawing, no limb whips from one 60 fps frame to the next, and the handspring plants
+// its hands on the ground without slip (characters with arms).
 // Prints one row of figures per motion: build/bin/synthesis_tests --gtest_filter='*MotionQuality*'
 // and the worst limb move per frame by motion and speed (docs/synthesis.md's table):
 // build/bin/synthesis_tests --gtest_filter='MotionQualityTable.*'
@@ -74,7 +75,13 @@ struct Figures {
   double speed = 0;        // m/s, fastest joint (beyond the flip's turn), sampled at 500 Hz
   JointId fastest = JointId::hip;
   double fastest_at = 0;   // seconds into the motion
+  double hands_planted = 0;    // seconds both hands are planted (Animation::hands_planted)
+  double hand_height = 0;      // metres, the farthest a planted wrist is from the ground
+  double hand_slip = 0;        // metres, the farthest a planted wrist moves from where it was planted
 };
+// A planted hand is on the ground and stays where it was put (docs/synthesis.md, "Planted hands").
+constexpr double kHandOnGround = 0.01;  // metres
+constexpr double kHandSlip = 0.01;      // metres
 
 const JointId kFootJoints[] = {JointId::right_ankle, JointId::right_ball, JointId::right_toe,
                                JointId::left_ankle,  JointId::left_ball,  JointId::left_toe};
@@ -122,8 +129,10 @@ std::vector<Figures> measure(const Skeleton& skeleton, const Animation& animatio
   std::array<Vec2, size_t(JointId::count)> joints, previous;
   Vec2 com{0, 0}, previous_com{0, 0};
   double previous_turn = 0;
-  std::array<Vec2, 2> anchor{};
+  std::array<Vec2, 2> anchor{}, hand_anchor{};
   std::array<bool, 2> was_planted{false, false};
+  bool hands_were_planted = false;
+  const JointId wrists[2] = {JointId::right_wrist, JointId::left_wrist};
   std::vector<double> first_seen(motions.size(), -1), last_seen(motions.size(), -1), top_com(motions.size(), -1e9);
   const double duration = animation.duration();
   const size_t steps = size_t(std::ceil(duration / kStep));
@@ -147,6 +156,17 @@ std::vector<Figures> measure(const Skeleton& skeleton, const Animation& animatio
       if (planted && f) f->slide = std::max(f->slide, glm::length(ball - anchor[size_t(leg)]));
       was_planted[size_t(leg)] = planted;
     }
+    const bool hands_planted = animation.hands_planted(t);
+    for (int side = 0; side < 2 && hands_planted; ++side) {
+      const Vec2 wrist = joints[size_t(wrists[side])];
+      if (!hands_were_planted) hand_anchor[size_t(side)] = wrist;
+      if (f) {
+        f->hand_height = std::max(f->hand_height, std::abs(wrist.y));
+        f->hand_slip = std::max(f->hand_slip, glm::length(wrist - hand_anchor[size_t(side)]));
+      }
+    }
+    if (hands_planted && f) f->hands_planted += kStep;
+    hands_were_planted = hands_planted;
     if (f) {
       for (JointId id : joints_baked) {
         size_t j = size_t(id);
@@ -208,6 +228,10 @@ void print_row(const std::string& character, const char* speed, const Motion& m,
 }
 
 double size_scale(const Skeleton& skeleton) { return skeleton.height / kPresetHeight; }
+bool has_arms(const Skeleton& skeleton) {
+  const std::vector<JointId> joints = baked_joint_ids(skeleton);
+  return std::find(joints.begin(), joints.end(), JointId::right_wrist) != joints.end();
+}
 double limb_bound(const Skeleton& skeleton, const Motion& m) {
   return (kFlightTypes.count(m.type) ? kFlightLimbMovePerFrame : kLimbMovePerFrame) * size_scale(skeleton);
 }
@@ -226,6 +250,11 @@ void check(const std::string& character, const Skeleton& skeleton, const char* s
     EXPECT_LT(f.apex_error, 0.10) << "the COM apex misses the drawn height";
   }
   EXPECT_LE(f.duration_error, kFrame + 1e-9) << "the motion does not last as long as its drawing";
+  if (m.type == "front_handspring" && has_arms(skeleton)) {
+    EXPECT_GT(f.hands_planted, 0.0) << "the handspring's hands are never planted";
+  }
+  EXPECT_LT(f.hand_height, kHandOnGround) << "a planted hand is off the ground";
+  EXPECT_LT(f.hand_slip, kHandSlip) << "a planted hand slips";
   EXPECT_LT(f.speed, 60.0) << "a joint pops (moves faster than 60 m/s beyond the flip's turn)";
   EXPECT_LE(f.limb_move, limb_bound(skeleton, m))
       << "a limb whips: " << to_string(f.limb_joint) << " moves " << f.limb_move << " m (beyond the flip's turn) between two 60 fps frames, "

@@ -17,6 +17,23 @@ double smoothstep(double u) {
 
 double wrap_angle(double a) { return std::remainder(a, 2 * kPi); }
 
+// The share of a steady spin's turn made by u (0..1 of the flight), its rate rising linearly from
+// 0 over [0, a] and falling to 0 over [1 - b, 1]: the whole, at u = 1, is 1 - (a + b) / 2.
+double eased_turn(double u, double a, double b) {
+  return u < a       ? 0.5 * u * u / a
+         : u > 1 - b ? 1 - 0.5 * (a + b) - 0.5 * (1 - u) * (1 - u) / b
+                     : 0.5 * a + (u - a);
+}
+
+// Of a spin over [0, span] whose rate rises linearly from 0 over [0, a] and then holds: the
+// share made by u.
+double ramped_share(double u, double a, double span) {
+  if (span <= 1e-12) return 1;
+  a = std::min(a, span);
+  auto made = [a](double v) { return v < a ? 0.5 * v * v / a : v - 0.5 * a; };
+  return made(std::clamp(u, 0.0, span)) / made(span);
+}
+
 // Smooth minimum (never above either): keeps the knees off the singular straight-leg point,
 // where IK would whip them round.
 double smooth_min(double a, double b, double width) {
@@ -104,12 +121,46 @@ void solve_arms(const Rig& rig, const HandContact& contact, double t, double wei
   }
 }
 
+// The arms letting go of the ground at the end of a vault: as they left it, turned on with the
+// body since (turned, radians clockwise), blended into the keyframed (free) arms by the weight.
+void let_go(const Rig& rig, const HandContact& contact, double turned, double weight, const std::array<double, 4>& free,
+            BoneAngles& angles) {
+  for (int side = 0; side < 2; ++side) {
+    const ArmBones& arm = rig.arms[size_t(side)];
+    const size_t u = size_t(2 * side), l = u + 1;
+    angles[size_t(arm.upper)] = free[u] + wrap_angle(contact.arms_leaving[u] - turned - free[u]) * weight;
+    angles[size_t(arm.lower)] = free[l] + wrap_angle(contact.arms_leaving[l] - turned - free[l]) * weight;
+  }
+}
+
+// A point on the straight line from a to b, u in [0, 1].
+Vec2 lerp(Vec2 a, Vec2 b, double u) { return a + (b - a) * std::clamp(u, 0.0, 1.0); }
+
 std::array<double, 4> arm_angles(const Rig& rig, const BoneAngles& angles) {
   return {angles[size_t(rig.arms[0].upper)], angles[size_t(rig.arms[0].lower)], angles[size_t(rig.arms[1].upper)],
           angles[size_t(rig.arms[1].lower)]};
 }
 
 }  // namespace
+
+Vec2 vault_shift(const Rig& rig, const HandContact& contact, Vec2 hip, const BoneAngles& angles) {
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, hip, angles, starts, ends);
+  const ArmBones& arm = rig.arms[0];
+  const Vec2 shoulder = starts[size_t(arm.upper)], along = ends[size_t(arm.lower)] - shoulder;
+  const double length = glm::length(along);
+  if (length <= 1e-9) return {0, 0};
+  const double reach = kHandReach * (rig.length[size_t(arm.upper)] + rig.length[size_t(arm.lower)]);
+  return contact.point[0] - along * (reach / length) - shoulder;
+}
+
+Vec2 flight_com(const FlightSpan& flight, double t) {
+  if (!flight.vaults) return flight.com.position(t);
+  if (t <= flight.to_hands.t1) return flight.to_hands.position(t);
+  if (t >= flight.from_hands.t0) return flight.from_hands.position(t);
+  const double span = flight.from_hands.t0 - flight.to_hands.t1;
+  return lerp(flight.to_hands.end, flight.from_hands.start, span > 1e-9 ? (t - flight.to_hands.t1) / span : 1.0);
+}
 
 const HandContact* hand_contact(const Data& data, double t, double& weight) {
   weight = 0;
@@ -188,12 +239,18 @@ double flight_turn(const FlightSpan& flight, double t) {
   if (length <= 1e-9) return flight.turn_base + flight.turn_delta;
   double a = std::clamp(flight.blend_out / length, 1e-6, 0.5), b = std::clamp(flight.blend_in / length, 1e-6, 0.5);
   double u = std::clamp((t - flight.t0) / length, 0.0, 1.0);
-  // Rate 0 at both ends rising linearly to a plateau over [a, 1 - b]: area a/2 + (1 - a - b) + b/2.
-  double area = 1 - 0.5 * (a + b);
-  double turned = u < a       ? 0.5 * u * u / a
-                  : u > 1 - b ? area - 0.5 * (1 - u) * (1 - u) / b
-                              : 0.5 * a + (u - a);
-  return flight.turn_base + flight.turn_delta * turned / area;
+  if (flight.hands_t1 > flight.hands_t0) {
+    // Steadily over the hands, [h0, h1]; before and after, it spins up from take-off to the
+    // hands and down from them to touch-down.
+    const double h0 = std::clamp((flight.hands_t0 - flight.t0) / length, 0.0, 1.0);
+    const double h1 = std::clamp((flight.hands_t1 - flight.t0) / length, h0, 1.0);
+    const double before = flight.share_at_hands, after = flight.share_off_hands;
+    const double share = u <= h0   ? before * ramped_share(u, a, h0)
+                         : u >= h1 ? 1 - (1 - after) * ramped_share(1 - u, b, 1 - h1)
+                                   : before + (after - before) * (u - h0) / std::max(h1 - h0, 1e-12);
+    return flight.turn_base + flight.turn_delta * share;
+  }
+  return flight.turn_base + flight.turn_delta * eased_turn(u, a, b) / eased_turn(1, a, b);
 }
 
 Vec2 stance_root(const Data& data, const Segment& segment, double t, const Channels& ch, const FootSample (&feet)[2],
@@ -221,7 +278,7 @@ Vec2 free_com_offset(const Data& data, double t, double turn_deg) {
 }
 
 Vec2 flight_root(const Data& data, const FlightSpan& flight, double t) {
-  return flight.com.position(t) - free_com_offset(data, t, flight_turn(flight, t));
+  return flight_com(flight, t) - free_com_offset(data, t, flight_turn(flight, t));
 }
 
 void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
@@ -242,7 +299,7 @@ void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
     if (hands && hands_weight > 0) solve_arms(rig, *hands, t, hands_weight, hip, arm_angles(rig, angles), angles);
     return;
   }
-  hip = flight->com.position(t) - com_offset(rig, angles);
+  hip = flight_com(*flight, t) - com_offset(rig, angles);
   // Feet leave their take-off spots and reach their landing spots: blend the keyframed (free) feet
   // with their ground paths near both ends of the flight.
   double free = smoothstep((t - flight->t0) / std::max(flight->blend_out, 1e-9)) *
@@ -273,16 +330,24 @@ void evaluate(const Data& data, double t, Vec2& hip, BoneAngles& angles) {
     }
   }
   std::array<double, 4> free_arms{};
+  const bool letting_go = hands && hands->vault && t > hands->t1;
   if (hands && hands_weight > 0) {
     free_arms = arm_angles(rig, angles);
-    hip += shift_to_hands(rig, *hands, hands_weight, hip, angles);
-    solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
+    // A vaulting flight's arcs lead to and from the support on their own; on the hands the body
+    // turns over them. Otherwise the body dips from its one arc to its hands.
+    if (!flight->vaults) hip += shift_to_hands(rig, *hands, hands_weight, hip, angles);
+    else if (hands_weight >= 1) hip += vault_shift(rig, *hands, hip, angles);
+    if (letting_go) let_go(rig, *hands, (turn - hands->turn_at_t1) * kDeg, hands_weight, free_arms, angles);
+    else solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
   }
-  // Ground guard: whatever reaches below the ground lifts the body (short legs, long torsos).
-  double clearance = lowest_clearance(rig, hip, angles);
+  // Ground guard: whatever reaches below the ground lifts the body (short legs, long torsos),
+  // except on the hands of a vault, which hold it (a head longer than the arms touches the ground).
+  const bool on_hands = hands && flight->vaults && hands_weight >= 1;
+  double clearance = on_hands ? 0 : lowest_clearance(rig, hip, angles);
   if (clearance < 0) hip.y -= clearance;
   // Lifted off the ground by the feet still leaving it, the arms reach down the rest of the way.
-  if (hands && hands_weight > 0 && clearance < 0) solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
+  if (hands && hands_weight > 0 && clearance < 0 && !letting_go)
+    solve_arms(rig, *hands, t, hands_weight, hip, free_arms, angles);
 }
 
 }  // namespace doodle::synthesis

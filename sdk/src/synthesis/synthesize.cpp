@@ -232,8 +232,26 @@ Vec2 raw_stance_root(const Data& data, const Segment& segment, double t) {
   return stance_root(data, segment, t, ch, feet, false);
 }
 
-// Fixes each hand contact's points on the ground below the wrists of the pose at its start, as
-// it would be without the contact (needs the flights fitted: the pose in flight depends on them).
+// The COM's highest point a flight is fitted for, and what its motion's playback says of it.
+void set_flight_fit(Data& data, FlightSpan& flight, const BallisticFit& fit) {
+  flight.top = fit.apex_height;
+  if (flight.motion < 0) return;
+  MotionPlayback& playback = data.playback[size_t(flight.motion)];
+  playback.implied_gravity = fit.implied_gravity;
+  playback.gravity = fit.gravity;
+  playback.apex_height = fit.apex_height;
+}
+
+// The flight a hand contact lies wholly inside, or nullptr.
+FlightSpan* flight_around(Data& data, const HandContact& contact) {
+  for (FlightSpan& flight : data.flights)
+    if (contact.t0 > flight.t0 && contact.t1 < flight.t1) return &flight;
+  return nullptr;
+}
+
+// Records each hand contact's keyframed arms at its start and end, and fixes the points of those
+// not in a vaulting flight on the ground below the wrists of the pose at its start, as it would
+// be without the contact (needs the flights fitted: the pose in flight depends on them).
 void fix_hand_points(Data& data) {
   const Rig& rig = data.rig;
   std::vector<HandContact> contacts = std::move(data.hands);
@@ -252,6 +270,8 @@ void fix_hand_points(Data& data) {
     arms(contact.arms_at_t1);
     evaluate(data, contact.t0, hip, angles);
     arms(contact.arms_at_t0);
+    const FlightSpan* flight = flight_around(data, contact);
+    if (flight && flight->vaults) continue;
     std::array<Vec2, kMaxBones> starts, ends;
     forward_kinematics(rig, hip, angles, starts, ends);
     for (int side = 0; side < 2; ++side) contact.point[size_t(side)] = {ends[size_t(rig.arms[size_t(side)].lower)].x, 0};
@@ -259,19 +279,97 @@ void fix_hand_points(Data& data) {
   data.hands = std::move(contacts);
 }
 
-// Hands planted in mid-flight pull the body down to them (the dip of the drawn m): each such
-// flight's arc is raised until the COM's highest point, on the humps either side, is the height
-// it was fitted for. Each pass closes most of what is left (the dip deepens as the arc rises);
-// the COM is sampled finely enough to find the humps' tops within a millimetre or so.
+// Of a unit vector: how far down an arm must point at the start and the end of a vault for the
+// body to turn over it (sin 30 degrees below the horizontal); an arm reaching out sideways would
+// put the body on the ground, and such a contact dips from the one arc instead.
+constexpr double kVaultArmDrop = 0.5;
+
+// The right shoulder and the unit direction from it to the wrist in a pose, or false where that
+// arm does not point down at the ground (both hands go down at one point: the 2D rig).
+bool arm_down(const Rig& rig, Vec2 hip, const BoneAngles& angles, Vec2& shoulder, Vec2& along) {
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, hip, angles, starts, ends);
+  const ArmBones& arm = rig.arms[0];
+  shoulder = starts[size_t(arm.upper)];
+  const Vec2 d = ends[size_t(arm.lower)] - shoulder;
+  const double length = glm::length(d);
+  along = length > 1e-9 ? d / length : Vec2{0, -1};
+  return along.y <= -kVaultArmDrop;
+}
+
+// Splits a flight at a hand contact inside it (data.hands empty meanwhile) into two arcs meeting
+// at the hands' support, the drawn m's humps: the first from take-off to where the body, posed as
+// at the contact's start, has its COM at the arc's x then and its arms at their supporting reach
+// from the ground (the hands' points), the second from where it is, posed as at the contact's
+// end and turned over those points, to touch-down. Each hump reaches the flight's height as far
+// as the gravity range allows; the higher one's figures are the motion's playback. False, and
+// the flight left as it was, where the arms do not point down at both ends of the contact.
+bool split_at_hands(Data& data, FlightSpan& flight, HandContact& contact, const MotionLimits& limits) {
+  const Rig& rig = data.rig;
+  const double reach = kHandReach * (rig.length[size_t(rig.arms[0].upper)] + rig.length[size_t(rig.arms[0].lower)]);
+  Vec2 hip;
+  BoneAngles angles;
+  Vec2 shoulder, along;
+  evaluate(data, contact.t0, hip, angles);
+  if (!arm_down(rig, hip, angles, shoulder, along)) return false;
+  const Vec2 com = hip + com_offset(rig, angles);
+  const Vec2 shift{flight.com.position(contact.t0).x - com.x, -(shoulder.y + reach * along.y)};
+  HandContact placed = contact;
+  placed.point[0] = placed.point[1] = {shoulder.x + shift.x + reach * along.x, 0};
+  const Vec2 support_in = com + shift;
+  evaluate(data, contact.t1, hip, angles);
+  if (!arm_down(rig, hip, angles, shoulder, along)) return false;
+  const Vec2 support_out = hip + com_offset(rig, angles) + vault_shift(rig, placed, hip, angles);
+  const ComFlight& whole = flight.com;
+  const double apex = std::max(flight.wanted_apex, std::max(whole.start.y, whole.end.y) + flight.min_rise);
+  auto hump = [&](Vec2 from, double t0, Vec2 to, double t1, BallisticFit& fit) {
+    fit = fit_ballistic(from.y, to.y, apex, t1 - t0, limits.gravity_min, limits.gravity_max);
+    return fit_com_flight(from, t0, fit.apex_height, t0 + fit.t_apex, to, t1);
+  };
+  BallisticFit first, second;
+  flight.to_hands = hump(whole.start, flight.t0, support_in, contact.t0, first);
+  flight.from_hands = hump(support_out, contact.t1, whole.end, flight.t1, second);
+  flight.vaults = true;
+  contact.vault = true;
+  contact.point = placed.point;
+  set_flight_fit(data, flight, first.apex_height >= second.apex_height ? first : second);
+  return true;
+}
+
+// Hands planted in mid-flight: the flight is split at them (split_at_hands). Where it cannot be,
+// the hands pull the body down from its one arc (the dip of the drawn m): such a flight's arc is
+// raised until the COM's highest point, on the humps either side, is the height it was fitted
+// for. Each pass closes most of what is left (the dip deepens as the arc rises); the COM is
+// sampled finely enough to find the humps' tops within a millimetre or so.
 constexpr int kHandDipPasses = 8;
 constexpr int kHandDipSamples = 96;
-void place_hands(Data& data) {
+void place_hands(Data& data, const MotionLimits& limits) {
+  const Rig& rig = data.rig;
+  std::vector<HandContact> contacts = std::move(data.hands);
+  data.hands.clear();
+  if (rig.arms[0].upper < 0 || rig.arms[1].upper < 0) return;  // no arms: no hands to plant
+  for (HandContact& contact : contacts)
+    if (FlightSpan* flight = flight_around(data, contact); flight && !flight->vaults)
+      split_at_hands(data, *flight, contact, limits);
+  data.hands = std::move(contacts);
   fix_hand_points(data);
+  for (HandContact& contact : data.hands) {
+    if (!contact.vault) continue;
+    Vec2 hip;
+    BoneAngles angles;
+    evaluate(data, contact.t1, hip, angles);
+    for (int side = 0; side < 2; ++side) {
+      contact.arms_leaving[size_t(2 * side)] = angles[size_t(rig.arms[size_t(side)].upper)];
+      contact.arms_leaving[size_t(2 * side + 1)] = angles[size_t(rig.arms[size_t(side)].lower)];
+    }
+    contact.turn_at_t1 = flight_turn(*flight_around(data, contact), contact.t1);
+  }
   for (int pass = 0; pass < kHandDipPasses && !data.hands.empty(); ++pass) {
+    bool refitted = false;
     for (FlightSpan& flight : data.flights) {
       bool dips = false;
       for (const HandContact& contact : data.hands) dips |= contact.t0 < flight.t1 && contact.t1 > flight.t0;
-      if (!dips) continue;
+      if (!dips || flight.vaults) continue;
       double top = -1e9;
       for (int i = 0; i <= kHandDipSamples; ++i) {
         Vec2 hip;
@@ -281,9 +379,50 @@ void place_hands(Data& data) {
       }
       const ComFlight& com = flight.com;
       flight.com = fit_com_flight(com.start, com.t0, com.apex_height + (flight.top - top), com.t_apex, com.end, com.t1);
+      refitted = true;
     }
+    if (!refitted) break;
     fix_hand_points(data);
   }
+}
+
+// The world angle (radians) from the right shoulder to the wrist of the keyframed pose at t,
+// the body not turned.
+double arm_heading(const Data& data, double t) {
+  const Rig& rig = data.rig;
+  Channels ch;
+  sample_channels(data, t, ch);
+  BoneAngles angles;
+  keyframe_angles(rig, ch, ch[kPitch], angles);
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, {0, 0}, angles, starts, ends);
+  const Vec2 arm = ends[size_t(rig.arms[0].lower)] - starts[size_t(rig.arms[0].upper)];
+  return std::atan2(arm.y, arm.x);
+}
+
+// Of a flight's turn: the least made before the hands reach the ground and the most by the time
+// they leave it, whatever the arms' keys (a turn that a program's keys would put mostly on the
+// hands pivots the body too fast over them).
+constexpr double kLeastShareAtHands = 0.25, kMostShareOffHands = 0.75;
+
+// Times a flight's turn to a hand contact inside it: the body turned so that its arms point
+// kHandsArmAngle from straight down, ahead in the sense of the turn as the hands reach the
+// ground and behind as they leave it.
+void time_turn_to_hands(const Data& data, FlightSpan& flight, const HandContact& contact) {
+  if (std::abs(flight.turn_delta) < 1e-9) return;
+  const double sense = flight.turn_delta > 0 ? 1 : -1;  // clockwise: the world angle falls
+  auto share_at = [&](double t, double arm_deg) {
+    // Turned by turn (clockwise degrees) the arm points at heading - turn: solve for the turn
+    // nearest half the flight's, as a share of the flight's turn.
+    const double wanted = -90 + sense * arm_deg;
+    const double turn = arm_heading(data, t) / kDeg - wanted;
+    const double half = 0.5 * flight.turn_delta;
+    return (half + std::remainder(turn - half, 360.0)) / flight.turn_delta;
+  };
+  flight.hands_t0 = contact.t0;
+  flight.hands_t1 = contact.t1;
+  flight.share_at_hands = std::clamp(share_at(contact.t0, kHandsArmAngle), kLeastShareAtHands, 0.5);
+  flight.share_off_hands = std::clamp(share_at(contact.t1, -kHandsArmAngle), 0.5, kMostShareOffHands);
 }
 
 // Seconds the feet need at the limb speed limit to go between their ground spots at ground_t and
@@ -312,6 +451,9 @@ double feet_blend_time(const Data& data, const FlightSpan& flight, double ground
 // Fits each flight to the stance poses it leaves and lands in, then sets the take-off and landing
 // modifiers that make the hip's velocity continuous across both ends.
 void fit_flights(Data& data, const MotionLimits& limits) {
+  if (data.rig.arms[0].upper >= 0 && data.rig.arms[1].upper >= 0)
+    for (const HandContact& contact : data.hands)
+      if (FlightSpan* flight = flight_around(data, contact)) time_turn_to_hands(data, *flight, contact);
   for (size_t f = 0; f < data.flights.size(); ++f) {
     FlightSpan& flight = data.flights[f];
     size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
@@ -327,21 +469,19 @@ void fit_flights(Data& data, const MotionLimits& limits) {
     const BallisticFit fit = fit_ballistic(start.y, end.y, apex, flight.t1 - flight.t0, limits.gravity_min, limits.gravity_max);
     flight.t_apex = flight.t0 + fit.t_apex;
     flight.com = fit_com_flight(start, flight.t0, fit.apex_height, flight.t_apex, end, flight.t1);
-    flight.top = fit.apex_height;
-    if (flight.motion >= 0) {
-      MotionPlayback& playback = data.playback[size_t(flight.motion)];
-      playback.implied_gravity = fit.implied_gravity;
-      playback.gravity = fit.gravity;
-      playback.apex_height = fit.apex_height;
-    }
+    set_flight_fit(data, flight, fit);
     // The feet leave and reach the ground over the program's share of the flight, longer where
     // that is too short for them at the speed limit, but never so long that the legs do not reach
     // their keyframed pose in mid-flight.
     const double length = flight.t1 - flight.t0, nominal = flight.blend * length, longest = kLongestFeetBlend * length;
     flight.blend_out = std::clamp(feet_blend_time(data, flight, flight.t0, flight.t0 + nominal, limits), nominal, std::max(nominal, longest));
     flight.blend_in = std::clamp(feet_blend_time(data, flight, flight.t1, flight.t1 - nominal, limits), nominal, std::max(nominal, longest));
+    if (flight.hands_t1 > flight.hands_t0) {  // the feet are free while the hands are planted
+      flight.blend_out = std::min(flight.blend_out, flight.hands_t0 - flight.t0);
+      flight.blend_in = std::min(flight.blend_in, flight.t1 - flight.hands_t1);
+    }
   }
-  place_hands(data);
+  place_hands(data, limits);
   for (const FlightSpan& flight : data.flights) {
     size_t before = segment_index(data, flight.t0 - 1e-9), after = segment_index(data, flight.t1 + 1e-9);
     Segment& takeoff = data.segments[before];

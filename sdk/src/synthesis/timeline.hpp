@@ -47,6 +47,14 @@ struct FlightSpan {
   double blend = 0.3;                      // the program's flight.blend, a fraction of the flight
   double blend_out = 0, blend_in = 0;      // seconds over which the feet leave / reach the ground
   int motion = -1;
+  // Hands planted in mid-flight (a handspring's vault): the COM flies two arcs, the drawn m's
+  // humps, from take-off to the hands' support and from it to touch-down; in between the body
+  // turns over its straight arms (evaluate). com is then the single arc it was first fitted to.
+  bool vaults = false;
+  ComFlight to_hands, from_hands;
+  // The hands planted in it over [hands_t0, hands_t1]: the share of turn_delta made by then
+  // (flight_turn turns steadily over the hands, and spins up to and down from them in the air).
+  double hands_t0 = 0, hands_t1 = 0, share_at_hands = 0, share_off_hands = 0;
 };
 
 // Both hands on the ground over [t0, t1] (stages with "hands": "planted"), each wrist at its
@@ -57,12 +65,24 @@ struct HandContact {
   // The keyframed arms' world angles (upper and lower, right then left) at t0 and at t1: the arms
   // blend onto and off their IK solutions the way nearest to these, the same way all through.
   std::array<double, 4> arms_at_t0{}, arms_at_t1{};
+  // In a vaulting flight (FlightSpan::vaults): the arms as they leave the ground at t1 and the
+  // body's turn then. They let go with the body, turning with it, rather than point back at the
+  // points while it springs away (evaluate).
+  bool vault = false;
+  std::array<double, 4> arms_leaving{};
+  double turn_at_t1 = 0;
 };
 // Of the stage before and the stage after a hand contact: how much the hands take to reach the
 // ground and to leave it.
 constexpr double kHandsBlend = 0.8;
 // Of the arm's length: the straightest a supporting arm gets (kept off the singular straight arm).
 constexpr double kHandReach = 0.97;
+// Degrees: how far from straight down the arms point, in the sense of the turn, when the hands
+// reach the ground in a flight and when they leave it (flight_turn times the turn to suit). The
+// body then turns about twice this over its hands, a vault, not a handstand: pivoting on them its
+// COM moves at the turn rate times its distance from them (about 0.9 m), so the air's turn rate
+// on the hands would throw a quickly drawn handspring's body half a metre a frame.
+constexpr double kHandsArmAngle = 30;
 
 struct FootSample {
   Vec2 ball{0, 0};
@@ -114,6 +134,12 @@ Vec2 stance_root(const Data& data, const Segment& segment, double t, const Chann
 // Hip of a flight segment before the ground guard: COM on its parabolas minus the offset of the
 // keyframed pose's COM.
 Vec2 flight_root(const Data& data, const FlightSpan& flight, double t);
+// The COM of a flight at t: its arc, or the arc to or from the hands of one that vaults (between
+// them, the straight line from one to the other: the body's place there is set by its hands).
+Vec2 flight_com(const FlightSpan& flight, double t);
+// The hip's move that puts the shoulder the supporting arm's reach from its hand's point, along
+// the arm as the pose holds it: the body turns over its hands as one piece.
+Vec2 vault_shift(const Rig& rig, const HandContact& contact, Vec2 hip, const BoneAngles& angles);
 Vec2 free_com_offset(const Data& data, double t, double turn_deg);
 
 // Hands on the ground at t (the contact whose blend covers t, its weight 0..1: 1 in contact), or
