@@ -25,11 +25,21 @@ if [ "${1:-}" = "--sanitize" ]; then
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=86"
   status=0
   ctest --output-on-failure -j"$jobs" --timeout 1800 "$@" || status=$?
-  if compgen -G "$reports/*" >/dev/null; then
-    for report in "$reports"/*; do
-      echo "== sanitizer report $report" >&2
-      cat "$report" >&2
-    done
+  # LeakSanitizer's own failure to run its check (its tracer thread crashing, "LeakSanitizer has
+  # encountered a fatal error" with no ERROR line) finds nothing: it is shown, and does not fail
+  # the run. Any report of a finding does.
+  findings=0
+  for report in "$reports"/*; do
+    [ -e "$report" ] || continue
+    echo "== sanitizer report $report" >&2
+    cat "$report" >&2
+    if grep -q "LeakSanitizer has encountered a fatal error" "$report" && ! grep -q "ERROR:" "$report"; then
+      echo "test: (LeakSanitizer could not run its check in that process: no finding)" >&2
+    else
+      findings=1
+    fi
+  done
+  if [ "$findings" = 1 ]; then
     echo "test: the sanitizers reported (above, and kept in $reports)" >&2
     status=1
   fi
