@@ -133,6 +133,9 @@ void let_go(const Rig& rig, const HandContact& contact, double turned, double we
   }
 }
 
+// A point on the straight line from a to b, u in [0, 1].
+Vec2 lerp(Vec2 a, Vec2 b, double u) { return a + (b - a) * std::clamp(u, 0.0, 1.0); }
+
 std::array<double, 4> arm_angles(const Rig& rig, const BoneAngles& angles) {
   return {angles[size_t(rig.arms[0].upper)], angles[size_t(rig.arms[0].lower)], angles[size_t(rig.arms[1].upper)],
           angles[size_t(rig.arms[1].lower)]};
@@ -140,24 +143,15 @@ std::array<double, 4> arm_angles(const Rig& rig, const BoneAngles& angles) {
 
 }  // namespace
 
-bool right_arm(const Rig& rig, Vec2 hip, const BoneAngles& angles, Vec2& shoulder, Vec2& along) {
+Vec2 vault_shift(const Rig& rig, const HandContact& contact, Vec2 hip, const BoneAngles& angles) {
   std::array<Vec2, kMaxBones> starts, ends;
   forward_kinematics(rig, hip, angles, starts, ends);
   const ArmBones& arm = rig.arms[0];
-  shoulder = starts[size_t(arm.upper)];
-  const Vec2 d = ends[size_t(arm.lower)] - shoulder;
-  const double length = glm::length(d);
-  if (length <= 1e-9) return false;
-  along = d / length;
-  return true;
-}
-
-Vec2 vault_shift(const Rig& rig, const HandContact& contact, Vec2 hip, const BoneAngles& angles) {
-  Vec2 shoulder, along;
-  if (!right_arm(rig, hip, angles, shoulder, along)) return {0, 0};
-  const ArmBones& arm = rig.arms[0];
+  const Vec2 shoulder = starts[size_t(arm.upper)], along = ends[size_t(arm.lower)] - shoulder;
+  const double length = glm::length(along);
+  if (length <= 1e-9) return {0, 0};
   const double reach = kHandReach * (rig.length[size_t(arm.upper)] + rig.length[size_t(arm.lower)]);
-  return contact.point[0] - along * reach - shoulder;
+  return contact.point[0] - along * (reach / length) - shoulder;
 }
 
 Vec2 flight_com(const FlightSpan& flight, double t) {
@@ -165,8 +159,7 @@ Vec2 flight_com(const FlightSpan& flight, double t) {
   if (t <= flight.to_hands.t1) return flight.to_hands.position(t);
   if (t >= flight.from_hands.t0) return flight.from_hands.position(t);
   const double span = flight.from_hands.t0 - flight.to_hands.t1;
-  const double u = span > 1e-9 ? std::clamp((t - flight.to_hands.t1) / span, 0.0, 1.0) : 1.0;
-  return flight.to_hands.end + (flight.from_hands.start - flight.to_hands.end) * u;
+  return lerp(flight.to_hands.end, flight.from_hands.start, span > 1e-9 ? (t - flight.to_hands.t1) / span : 1.0);
 }
 
 const HandContact* hand_contact(const Data& data, double t, double& weight) {

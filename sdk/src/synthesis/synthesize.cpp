@@ -287,7 +287,13 @@ constexpr double kVaultArmDrop = 0.5;
 // The right shoulder and the unit direction from it to the wrist in a pose, or false where that
 // arm does not point down at the ground (both hands go down at one point: the 2D rig).
 bool arm_down(const Rig& rig, Vec2 hip, const BoneAngles& angles, Vec2& shoulder, Vec2& along) {
-  if (!right_arm(rig, hip, angles, shoulder, along)) along = {0, -1};
+  std::array<Vec2, kMaxBones> starts, ends;
+  forward_kinematics(rig, hip, angles, starts, ends);
+  const ArmBones& arm = rig.arms[0];
+  shoulder = starts[size_t(arm.upper)];
+  const Vec2 d = ends[size_t(arm.lower)] - shoulder;
+  const double length = glm::length(d);
+  along = length > 1e-9 ? d / length : Vec2{0, -1};
   return along.y <= -kVaultArmDrop;
 }
 

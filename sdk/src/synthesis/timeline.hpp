@@ -140,9 +140,6 @@ Vec2 flight_com(const FlightSpan& flight, double t);
 // The hip's move that puts the shoulder the supporting arm's reach from its hand's point, along
 // the arm as the pose holds it: the body turns over its hands as one piece.
 Vec2 vault_shift(const Rig& rig, const HandContact& contact, Vec2 hip, const BoneAngles& angles);
-// The right shoulder of a pose and the unit direction from it to the wrist; false where the arm
-// has no length (both hands go down at one point: the 2D rig).
-bool right_arm(const Rig& rig, Vec2 hip, const BoneAngles& angles, Vec2& shoulder, Vec2& along);
 Vec2 free_com_offset(const Data& data, double t, double turn_deg);
 
 // Hands on the ground at t (the contact whose blend covers t, its weight 0..1: 1 in contact), or
