@@ -45,6 +45,8 @@ set(DOODLE_INSTALL_CMAKE_DIR lib/cmake/doodle)     # find_package(doodle): doodl
 
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3.10 REQUIRED)
+# fast_float (header-only, Debian libfast-float-dev): the sketch reader's numbers.
+find_path(FAST_FLOAT_INCLUDE_DIR fast_float/fast_float.h REQUIRED)
 find_package(PkgConfig REQUIRED)
 set(OpenGL_GL_PREFERENCE GLVND)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)

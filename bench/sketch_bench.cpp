@@ -62,7 +62,7 @@ void BM_RecognizeJsonCommand(benchmark::State& state) {
   size_t points = 0, bytes = 0;
   for (auto _ : state) {
     auto sketch = doodle::read_sketch_file(path);
-    auto scene = doodle::load_scene(sketch.value());
+    auto scene = doodle::load_scene(std::move(sketch.value()));
     doodle::Recognition recognition = doodle::recognize(scene->motion, *scene->vocabulary, scene->thresholds);
     doodle::RecognitionJsonExtras extras;
     if (auto animation = doodle::animate_recognition(*scene, recognition)) doodle::add_playback_notes(extras, *animation);

@@ -3,7 +3,7 @@
 # Usage: scripts/setup.sh [extra cmake args...]   Environment: BUILD_DIR (default build).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-packages=(cmake g++ pkg-config ninja-build libglm-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+packages=(cmake g++ pkg-config ninja-build libglm-dev nlohmann-json3-dev libfast-float-dev libgtest-dev libbenchmark-dev
           libglfw3-dev libimgui-dev libtinygltf-dev libstb-dev libegl-dev libgles-dev
           libgl1-mesa-dev libssl-dev ffmpeg xvfb xdotool imagemagick clang-format)
 missing=()

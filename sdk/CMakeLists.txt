@@ -26,6 +26,7 @@ function(doodle_stage name)
 endfunction()
 
 doodle_stage(sketch DEPS glm::glm nlohmann_json::nlohmann_json)
+target_include_directories(doodle_sketch PRIVATE ${FAST_FLOAT_INCLUDE_DIR})
 doodle_stage(character DEPS doodle::sketch)
 doodle_stage(recognition DEPS doodle::sketch)
 doodle_stage(vocabulary DEPS doodle::recognition doodle::character doodle::scene OpenSSL::Crypto ${CMAKE_DL_LIBS})

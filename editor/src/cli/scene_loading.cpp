@@ -60,9 +60,9 @@ void warn_vocabulary_problems(const Vocabulary& vocabulary) {
   for (const auto& problem : vocabulary.errors) print_diagnostic("warning: " + problem.text());
 }
 
-std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
+std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, SketchFile sketch,
                                                 int& exit_code) {
-  auto scene = load_scene(sketch, plugin_policy(args));
+  auto scene = load_scene(std::move(sketch), plugin_policy(args));
   if (!scene) {
     exit_code = report_error(args, path, scene.error().text());
     return std::nullopt;

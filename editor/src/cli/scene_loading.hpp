@@ -26,8 +26,9 @@ void warn_vocabulary_problems(const Vocabulary& vocabulary);
 void print_plugin_messages(const Vocabulary& vocabulary);
 
 // load_scene / animate_scene with the command line's plugin policy; failures are reported (exit
-// code in exit_code), what of the vocabulary failed to load is warned about on stderr.
-std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, const SketchFile& sketch,
+// code in exit_code), what of the vocabulary failed to load is warned about on stderr. The scene
+// keeps the sketch (move it in).
+std::optional<LoadedScene> load_scene_or_report(const Args& args, const std::string& path, SketchFile sketch,
                                                 int& exit_code);
 // (A sketch with a scene is refused here: the commands send it to animate_in_scene_or_report.)
 std::optional<AnimatedScene> animate_scene_or_report(const Args& args, const std::string& path,

@@ -14,7 +14,7 @@ int run(const Args& args) {
   if (!path) return code;
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
-  auto scene = load_scene_or_report(args, *path, *sketch, code);
+  auto scene = load_scene_or_report(args, *path, std::move(*sketch), code);
   if (!scene) return code;
   nlohmann::json out = skeleton_to_json(scene->skeleton);
   if (args.has("--json")) {

@@ -46,7 +46,7 @@ int run(const Args& args) {
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
   if (!sketch->scene.empty()) return recognize_in_scene(args, *path, *sketch);
-  auto scene = load_scene_or_report(args, *path, *sketch, code);
+  auto scene = load_scene_or_report(args, *path, std::move(*sketch), code);
   if (!scene) return code;
   Recognition recognition = recognize(scene->motion, *scene->vocabulary, scene->thresholds);
   if (args.has("--json")) {

@@ -20,8 +20,9 @@ struct LoadedScene {
 };
 
 // Loads the vocabulary the sketch names, resolves a preset, infers the skeleton. A vocabulary
-// that needs a plugin the policy does not allow is an error that names the plugin.
-Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& policy = {});
+// that needs a plugin the policy does not allow is an error that names the plugin. The scene
+// keeps the sketch: move it in when it is not needed after (a long doodle is not copied).
+Result<LoadedScene> load_scene(SketchFile sketch, const PluginPolicy& policy = {});
 // Synthesis of a loaded scene's recognized motions (replay timing, the vocabulary's motion
 // limits; t = 0 at the first motion point). Fails as synthesize does.
 Result<Animation> animate_recognition(const LoadedScene& scene, const Recognition& recognition);

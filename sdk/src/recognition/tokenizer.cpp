@@ -13,6 +13,8 @@
 //              straight neighbours merged (step 4), symbols assigned (step 6)
 #include <doodle/tokenizer.hpp>
 
+#include <doodle/files.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -1005,6 +1007,7 @@ StreamingTokenizer::StreamingTokenizer(const TokenizerThresholds& thresholds)
 void StreamingTokenizer::reserve(size_t count) {
   State& s = *state_;
   s.points.reserve(count);
+  prefer_huge_pages(s.points.data(), count * sizeof(TimedPoint));
   // The per-point prefixes, samples, speeds and sharpness are not reserved: they keep only a
   // window (release_input, release_samples).
 }

@@ -3,10 +3,12 @@
 #include <doodle/files.hpp>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
 #include <fstream>
+#include <sys/mman.h>
 #include <sys/stat.h>
 #include <unistd.h>
 #include <vector>
@@ -71,6 +73,13 @@ Result<bool> write_file_atomically(const std::string& path, std::string_view byt
   return true;
 }
 
+void prefer_huge_pages(const void* buffer, size_t bytes) {
+  constexpr uintptr_t kHugePage = uintptr_t(2) << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(buffer) + kHugePage - 1) & ~(kHugePage - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(buffer) + bytes) & ~(kHugePage - 1);
+  if (end > begin) ::madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+}
+
 Result<std::string> read_text_file(const std::string& path, size_t max_bytes, const std::string& what) {
   // Only regular files are read: a directory reads as a huge size and a FIFO blocks forever. The
   // file is opened without blocking and judged by what was opened, so a FIFO put in its place
@@ -90,7 +99,10 @@ Result<std::string> read_text_file(const std::string& path, size_t max_bytes, co
   if (!S_ISREG(info.st_mode)) return make_error(path, "is not a regular file (a pipe or a device?)");
   if (size_t(info.st_size) > max_bytes)
     return make_error(path, "file too large (" + std::to_string(info.st_size) + " bytes)");
-  std::string text(size_t(info.st_size), '\0');
+  std::string text;
+  text.reserve(size_t(info.st_size));
+  prefer_huge_pages(text.data(), size_t(info.st_size));
+  text.resize(size_t(info.st_size));
   size_t done = 0;
   while (done < text.size()) {
     ssize_t got = ::read(fd, text.data() + done, text.size() - done);

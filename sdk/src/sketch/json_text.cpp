@@ -129,6 +129,9 @@ constexpr uint64_t bytes_exactly_equal(uint64_t word, unsigned char byte) {
   const uint64_t x = word ^ (kOnes * byte);
   return ~(((x & kLowBits) + kLowBits) | x | kLowBits);
 }
+// How many bytes a mask of bytes_exactly_equal flags (each 0x80 or 0): one multiply, where
+// __builtin_popcountll without -mpopcnt is a library call.
+constexpr size_t count_flagged_bytes(uint64_t flags) { return size_t(((flags >> 7) * kOnes) >> 56); }
 // The first flagged byte's place in the text (memcpy'd words are little-endian on every target we build for).
 size_t first_flagged_byte(uint64_t flags) {
   static_assert(__BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__, "the scan reads words little-endian");
@@ -168,11 +171,11 @@ JsonShape scan_json_shape(std::string_view text) {
       std::memcpy(&word, data + i, 8);
       const uint64_t commas = bytes_exactly_equal(word, ',');
       if (uint64_t found = structural_bytes(word); found == 0) {
-        shape.commas += size_t(__builtin_popcountll(commas));
+        shape.commas += count_flagged_bytes(commas);
         i += 8;
         continue;
       } else if (size_t skip = first_flagged_byte(found); skip > 0) {
-        shape.commas += size_t(__builtin_popcountll(commas & ((uint64_t(1) << (8 * skip)) - 1)));
+        shape.commas += count_flagged_bytes(commas & ((uint64_t(1) << (8 * skip)) - 1));
         i += skip;
         continue;
       }

@@ -3,7 +3,10 @@
 // parse_json_text on its own. It only says yes or no: a located error is the DOM reader's to give.
 #include "sketch/plain_sketch.hpp"
 
+#include <doodle/files.hpp>
 #include <doodle/json_text.hpp>
+
+#include <fast_float/fast_float.h>
 
 #include <charconv>
 #include <cmath>
@@ -78,8 +81,15 @@ bool read_number(Cursor& at, double& out) {
     for (const char* d = digits; d != integer_end; ++d) value = value * 10 + (*d - '0');
     out = double(negative ? -value : value);
   } else {
-    auto [stop, error] = std::from_chars(begin, p, out, std::chars_format::general);
-    if (error != std::errc() || stop != p) return false;  // over- or underflow: the DOM reader decides
+    // fast_float rounds as correctly as from_chars (libstdc++'s goes through strtod, a fifth of
+    // reading a file), but saturates over- and underflow without saying so: those few, zero
+    // included, are read again by from_chars, which does say.
+    auto [stop, error] = fast_float::from_chars(begin, p, out, fast_float::chars_format::general);
+    if (error != std::errc() || stop != p) return false;
+    if (!std::isnormal(out)) {
+      auto [exact_stop, exact_error] = std::from_chars(begin, p, out, std::chars_format::general);
+      if (exact_error != std::errc() || exact_stop != p) return false;  // the DOM reader decides
+    }
   }
   at.p = p;
   return true;
@@ -120,16 +130,29 @@ bool read_array(Cursor& at, ReadElement read_element) {
   return at.take(']');
 }
 
-bool read_motion_strokes(Cursor& at, const SketchLimits& limits, PlainSketch& out) {
+// The strokes are read into one buffer with room for every point the text may hold (untouched
+// room costs no memory), so that no stroke grows by copying; each is then copied out sized to
+// fit, but the last is moved: a doodle of one long stroke is written once.
+bool read_motion_strokes(Cursor& at, const SketchLimits& limits, size_t point_bound, PlainSketch& out) {
   MotionChecks checks{limits};
   TimedStroke stroke;
-  return read_array(at, [&] {
+  stroke.reserve(std::min(point_bound, limits.max_points));
+  prefer_huge_pages(stroke.data(), stroke.capacity() * sizeof(TimedPoint));
+  if (!at.take('[')) return false;
+  if (at.take(']')) return true;
+  for (;;) {
     stroke.clear();
     if (!read_array(at, [&] { return read_point(at, checks, stroke); })) return false;
     out.motion_points = checks.points;
-    if (!stroke.empty()) out.motion.push_back(stroke);  // a copy sized to fit; stroke keeps its capacity
-    return true;
-  });
+    const bool last = !at.take(',');
+    if (!stroke.empty()) {
+      if (last)
+        out.motion.push_back(std::move(stroke));
+      else
+        out.motion.push_back(stroke);
+    }
+    if (last) return at.take(']');
+  }
 }
 
 // A top-level key of plain printable ASCII; an escape or any other byte is the DOM reader's to read.
@@ -195,12 +218,12 @@ bool skip_value(Cursor& at, std::string_view& value) {
   return true;
 }
 
-bool read_top_value(Cursor& at, const std::string& key, const SketchLimits& limits, bool& saw_motion,
-                    PlainSketch& out) {
+bool read_top_value(Cursor& at, const std::string& key, const SketchLimits& limits, size_t point_bound,
+                    bool& saw_motion, PlainSketch& out) {
   if (key == "motion") {
     if (saw_motion || limits.max_depth < kMotionPointDepth) return false;
     saw_motion = true;
-    return read_motion_strokes(at, limits, out);
+    return read_motion_strokes(at, limits, point_bound, out);
   }
   std::string_view text;
   if (out.root.contains(key) || !skip_value(at, text)) return false;
@@ -212,7 +235,7 @@ bool read_top_value(Cursor& at, const std::string& key, const SketchLimits& limi
 
 }  // namespace
 
-std::optional<PlainSketch> split_plain_sketch(std::string_view text, const SketchLimits& limits) {
+std::optional<PlainSketch> split_plain_sketch(std::string_view text, const SketchLimits& limits, size_t point_bound) {
   Cursor at{text.data(), text.data() + text.size()};
   PlainSketch out;
   bool saw_motion = false;
@@ -220,7 +243,7 @@ std::optional<PlainSketch> split_plain_sketch(std::string_view text, const Sketc
   if (limits.max_depth < 1 || !at.take('{')) return std::nullopt;  // even the root is too deep
   if (!at.take('}')) {
     do {
-      if (!read_plain_key(at, key) || !at.take(':') || !read_top_value(at, key, limits, saw_motion, out))
+      if (!read_plain_key(at, key) || !at.take(':') || !read_top_value(at, key, limits, point_bound, saw_motion, out))
         return std::nullopt;
     } while (at.take(','));
     if (!at.take('}')) return std::nullopt;

@@ -26,8 +26,9 @@ struct PlainSketch {
 // any) is strokes of [x, y, t] numbers in range with t never decreasing, whose other values parse,
 // with no key given twice. Anything else (an error, an escape in a top-level key, an odd number)
 // gives nothing, and the reader then parses the whole text with the DOM, which names the place.
-// Whatever this accepts, the DOM reader accepts too, with the same values.
-std::optional<PlainSketch> split_plain_sketch(std::string_view text, const SketchLimits& limits);
+// Whatever this accepts, the DOM reader accepts too, with the same values. point_bound: at least
+// as many motion points as the text holds (its shape's commas / 2), to read them without regrowing.
+std::optional<PlainSketch> split_plain_sketch(std::string_view text, const SketchLimits& limits, size_t point_bound);
 
 // The reader without the fast path: every value through nlohmann's DOM (what parse_sketch falls
 // back to, and what the tests hold the fast path to).

@@ -266,7 +266,7 @@ constexpr size_t kOtherValues = 1'000'000;
 
 // The bounds of SketchLimits that the text's shape shows before it is parsed: a file of a few
 // megabytes of "[]" would otherwise cost the DOM reader some fifty times its size.
-Result<bool> check_shape(std::string_view text, const SketchLimits& limits) {
+Result<JsonShape> check_shape(std::string_view text, const SketchLimits& limits) {
   JsonShape shape = scan_json_shape(text);
   if (shape.bare_arrays > limits.max_strokes + kOtherContainers)
     return make_error("", std::to_string(shape.bare_arrays) + " strokes or other arrays holding no numbers (" +
@@ -283,7 +283,7 @@ Result<bool> check_shape(std::string_view text, const SketchLimits& limits) {
     return make_error("", "at least " + std::to_string(shape.commas + 1) + " values (a sketch has at most " +
                               std::to_string(limits.max_points) + " points of three numbers and " +
                               std::to_string(limits.max_strokes) + " strokes)");
-  return true;
+  return shape;
 }
 
 }  // namespace
@@ -326,7 +326,7 @@ Result<SketchFile> read_checked_text_with_dom(std::string_view text, const Sketc
   return sketch;
 }
 
-Result<bool> check_size_and_shape(std::string_view text, const SketchLimits& limits) {
+Result<JsonShape> check_size_and_shape(std::string_view text, const SketchLimits& limits) {
   if (text.size() > limits.max_bytes)
     return make_error("", "file too large (" + std::to_string(text.size()) + " bytes)");
   return check_shape(text, limits);
@@ -344,8 +344,10 @@ Result<SketchFile> parse_sketch_with_dom(std::string_view text, const SketchLimi
 }  // namespace detail
 
 Result<SketchFile> parse_sketch(std::string_view text, const SketchLimits& limits) {
-  if (auto checked = check_size_and_shape(text, limits); !checked) return checked.error();
-  auto plain = detail::split_plain_sketch(text, limits);
+  auto shape = check_size_and_shape(text, limits);
+  if (!shape) return shape.error();
+  // Each point [x, y, t] holds two commas: no more points than half the text's commas.
+  auto plain = detail::split_plain_sketch(text, limits, shape->commas / 2 + 1);
   if (plain) {
     StrokeReader strokes{limits};
     SketchFile sketch;
@@ -431,6 +433,11 @@ Result<bool> save_sketch_file(const std::string& path, const SketchFile& sketch)
 
 MotionPoints flatten_motion(const std::vector<TimedStroke>& motion) {
   MotionPoints out;
+  size_t count = 0;
+  for (const auto& stroke : motion) count += stroke.size();
+  out.points.reserve(count);
+  prefer_huge_pages(out.points.data(), count * sizeof(TimedPoint));
+  out.stroke_starts.reserve(motion.size());
   for (const auto& stroke : motion) {
     out.stroke_starts.push_back(out.points.size());
     out.points.insert(out.points.end(), stroke.begin(), stroke.end());

@@ -4,9 +4,10 @@
 
 namespace doodle {
 
-Result<LoadedScene> load_scene(const SketchFile& sketch, const PluginPolicy& policy) {
+Result<LoadedScene> load_scene(SketchFile file, const PluginPolicy& policy) {
   LoadedScene scene;
-  scene.sketch = sketch;
+  scene.sketch = std::move(file);
+  const SketchFile& sketch = scene.sketch;
   auto vocabulary = load_vocabulary(sketch.vocabulary, policy);
   if (!vocabulary) return make_error("vocabulary", vocabulary.error().text());
   if (const auto& waiting = vocabulary.value()->unapproved_plugins; !waiting.empty())
