@@ -98,6 +98,11 @@ Result<bool> write_still(Device& device, const DrawList& list, const Camera2D& c
 Result<std::string> check_render(const Animation& animation, const std::string& source, const std::string& out_path,
                                  const RenderSettings& settings) {
   if (auto request = check_render_request(out_path, settings); !request) return request.error();
+  // A FIFO, a device or a folder where the file would go is refused before the GL device starts
+  // (the sink checks again when it opens): no frame is drawn for an output that cannot be written.
+  // (An onion still's .png is no kind of frame output: it is a file too.)
+  if (auto kind = render_output_kind(out_path); !kind || kind.value() != RenderOutput::png_folder)
+    if (auto replaceable = check_replaceable_file(out_path); !replaceable) return replaceable.error();
   if (settings.onion_ghosts > 0) return std::string();
   if (auto size = check_output_size(animation, settings.fps); !size) return make_error(source, size.error().text());
   if (render_output_kind(out_path).value() == RenderOutput::png_folder) return std::string();
