@@ -122,18 +122,27 @@ TEST_F(CliOutput, RunningOutOfMemoryIsExitOneWithAMessage) {
   std::string pause = (dir_ / "pause.json").string();
   std::ofstream(pause) << R"({"format":"motion-doodle","version":1,"character":{"preset":"human"},
     "motion":[[[0,0,0],[0.3,0.2,0.3],[0.6,0,0.6]],[[0.6,0,3500]]]})";
-  // Memory runs out at different places under different limits (under 500 MB, without the
-  // reserve main() keeps for unwinding, it aborted in a destructor).
-  for (const char* limit : {"400000", "500000"}) {
+  auto bake_under = [&](const char* limit, std::string* out, std::string* err) {
+    return run_command(std::string("ulimit -v ") + limit + "; " + shell_quoted(doodle_executable()) + " bake --json " +
+                           shell_quoted(pause),
+                       out, err);
+  };
+  // Memory runs out at different places under different limits (without the reserve main()
+  // keeps for unwinding, it once aborted in a destructor). The 210 000 frames alone take 80 MB.
+  for (const char* limit : {"60000", "100000"}) {
     SCOPED_TRACE(limit);
     std::string out, err;
-    int status = run_command(std::string("ulimit -v ") + limit + "; " + shell_quoted(doodle_executable()) +
-                                 " bake --json " + shell_quoted(pause),
-                             &out, &err);
-    EXPECT_EQ(status, 1) << err;
+    EXPECT_EQ(bake_under(limit, &out, &err), 1) << err;
     EXPECT_NE(err.find("doodle: error: out of memory"), std::string::npos) << err;
     EXPECT_NE(out.find("out of memory"), std::string::npos) << "--json says it on stdout too";
   }
+  // The text is written as it goes, not built as a document first (which took more than 500 MB
+  // here): the longest doodle bake animates fits in 400 MB.
+  std::string out, err;
+  EXPECT_EQ(bake_under("400000", &out, &err), 0) << err;
+  auto baked = nlohmann::json::parse(out, nullptr, false);
+  ASSERT_FALSE(baked.is_discarded()) << out.substr(0, 200);
+  EXPECT_EQ(baked["frames"].size(), 210001u);
 }
 
 // Hostile sketch files under a memory limit: one of millions of empty arrays is refused before it

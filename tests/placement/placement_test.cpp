@@ -230,6 +230,15 @@ TEST(PlacedFrames, TheExamplesFramesPassAndAFarOffOrNotANumberJointIsRefusedWith
   }
 }
 
+TEST(PlacedFrames, BakeJsonTextIsTheDocumentsDumpWithXyz) {
+  const Example& example = figure1c();
+  const Animation& animation = example.animated.animated.animation;
+  std::string text;
+  write_bake_json(animation, example.frames, kFps, [&](std::string_view piece) { text += piece; });
+  EXPECT_EQ(text, dump_json(placed_bake_to_json(animation, example.frames, kFps)));
+  EXPECT_NE(text.find("\"hip\":["), std::string::npos);
+}
+
 using test::SceneGesture;
 
 // The same gestures read over a street seen from 12 m and drawn side-on in a 2D sketch.

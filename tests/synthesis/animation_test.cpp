@@ -296,6 +296,23 @@ TEST(Bake, JsonHasContractSchemaAndJoints) {
   }
 }
 
+TEST(Bake, JsonTextIsTheDocumentsDumpWrittenAsItGoes) {
+  for (const Skeleton& skeleton : {make_preset_human(), make_preset_mechbot()}) {
+    auto animation = make(skeleton, {make_motion("walk", 0, 0.5, 0, 0.5, 0.12), make_motion("jump", 0.5, 1.4, 0.5, 1.6, 0.9)});
+    for (double fps : {60.0, 24.0, 29.97}) {
+      auto frames = bake(animation, fps);
+      size_t pieces = 0;
+      std::string text;
+      write_bake_json(animation, frames, fps, [&](std::string_view piece) {
+        ++pieces;
+        text += piece;
+      });
+      EXPECT_EQ(text, dump_json(bake_to_json(animation, frames, fps))) << fps;
+      EXPECT_GE(pieces, 1u);
+    }
+  }
+}
+
 TEST(Bake, JointsAgreeWithTheCharacterForwardKinematics) {
   Skeleton human = make_preset_human();
   auto animation = make(human, {make_motion("front_flip", 0, 1.2, 0, 1.2, 1.9, 0.5, 1)});

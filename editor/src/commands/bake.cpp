@@ -13,6 +13,9 @@ namespace {
 
 constexpr double kDefaultFps = 60;
 
+// bake --json's text, a piece at a time as write_bake_json gives it.
+void print_piece(std::string_view text) { std::cout.write(text.data(), std::streamsize(text.size())); }
+
 void print_position(Vec2 p) { std::cout << p.x << ", " << p.y; }
 void print_position(const Vec3& p) { std::cout << p.x << ", " << p.y << ", " << p.z; }
 
@@ -48,9 +51,8 @@ int bake_in_scene(const Args& args, const std::string& path, const SketchFile& s
   if (auto placed = check_placed_frames(frames); !placed) return report_error(args, path, placed.error().text());
   if (!args.has("--json"))
     return print_summary(frames, animated->animated.recognition.motions, fps, animation.duration(), ", in the scene");
-  nlohmann::json out = placed_bake_to_json(animation, frames, fps);
-  FreeJsonOnExit freed(out);  // out of memory is a message (main.cpp), not an abort
-  std::cout << dump_json(out) << "\n";
+  write_bake_json(animation, frames, fps, print_piece);
+  std::cout << "\n";
   return kExitOk;
 }
 
@@ -70,9 +72,8 @@ int run(const Args& args) {
   std::vector<BakedFrame> frames = bake(animation, *fps);
   if (auto finite = check_frames_finite(frames); !finite) return report_error(args, *path, finite.error().text());
   if (!args.has("--json")) return print_summary(frames, animated->recognition.motions, *fps, animation.duration(), "");
-  nlohmann::json out = bake_to_json(animation, frames, *fps);
-  FreeJsonOnExit freed(out);  // out of memory is a message (main.cpp), not an abort
-  std::cout << dump_json(out) << "\n";
+  write_bake_json(animation, frames, *fps, print_piece);
+  std::cout << "\n";
   return kExitOk;
 }
 

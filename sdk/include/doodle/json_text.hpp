@@ -56,12 +56,14 @@ class FreeJsonOnExit {
 std::string dump_json(const nlohmann::json& value, int indent = -1);
 
 // JSON text written as it goes, without building a document: the same bytes as dump_json(value, 2)
-// of the document it describes, provided each object's keys come in sorted order (nlohmann's
-// objects are sorted maps). For outputs with many values (`recognize --json` of a long doodle),
-// where building the document cost more than writing it.
+// (or, compact, dump_json(value)) of the document it describes, provided each object's keys come
+// in sorted order (nlohmann's objects are sorted maps). For outputs with many values (`recognize
+// --json` and `bake --json` of a long doodle), where building the document cost more than writing
+// it. The text may be taken from `out` and `out` cleared between values: the writer only appends.
 class JsonWriter {
  public:
-  explicit JsonWriter(std::string& out) : out_(out) {}
+  enum class Layout { indented, compact };
+  explicit JsonWriter(std::string& out, Layout layout = Layout::indented) : out_(out), layout_(layout) {}
   void begin_object() { open('{'); }
   void end_object() { close('}'); }
   void begin_array() { open('['); }
@@ -94,6 +96,7 @@ class JsonWriter {
   void write_string(std::string_view text);
 
   std::string& out_;
+  Layout layout_;
   std::vector<size_t> counts_;  // values so far in each open container
   bool after_key_ = false;
 };

@@ -4,6 +4,7 @@
 #pragma once
 #include <doodle/character.hpp>
 #include <doodle/diagnostics.hpp>
+#include <doodle/json_text.hpp>
 #include <doodle/motion.hpp>
 #include <doodle/motion_limits.hpp>
 
@@ -13,6 +14,9 @@
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <span>
+#include <string>
+#include <string_view>
+#include <utility>
 #include <vector>
 
 namespace doodle {
@@ -114,6 +118,57 @@ Result<bool> check_frames_finite(const std::vector<BakedFrame>& frames);
 // right/left wrist (humans), then the rest.
 std::vector<JointId> baked_joint_ids(const Skeleton& skeleton);
 nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedFrame>& frames, double fps);
+
+namespace detail {
+// baked_joint_ids with their names, in the order of the names (a JSON object's order).
+std::vector<std::pair<std::string, JointId>> baked_joints_by_name(const Skeleton& skeleton);
+void write_bake_fps(JsonWriter& out, double fps);  // an integer when it is one, as bake_to_json
+template <glm::length_t N>
+void write_point(JsonWriter& out, const glm::vec<N, double>& p) {
+  out.begin_array();
+  for (glm::length_t i = 0; i < N; ++i) out.value(p[i]);
+  out.end_array();
+}
+}  // namespace detail
+
+// `bake --json` written as it goes: the bytes of dump_json(bake_to_json(...)) (with PlacedFrame,
+// of placed_bake_to_json), handed to `sink` some frames at a time, so that a long doodle's
+// document is never built (53 minutes at 60 fps took 1.1 GB as one).
+template <class Frame, class Sink>
+void write_bake_json(const Animation& animation, const std::vector<Frame>& frames, double fps, Sink&& sink) {
+  constexpr size_t kPieceBytes = size_t(1) << 20;
+  std::string text;
+  JsonWriter out(text, JsonWriter::Layout::compact);
+  out.begin_object();  // keys in sorted order, as the document has them
+  out.field("duration", animation.duration());
+  out.key("fps");
+  detail::write_bake_fps(out, fps);
+  out.key("frames");
+  out.begin_array();
+  const auto joints = detail::baked_joints_by_name(animation.skeleton());
+  for (const Frame& frame : frames) {
+    out.begin_object();
+    out.key("com");
+    detail::write_point(out, frame.com);
+    out.key("joints");
+    out.begin_object();
+    for (const auto& [name, id] : joints) {
+      out.key(name);
+      detail::write_point(out, frame.joints[size_t(id)]);
+    }
+    out.end_object();
+    out.field("motion", frame.motion);
+    out.field("t", frame.t);
+    out.end_object();
+    if (text.size() >= kPieceBytes) {
+      sink(std::string_view(text));
+      text.clear();
+    }
+  }
+  out.end_array();
+  out.end_object();
+  sink(std::string_view(text));
+}
 
 // Checks every program of a vocabulary (the "programs" object) without synthesizing anything:
 // one Diagnostic per problem, located ("programs.walk.stages[2]: missing duration").

@@ -291,6 +291,7 @@ void JsonWriter::before_value() {
   }
   if (counts_.empty()) return;
   if (counts_.back()++ > 0) out_ += ',';
+  if (layout_ == Layout::compact) return;
   out_ += '\n';
   out_.append(counts_.size() * kIndent, ' ');
 }
@@ -304,7 +305,7 @@ void JsonWriter::open(char bracket) {
 void JsonWriter::close(char bracket) {
   const bool empty = counts_.back() == 0;
   counts_.pop_back();
-  if (!empty) {
+  if (!empty && layout_ == Layout::indented) {
     out_ += '\n';
     out_.append(counts_.size() * kIndent, ' ');
   }
@@ -314,7 +315,7 @@ void JsonWriter::close(char bracket) {
 void JsonWriter::key(std::string_view name) {
   before_value();
   write_string(name);
-  out_ += ": ";
+  out_ += layout_ == Layout::compact ? ":" : ": ";
   after_key_ = true;
 }
 
@@ -367,6 +368,10 @@ void JsonWriter::write_string(std::string_view text) {
 
 void JsonWriter::value(const json& document) {
   before_value();
+  if (layout_ == Layout::compact) {
+    out_ += dump_json(document);
+    return;
+  }
   const std::string text = dump_json(document, kIndent);
   const std::string indent(counts_.size() * kIndent, ' ');
   for (char c : text) {

@@ -105,7 +105,7 @@ std::vector<BakedFrame> bake(const Animation& animation, double fps) {
     synthesis::BoneAngles angles;  // one evaluation gives both the joints and the centre of mass
     evaluate_pose(*animation.data, frame.t, scratch, angles);
     synthesis::joint_positions(animation.data->rig, scratch.hip, angles, frame.joints);
-    frame.com = center_of_mass(animation.skeleton(), scratch);
+    frame.com = synthesis::center_of_mass(animation.data->rig, scratch);
   }
   return frames;
 }
@@ -164,6 +164,24 @@ std::vector<JointId> baked_joint_ids(const Skeleton& skeleton) {
     if (present[id] && !listed[id]) ids.push_back(JointId(id));
   return ids;
 }
+
+namespace detail {
+
+std::vector<std::pair<std::string, JointId>> baked_joints_by_name(const Skeleton& skeleton) {
+  std::vector<std::pair<std::string, JointId>> joints;
+  for (JointId id : baked_joint_ids(skeleton)) joints.emplace_back(to_string(id), id);
+  std::sort(joints.begin(), joints.end());
+  return joints;
+}
+
+void write_bake_fps(JsonWriter& out, double fps) {
+  if (fps == std::floor(fps) && fps < 1e9)
+    out.value(static_cast<long long>(fps));
+  else
+    out.value(fps);
+}
+
+}  // namespace detail
 
 nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedFrame>& frames, double fps) {
   const std::vector<JointId> ids = baked_joint_ids(animation.skeleton());

@@ -68,6 +68,9 @@ void joint_positions(const Rig& rig, Vec2 hip, const BoneAngles& angles, JointAr
 
 // Centre of mass relative to the hip.
 Vec2 com_offset(const Rig& rig, const BoneAngles& angles);
+// The centre of mass of a pose (doodle::center_of_mass with the rig built once: building it
+// measures the arms' clearance from the strokes, nine tenths of baking a frame).
+Vec2 center_of_mass(const Rig& rig, const Pose& pose);
 
 // Lowest point over the body relative to the ground, measuring feet from their soles: < 0 when
 // something is below the ground.

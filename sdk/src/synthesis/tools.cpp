@@ -109,12 +109,16 @@ BallisticFit fit_ballistic(double y0, double y1, double apex_height, double flig
 
 }  // namespace synthesis
 
+Vec2 synthesis::center_of_mass(const Rig& rig, const Pose& pose) {
+  BoneAngles angles{};
+  for (size_t i = 0; i < rig.bone_count && i < pose.world_angles.size(); ++i) angles[i] = pose.world_angles[i];
+  return pose.hip + com_offset(rig, angles);
+}
+
 Vec2 center_of_mass(const Skeleton& skeleton, const Pose& pose) {
   auto rig = synthesis::build_rig(skeleton);
   if (!rig) return pose.hip;
-  synthesis::BoneAngles angles{};
-  for (size_t i = 0; i < rig->bone_count && i < pose.world_angles.size(); ++i) angles[i] = pose.world_angles[i];
-  return pose.hip + synthesis::com_offset(*rig, angles);
+  return synthesis::center_of_mass(*rig, pose);
 }
 
 }  // namespace doodle
