@@ -10,6 +10,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace doodle {
@@ -110,5 +111,27 @@ Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip
 // The whole 2D export: sample the animation at fps and build the file's bytes.
 Result<std::string> export_animation(const Animation& animation, ExportFormat format, double fps,
                                      const ExportOptions& options = {});
+
+// ---- glTF characters (docs/export.md, "Your own character (glTF rig)") ----
+// A third-party rigged humanoid (.glb/.gltf) driven by the clip: its bones mapped by name to
+// these, each turned to point along our limb, the hips moved by our hip's motion scaled by leg
+// length, and each leg solved so that its ankle lands on our (scaled) ankle.
+enum class HumanBone {
+  hips, spine, spine1, spine2, spine3, neck, neck1, head, head_end,
+  right_thigh, right_shin, right_foot, right_toe,
+  left_thigh, left_shin, left_foot, left_toe,
+  right_upper_arm, right_forearm, right_hand,
+  left_upper_arm, left_forearm, left_hand,
+  count
+};
+const char* to_string(HumanBone bone);  // "hips", "right_thigh", ...
+// The bones a rig must have to be driven: hips, spine, head, both thighs, shins and feet.
+bool is_required_bone(HumanBone bone);
+
+// What a rig file may cost before it is parsed (a hostile file stays bounded).
+struct CharacterRigLimits {
+  size_t max_bytes = 256u << 20;  // the whole .glb/.gltf
+  size_t max_nodes = 100000;      // nodes, and joints of a skin
+};
 
 }  // namespace doodle
