@@ -1,15 +1,28 @@
 // glTF characters (docs/export.md, "Your own character (glTF rig)"): the Rigify meta-rig that
-// Blender exported (tests/fixtures/rigs, made by tools/make_rigify_fixture.py) read and mapped;
-// hostile rig files refused with a place.
+// Blender exported (tests/fixtures/rigs, made by tools/make_rigify_fixture.py) read, mapped and
+// driven by a walk and a jump; hostile rig files refused with a place; `doodle export
+// --character` end to end.
+#include "doodle_generator.hpp"
 #include "export/character_rig.hpp"
 #include "export_test_support.hpp"
 
+#include <doodle/sketch.hpp>
+
+#include <chrono>
 #include <random>
 
 namespace doodle::test {
 namespace {
 
 namespace fs = std::filesystem;
+
+// How close the rig's planted ankle stays to our scaled one (the contract's figure for feet).
+constexpr double kStanceFootTolerance = 0.01;  // metres
+// Our foot counts as planted where its ankle moves slower than this and is near its rest height.
+constexpr double kPlantedSpeed = 0.05;   // m/s
+constexpr double kPlantedHeight = 0.02;  // m above the reference pose's ankle
+// A key track "follows" when its rotation turns by more than this over the clip.
+constexpr double kLeastTurn = 0.01;  // radians
 
 std::string fixture_path() { return source_path("tests/fixtures/rigs/rigify_metarig.glb"); }
 
@@ -32,6 +45,29 @@ CharacterRig read_fixture() {
 }
 
 std::string serialize(const tinygltf::Model& model) { return serialize_gltf(model, GltfContainer::binary).value(); }
+
+// A walk, two more steps, a jump and a step, animated by the whole pipeline (null, and a
+// failure, when it cannot be).
+const Animation* walk_and_jump() {
+  static const std::optional<AnimatedScene> animated = []() -> std::optional<AnimatedScene> {
+    std::mt19937_64 rng(16);
+    const auto doodle = draw_gestures(rng,
+                                      {{GestureKind::walk, Direction::forward},
+                                       {GestureKind::walk, Direction::forward},
+                                       {GestureKind::walk, Direction::forward},
+                                       {GestureKind::jump, Direction::forward},
+                                       {GestureKind::walk, Direction::forward}},
+                                      DoodleOptions{});
+    SketchFile sketch;
+    sketch.character.preset = "human";
+    sketch.motion = doodle.motion;
+    auto scene = animate_scene(sketch);
+    if (!scene) ADD_FAILURE() << scene.error().text();
+    if (!scene) return std::nullopt;
+    return std::move(scene.value());
+  }();
+  return animated ? &animated->animation : nullptr;
+}
 
 // ---- Reading and mapping ----
 
@@ -180,9 +216,199 @@ TEST(CharacterRig, CorruptedBytesNeverCrash) {
       EXPECT_FALSE(rig.error().text().empty());
       continue;
     }
-    (void)map_human_bones(rig.value());
+    auto bones = map_human_bones(rig.value());
+    if (!bones) continue;
+    ASSERT_TRUE(walk_and_jump());
+    const ExportClip clip = sample_clip(*walk_and_jump(), 10);
+    (void)retarget_clip(rig.value(), bones.value(), walk_and_jump()->skeleton(), clip);
   }
   EXPECT_GT(refused, 0u);
+}
+
+// ---- Retargeting ----
+
+struct Retargeted {
+  CharacterRig rig;
+  BoneMap bones;
+  RetargetedClip motion;
+  ExportClip clip;
+  std::string glb;
+};
+
+// The walk and jump on the fixture, once for all the tests (null, and a failure, when it fails).
+const Retargeted* retargeted() {
+  static const std::optional<Retargeted> result = []() -> std::optional<Retargeted> {
+    if (!walk_and_jump()) return std::nullopt;
+    Retargeted r;
+    r.rig = read_fixture();
+    auto bones = map_human_bones(r.rig);
+    if (!bones) ADD_FAILURE() << bones.error().text();
+    if (!bones) return std::nullopt;
+    r.bones = bones.value();
+    r.clip = sample_clip(*walk_and_jump(), 60);
+    auto motion = retarget_clip(r.rig, r.bones, walk_and_jump()->skeleton(), r.clip);
+    if (!motion) ADD_FAILURE() << motion.error().text();
+    if (!motion) return std::nullopt;
+    r.motion = motion.value();
+    auto model = build_character_model(r.rig, r.bones, r.motion, r.clip);
+    if (!model) ADD_FAILURE() << model.error().text();
+    if (!model) return std::nullopt;
+    r.glb = serialize(model.value());
+    return r;
+  }();
+  return result ? &*result : nullptr;
+}
+
+#define REQUIRE_RETARGETED(name)               \
+  REQUIRE_FIXTURE(fixture_bytes());            \
+  const Retargeted* name##_ptr = retargeted(); \
+  ASSERT_TRUE(name##_ptr);                     \
+  const Retargeted& name = *name##_ptr
+
+TEST(CharacterRetarget, PlantedAnklesStayWithinACentimetreOfOursScaled) {
+  REQUIRE_RETARGETED(r);
+  const Skeleton& skeleton = walk_and_jump()->skeleton();
+  // The written file, played by the tests' own glTF player (FK over its nodes).
+  tinygltf::Model model;
+  tinygltf::TinyGLTF loader;
+  std::string err, warn;
+  ASSERT_TRUE(loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(r.glb.data()),
+                                          unsigned(r.glb.size())))
+      << err;
+  const GltfPlayer player(model);
+  const double rest_ankle = joint_positions(skeleton, reference_pose(skeleton))[size_t(JointId::right_ankle)].y;
+  double worst = 0, worst_anywhere = 0;
+  size_t planted = 0;
+  for (auto [joint, node] : {std::pair{JointId::right_ankle, "foot.R"}, std::pair{JointId::left_ankle, "foot.L"}}) {
+    const int foot = player.node(node);
+    ASSERT_GE(foot, 0);
+    for (size_t k = 1; k < r.clip.frame_count; ++k) {
+      const Vec2 ours = joint_positions(skeleton, r.clip.poses[k])[size_t(joint)];
+      const Vec2 before = joint_positions(skeleton, r.clip.poses[k - 1])[size_t(joint)];
+      const Vec2 scaled{r.motion.origin_x + r.motion.scale * (ours.x - r.motion.origin_x), r.motion.scale * ours.y};
+      const glm::dvec3 rig = glm::dvec3(player.world(r.clip.times[k])[size_t(foot)][3]);
+      const double error = glm::length(Vec2{rig.x, rig.y} - scaled);
+      worst_anywhere = std::max(worst_anywhere, error);
+      const double speed = glm::length(ours - before) * r.clip.fps;
+      if (speed > kPlantedSpeed || ours.y > rest_ankle + kPlantedHeight) continue;
+      ++planted;
+      worst = std::max(worst, error);
+    }
+  }
+  EXPECT_GT(planted, 20u) << "the walk plants its feet";
+  EXPECT_LT(worst, kStanceFootTolerance);
+  std::printf(
+      "[ figure ] ankle error on the Rigify fixture: worst %.4f mm over %zu planted frames, %.4f mm over all "
+      "%zu (scale %.3f)\n",
+      worst * 1000, planted, worst_anywhere * 1000, r.clip.frame_count - 1, r.motion.scale);
+}
+
+TEST(CharacterRetarget, EveryMappedBoneFollowsTheWalk) {
+  REQUIRE_RETARGETED(r);
+  using B = HumanBone;
+  for (B bone : {B::hips, B::spine, B::head, B::right_thigh, B::right_shin, B::right_foot, B::right_toe, B::left_thigh,
+                 B::left_shin, B::left_foot, B::left_toe, B::right_upper_arm, B::right_forearm, B::left_upper_arm,
+                 B::left_forearm}) {
+    const auto at = std::find(r.motion.driven.begin(), r.motion.driven.end(), r.bones[bone]);
+    ASSERT_NE(at, r.motion.driven.end()) << to_string(bone) << " has no key track";
+    const auto& track = r.motion.rotations[size_t(at - r.motion.driven.begin())];
+    double most = 0;
+    for (const glm::dquat& q : track) most = std::max(most, glm::angle(q * glm::inverse(track.front())));
+    EXPECT_GT(most, kLeastTurn) << to_string(bone) << " never turns";
+  }
+  // The hips travel with ours: about the walk's length, scaled.
+  EXPECT_GT(glm::length(r.motion.hips_translation.back() - r.motion.hips_translation.front()), 1.0);
+}
+
+TEST(CharacterRetarget, TheRigFacesPlusXLikeOurs) {
+  REQUIRE_RETARGETED(r);
+  const auto start = retargeted_world_positions(r.rig, r.bones, r.motion, 0);
+  const auto end = retargeted_world_positions(r.rig, r.bones, r.motion, r.clip.frame_count - 1);
+  const glm::dvec3 travel = end[size_t(r.bones[HumanBone::hips])] - start[size_t(r.bones[HumanBone::hips])];
+  EXPECT_GT(travel.x, 1.0);
+  EXPECT_LT(std::abs(travel.z), 0.05);
+  // Its right side towards the viewer (+z), as our sketched limbs; its toes ahead of its ankles.
+  EXPECT_GT(start[size_t(r.bones[HumanBone::right_thigh])].z, start[size_t(r.bones[HumanBone::left_thigh])].z);
+  EXPECT_GT(start[size_t(r.bones[HumanBone::right_toe])].x, start[size_t(r.bones[HumanBone::right_foot])].x);
+  EXPECT_GT(start[size_t(r.bones[HumanBone::head])].y, start[size_t(r.bones[HumanBone::hips])].y + 0.3);
+}
+
+TEST(CharacterRetarget, RetargetTimePerFrame) {
+  REQUIRE_RETARGETED(r);
+  const auto begin = std::chrono::steady_clock::now();
+  auto motion = retarget_clip(r.rig, r.bones, walk_and_jump()->skeleton(), r.clip);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+  ASSERT_TRUE(motion);
+  std::printf("[ figure ] retarget onto the Rigify fixture: %.2f us per frame (%zu frames)\n",
+              seconds * 1e6 / double(r.clip.times.size()), r.clip.times.size());
+}
+
+TEST(CharacterExport, TheWrittenFilesAreCleanForKhronosValidator) {
+  const std::string tools = node_tools_with("gltf-validator");
+  if (tools.empty())
+    DOODLE_SKIP_WITHOUT_TOOL("Khronos' gltf-validator is not installed: run scripts/setup.sh (npm install --prefix "
+                             << binary_path("node_tools") << " gltf-validator), or set DOODLE_NODE_TOOLS");
+  REQUIRE_RETARGETED(r);
+  const std::string dir = scratch_dir("character_validator");
+  write_file(dir + "/rigify.glb", r.glb);
+  auto gltf = export_clip_on_character(walk_and_jump()->skeleton(), r.clip, fixture_bytes(), ExportFormat::gltf);
+  ASSERT_TRUE(gltf) << gltf.error().text();
+  write_file(dir + "/rigify.gltf", gltf.value());
+  for (const char* name : {"rigify.glb", "rigify.gltf"}) {
+    SCOPED_TRACE(name);
+    expect_clean_report(validate_gltf(tools, dir + "/" + name));
+  }
+}
+
+TEST(CharacterExport, TheRigKeepsItsOwnMeshSkinAndMaterials) {
+  REQUIRE_RETARGETED(r);
+  auto out = read_character_rig(r.glb);
+  ASSERT_TRUE(out) << out.error().text();
+  const tinygltf::Model& model = out->model;
+  EXPECT_EQ(model.meshes.size(), r.rig.model.meshes.size());
+  EXPECT_EQ(model.skins.size(), 1u);
+  EXPECT_EQ(model.skins[0].joints, r.rig.model.skins[0].joints);
+  ASSERT_EQ(model.materials.size(), 1u);
+  EXPECT_EQ(model.materials[0].name, "skin");
+  ASSERT_EQ(model.animations.size(), 1u);
+  EXPECT_EQ(model.animations[0].name, "doodle");
+  EXPECT_EQ(model.animations[0].channels.size(), r.motion.driven.size() + 1);
+  EXPECT_EQ(model.nodes.back().name, "character");
+}
+
+// ---- The command line ----
+
+int doodle(const std::string& arguments, std::string* err) {
+  std::string out;
+  return run_command(quoted(doodle_executable()) + " " + arguments, &out, err);
+}
+
+TEST(CharacterExport, TheCommandWritesTheRigAndRefusesWhatItCannot) {
+  REQUIRE_FIXTURE(fixture_bytes());
+  ASSERT_TRUE(fs::exists(doodle_executable())) << "no " << doodle_executable() << ": build the doodle target";
+  const std::string dir = scratch_dir("character_command");
+  const std::string example = quoted(source_path("examples/walk_and_flip.json"));
+  const std::string rig = quoted(fixture_path());
+  std::string err;
+  ASSERT_EQ(doodle("export " + example + " -o " + quoted(dir + "/walk.glb") + " --character " + rig, &err), 0) << err;
+  auto written = read_character_rig(read_file(dir + "/walk.glb"));
+  ASSERT_TRUE(written) << written.error().text();
+  ASSERT_EQ(written->model.animations.size(), 1u);
+  EXPECT_EQ(written->model.animations[0].name, "doodle");
+
+  EXPECT_EQ(doodle("export " + example + " -o " + quoted(dir + "/walk.bvh") + " --character " + rig, &err), 2);
+  EXPECT_NE(err.find(".bvh"), std::string::npos) << err;
+  EXPECT_EQ(doodle("export " + example + " -o " + quoted(dir + "/x.glb") + " --character", &err), 2);
+
+  const std::string missing = dir + "/missing.glb";
+  EXPECT_EQ(doodle("export " + example + " -o " + quoted(dir + "/x.glb") + " --character " + quoted(missing), &err), 1);
+  EXPECT_NE(err.find("doodle: error: " + missing + ": cannot open file"), std::string::npos) << err;
+
+  const std::string cut = dir + "/cut.glb";
+  write_file(cut, fixture_bytes().substr(0, 5000));
+  EXPECT_EQ(doodle("export " + example + " -o " + quoted(dir + "/x.glb") + " --character " + quoted(cut), &err), 1);
+  EXPECT_NE(err.find("doodle: error: " + cut + ": glb: the header says"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(dir + "/x.glb")) << "a refused rig writes nothing";
 }
 
 }  // namespace

@@ -238,6 +238,15 @@ inline nlohmann::json validate_gltf(const std::string& tools, const std::string&
   return status == 0 ? nlohmann::json::parse(out, nullptr, false) : nlohmann::json();
 }
 
+// A validator report with no errors and no warnings, of a file with one animation and a skin.
+inline void expect_clean_report(const nlohmann::json& report) {
+  ASSERT_TRUE(report.is_object());
+  EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(2);
+  EXPECT_EQ(report["numWarnings"], 0) << report["messages"].dump(2);
+  EXPECT_EQ(report["info"]["animationCount"], 1);
+  EXPECT_EQ(report["info"]["hasSkins"], true);
+}
+
 // three.js playing one file at t = k / fps for k < frames (tools/three_replay.mjs: joint names,
 // their world positions per frame, skinned stroke vertices), or null, with a test failure.
 inline nlohmann::json play_in_three(const std::string& tools, const std::string& file, double fps, size_t frames) {

@@ -174,14 +174,6 @@ TEST(GltfExport, BareSkeletonStillGetsAVisibleSkinnedMesh) {
 
 // ---- Khronos' validator: no errors, no warnings. ----
 
-void expect_clean_report(const nlohmann::json& report) {
-  ASSERT_TRUE(report.is_object());
-  EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(2);
-  EXPECT_EQ(report["numWarnings"], 0) << report["messages"].dump(2);
-  EXPECT_EQ(report["info"]["animationCount"], 1);
-  EXPECT_EQ(report["info"]["hasSkins"], true);
-}
-
 TEST(GltfValidator, GlbAndGltfHaveNoErrorsAndNoWarnings) {
   const std::string tools = node_tools_with("gltf-validator");
   if (tools.empty())

@@ -104,6 +104,10 @@ enum class ExportFormat { glb, gltf, bvh };
 std::optional<ExportFormat> export_format_for_path(const std::string& path);
 const char* supported_export_extensions();  // ".glb, .gltf, .bvh"
 
+// Fails on a non-finite or far-off pose or placement ("animation: ..."): what export_clip checks
+// before it builds anything.
+Result<bool> check_export_clip(const ExportClip& clip);
+
 // A sampled (and in 3D placed) clip as the file's bytes. Fails on a non-finite or far-off pose
 // or placement, and as build_bvh and the glTF model do.
 Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
@@ -133,5 +137,13 @@ struct CharacterRigLimits {
   size_t max_bytes = 256u << 20;  // the whole .glb/.gltf
   size_t max_nodes = 100000;      // nodes, and joints of a skin
 };
+
+// The clip on the rig whose file bytes are `rig_bytes`, as .glb or .gltf bytes: the rig's own
+// nodes, meshes, skin and materials plus one animation "doodle". Fails, located in the rig file
+// ("nodes[12]: ...", "skins[0].joints: cannot map ..."), when the rig cannot be read, its bones
+// cannot be mapped or its legs have no length; and for a .bvh format. The clip must pass
+// check_export_clip first; a 3D placement (placed_hips) is not applied.
+Result<std::string> export_clip_on_character(const Skeleton& skeleton, const ExportClip& clip, std::string_view rig_bytes,
+                                             ExportFormat format, const CharacterRigLimits& limits = {});
 
 }  // namespace doodle

@@ -62,6 +62,12 @@ Result<bool> render_animation(const AnimatedInScene& scene, const std::string& s
 // exported (located at `source`), the write fails, or the job is cancelled before the write.
 Result<bool> export_animation_file(const Animation& animation, const std::string& source, const std::string& out_path,
                                    double fps, const JobControl& control = {});
+// The same onto a rigged humanoid read from rig_path (.glb/.gltf; docs/export.md, "Your own
+// character (glTF rig)"): the rig's model with one animation "doodle". Fails as above, and when
+// out_path is a .bvh, or the rig file cannot be read, mapped or driven (located at rig_path:
+// "RIG: nodes[3]: ...").
+Result<bool> export_character_file(const Animation& animation, const std::string& source, const std::string& rig_path,
+                                   const std::string& out_path, double fps, const JobControl& control = {});
 // The same for a sketch over a scene: every joint where placement puts it (bake's [x, y, z]), the
 // rig turning about y with the heading and its limbs to either side of the plane.
 Result<bool> export_animation_file(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,

@@ -1,5 +1,5 @@
 // glTF characters (docs/export.md, "Your own character (glTF rig)"): a third-party rigged humanoid
-// read and checked, and its bones mapped to ours. The export stage's own, so
+// read and checked, its bones mapped to ours, retargeted and written. The export stage's own, so
 // that no public header includes <tiny_gltf.h>; export.hpp offers export_clip_on_character.
 #pragma once
 #include <doodle/export.hpp>
@@ -52,5 +52,38 @@ struct BoneMap {
 // required bone (is_required_bone) is missing, naming those and a few of the rig's bones, or when
 // a limb's bones do not hang one below the other (the shin below the thigh, ...).
 Result<BoneMap> map_human_bones(const CharacterRig& rig);
+
+// [SECTION] Retargeting
+// The clip on the rig: per sample, the local rotation of every driven node and the hips' local
+// translation; the whole rig turned to face +x and placed by the `character` root node it gets.
+struct RetargetedClip {
+  std::vector<int> driven;                         // nodes with rotation keys, parents first
+  std::vector<std::vector<glm::dquat>> rotations;  // [driven][sample]
+  std::vector<glm::dvec3> hips_translation;        // [sample], in the hips' parent's frame
+  glm::dquat facing{1, 0, 0, 0};                   // the root's turn: the rig's front to +x
+  glm::dvec3 placement{0, 0, 0};                   // the root's translation
+  double scale = 1;                                // rig leg length / our leg length
+  // Our point p shows at (origin_x + scale (p.x - origin_x), scale p.y) in the output: our motion
+  // scaled about our reference hip's x; the rig's own hip width and depth across.
+  double origin_x = 0;
+};
+
+// A pure stage: fails when the skeleton has no legs, the rig's legs have no length, or a pose is
+// not finite.
+Result<RetargetedClip> retarget_clip(const CharacterRig& rig, const BoneMap& bones, const Skeleton& skeleton,
+                                     const ExportClip& clip);
+
+// World positions of every rig node at one sample (the rig's rest pose where not driven), in the
+// output's frame (after the root's turn and placement): what a player shows.
+std::vector<glm::dvec3> retargeted_world_positions(const CharacterRig& rig, const BoneMap& bones,
+                                                   const RetargetedClip& motion, size_t sample);
+
+// [SECTION] Writing
+// The rig's own nodes, meshes, skins, materials and the rest of its model, under a new root node
+// `character` (the facing and placement; skinned mesh nodes move to the scene's root, where glTF
+// wants them), with one animation `doodle`: LINEAR rotation keys for the driven nodes and
+// translation keys for the hips at the clip's times. The rig's own animations are dropped.
+Result<tinygltf::Model> build_character_model(const CharacterRig& rig, const BoneMap& bones,
+                                              const RetargetedClip& motion, const ExportClip& clip);
 
 }  // namespace doodle

@@ -25,8 +25,7 @@ std::optional<ExportFormat> export_format_for_path(const std::string& path) {
 
 const char* supported_export_extensions() { return ".glb, .gltf, .bvh"; }
 
-Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
-                                const ExportOptions& options) {
+Result<bool> check_export_clip(const ExportClip& clip) {
   // Non-finite numbers would make a .glb the validator refuses and a .bvh with "-nan".
   for (size_t i = 0; i < clip.poses.size(); ++i) {
     const Pose& pose = clip.poses[i];
@@ -41,6 +40,12 @@ Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip
       return make_error("animation", "a non-finite or far-off pose at t = " + std::to_string(clip.times[i]) +
                                          " s: a plugin or keyframe program gave an impossible value");
   }
+  return true;
+}
+
+Result<std::string> export_clip(const Skeleton& skeleton, const ExportClip& clip, ExportFormat format,
+                                const ExportOptions& options) {
+  if (auto checked = check_export_clip(clip); !checked) return checked.error();
   if (format == ExportFormat::bvh) return build_bvh(skeleton, clip, options);
   auto model = build_gltf_model(skeleton, clip, options);
   if (!model) return model.error();

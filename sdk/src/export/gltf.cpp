@@ -14,49 +14,6 @@ namespace doodle {
 
 namespace {
 
-// Appends typed data to the one buffer, each view 4-byte aligned (glTF's alignment rule for
-// every accessor component type we use).
-class BufferWriter {
- public:
-  explicit BufferWriter(tinygltf::Model& model) : model_(model) {
-    if (model_.buffers.empty()) model_.buffers.emplace_back();
-  }
-
-  template <class T>
-  int add_view(const std::vector<T>& values, int target, int byte_stride = 0) {
-    auto& data = model_.buffers[0].data;
-    while (data.size() % 4 != 0) data.push_back(0);
-    tinygltf::BufferView view;
-    view.buffer = 0;
-    view.byteOffset = data.size();
-    view.byteLength = values.size() * sizeof(T);
-    view.target = target;
-    view.byteStride = size_t(byte_stride);
-    const auto* bytes = reinterpret_cast<const unsigned char*>(values.data());
-    data.insert(data.end(), bytes, bytes + view.byteLength);
-    model_.bufferViews.push_back(view);
-    return int(model_.bufferViews.size()) - 1;
-  }
-
-  // An accessor over a whole view; min/max when given (POSITION and animation inputs need them).
-  int add_accessor(int view, int component_type, size_t count, int type, std::vector<double> min = {},
-                   std::vector<double> max = {}) {
-    tinygltf::Accessor accessor;
-    accessor.bufferView = view;
-    accessor.byteOffset = 0;
-    accessor.componentType = component_type;
-    accessor.count = count;
-    accessor.type = type;
-    accessor.minValues = std::move(min);
-    accessor.maxValues = std::move(max);
-    model_.accessors.push_back(accessor);
-    return int(model_.accessors.size()) - 1;
-  }
-
- private:
-  tinygltf::Model& model_;
-};
-
 // Float vectors with their component-wise bounds as the stored floats.
 template <size_t N>
 void bounds_of(const std::vector<float>& values, std::vector<double>& min, std::vector<double>& max) {
@@ -268,29 +225,10 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
   model.defaultScene = 0;
 
   // The animation: one shared time input, LINEAR keys.
-  tinygltf::Animation animation;
-  animation.name = "doodle";
-  std::vector<float> times;
-  for (double t : clip.times) times.push_back(float(t));
-  const int input = writer.add_accessor(writer.add_view(times, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
-                                        TINYGLTF_TYPE_SCALAR, {double(times.front())}, {double(times.back())});
-  auto add_channel = [&](int node, const char* path, int output) {
-    tinygltf::AnimationSampler sampler;
-    sampler.input = input;
-    sampler.output = output;
-    sampler.interpolation = "LINEAR";
-    animation.samplers.push_back(sampler);
-    tinygltf::AnimationChannel channel;
-    channel.sampler = int(animation.samplers.size()) - 1;
-    channel.target_node = node;
-    channel.target_path = path;
-    animation.channels.push_back(channel);
-  };
+  AnimationWriter animation(writer, clip.times, "doodle");
   std::vector<float> translation;
   for (const Vec3& p : motion.root_translation) translation.insert(translation.end(), {float(p.x), float(p.y), float(p.z)});
-  add_channel(0, "translation",
-              writer.add_accessor(writer.add_view(translation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
-                                  TINYGLTF_TYPE_VEC3));
+  animation.add_channel(0, "translation", translation, TINYGLTF_TYPE_VEC3);
   for (size_t j = 0; j < joint_count; ++j) {
     if (rig.joints[j].bone < 0 && rig.joints[j].stroke < 0) continue;  // carries nothing: never turns
     std::vector<float> rotation;
@@ -303,11 +241,9 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
       if (half_heading == 0) rotation.insert(rotation.end(), {0.0f, 0.0f, float(sz), float(cz)});
       else rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
     }
-    add_channel(int(j), "rotation",
-                writer.add_accessor(writer.add_view(rotation, 0), TINYGLTF_COMPONENT_TYPE_FLOAT, times.size(),
-                                    TINYGLTF_TYPE_VEC4));
+    animation.add_channel(int(j), "rotation", rotation, TINYGLTF_TYPE_VEC4);
   }
-  model.animations.push_back(animation);
+  model.animations.push_back(animation.animation);
   return model;
 }
 

@@ -11,8 +11,9 @@ namespace doodle {
 
 namespace {
 
-// What both exports share around making the bytes: the format, the target, the size, the
-// cancellation and the atomic write.
+// What every export shares around making the bytes: the format, the target, the size, the
+// cancellation and the atomic write. make_bytes locates its own errors (at the sketch, or at a
+// character's rig file).
 Result<bool> write_export(const Animation& animation, const std::string& source, const std::string& out_path,
                           double fps, const JobControl& control,
                           const std::function<Result<std::string>(ExportFormat)>& make_bytes) {
@@ -24,7 +25,7 @@ Result<bool> write_export(const Animation& animation, const std::string& source,
   if (auto size = check_output_size(animation, fps); !size) return make_error(source, size.error().text());
   if (!(fps > 0)) return make_error(source, "fps must be positive");
   auto bytes = make_bytes(*format);
-  if (!bytes) return make_error(source, bytes.error().text());
+  if (!bytes) return bytes.error();
   if (control.cancelled()) return make_error(out_path, "cancelled");
   if (auto written = write_file_atomically(out_path, bytes.value()); !written) return written.error();
   if (control.progress) control.progress(1, 1);
@@ -35,14 +36,33 @@ Result<bool> write_export(const Animation& animation, const std::string& source,
 
 Result<bool> export_animation_file(const Animation& animation, const std::string& source, const std::string& out_path,
                                    double fps, const JobControl& control) {
-  return write_export(animation, source, out_path, fps, control,
-                      [&](ExportFormat format) { return export_animation(animation, format, fps); });
+  return write_export(animation, source, out_path, fps, control, [&](ExportFormat format) -> Result<std::string> {
+    auto bytes = export_animation(animation, format, fps);
+    if (!bytes) return make_error(source, bytes.error().text());
+    return bytes;
+  });
+}
+
+Result<bool> export_character_file(const Animation& animation, const std::string& source, const std::string& rig_path,
+                                   const std::string& out_path, double fps, const JobControl& control) {
+  return write_export(animation, source, out_path, fps, control, [&](ExportFormat format) -> Result<std::string> {
+    if (format == ExportFormat::bvh)
+      return make_error(out_path, "a character rig (--character) is written only as .glb or .gltf, not .bvh");
+    const CharacterRigLimits limits;
+    auto rig = read_text_file(rig_path, limits.max_bytes, "glTF file");
+    if (!rig) return rig.error();
+    const ExportClip clip = sample_clip(animation, fps);
+    if (auto checked = check_export_clip(clip); !checked) return make_error(source, checked.error().text());
+    auto bytes = export_clip_on_character(animation.skeleton(), clip, rig.value(), format, limits);
+    if (!bytes) return make_error(rig_path, bytes.error().text());
+    return bytes;
+  });
 }
 
 Result<bool> export_animation_file(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
                                    double fps, const JobControl& control) {
   const Animation& animation = scene.animated.animation;
-  return write_export(animation, source, out_path, fps, control, [&](ExportFormat format) {
+  return write_export(animation, source, out_path, fps, control, [&](ExportFormat format) -> Result<std::string> {
     // The clip at bake's times, each pose's root placed as place_frames places bake's frames.
     ExportClip clip = sample_clip(animation, fps);
     for (size_t k = 0; k < clip.times.size(); ++k) {
@@ -52,7 +72,9 @@ Result<bool> export_animation_file(const AnimatedInScene& scene, const std::stri
     }
     ExportOptions options;
     options.joint_sides = joint_sides(scene.animated.scene.vocabulary->scene_thresholds);
-    return export_clip(animation.skeleton(), clip, format, options);
+    auto bytes = export_clip(animation.skeleton(), clip, format, options);
+    if (!bytes) return make_error(source, bytes.error().text());
+    return bytes;
   });
 }
 
