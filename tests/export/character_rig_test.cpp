@@ -333,6 +333,32 @@ TEST(CharacterRetarget, TheRigFacesPlusXLikeOurs) {
   EXPECT_GT(start[size_t(r.bones[HumanBone::head])].y, start[size_t(r.bones[HumanBone::hips])].y + 0.3);
 }
 
+TEST(CharacterRetarget, OurOwnExportDrivesItselfAtItsOwnSize) {
+  const Animation* animation = walk_and_jump();
+  ASSERT_TRUE(animation);
+  auto own = export_animation(*animation, ExportFormat::glb, 30);
+  ASSERT_TRUE(own) << own.error().text();
+  auto rig = read_character_rig(own.value());
+  ASSERT_TRUE(rig) << rig.error().text();
+  auto bones = map_human_bones(rig.value());
+  ASSERT_TRUE(bones) << bones.error().text();
+  EXPECT_EQ(bones->convention, "doodle");
+  const ExportClip clip = sample_clip(*animation, 30);
+  auto motion = retarget_clip(rig.value(), bones.value(), animation->skeleton(), clip);
+  ASSERT_TRUE(motion) << motion.error().text();
+  EXPECT_NEAR(motion->scale, 1.0, 1e-6);
+  // Our own rig, driven by our own motion, puts its ankles where bake does.
+  for (size_t k = 0; k < clip.frame_count; ++k) {
+    const auto joints = joint_positions(animation->skeleton(), clip.poses[k]);
+    const auto world = retargeted_world_positions(rig.value(), bones.value(), motion.value(), k);
+    for (auto [id, bone] : {std::pair{JointId::right_ankle, HumanBone::right_foot},
+                            std::pair{JointId::left_ankle, HumanBone::left_foot}}) {
+      const glm::dvec3 at = world[size_t(bones.value()[bone])];
+      EXPECT_LT(glm::length(Vec2{at.x, at.y} - joints[size_t(id)]), kStanceFootTolerance) << "frame " << k;
+    }
+  }
+}
+
 TEST(CharacterRetarget, RetargetTimePerFrame) {
   REQUIRE_RETARGETED(r);
   const auto begin = std::chrono::steady_clock::now();
