@@ -144,6 +144,16 @@ TEST(CharacterRig, AnUnmappableRigIsRefusedNamingTheMissingBones) {
     EXPECT_NE(bones.error().message.find(missing), std::string::npos) << bones.error().message;
   EXPECT_EQ(bones.error().message.find("right_shin"), std::string::npos) << bones.error().message;
   EXPECT_NE(bones.error().message.find("the rig's bones include '"), std::string::npos) << "a few of the rig's names";
+
+  // A name from the file is printed clamped and escaped, never as a terminal control.
+  rig.model.nodes[size_t(rig.model.skins[0].joints[0])].name = "evil\n\x1b[2J" + std::string(500, 'x');
+  auto hostile = read_character_rig(serialize(rig.model));
+  ASSERT_TRUE(hostile) << hostile.error().text();
+  auto refused = map_human_bones(hostile.value());
+  ASSERT_FALSE(refused);
+  EXPECT_EQ(refused.error().message.find_first_of("\n\x1b"), std::string::npos) << refused.error().message;
+  EXPECT_NE(refused.error().message.find("'evil\\n\\x1b[2J"), std::string::npos) << refused.error().message;
+  EXPECT_LT(refused.error().message.size(), 1000u);
 }
 
 // ---- Hostile rig files ----

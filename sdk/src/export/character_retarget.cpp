@@ -30,6 +30,10 @@ using B = HumanBone;
 constexpr double kMostLegReach = 0.999999;
 // Below this a direction or a length is taken as none (metres, or a unit vector's length).
 constexpr double kTiny = 1e-9;
+// Directions whose cosine is this close to -1 are opposite: the shortest turn has no one axis.
+constexpr double kOpposite = 1e-12;
+// Of the rig's own generator string, kept in ours (bounded: it comes from the file).
+constexpr size_t kGeneratorBytesKept = 200;
 
 dvec3 origin_of(const dmat4& m) { return dvec3(m[3]); }
 
@@ -42,7 +46,7 @@ dquat turn_between(dvec3 a, dvec3 b, dvec3 fallback_axis) {
   a = glm::normalize(a);
   b = glm::normalize(b);
   const double c = glm::dot(a, b);
-  if (c < -1 + 1e-12) {
+  if (c < -1 + kOpposite) {
     dvec3 axis = fallback_axis - glm::dot(fallback_axis, a) * a;
     if (glm::length(axis) < kTiny)
       axis = std::abs(a.x) < 0.9 ? glm::cross(a, dvec3(1, 0, 0)) : glm::cross(a, dvec3(0, 1, 0));
@@ -388,7 +392,8 @@ Result<tinygltf::Model> build_character_model(const CharacterRig& rig, const Bon
       return make_error("animation", "frame times must increase (frame " + std::to_string(k) + ")");
   tinygltf::Model model = rig.model;
   model.animations.clear();  // the rig's own clips are not ours to keep
-  model.asset.generator = "doodle (Motion Doodles), retargeted onto " + rig.model.asset.generator.substr(0, 200);
+  model.asset.generator =
+      "doodle (Motion Doodles), retargeted onto " + rig.model.asset.generator.substr(0, kGeneratorBytesKept);
 
   // Animated nodes must be TRS in glTF: a matrix is replaced by its decomposition.
   std::vector<int> animated = motion.driven;

@@ -450,7 +450,13 @@ bool is_below(const CharacterRig& rig, int node, int ancestor) {
   return false;
 }
 
-constexpr size_t kNamesShown = 8;  // of the rig's own, in a refusal
+constexpr size_t kNamesShown = 8;       // of the rig's own, in a refusal
+constexpr size_t kNameBytesShown = 64;  // of each: a hostile name cannot fill the terminal
+
+// A node's name as a message shows it: clamped, control characters and bad UTF-8 escaped.
+std::string shown_name(const CharacterRig& rig, int node) {
+  return "'" + printable_line(rig.model.nodes[size_t(node)].name.substr(0, kNameBytesShown)) + "'";
+}
 
 }  // namespace
 
@@ -475,8 +481,7 @@ Result<BoneMap> map_human_bones(const CharacterRig& rig) {
   if (!missing.empty()) {
     std::string shown;
     for (size_t j = 0; j < joints.size() && j < kNamesShown; ++j)
-      shown += std::string(j ? ", " : "") + "'" +
-               printable_line(rig.model.nodes[size_t(joints[j])].name.substr(0, 64)) + "'";
+      shown += std::string(j ? ", " : "") + shown_name(rig, joints[j]);
     if (joints.size() > kNamesShown) shown += ", ...";
     return make_error(where, "cannot map the bones " + missing + " (closest convention: " + best->convention +
                                  "; the rig's bones include " + shown +
@@ -508,11 +513,9 @@ Result<BoneMap> map_human_bones(const CharacterRig& rig) {
       continue;
     }
     if (is_required_bone(below))
-      return make_error(at("nodes", size_t(map[below])),
-                        "'" + printable_line(rig.model.nodes[size_t(map[below])].name.substr(0, 64)) + "' (" +
-                            to_string(below) + ") does not hang below '" +
-                            printable_line(rig.model.nodes[size_t(map[above])].name.substr(0, 64)) + "' (" +
-                            to_string(above) + ")");
+      return make_error(at("nodes", size_t(map[below])), shown_name(rig, map[below]) + " (" + to_string(below) +
+                                                             ") does not hang below " + shown_name(rig, map[above]) +
+                                                             " (" + to_string(above) + ")");
     map.node[size_t(below)] = -1;
   }
   // The spine bones between hips and head, and an arm's start, below the ones before them.
