@@ -396,6 +396,35 @@ TEST(CharacterExport, TheWrittenFilesAreCleanForKhronosValidator) {
   }
 }
 
+TEST(CharacterExport, ThreeJsPlaysTheRigWithItsAnklesOnOurs) {
+  const std::string tools = node_tools_with("three");
+  if (tools.empty())
+    DOODLE_SKIP_WITHOUT_TOOL("three.js is not installed: run scripts/setup.sh (npm install --prefix "
+                             << binary_path("node_tools") << " three), or set DOODLE_NODE_TOOLS");
+  REQUIRE_RETARGETED(r);
+  const std::string dir = scratch_dir("character_three");
+  write_file(dir + "/rigify.glb", r.glb);
+  const nlohmann::json played = play_in_three(tools, dir + "/rigify.glb", r.clip.fps, r.clip.frame_count);
+  ASSERT_TRUE(played.is_object());
+  const Skeleton& skeleton = walk_and_jump()->skeleton();
+  double worst = 0;
+  // three.js drops the '.' of Blender's names (PropertyBinding.sanitizeNodeName): foot.R is footR.
+  for (auto [joint, name] : {std::pair{JointId::right_ankle, "footR"}, std::pair{JointId::left_ankle, "footL"}}) {
+    const auto& names = played["joints"];
+    const auto at = std::find(names.begin(), names.end(), name);
+    ASSERT_NE(at, names.end()) << name << " in " << names.dump();
+    const size_t column = size_t(at - names.begin());
+    for (size_t k = 0; k < r.clip.frame_count; ++k) {
+      const Vec2 ours = joint_positions(skeleton, r.clip.poses[k])[size_t(joint)];
+      const Vec2 scaled{r.motion.origin_x + r.motion.scale * (ours.x - r.motion.origin_x), r.motion.scale * ours.y};
+      const auto& p = played["frames"][k][column];
+      worst = std::max(worst, glm::length(Vec2{p[0].get<double>(), p[1].get<double>()} - scaled));
+    }
+  }
+  EXPECT_LT(worst, kStanceFootTolerance);
+  EXPECT_FALSE(played["strokes"].empty()) << "the skinned mesh plays";
+}
+
 TEST(CharacterExport, TheRigKeepsItsOwnMeshSkinAndMaterials) {
   REQUIRE_RETARGETED(r);
   auto out = read_character_rig(r.glb);
