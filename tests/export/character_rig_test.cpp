@@ -275,6 +275,11 @@ const Retargeted* retargeted() {
   ASSERT_TRUE(name##_ptr);                     \
   const Retargeted& name = *name##_ptr
 
+// Where our point shows on the rig's output: our motion scaled about our reference hip's x.
+Vec2 scaled_on_rig(const RetargetedClip& motion, Vec2 ours) {
+  return {motion.origin_x + motion.scale * (ours.x - motion.origin_x), motion.scale * ours.y};
+}
+
 TEST(CharacterRetarget, PlantedAnklesStayWithinACentimetreOfOursScaled) {
   REQUIRE_RETARGETED(r);
   const Skeleton& skeleton = walk_and_jump()->skeleton();
@@ -295,7 +300,7 @@ TEST(CharacterRetarget, PlantedAnklesStayWithinACentimetreOfOursScaled) {
     for (size_t k = 1; k < r.clip.frame_count; ++k) {
       const Vec2 ours = joint_positions(skeleton, r.clip.poses[k])[size_t(joint)];
       const Vec2 before = joint_positions(skeleton, r.clip.poses[k - 1])[size_t(joint)];
-      const Vec2 scaled{r.motion.origin_x + r.motion.scale * (ours.x - r.motion.origin_x), r.motion.scale * ours.y};
+      const Vec2 scaled = scaled_on_rig(r.motion, ours);
       const glm::dvec3 rig = glm::dvec3(player.world(r.clip.times[k])[size_t(foot)][3]);
       const double error = glm::length(Vec2{rig.x, rig.y} - scaled);
       worst_anywhere = std::max(worst_anywhere, error);
@@ -416,7 +421,7 @@ TEST(CharacterExport, ThreeJsPlaysTheRigWithItsAnklesOnOurs) {
     const size_t column = size_t(at - names.begin());
     for (size_t k = 0; k < r.clip.frame_count; ++k) {
       const Vec2 ours = joint_positions(skeleton, r.clip.poses[k])[size_t(joint)];
-      const Vec2 scaled{r.motion.origin_x + r.motion.scale * (ours.x - r.motion.origin_x), r.motion.scale * ours.y};
+      const Vec2 scaled = scaled_on_rig(r.motion, ours);
       const auto& p = played["frames"][k][column];
       worst = std::max(worst, glm::length(Vec2{p[0].get<double>(), p[1].get<double>()} - scaled));
     }
