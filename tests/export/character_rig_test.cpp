@@ -194,12 +194,28 @@ TEST(CharacterRig, HostileFilesAreRefusedWithAPlace) {
     expect_refused(serialize(model), "skins[0].joints[3]: no such node");
   }
   {
-    tinygltf::Model model = rig.model;
-    model.nodes[0].translation.clear();
-    model.nodes[0].rotation.clear();
-    model.nodes[0].scale.clear();
-    model.nodes[0].matrix = std::vector<double>(16, 0.0);
-    expect_refused(serialize(model), "nodes[0].matrix: cannot be undone");
+    // A node scaled to nothing is refused where the retarget needs it (the armature's root, above
+    // every bone), and left alone elsewhere (a face bone, like Rigify's hidden widgets).
+    const Skeleton human = make_preset_human();
+    ExportClip still;
+    still.times = {0};
+    still.poses = {reference_pose(human)};
+    still.frame_count = 1;
+    for (auto [name, refused] : {std::pair{"metarig", true}, std::pair{"nose.004", false}}) {
+      tinygltf::Model model = rig.model;
+      auto& node = model.nodes[size_t(node_named(model, name))];
+      node.translation.clear();
+      node.rotation.clear();
+      node.scale.clear();
+      node.matrix = std::vector<double>(16, 0.0);
+      node.matrix[15] = 1;
+      auto out = export_clip_on_character(human, still, serialize(model), ExportFormat::glb);
+      EXPECT_EQ(!out, refused) << name;
+      const std::string expected = refused ? "nodes[" + std::to_string(node_named(model, name)) +
+                                                 "]: scaled to nothing: the bones below it cannot be turned"
+                                           : "";
+      EXPECT_EQ(out ? "" : out.error().text(), expected);
+    }
   }
   // A .gltf whose buffer is another file: refused before anything is opened.
   expect_refused(R"({"asset": {"version": "2.0"}, "buffers": [{"uri": "../../etc/passwd", "byteLength": 4}]})",

@@ -107,6 +107,11 @@ Result<RetargetPlan> plan_retarget(const CharacterRig& rig, const BoneMap& bones
   for (JointId id : {JointId::right_knee, JointId::right_ankle, JointId::left_knee, JointId::left_ankle})
     if (skeleton.bone_of(id) < 0) return make_error("", "the character has no legs to drive the rig with");
 
+  // A mapped bone, or one above it, scaled to nothing has no direction to turn from.
+  for (int bone : bones.node)
+    for (int n = bone; n >= 0; n = rig.parent[size_t(n)])
+      if (rig.collapsed[size_t(n)])
+        return make_error("nodes[" + std::to_string(n) + "]", "scaled to nothing: the bones below it cannot be turned");
   plan.anchor = (pos(B::right_thigh) + pos(B::left_thigh)) / 2.0;
   plan.sockets_local = dvec3(glm::inverse(rig.rest_world[size_t(bones[B::hips])]) * glm::dvec4(plan.anchor, 1));
   plan.up = pos(B::head) - pos(B::hips);

@@ -27,8 +27,8 @@ constexpr uint32_t kGlbMagic = 0x46546C67;      // "glTF"
 constexpr uint32_t kGlbJsonChunk = 0x4E4F534A;  // "JSON"
 constexpr size_t kGlbHeaderBytes = 12, kGlbChunkHeaderBytes = 8;
 constexpr int kMostJsonDepth = 64;  // glTF nests a handful of levels; extras may add a few
-// A determinant below this (or a scale component below its cube root) cannot be undone: a
-// collapsed bone whose direction would be noise.
+// A node whose scale's product (its matrix's determinant) is within this of 0 cannot be undone:
+// a collapsed node (a hidden widget, often), which the retarget must not need.
 constexpr double kLeastDeterminant = 1e-12;
 
 uint32_t read_u32(std::string_view bytes, size_t at) {
@@ -192,21 +192,25 @@ Result<bool> rest_transforms(CharacterRig& rig) {
   rig.rest_scale.assign(n, glm::dvec3(1));
   rig.rest_rotation.assign(n, glm::dquat(1, 0, 0, 0));
   rig.rest_world.assign(n, glm::dmat4(1));
+  rig.collapsed.assign(n, false);
   for (int index : rig.order) {
     const size_t i = size_t(index);
     const auto& node = nodes[i];
+    glm::dmat4 local(1);
     if (node.matrix.size() == 16) {
-      const glm::dmat4 m = glm::make_mat4(node.matrix.data());
-      const glm::dmat3 linear(m);
+      local = glm::make_mat4(node.matrix.data());
+      const glm::dmat3 linear(local);
       const double det = glm::determinant(linear);
-      if (!(det > kLeastDeterminant))
-        return make_error(at("nodes", i) + ".matrix",
-                          "cannot be undone or mirrors (determinant " + std::to_string(det) + ")");
-      rig.rest_translation[i] = glm::dvec3(m[3]);
-      const glm::dvec3 scale{glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])};
+      rig.rest_translation[i] = glm::dvec3(local[3]);
+      glm::dvec3 scale{glm::length(linear[0]), glm::length(linear[1]), glm::length(linear[2])};
+      if (std::abs(det) > kLeastDeterminant) {
+        if (det < 0) scale.x = -scale.x;  // a mirror, as glTF's TRS says it: a negative scale
+        rig.rest_rotation[i] =
+            glm::normalize(glm::quat_cast(glm::dmat3(linear[0] / scale.x, linear[1] / scale.y, linear[2] / scale.z)));
+      } else {
+        rig.collapsed[i] = true;
+      }
       rig.rest_scale[i] = scale;
-      rig.rest_rotation[i] =
-          glm::normalize(glm::quat_cast(glm::dmat3(linear[0] / scale.x, linear[1] / scale.y, linear[2] / scale.z)));
     } else {
       if (node.translation.size() == 3) rig.rest_translation[i] = glm::make_vec3(node.translation.data());
       if (node.scale.size() == 3) rig.rest_scale[i] = glm::make_vec3(node.scale.data());
@@ -216,11 +220,10 @@ Result<bool> rest_transforms(CharacterRig& rig) {
         rig.rest_rotation[i] = glm::normalize(q);
       }
       const glm::dvec3 s = rig.rest_scale[i];
-      if (!(s.x * s.y * s.z > kLeastDeterminant))
-        return make_error(at("nodes", i) + ".scale", "collapses or mirrors the node");
+      rig.collapsed[i] = !(std::abs(s.x * s.y * s.z) > kLeastDeterminant);
+      local = glm::translate(glm::dmat4(1), rig.rest_translation[i]) * glm::mat4_cast(rig.rest_rotation[i]) *
+              glm::scale(glm::dmat4(1), rig.rest_scale[i]);
     }
-    const glm::dmat4 local = glm::translate(glm::dmat4(1), rig.rest_translation[i]) *
-                             glm::mat4_cast(rig.rest_rotation[i]) * glm::scale(glm::dmat4(1), rig.rest_scale[i]);
     rig.rest_world[i] = rig.parent[i] < 0 ? local : rig.rest_world[size_t(rig.parent[i])] * local;
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 4; ++r)

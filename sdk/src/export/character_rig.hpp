@@ -17,7 +17,7 @@ namespace doodle {
 // [SECTION] Reading
 // A rig as read and checked: the model, one skin, every node's parent, a parents-first order of
 // the nodes and each node's rest transform as translation, rotation and scale (a `matrix` is
-// decomposed) and in world space.
+// decomposed, a mirror as a negative scale) and in world space.
 struct CharacterRig {
   tinygltf::Model model;
   int skin = -1;            // the skin with the most joints (ties: the first)
@@ -26,6 +26,7 @@ struct CharacterRig {
   std::vector<glm::dvec3> rest_translation, rest_scale;
   std::vector<glm::dquat> rest_rotation;
   std::vector<glm::dmat4> rest_world;
+  std::vector<bool> collapsed;  // per node: scaled to nothing, so nothing below it can be aimed
 };
 
 // Reads a .glb or .gltf held in memory. Fails, with the place ("nodes[12].children[0]: ..."),
@@ -33,8 +34,8 @@ struct CharacterRig {
 // header or chunks are cut short or malformed; the JSON is not JSON or nests too deeply; a buffer
 // or image refers to another file (only data: URIs and the GLB's own chunk are read); tinygltf
 // refuses it; an index (children, mesh, skin, skin joints, accessor, buffer view) is out of range;
-// a node has two parents or is its own ancestor (a cycle); a transform is not finite or not
-// invertible; no skin has joints.
+// a node has two parents or is its own ancestor (a cycle); a transform is not finite; no skin
+// has joints. A collapsed node (scale 0) is noted, refused only if the retarget needs it.
 Result<CharacterRig> read_character_rig(std::string_view bytes, const CharacterRigLimits& limits = {});
 
 // [SECTION] Mapping
