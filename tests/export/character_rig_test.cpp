@@ -296,6 +296,23 @@ Vec2 scaled_on_rig(const RetargetedClip& motion, Vec2 ours) {
   return {motion.origin_x + motion.scale * (ours.x - motion.origin_x), motion.scale * ours.y};
 }
 
+// The farthest the rig's ankles (its feet's origins, by retargeted_world_positions) get from ours,
+// scaled, over every frame of the clip.
+double worst_ankle_error(const CharacterRig& rig, const BoneMap& bones, const RetargetedClip& motion,
+                         const Skeleton& skeleton, const ExportClip& clip) {
+  double worst = 0;
+  for (size_t k = 0; k < clip.frame_count; ++k) {
+    const auto joints = joint_positions(skeleton, clip.poses[k]);
+    const auto world = retargeted_world_positions(rig, bones, motion, k);
+    for (auto [id, bone] : {std::pair{JointId::right_ankle, HumanBone::right_foot},
+                            std::pair{JointId::left_ankle, HumanBone::left_foot}}) {
+      const glm::dvec3 at = world[size_t(bones[bone])];
+      worst = std::max(worst, glm::length(Vec2{at.x, at.y} - scaled_on_rig(motion, joints[size_t(id)])));
+    }
+  }
+  return worst;
+}
+
 TEST(CharacterRetarget, PlantedAnklesStayWithinACentimetreOfOursScaled) {
   REQUIRE_RETARGETED(r);
   const Skeleton& skeleton = walk_and_jump()->skeleton();
@@ -379,15 +396,43 @@ TEST(CharacterRetarget, OurOwnExportDrivesItselfAtItsOwnSize) {
   ASSERT_TRUE(motion) << motion.error().text();
   EXPECT_NEAR(motion->scale, 1.0, 1e-6);
   // Our own rig, driven by our own motion, puts its ankles where bake does.
-  for (size_t k = 0; k < clip.frame_count; ++k) {
-    const auto joints = joint_positions(animation->skeleton(), clip.poses[k]);
-    const auto world = retargeted_world_positions(rig.value(), bones.value(), motion.value(), k);
-    for (auto [id, bone] : {std::pair{JointId::right_ankle, HumanBone::right_foot},
-                            std::pair{JointId::left_ankle, HumanBone::left_foot}}) {
-      const glm::dvec3 at = world[size_t(bones.value()[bone])];
-      EXPECT_LT(glm::length(Vec2{at.x, at.y} - joints[size_t(id)]), kStanceFootTolerance) << "frame " << k;
-    }
-  }
+  EXPECT_LT(worst_ankle_error(rig.value(), bones.value(), motion.value(), animation->skeleton(), clip),
+            kStanceFootTolerance);
+}
+
+TEST(CharacterRetarget, RigifysGeneratedDeformBonesAreDrivenToo) {
+  // Rigify's generated rig, only its DEF- bones (make_rigify_fixture.py): thighs, arms, pelvis and
+  // breasts hang from the rig's root, so they are carried with the hips and the chest.
+  const std::string path = source_path("tests/fixtures/rigs/rigify_generated.glb");
+  if (!fs::exists(path)) GTEST_SKIP() << "no " << path << ": make it with tests/export/tools/make_rigify_fixture.py";
+  const Animation* animation = walk_and_jump();
+  ASSERT_TRUE(animation);
+  auto rig = read_character_rig(read_file(path));
+  ASSERT_TRUE(rig) << rig.error().text();
+  auto bones = map_human_bones(rig.value());
+  ASSERT_TRUE(bones) << bones.error().text();
+  EXPECT_EQ(bones->convention, "Rigify");
+  EXPECT_EQ(rig->model.nodes[size_t((*bones)[HumanBone::right_thigh])].name, "DEF-thigh.R");
+  EXPECT_EQ(rig->model.nodes[size_t((*bones)[HumanBone::head])].name, "DEF-spine.006");
+  const ExportClip clip = sample_clip(*animation, 30);
+  auto motion = retarget_clip(rig.value(), bones.value(), animation->skeleton(), clip);
+  ASSERT_TRUE(motion) << motion.error().text();
+  EXPECT_EQ(motion->carried.size(), 4u) << "both thighs and both upper arms";
+  EXPECT_FALSE(motion->passengers.empty()) << "the pelvis and the breasts ride along";
+  EXPECT_LT(worst_ankle_error(rig.value(), bones.value(), motion.value(), animation->skeleton(), clip),
+            kStanceFootTolerance);
+  // Every skin joint moves with the body: none is left standing at the start.
+  const auto start = retargeted_world_positions(rig.value(), bones.value(), motion.value(), 0);
+  const auto end = retargeted_world_positions(rig.value(), bones.value(), motion.value(), clip.frame_count - 1);
+  for (int joint : rig->model.skins[size_t(rig->skin)].joints)
+    EXPECT_GT(end[size_t(joint)].x - start[size_t(joint)].x, 1.0) << rig->model.nodes[size_t(joint)].name;
+  const std::string tools = node_tools_with("gltf-validator");
+  if (tools.empty()) return;  // the validator's own test says why it skips
+  auto model = build_character_model(rig.value(), bones.value(), motion.value(), clip);
+  ASSERT_TRUE(model) << model.error().text();
+  const std::string dir = scratch_dir("character_generated");
+  write_file(dir + "/generated.glb", serialize(model.value()));
+  expect_clean_report(validate_gltf(tools, dir + "/generated.glb"));
 }
 
 TEST(CharacterRetarget, RetargetTimePerFrame) {

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <glm/gtc/matrix_transform.hpp>
+#include <limits>
 
 namespace doodle {
 
@@ -73,6 +74,10 @@ struct Driver {
   double fraction = 0;             // Aim::chain
   double lateral = 0;              // how far to the rig's right its limb hangs (metres)
   double upper = 0, lower = 0;     // thigh: the thigh's and the shin's lengths
+  // A thigh or upper arm not below the hips or the chest: that node, which carries it, and its
+  // origin in that node's rest frame (-1: it hangs below already).
+  int carrier = -1;
+  dvec3 carried_at{0, 0, 0};
 };
 
 // Everything a retarget needs from the rest pose, computed once.
@@ -84,9 +89,16 @@ struct RetargetPlan {
   dvec3 sockets_local;  // that midpoint in the hips' own frame
   Vec2 our_hip;         // our reference hip
   double scale = 1;
-  std::vector<Driver> drivers;        // parents first
-  std::vector<int> driver_of;         // per node, index into drivers or -1
-  std::vector<int> needed;            // nodes to pose each sample (drivers and their ancestors), parents first
+  std::vector<Driver> drivers;  // parents first
+  std::vector<int> driver_of;   // per node, index into drivers or -1
+  std::vector<int> needed;      // nodes to pose each sample (drivers and their ancestors), parents first
+  // Skin joints that hang from none of the moved ones (Rigify's DEF- pelvis, breasts, clavicles
+  // hang from the rig's root): carried rigidly by the nearest spine bone, so the skin stays whole.
+  struct Passenger {
+    int node = -1, carrier = -1;
+    dmat4 relative{1};  // the node's rest transform in its carrier's rest frame
+  };
+  std::vector<Passenger> passengers;
   std::vector<JointId> our_chain;     // hip ... head_top, those our skeleton has
   std::vector<double> our_fractions;  // of our_chain, in the reference pose
 };
@@ -179,6 +191,17 @@ Result<RetargetPlan> plan_retarget(const CharacterRig& rig, const BoneMap& bones
     add(chain[i], points[i + 1], driver);
   }
 
+  // A limb's first bone that its rig hangs elsewhere moves with the body bone it starts on.
+  const auto carry = [&](Driver& driver, int carrier) {
+    if (is_below(rig, driver.node, carrier)) return;
+    driver.carrier = carrier;
+    driver.carried_at =
+        dvec3(glm::inverse(rig.rest_world[size_t(carrier)]) * glm::dvec4(rest_position(rig, driver.node), 1));
+  };
+  int chest = bones[B::hips];  // the highest spine bone below the neck
+  for (B bone : {B::spine, B::spine1, B::spine2, B::spine3})
+    if (bones.has(bone)) chest = bones[bone];
+
   // The legs: the thigh and the shin solved together, the foot and the toe aimed along ours.
   const bool has_ball = skeleton.has_joint[size_t(JointId::right_ball)];
   for (auto [thigh, shin, foot, toe, knee, ankle, ball, tip] :
@@ -194,6 +217,7 @@ Result<RetargetPlan> plan_retarget(const CharacterRig& rig, const BoneMap& bones
     driver.joint = ankle;
     driver.pole = knee;
     add(bones[thigh], pos(shin), driver);
+    carry(plan.drivers.back(), bones[B::hips]);
     driver.aim = Aim::shin;
     add(bones[shin], pos(foot), driver);
     driver.aim = Aim::joint;
@@ -218,6 +242,7 @@ Result<RetargetPlan> plan_retarget(const CharacterRig& rig, const BoneMap& bones
     driver.lateral = lateral_of(upper);
     driver.joint = elbow;
     add(bones[upper], pos(fore), driver);
+    carry(plan.drivers.back(), chest);
     driver.joint = wrist;
     const double forearm = glm::length(pos(fore) - pos(upper));
     add(bones[fore], bones.has(hand) ? pos(hand) : leaf_end(rig, bones[fore], forearm), driver);
@@ -235,8 +260,41 @@ Result<RetargetPlan> plan_retarget(const CharacterRig& rig, const BoneMap& bones
     for (int n = plan.drivers[d].node; n >= 0 && !needed[size_t(n)]; n = rig.parent[size_t(n)])
       needed[size_t(n)] = true;
   }
-  for (int n : rig.order)
-    if (needed[size_t(n)]) plan.needed.push_back(n);
+  // A carried limb is posed after the body (its carrier may come later in the tree's order).
+  std::vector<bool> carried(rig.model.nodes.size(), false);
+  for (int n : rig.order) {
+    const int d = plan.driver_of[size_t(n)];
+    carried[size_t(n)] = (d >= 0 && plan.drivers[size_t(d)].carrier >= 0) ||
+                         (rig.parent[size_t(n)] >= 0 && carried[size_t(rig.parent[size_t(n)])]);
+  }
+  for (bool later : {false, true})
+    for (int n : rig.order)
+      if (needed[size_t(n)] && carried[size_t(n)] == later) plan.needed.push_back(n);
+  for (const Driver& driver : plan.drivers)
+    if (driver.carrier >= 0 && carried[size_t(driver.carrier)])
+      return make_error("nodes[" + std::to_string(driver.node) + "]", "hangs neither below the body nor beside it");
+
+  std::vector<bool> moves(rig.model.nodes.size(), false), joint(rig.model.nodes.size(), false);
+  for (int n : rig.model.skins[size_t(rig.skin)].joints) joint[size_t(n)] = true;
+  for (int n : rig.order) {
+    const int parent = rig.parent[size_t(n)];
+    const bool inherited = parent >= 0 && moves[size_t(parent)];
+    if (plan.driver_of[size_t(n)] >= 0 || inherited) {
+      moves[size_t(n)] = true;
+    } else if (joint[size_t(n)] && !needed[size_t(n)]) {
+      RetargetPlan::Passenger passenger;
+      passenger.node = n;
+      double nearest = std::numeric_limits<double>::infinity();
+      for (int c : chain)
+        if (double d = glm::length(rest_position(rig, c) - rest_position(rig, n)); d < nearest) {
+          nearest = d;
+          passenger.carrier = c;
+        }
+      passenger.relative = glm::inverse(rig.rest_world[size_t(passenger.carrier)]) * rig.rest_world[size_t(n)];
+      plan.passengers.push_back(passenger);
+      moves[size_t(n)] = true;
+    }
+  }
   return plan;
 }
 
@@ -276,7 +334,9 @@ dvec3 solve_knee(dvec3 a, dvec3 c, dvec3 pole, const Driver& leg, const Retarget
 
 // Every needed node's local and world transform at one pose; the drivers' rotations written.
 void pose_sample(const CharacterRig& rig, const RetargetPlan& plan, const Pose& pose, const Skeleton& skeleton,
-                 std::vector<dmat4>& world, std::vector<dquat>& rotations, dvec3& hips_translation, int hips) {
+                 std::vector<dmat4>& world, std::vector<dquat>& rotations, std::vector<dvec3>& translations,
+                 std::vector<dvec3>& passenger_translations, std::vector<dquat>& passenger_rotations,
+                 dvec3& hips_translation, int hips) {
   const auto joints = joint_positions(skeleton, pose);
   const auto target = [&](JointId id, double lateral) { return rig_point(plan, joints[size_t(id)], lateral); };
   for (int index : plan.needed) {
@@ -318,10 +378,27 @@ void pose_sample(const CharacterRig& rig, const RetargetPlan& plan, const Pose& 
       translation = place(rotation);
       hips_translation = translation;
     } else if (d >= 0) {
+      const Driver& driver = plan.drivers[size_t(d)];
+      if (driver.carrier >= 0) {
+        const dvec3 at = dvec3(world[size_t(driver.carrier)] * glm::dvec4(driver.carried_at, 1));
+        translation = dvec3(glm::inverse(parent_world) * glm::dvec4(at, 1));
+        translations[size_t(d)] = translation;
+      }
       rotation = aim(translation);
     }
     if (d >= 0) rotations[size_t(d)] = rotation;
     world[n] = parent_world * compose(translation, rotation, rig.rest_scale[n]);
+  }
+  // Passengers: where their carrier takes them, in their (unmoved) parent's frame.
+  for (size_t p = 0; p < plan.passengers.size(); ++p) {
+    const auto& passenger = plan.passengers[p];
+    const int parent = rig.parent[size_t(passenger.node)];
+    const dmat4 local = (parent < 0 ? dmat4(1) : glm::inverse(rig.rest_world[size_t(parent)])) *
+                        world[size_t(passenger.carrier)] * passenger.relative;
+    const dvec3 scale = rig.rest_scale[size_t(passenger.node)];
+    passenger_translations[p] = dvec3(local[3]);
+    passenger_rotations[p] = glm::normalize(
+        glm::quat_cast(dmat3(dvec3(local[0]) / scale.x, dvec3(local[1]) / scale.y, dvec3(local[2]) / scale.z)));
   }
 }
 
@@ -344,19 +421,40 @@ Result<RetargetedClip> retarget_clip(const CharacterRig& rig, const BoneMap& bon
   // the hip sockets) onto our scaled reference hip.
   out.facing = glm::normalize(glm::quat_cast(glm::transpose(dmat3(plan.forward, plan.up, plan.right))));
   out.placement = dvec3(plan.our_hip.x, plan.scale * plan.our_hip.y, 0) - out.facing * plan.anchor;
-  for (const Driver& driver : plan.drivers) out.driven.push_back(driver.node);
+  for (const Driver& driver : plan.drivers) {
+    out.driven.push_back(driver.node);
+    if (driver.carrier >= 0) out.carried.push_back(driver.node);
+  }
+  out.carried_translation.assign(out.carried.size(), {});
+  for (const auto& passenger : plan.passengers) out.passengers.push_back(passenger.node);
+  out.passenger_translation.assign(plan.passengers.size(), {});
+  out.passenger_rotation.assign(plan.passengers.size(), {});
+  std::vector<dvec3> passenger_translations(plan.passengers.size());
+  std::vector<dquat> passenger_rotations(plan.passengers.size());
   out.rotations.assign(plan.drivers.size(), {});
   for (auto& track : out.rotations) track.reserve(clip.poses.size());
   out.hips_translation.reserve(clip.poses.size());
 
   std::vector<dmat4> world(rig.model.nodes.size(), dmat4(1));
   std::vector<dquat> rotations(plan.drivers.size());
+  std::vector<dvec3> translations(plan.drivers.size());
   for (size_t k = 0; k < clip.poses.size(); ++k) {
     dvec3 hips = rig.rest_translation[size_t(bones[B::hips])];
-    pose_sample(rig, plan, clip.poses[k], skeleton, world, rotations, hips, bones[B::hips]);
+    pose_sample(rig, plan, clip.poses[k], skeleton, world, rotations, translations, passenger_translations,
+                passenger_rotations, hips, bones[B::hips]);
+    for (size_t p = 0; p < plan.passengers.size(); ++p) {
+      dquat q = passenger_rotations[p];
+      if (k > 0 && glm::dot(q, out.passenger_rotation[p].back()) < 0) q = -q;
+      if (!finite(q) || !finite(passenger_translations[p]))
+        return make_error("animation", "a pose the rig cannot take at t = " + std::to_string(clip.times[k]) + " s");
+      out.passenger_rotation[p].push_back(q);
+      out.passenger_translation[p].push_back(passenger_translations[p]);
+    }
     if (!finite(hips))
       return make_error("animation", "a pose the rig cannot take at t = " + std::to_string(clip.times[k]) + " s");
     out.hips_translation.push_back(hips);
+    for (size_t c = 0, d = 0; d < plan.drivers.size(); ++d)
+      if (plan.drivers[d].carrier >= 0) out.carried_translation[c++].push_back(translations[d]);
     for (size_t d = 0; d < rotations.size(); ++d) {
       dquat q = rotations[d];
       // Continuous over time: the quaternion on the side of the previous one, so players turn the short way.
@@ -373,13 +471,22 @@ std::vector<dvec3> retargeted_world_positions(const CharacterRig& rig, const Bon
                                               const RetargetedClip& motion, size_t sample) {
   std::vector<int> driven_of(rig.model.nodes.size(), -1);
   for (size_t d = 0; d < motion.driven.size(); ++d) driven_of[size_t(motion.driven[d])] = int(d);
+  std::vector<int> carried_of(rig.model.nodes.size(), -1);
+  for (size_t c = 0; c < motion.carried.size(); ++c) carried_of[size_t(motion.carried[c])] = int(c);
+  std::vector<int> passenger_of(rig.model.nodes.size(), -1);
+  for (size_t p = 0; p < motion.passengers.size(); ++p) passenger_of[size_t(motion.passengers[p])] = int(p);
   const dmat4 root = glm::translate(dmat4(1), motion.placement) * glm::mat4_cast(motion.facing);
   std::vector<dmat4> world(rig.model.nodes.size());
   std::vector<dvec3> positions(rig.model.nodes.size());
   for (int index : rig.order) {
     const size_t n = size_t(index);
-    const dvec3 t = index == bones[B::hips] ? motion.hips_translation[sample] : rig.rest_translation[n];
-    const dquat q = driven_of[n] >= 0 ? motion.rotations[size_t(driven_of[n])][sample] : rig.rest_rotation[n];
+    dvec3 t = index == bones[B::hips] ? motion.hips_translation[sample] : rig.rest_translation[n];
+    if (carried_of[n] >= 0) t = motion.carried_translation[size_t(carried_of[n])][sample];
+    dquat q = driven_of[n] >= 0 ? motion.rotations[size_t(driven_of[n])][sample] : rig.rest_rotation[n];
+    if (passenger_of[n] >= 0) {
+      t = motion.passenger_translation[size_t(passenger_of[n])][sample];
+      q = motion.passenger_rotation[size_t(passenger_of[n])][sample];
+    }
     world[n] = (rig.parent[n] < 0 ? root : world[size_t(rig.parent[n])]) * compose(t, q, rig.rest_scale[n]);
     positions[n] = origin_of(world[n]);
   }
@@ -403,6 +510,7 @@ Result<tinygltf::Model> build_character_model(const CharacterRig& rig, const Bon
   // Animated nodes must be TRS in glTF: a matrix is replaced by its decomposition.
   std::vector<int> animated = motion.driven;
   animated.push_back(bones[B::hips]);
+  animated.insert(animated.end(), motion.passengers.begin(), motion.passengers.end());
   for (int index : animated) {
     tinygltf::Node& node = model.nodes[size_t(index)];
     if (node.matrix.empty()) continue;
@@ -452,15 +560,27 @@ Result<tinygltf::Model> build_character_model(const CharacterRig& rig, const Bon
   // The animation: one shared time input, LINEAR keys.
   BufferWriter writer(model);
   AnimationWriter animation(writer, clip.times, "doodle");
-  std::vector<float> translation;
-  for (const dvec3& p : motion.hips_translation)
-    translation.insert(translation.end(), {float(p.x), float(p.y), float(p.z)});
-  animation.add_channel(bones[B::hips], "translation", translation, TINYGLTF_TYPE_VEC3);
-  for (size_t d = 0; d < motion.driven.size(); ++d) {
-    std::vector<float> rotation;
-    for (const dquat& q : motion.rotations[d])
-      rotation.insert(rotation.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
-    animation.add_channel(motion.driven[d], "rotation", rotation, TINYGLTF_TYPE_VEC4);
+  const auto as_floats = [](const std::vector<dvec3>& track) {
+    std::vector<float> values;
+    for (const dvec3& p : track) values.insert(values.end(), {float(p.x), float(p.y), float(p.z)});
+    return values;
+  };
+  animation.add_channel(bones[B::hips], "translation", as_floats(motion.hips_translation), TINYGLTF_TYPE_VEC3);
+  for (size_t c = 0; c < motion.carried.size(); ++c)
+    animation.add_channel(motion.carried[c], "translation", as_floats(motion.carried_translation[c]),
+                          TINYGLTF_TYPE_VEC3);
+  const auto quaternions = [](const std::vector<dquat>& track) {
+    std::vector<float> values;
+    for (const dquat& q : track) values.insert(values.end(), {float(q.x), float(q.y), float(q.z), float(q.w)});
+    return values;
+  };
+  for (size_t d = 0; d < motion.driven.size(); ++d)
+    animation.add_channel(motion.driven[d], "rotation", quaternions(motion.rotations[d]), TINYGLTF_TYPE_VEC4);
+  for (size_t p = 0; p < motion.passengers.size(); ++p) {
+    animation.add_channel(motion.passengers[p], "translation", as_floats(motion.passenger_translation[p]),
+                          TINYGLTF_TYPE_VEC3);
+    animation.add_channel(motion.passengers[p], "rotation", quaternions(motion.passenger_rotation[p]),
+                          TINYGLTF_TYPE_VEC4);
   }
   model.animations.push_back(animation.animation);
   return model;

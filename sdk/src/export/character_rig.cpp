@@ -446,13 +446,6 @@ size_t count_mapped(const BoneMap& map) {
   return size_t(std::count_if(map.node.begin(), map.node.end(), [](int n) { return n >= 0; }));
 }
 
-bool is_below(const CharacterRig& rig, int node, int ancestor) {
-  // Bounded by the depth: build_hierarchy refused cycles.
-  for (int n = rig.parent[size_t(node)]; n >= 0; n = rig.parent[size_t(n)])
-    if (n == ancestor) return true;
-  return false;
-}
-
 constexpr size_t kNamesShown = 8;       // of the rig's own, in a refusal
 constexpr size_t kNameBytesShown = 64;  // of each: a hostile name cannot fill the terminal
 
@@ -462,6 +455,13 @@ std::string shown_name(const CharacterRig& rig, int node) {
 }
 
 }  // namespace
+
+bool is_below(const CharacterRig& rig, int node, int ancestor) {
+  // Bounded by the depth: build_hierarchy refused cycles.
+  for (int n = rig.parent[size_t(node)]; n >= 0; n = rig.parent[size_t(n)])
+    if (n == ancestor) return true;
+  return false;
+}
 
 Result<BoneMap> map_human_bones(const CharacterRig& rig) {
   const std::string where = "skins[" + std::to_string(rig.skin) + "].joints";
@@ -492,16 +492,15 @@ Result<BoneMap> map_human_bones(const CharacterRig& rig) {
   }
 
   // Each bone hangs below the one before it in its chain; an optional one that does not is
-  // dropped, a required one refused.
+  // dropped, a required one refused. Thighs and upper arms may hang elsewhere (Rigify's DEF-
+  // bones hang from the rig's root): the retarget then carries them with the hips or the chest.
   BoneMap& map = *best;
   using B = HumanBone;
   const std::vector<std::pair<B, B>> chains = {{B::hips, B::spine},
                                                {B::spine, B::head},
-                                               {B::hips, B::right_thigh},
                                                {B::right_thigh, B::right_shin},
                                                {B::right_shin, B::right_foot},
                                                {B::right_foot, B::right_toe},
-                                               {B::hips, B::left_thigh},
                                                {B::left_thigh, B::left_shin},
                                                {B::left_shin, B::left_foot},
                                                {B::left_foot, B::left_toe},
@@ -525,8 +524,6 @@ Result<BoneMap> map_human_bones(const CharacterRig& rig) {
   for (B bone : {B::spine1, B::spine2, B::spine3, B::neck, B::neck1})
     if (map.has(bone) && !(is_below(rig, map[bone], map[B::spine]) && is_below(rig, map[B::head], map[bone])))
       map.node[size_t(bone)] = -1;
-  for (B arm : {B::right_upper_arm, B::left_upper_arm})
-    if (map.has(arm) && !is_below(rig, map[arm], map[B::hips])) map.node[size_t(arm)] = -1;
   return map;
 }
 

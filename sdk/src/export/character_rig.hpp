@@ -38,6 +38,9 @@ struct CharacterRig {
 // has joints. A collapsed node (scale 0) is noted, refused only if the retarget needs it.
 Result<CharacterRig> read_character_rig(std::string_view bytes, const CharacterRigLimits& limits = {});
 
+// Whether `ancestor` is above `node` in the rig's node tree.
+bool is_below(const CharacterRig& rig, int node, int ancestor);
+
 // [SECTION] Mapping
 // The bones a retarget drives or reads, in the order of HumanBone (export.hpp).
 struct BoneMap {
@@ -51,7 +54,8 @@ struct BoneMap {
 // case-insensitively, sides as `.R`/`_R`/`Right`/`right_` and the like, a `prefix:` (mixamorig:)
 // and Rigify's `DEF-` dropped; the convention that maps the most required bones wins. Fails when a
 // required bone (is_required_bone) is missing, naming those and a few of the rig's bones, or when
-// a limb's bones do not hang one below the other (the shin below the thigh, ...).
+// a limb's bones do not hang one below the other (the shin below the thigh, ...). A thigh or an
+// upper arm may hang anywhere.
 Result<BoneMap> map_human_bones(const CharacterRig& rig);
 
 // [SECTION] Retargeting
@@ -61,9 +65,17 @@ struct RetargetedClip {
   std::vector<int> driven;                         // nodes with rotation keys, parents first
   std::vector<std::vector<glm::dquat>> rotations;  // [driven][sample]
   std::vector<glm::dvec3> hips_translation;        // [sample], in the hips' parent's frame
-  glm::dquat facing{1, 0, 0, 0};                   // the root's turn: the rig's front to +x
-  glm::dvec3 placement{0, 0, 0};                   // the root's translation
-  double scale = 1;                                // rig leg length / our leg length
+  // Thighs and upper arms that do not hang below the hips or the chest (Rigify's DEF- bones):
+  // moved with them, by translation keys in their parents' frames.
+  std::vector<int> carried;
+  std::vector<std::vector<glm::dvec3>> carried_translation;  // [carried][sample]
+  // Skin joints that hang from none of the moved nodes, carried rigidly by the nearest spine bone.
+  std::vector<int> passengers;
+  std::vector<std::vector<glm::dvec3>> passenger_translation;  // [passenger][sample]
+  std::vector<std::vector<glm::dquat>> passenger_rotation;     // [passenger][sample]
+  glm::dquat facing{1, 0, 0, 0};                               // the root's turn: the rig's front to +x
+  glm::dvec3 placement{0, 0, 0};                               // the root's translation
+  double scale = 1;                                            // rig leg length / our leg length
   // Our point p shows at (origin_x + scale (p.x - origin_x), scale p.y) in the output: our motion
   // scaled about our reference hip's x; the rig's own hip width and depth across.
   double origin_x = 0;
