@@ -100,6 +100,18 @@ TEST_F(SceneExport, GlbAndGltfJointsAreWhereBakePlacesThem) {
   }
 }
 
+TEST_F(SceneExport, BothSidesLimbsAreDrawnInOneInk) {
+  // In 2D the left limbs' strokes are grey (the far side); over a scene they are seen from every
+  // side, and a grey left arm or leg looked like a ghost beside the right one.
+  const tinygltf::Model model = load(export_to("inks.glb"));
+  ASSERT_EQ(model.meshes.size(), 1u);
+  ASSERT_EQ(model.meshes[0].primitives.size(), 1u);
+  const int material = model.meshes[0].primitives[0].material;
+  ASSERT_GE(material, 0);
+  EXPECT_EQ(model.materials[size_t(material)].name, "ink");
+  for (const auto& each : model.materials) EXPECT_NE(each.name, "ink_far");
+}
+
 TEST_F(SceneExport, BvhJointsAreWhereBakePlacesThem) {
   const BvhFile bvh = parse_bvh(read_file(export_to("figure1c.bvh")));
   const auto& frames = baked().bake["frames"];

@@ -193,7 +193,9 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
     if (options.far_limb_strokes) {
       // left_twin gives JointId::count for bones without a twin; bone_of then finds none.
       const int far_bone = skeleton.bone_of(left_twin(skeleton.bones[size_t(stroke.bone)].end));
-      if (far_bone >= 0) place(far_bone, far_ribbon, layer);
+      // In 2D the left limbs are the far side, behind the drawing: grey. Over a scene they are
+      // limbs like the right ones, seen from every side: the same ink.
+      if (far_bone >= 0) place(far_bone, options.joint_sides ? near_ribbon : far_ribbon, layer);
     }
   }
   if (near_ribbon.indices.empty()) {
