@@ -5,6 +5,7 @@
 #include "bvh_reader.hpp"
 #include "export_test_support.hpp"
 
+#include <glm/gtc/quaternion.hpp>
 #include <nlohmann/json.hpp>
 
 namespace doodle::test {
@@ -57,12 +58,13 @@ class SceneExport : public ::testing::Test {
     ASSERT_EQ(baked().error, "");
     dir_ = scratch_dir(std::string("scene-") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
   }
-  std::string export_to(const std::string& name) {
+  std::string export_to(const std::string& name, const std::string& options = "") {
     const std::string out = dir_ + "/" + name;
     std::string err;
-    EXPECT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(out) + " --fps " + std::to_string(int(kFps)),
-                     nullptr, &err),
-              0)
+    EXPECT_EQ(
+        doodle("export " + quoted(example()) + " -o " + quoted(out) + " --fps " + std::to_string(int(kFps)) + options,
+               nullptr, &err),
+        0)
         << err;
     return out;
   }
@@ -110,6 +112,46 @@ TEST_F(SceneExport, BothSidesLimbsAreDrawnInOneInk) {
   ASSERT_GE(material, 0);
   EXPECT_EQ(model.materials[size_t(material)].name, "ink");
   for (const auto& each : model.materials) EXPECT_NE(each.name, "ink_far");
+}
+
+TEST_F(SceneExport, WithTheSceneItsProxiesAndCameraComeToo) {
+  const tinygltf::Model alone = load(export_to("alone.glb"));
+  const tinygltf::Model model = load(export_to("with_scene.glb", " --with-scene"));
+  EXPECT_TRUE(alone.cameras.empty());
+  // The street has no outline; the wall (cut into four boxes around its window), the building and
+  // the house behind become meshes of their faces.
+  std::vector<std::string> proxies;
+  for (const auto& mesh : model.meshes)
+    if (mesh.name.starts_with("proxy ")) proxies.push_back(mesh.name);
+  EXPECT_GE(proxies.size(), 6u) << testing::PrintToString(proxies);
+  EXPECT_NE(std::find(proxies.begin(), proxies.end(), "proxy building"), proxies.end());
+  const auto scene = nlohmann::json::parse(read_file(source_path("examples/figure1c.scene.json")))["camera"];
+  ASSERT_EQ(model.cameras.size(), 1u);
+  EXPECT_NEAR(model.cameras[0].perspective.yfov, scene["fov"].get<double>() * kPi / 180, 1e-9);
+  auto camera = std::find_if(model.nodes.begin(), model.nodes.end(), [](const auto& n) { return n.camera == 0; });
+  ASSERT_NE(camera, model.nodes.end());
+  ASSERT_EQ(camera->rotation.size(), 4u);
+  // A glTF camera looks down its -z: at the scene camera's target, from its position.
+  const glm::dquat turn(camera->rotation[3], camera->rotation[0], camera->rotation[1], camera->rotation[2]);
+  const glm::dvec3 position{camera->translation[0], camera->translation[1], camera->translation[2]};
+  EXPECT_LT(glm::length(position - xyz(scene["position"])), 1e-9);
+  const glm::dvec3 looking = turn * glm::dvec3{0, 0, -1};
+  EXPECT_GT(glm::dot(looking, glm::normalize(xyz(scene["target"]) - position)), 1 - 1e-9);
+  EXPECT_GT((turn * glm::dvec3{0, 1, 0}).y, 0) << "upright";
+  // The character is the same with or without the scene.
+  EXPECT_EQ(model.animations.size(), 1u);
+  EXPECT_EQ(model.skins.size(), 1u);
+  EXPECT_EQ(model.skins[0].joints, alone.skins[0].joints);
+  std::string err;
+  EXPECT_EQ(doodle("export " + quoted(example()) + " -o " + quoted(dir_ + "/x.bvh") + " --with-scene", nullptr, &err),
+            2)
+      << err;
+  EXPECT_EQ(doodle("export " + quoted(source_path("examples/walk_and_flip.json")) + " -o " + quoted(dir_ + "/x.glb") +
+                       " --with-scene",
+                   nullptr, &err),
+            1)
+      << err;
+  EXPECT_NE(err.find("names no scene"), std::string::npos) << err;
 }
 
 TEST_F(SceneExport, BvhJointsAreWhereBakePlacesThem) {
@@ -163,9 +205,9 @@ TEST_F(SceneExport, IsCleanForKhronosValidatorAndPlaysInThreeJs) {
   if (tools.empty() || node_tools_with("three").empty())
     DOODLE_SKIP_WITHOUT_TOOL("gltf-validator and three are not installed: run scripts/setup.sh (npm install --prefix "
                              << binary_path("node_tools") << " gltf-validator three)");
-  for (const char* name : {"figure1c.glb", "figure1c.gltf"}) {
+  for (const char* name : {"figure1c.glb", "figure1c.gltf", "with_scene.glb", "with_scene.gltf"}) {
     SCOPED_TRACE(name);
-    auto report = validate_gltf(tools, export_to(name));
+    auto report = validate_gltf(tools, export_to(name, std::string(name).starts_with("with") ? " --with-scene" : ""));
     ASSERT_TRUE(report.is_object());
     EXPECT_EQ(report["numErrors"], 0) << report["messages"].dump(2);
     EXPECT_EQ(report["numWarnings"], 0) << report["messages"].dump(2);

@@ -1,8 +1,9 @@
-// `doodle export FILE -o OUT [--fps N] [--character RIG]`: writes the animation as glTF 2.0 (.glb,
-// or .gltf with the buffer embedded) or BVH, sampled at N frames per second (default 60, the same
-// as `bake`, so that an export and a bake with the same --fps have their frames at the same
-// times); a sketch over a scene in 3D, as `bake` places it; with --character, on the rigged
-// humanoid of RIG (.glb/.gltf, 2D only). The work is the SDK's export job (doodle/output.hpp).
+// `doodle export FILE -o OUT [--fps N] [--character RIG] [--with-scene]`: writes the animation as
+// glTF 2.0 (.glb, or .gltf with the buffer embedded) or BVH, sampled at N frames per second
+// (default 60, the same as `bake`, so that an export and a bake with the same --fps have their
+// frames at the same times); a sketch over a scene in 3D, as `bake` places it, with --with-scene
+// its proxies and camera too; with --character, on the rigged humanoid of RIG (.glb/.gltf, 2D
+// only). The work is the SDK's export job (doodle/output.hpp).
 #include <doodle/export.hpp>
 #include <doodle/output.hpp>
 
@@ -31,6 +32,8 @@ int run(const Args& args) {
   if (on_character && character.empty()) return report_usage("export", "--character needs a .glb or .gltf file");
   if (on_character && *export_format_for_path(out) == ExportFormat::bvh)
     return report_usage("export", "--character writes .glb or .gltf, not .bvh: OUT must end in .glb or .gltf");
+  if (args.has("--with-scene") && *export_format_for_path(out) == ExportFormat::bvh)
+    return report_usage("export", "--with-scene writes .glb or .gltf, not .bvh: a BVH holds no meshes");
 
   auto sketch = read_sketch_or_report(args, *path, code);
   if (!sketch) return code;
@@ -39,10 +42,12 @@ int run(const Args& args) {
   if (!sketch->scene.empty()) {  // 3D: every joint where bake places it in the scene
     auto in_scene = animate_in_scene_or_report(args, *path, *sketch, code);
     if (!in_scene) return code;
-    if (auto written = export_animation_file(*in_scene, *path, out, *fps); !written)
+    if (auto written = export_animation_file(*in_scene, *path, out, *fps, {}, args.has("--with-scene")); !written)
       return report_error(args, "", written.error().text());
     return kExitOk;
   }
+  if (args.has("--with-scene"))
+    return report_error(args, *path, "--with-scene: this sketch names no scene (a \"scene\" field), it is 2D");
   auto scene = animate_scene_or_report(args, *path, *sketch, code);
   if (!scene) return code;
   auto written = on_character ? export_character_file(scene->animation, *path, character, out, *fps)
@@ -52,11 +57,11 @@ int run(const Args& args) {
 }
 
 DOODLE_COMMAND(Command{"export",
-                       "export FILE -o OUT [--fps N] [--character RIG]",
+                       "export FILE -o OUT [--fps N] [--character RIG] [--with-scene]",
                        "writes the animation as .glb/.gltf (skinned skeleton + animation) or .bvh",
                        {"-o", "--fps", "--character"},
                        &run,
-                       {}});
+                       {"--with-scene"}});
 
 }  // namespace
 }  // namespace doodle::cli

@@ -17,6 +17,21 @@ namespace doodle {
 
 using Vec3 = glm::dvec3;
 
+// What of a scene a glTF export carries on request (`doodle export --with-scene`, docs/export.md):
+// its proxies as meshes and its camera, so that a player shows the character among them and from
+// where it was drawn. Filled in by the output job: the export stage reads no scene file.
+struct ExportSceneProps {
+  struct Solid {
+    std::string name;
+    std::vector<Vec3> corners;
+    std::vector<std::vector<int>> polygons;  // faces as corner indices, counter-clockwise from outside
+  };
+  std::vector<Solid> solids;  // the ground (no corners) is left out: it has no edge to draw
+  Vec3 camera_position{0, 1.6, 10}, camera_target{0, 1, 0};
+  double camera_fov_deg = 50;  // vertical
+  double camera_aspect = 16.0 / 9.0;
+};
+
 // Choices of the exporters. Defaults give the conventions of docs/contract.md.
 struct ExportOptions {
   // z of the far (left) limbs: they sit behind the near ones for a viewer looking down -z.
@@ -26,6 +41,8 @@ struct ExportOptions {
   // 3D (a sketch over a scene): how far each joint sits to the character's right of its plane
   // (the rig's +z; left limbs negative), as placement puts them, in place of far_limb_depth.
   std::optional<std::array<double, size_t(JointId::count)>> joint_sides;
+  // glTF only: the scene's proxies and camera beside the character (null: the character alone).
+  const ExportSceneProps* scene_props = nullptr;
 };
 
 // The animation sampled for export: frames at bake's times t = k / fps (k < frame_count, the

@@ -69,8 +69,9 @@ Result<bool> export_animation_file(const Animation& animation, const std::string
 Result<bool> export_character_file(const Animation& animation, const std::string& source, const std::string& rig_path,
                                    const std::string& out_path, double fps, const JobControl& control = {});
 // The same for a sketch over a scene: every joint where placement puts it (bake's [x, y, z]), the
-// rig turning about y with the heading and its limbs to either side of the plane.
+// rig turning about y with the heading and its limbs to either side of the plane. with_scene:
+// the proxies as meshes and the scene's camera too (glTF only: a .bvh then fails).
 Result<bool> export_animation_file(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
-                                   double fps, const JobControl& control = {});
+                                   double fps, const JobControl& control = {}, bool with_scene = false);
 
 }  // namespace doodle

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glm/gtc/quaternion.hpp>
 #include <limits>
 #include <sstream>
 
@@ -126,9 +127,88 @@ tinygltf::Primitive ribbon_primitive(BufferWriter& writer, const Ribbon& ribbon,
   return primitive;
 }
 
+// Each proxy solid as a mesh of its faces (flat: every face its own vertices and normal), and the
+// scene's camera as a node looking from its position at its target; their node indices.
+std::vector<int> add_scene_props(tinygltf::Model& model, BufferWriter& writer, const ExportSceneProps& props) {
+  std::vector<int> nodes;
+  const int material = add_material(model, "proxy", {0.72, 0.72, 0.7, 1});
+  for (size_t i = 0; i < props.solids.size(); ++i) {
+    const ExportSceneProps::Solid& solid = props.solids[i];
+    std::vector<float> positions, normals;
+    for (const std::vector<int>& polygon : solid.polygons) {
+      std::vector<Vec3> face;
+      for (int corner : polygon)
+        if (corner >= 0 && size_t(corner) < solid.corners.size()) face.push_back(solid.corners[size_t(corner)]);
+      if (face.size() < 3) continue;
+      Vec3 normal{0, 0, 0};  // Newell's: any planar polygon, whatever its first corners
+      for (size_t k = 0; k < face.size(); ++k) normal += glm::cross(face[k], face[(k + 1) % face.size()]);
+      if (!(glm::length(normal) > 1e-12)) continue;
+      normal = glm::normalize(normal);
+      for (size_t k = 1; k + 1 < face.size(); ++k)
+        for (const Vec3& p : {face[0], face[k], face[k + 1]}) {
+          positions.insert(positions.end(), {float(p.x), float(p.y), float(p.z)});
+          normals.insert(normals.end(), {float(normal.x), float(normal.y), float(normal.z)});
+        }
+    }
+    if (positions.empty()) continue;
+    tinygltf::Primitive primitive;
+    primitive.mode = TINYGLTF_MODE_TRIANGLES;
+    primitive.material = material;
+    std::vector<double> min, max;
+    bounds_of<3>(positions, min, max);
+    const size_t vertex_count = positions.size() / 3;
+    primitive.attributes["POSITION"] =
+        writer.add_accessor(writer.add_view(positions, TINYGLTF_TARGET_ARRAY_BUFFER, 12), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                            vertex_count, TINYGLTF_TYPE_VEC3, min, max);
+    primitive.attributes["NORMAL"] =
+        writer.add_accessor(writer.add_view(normals, TINYGLTF_TARGET_ARRAY_BUFFER, 12), TINYGLTF_COMPONENT_TYPE_FLOAT,
+                            vertex_count, TINYGLTF_TYPE_VEC3);
+    tinygltf::Mesh mesh;
+    // A scene file's name, kept only when it is plain printable text (a glTF name is JSON text).
+    const bool plain = !solid.name.empty() && solid.name.size() <= 64 &&
+                       std::all_of(solid.name.begin(), solid.name.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
+    mesh.name = "proxy " + (plain ? solid.name : std::to_string(i));
+    mesh.primitives.push_back(primitive);
+    model.meshes.push_back(mesh);
+    tinygltf::Node node;
+    node.name = mesh.name;
+    node.mesh = int(model.meshes.size()) - 1;
+    model.nodes.push_back(node);
+    nodes.push_back(int(model.nodes.size()) - 1);
+  }
+  // glTF's camera looks down its node's -z with +y up.
+  const Vec3 forward = props.camera_target - props.camera_position;
+  if (glm::length(forward) > 1e-9) {
+    const Vec3 f = glm::normalize(forward);
+    Vec3 right = glm::cross(f, Vec3{0, 1, 0});
+    if (glm::length(right) < 1e-9) right = glm::cross(f, Vec3{0, 0, -1});  // looking straight down or up
+    right = glm::normalize(right);
+    const Vec3 up = glm::cross(right, f);
+    const glm::dquat turn = glm::quat_cast(glm::dmat3(right, up, -f));
+    tinygltf::Camera camera;
+    camera.name = "scene camera";
+    camera.type = "perspective";
+    camera.perspective.yfov = props.camera_fov_deg * kPi / 180;
+    camera.perspective.aspectRatio = props.camera_aspect;
+    camera.perspective.znear = 0.05;
+    // tinygltf always writes a far plane (0 is invalid): past anything a scene may hold (1e4 m).
+    camera.perspective.zfar = 1e5;
+    model.cameras.push_back(camera);
+    tinygltf::Node node;
+    node.name = "scene camera";
+    node.camera = int(model.cameras.size()) - 1;
+    node.translation = {props.camera_position.x, props.camera_position.y, props.camera_position.z};
+    node.rotation = {turn.x, turn.y, turn.z, turn.w};
+    model.nodes.push_back(node);
+    nodes.push_back(int(model.nodes.size()) - 1);
+  }
+  return nodes;
+}
+
 }  // namespace
 
-Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportClip& clip, const ExportOptions& options) {
+Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportClip& clip,
+                                         const ExportOptions& options) {
   if (clip.times.empty() || clip.poses.size() != clip.times.size())
     return make_error("animation", "nothing to export: the clip has no frames");
   for (size_t k = 1; k < clip.times.size(); ++k)
@@ -186,7 +266,8 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
       const double angle = reference.world_angles[size_t(bone)];
       const double c = std::cos(angle), s = std::sin(angle);
       std::vector<Vec2> world;
-      for (Vec2 p : stroke.local_points) world.push_back(Vec2{start.x, start.y} + Vec2{c * p.x - s * p.y, s * p.x + c * p.y});
+      for (Vec2 p : stroke.local_points)
+        world.push_back(Vec2{start.x, start.y} + Vec2{c * p.x - s * p.y, s * p.x + c * p.y});
       add_ribbon(world, start.z + z_shift, options.ribbon_width, uint32_t(rig.carrier_of_stroke(index, bone)), out);
     };
     place(stroke.bone, near_ribbon, layer);
@@ -203,18 +284,18 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
     for (size_t b = 0; b < skeleton.bones.size(); ++b) {
       const Vec3 start = bone_start(int(b));
       const Vec2 from{start.x, start.y};
-      const Vec2 to = from + skeleton.bones[b].length * Vec2{std::cos(reference.world_angles[b]),
-                                                             std::sin(reference.world_angles[b])};
+      const Vec2 to = from + skeleton.bones[b].length *
+                                 Vec2{std::cos(reference.world_angles[b]), std::sin(reference.world_angles[b])};
       add_ribbon({from, to}, start.z, options.ribbon_width, uint32_t(rig.carrier_of_bone[b]), near_ribbon);
     }
   }
   tinygltf::Mesh mesh;
   mesh.name = "strokes";
-  mesh.primitives.push_back(ribbon_primitive(writer, near_ribbon, joint_count,
-                                             add_material(model, "ink", {0.06, 0.06, 0.08, 1})));
+  mesh.primitives.push_back(
+      ribbon_primitive(writer, near_ribbon, joint_count, add_material(model, "ink", {0.06, 0.06, 0.08, 1})));
   if (!far_ribbon.indices.empty())
-    mesh.primitives.push_back(ribbon_primitive(writer, far_ribbon, joint_count,
-                                               add_material(model, "ink_far", {0.45, 0.45, 0.5, 1})));
+    mesh.primitives.push_back(
+        ribbon_primitive(writer, far_ribbon, joint_count, add_material(model, "ink_far", {0.45, 0.45, 0.5, 1})));
   model.meshes.push_back(mesh);
   tinygltf::Node mesh_node;
   mesh_node.name = "strokes";
@@ -225,11 +306,14 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
   model.scenes[0].name = "doodle";
   model.scenes[0].nodes = {0, int(model.nodes.size()) - 1};
   model.defaultScene = 0;
+  if (options.scene_props)
+    for (int node : add_scene_props(model, writer, *options.scene_props)) model.scenes[0].nodes.push_back(node);
 
   // The animation: one shared time input, LINEAR keys.
   AnimationWriter animation(writer, clip.times, "doodle");
   std::vector<float> translation;
-  for (const Vec3& p : motion.root_translation) translation.insert(translation.end(), {float(p.x), float(p.y), float(p.z)});
+  for (const Vec3& p : motion.root_translation)
+    translation.insert(translation.end(), {float(p.x), float(p.y), float(p.z)});
   animation.add_channel(0, "translation", translation, TINYGLTF_TYPE_VEC3);
   for (size_t j = 0; j < joint_count; ++j) {
     if (rig.joints[j].bone < 0 && rig.joints[j].stroke < 0) continue;  // carries nothing: never turns
@@ -240,8 +324,10 @@ Result<tinygltf::Model> build_gltf_model(const Skeleton& skeleton, const ExportC
       const double half = motion.local_angles[k][j] / 2, half_heading = j == 0 ? motion.root_heading[k] / 2 : 0.0;
       const double cz = std::cos(half), sz = std::sin(half), cy = std::cos(half_heading), sy = std::sin(half_heading);
       // No heading (2D, and every joint but the root): exactly {0, 0, sin, cos}, never a -0.0.
-      if (half_heading == 0) rotation.insert(rotation.end(), {0.0f, 0.0f, float(sz), float(cz)});
-      else rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
+      if (half_heading == 0)
+        rotation.insert(rotation.end(), {0.0f, 0.0f, float(sz), float(cz)});
+      else
+        rotation.insert(rotation.end(), {float(sy * sz), float(sy * cz), float(cy * sz), float(cy * cz)});
     }
     animation.add_channel(int(j), "rotation", rotation, TINYGLTF_TYPE_VEC4);
   }

@@ -59,10 +59,29 @@ Result<bool> export_character_file(const Animation& animation, const std::string
   });
 }
 
+namespace {
+
+// The scene's proxies (the ground, which has no outline, left out) and camera, for a glTF export.
+ExportSceneProps scene_props_of(const Scene& scene) {
+  ExportSceneProps props;
+  for (const ProxySolid& solid : scene.solids)
+    if (!solid.corners.empty() && !solid.polygons.empty())
+      props.solids.push_back({solid.name, solid.corners, solid.polygons});
+  props.camera_position = scene.camera.position;
+  props.camera_target = scene.camera.target;
+  props.camera_fov_deg = scene.camera.fov_deg;
+  props.camera_aspect = double(RenderSettings{}.width) / double(RenderSettings{}.height);
+  return props;
+}
+
+}  // namespace
+
 Result<bool> export_animation_file(const AnimatedInScene& scene, const std::string& source, const std::string& out_path,
-                                   double fps, const JobControl& control) {
+                                   double fps, const JobControl& control, bool with_scene) {
   const Animation& animation = scene.animated.animation;
   return write_export(animation, source, out_path, fps, control, [&](ExportFormat format) -> Result<std::string> {
+    if (with_scene && format == ExportFormat::bvh)
+      return make_error(out_path, "the scene (--with-scene) is written only into .glb or .gltf: a BVH holds no meshes");
     // The clip at bake's times, each pose's root placed as place_frames places bake's frames.
     ExportClip clip = sample_clip(animation, fps);
     for (size_t k = 0; k < clip.times.size(); ++k) {
@@ -72,6 +91,8 @@ Result<bool> export_animation_file(const AnimatedInScene& scene, const std::stri
     }
     ExportOptions options;
     options.joint_sides = joint_sides(scene.animated.scene.vocabulary->scene_thresholds);
+    const ExportSceneProps props = scene_props_of(scene.scene);
+    if (with_scene) options.scene_props = &props;
     auto bytes = export_clip(animation.skeleton(), clip, format, options);
     if (!bytes) return make_error(source, bytes.error().text());
     return bytes;
