@@ -122,7 +122,9 @@ nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedF
 namespace detail {
 // baked_joint_ids with their names, in the order of the names (a JSON object's order).
 std::vector<std::pair<std::string, JointId>> baked_joints_by_name(const Skeleton& skeleton);
-void write_bake_fps(JsonWriter& out, double fps);  // an integer when it is one, as bake_to_json
+// bake's "fps": an integer when it is a whole number (below 1e9), else the number as given.
+bool bake_fps_is_whole(double fps);
+void write_bake_fps(JsonWriter& out, double fps);
 template <glm::length_t N>
 void write_point(JsonWriter& out, const glm::vec<N, double>& p) {
   out.begin_array();

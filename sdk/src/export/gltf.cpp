@@ -1,6 +1,7 @@
 // glTF 2.0 export: the rig as a node hierarchy with one skin, the sketched strokes as skinned
 // ribbon meshes, and the clip as one animation; serialized as .glb or self-contained .gltf.
 #include <doodle/export.hpp>
+#include <doodle/sketch.hpp>
 
 #include "export/gltf_model.hpp"
 
@@ -164,10 +165,8 @@ std::vector<int> add_scene_props(tinygltf::Model& model, BufferWriter& writer, c
         writer.add_accessor(writer.add_view(normals, TINYGLTF_TARGET_ARRAY_BUFFER, 12), TINYGLTF_COMPONENT_TYPE_FLOAT,
                             vertex_count, TINYGLTF_TYPE_VEC3);
     tinygltf::Mesh mesh;
-    // A scene file's name, kept only when it is plain printable text (a glTF name is JSON text).
-    const bool plain = !solid.name.empty() && solid.name.size() <= 64 &&
-                       std::all_of(solid.name.begin(), solid.name.end(), [](char c) { return c >= 0x20 && c < 0x7f; });
-    mesh.name = "proxy " + (plain ? solid.name : std::to_string(i));
+    // The scene reader takes only valid names; one from elsewhere that is not becomes a number.
+    mesh.name = "proxy " + (is_valid_name(solid.name) ? solid.name : std::to_string(i));
     mesh.primitives.push_back(primitive);
     model.meshes.push_back(mesh);
     tinygltf::Node node;

@@ -101,11 +101,13 @@ Result<std::string> check_render(const Animation& animation, const std::string& 
   // A FIFO, a device or a folder where the file would go is refused before the GL device starts
   // (the sink checks again when it opens): no frame is drawn for an output that cannot be written.
   // (An onion still's .png is no kind of frame output: it is a file too.)
-  if (auto kind = render_output_kind(out_path); !kind || kind.value() != RenderOutput::png_folder)
+  const auto kind = render_output_kind(out_path);
+  const bool png_folder = kind && kind.value() == RenderOutput::png_folder;
+  if (!png_folder)
     if (auto replaceable = check_replaceable_file(out_path); !replaceable) return replaceable.error();
   if (settings.onion_ghosts > 0) return std::string();
   if (auto size = check_output_size(animation, settings.fps); !size) return make_error(source, size.error().text());
-  if (render_output_kind(out_path).value() == RenderOutput::png_folder) return std::string();
+  if (png_folder) return std::string();
   std::string ffmpeg = find_on_path("ffmpeg");
   if (ffmpeg.empty())
     return make_error(out_path,

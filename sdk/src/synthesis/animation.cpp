@@ -174,8 +174,10 @@ std::vector<std::pair<std::string, JointId>> baked_joints_by_name(const Skeleton
   return joints;
 }
 
+bool bake_fps_is_whole(double fps) { return fps == std::floor(fps) && fps < 1e9; }
+
 void write_bake_fps(JsonWriter& out, double fps) {
-  if (fps == std::floor(fps) && fps < 1e9)
+  if (bake_fps_is_whole(fps))
     out.value(static_cast<long long>(fps));
   else
     out.value(fps);
@@ -198,7 +200,7 @@ nlohmann::json bake_to_json(const Animation& animation, const std::vector<BakedF
     out_frames.push_back(
         {{"t", frame.t}, {"motion", frame.motion}, {"joints", std::move(joints)}, {"com", {frame.com.x, frame.com.y}}});
   }
-  nlohmann::json rate = fps == std::floor(fps) && fps < 1e9 ? nlohmann::json(static_cast<long long>(fps)) : nlohmann::json(fps);
+  nlohmann::json rate = detail::bake_fps_is_whole(fps) ? nlohmann::json(static_cast<long long>(fps)) : nlohmann::json(fps);
   return {{"fps", std::move(rate)}, {"duration", animation.duration()}, {"frames", std::move(out_frames)}};
 }
 
